@@ -1,0 +1,36 @@
+# The two commands of the README: `make demo` runs the main job, `make test` runs the tests.
+# Everything the tests need is installed here, under .tools/, from crates.io.
+
+MDBOOK_VERSION := 0.5.4
+TOOLS := $(CURDIR)/.tools
+MDBOOK := $(TOOLS)/bin/mdbook
+ATAMP := target/release/atamp
+
+.PHONY: demo test build book bench fuzz
+
+## Build atamp and check every shipped domain and sample file.
+demo: build
+	$(ATAMP) check domains tests/fixtures
+
+build:
+	cargo build --release --locked
+
+## Build everything, run every test, lint, and build the book (a broken book fails).
+test: build $(MDBOOK)
+	cargo test --workspace --locked
+	cargo clippy --workspace --locked --lib --bins -- -D warnings
+	$(ATAMP) fmt --check domains tests/fixtures/pddl
+	$(MDBOOK) build book
+
+book: $(MDBOOK)
+	$(MDBOOK) build book
+
+bench:
+	cargo bench --locked --bench parse_corpus
+
+## Fuzz the parser for ten minutes (needs cargo-fuzz; nightly flags via RUSTC_BOOTSTRAP).
+fuzz:
+	cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run parse -- -max_total_time=600
+
+$(MDBOOK):
+	cargo install mdbook --version $(MDBOOK_VERSION) --locked --root $(TOOLS)

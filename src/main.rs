@@ -1,0 +1,36 @@
+//! The `atamp` command line: parses arguments, runs one subcommand, and exits with its code.
+//! Everything that reads files, prints or chooses an exit code lives here and in `cli/`.
+
+mod cli;
+
+use clap::{Parser, Subcommand};
+
+/// atamp: a compiler and planner for anticipatory task and motion planning.
+#[derive(Parser)]
+#[command(name = "atamp", version, about, long_about = None)]
+struct Arguments {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Check `.atamp` and `.pddl` files (or every such file under a folder) for errors.
+    ///
+    /// Exits 0 when no error was found and 30 when at least one was; warnings never change
+    /// the exit code.
+    Check(cli::check::CheckArguments),
+    /// Rewrite files in canonical layout, keeping every comment.
+    ///
+    /// With `--check`, only reports: exits 1 when a file would change.
+    Fmt(cli::fmt::FmtArguments),
+}
+
+fn main() {
+    let arguments = Arguments::parse();
+    let code = match arguments.command {
+        Command::Check(check) => cli::check::run(&check),
+        Command::Fmt(fmt) => cli::fmt::run(&fmt),
+    };
+    std::process::exit(code);
+}
