@@ -1,0 +1,20 @@
+//! `atamp-lang`: the `.atamp` language's grammar, syntax tree, diagnostics and formatter.
+//!
+//! It maps `&str` to `(File, Vec<ParseError>)` and knows nothing about name resolution,
+//! grounding, search or the file system.
+
+pub mod ast;
+pub mod cst;
+pub mod diagnostic;
+pub mod fmt;
+mod lower;
+pub mod parser;
+mod pest_error;
+pub mod report;
+pub mod shapes;
+pub mod span;
+
+pub use diagnostic::{DefinitionKind, ParseError, ParseErrorKind, Severity};
+pub use lower::KNOWN_REQUIREMENTS;
+pub use parser::{parse, parse_bytes, Parsed};
+pub use span::{line_column, LineColumn, LineIndex, Span};
