@@ -1,0 +1,90 @@
+//! The book's promises: every `atamp` snippet parses (snippets marked `atamp,error` must not),
+//! and every diagnostic code the code base can emit is documented on the diagnostics page.
+
+use std::path::{Path, PathBuf};
+
+fn book_pages() -> Vec<PathBuf> {
+    let mut pages = Vec::new();
+    let mut pending = vec![Path::new(env!("CARGO_MANIFEST_DIR")).join("book/src")];
+    while let Some(dir) = pending.pop() {
+        for entry in std::fs::read_dir(&dir).unwrap().flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                pending.push(path);
+            } else if path.extension().is_some_and(|e| e == "md") {
+                pages.push(path);
+            }
+        }
+    }
+    pages.sort();
+    pages
+}
+
+/// The fenced code blocks of a page: (info string, body, line of the fence).
+fn code_blocks(text: &str) -> Vec<(String, String, usize)> {
+    let mut blocks = Vec::new();
+    let mut current: Option<(String, String, usize)> = None;
+    for (number, line) in text.lines().enumerate() {
+        match (&mut current, line.strip_prefix("```")) {
+            (None, Some(info)) => current = Some((info.trim().to_string(), String::new(), number + 1)),
+            (Some(_), Some(_)) => blocks.extend(current.take()),
+            (Some((_, body, _)), None) => {
+                body.push_str(line);
+                body.push('\n');
+            }
+            (None, None) => {}
+        }
+    }
+    blocks
+}
+
+#[test]
+fn every_atamp_snippet_parses_as_marked() {
+    let mut checked = 0;
+    for page in book_pages() {
+        let text = std::fs::read_to_string(&page).unwrap();
+        for (info, body, line) in code_blocks(&text) {
+            let expect_error = match info.as_str() {
+                "atamp" => false,
+                "atamp,error" => true,
+                _ => continue,
+            };
+            let parsed = atamp_lang::parse(&body);
+            let place = format!("{}:{line}", page.display());
+            if expect_error {
+                assert!(parsed.has_errors(), "{place}: snippet marked `atamp,error` parses cleanly");
+            } else {
+                assert!(
+                    parsed.errors.iter().all(|e| e.severity() != atamp_lang::Severity::Error),
+                    "{place}: {:#?}",
+                    parsed.errors
+                );
+                assert!(!parsed.file.definitions.is_empty(), "{place}: snippet defines nothing");
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 30, "only {checked} snippets found");
+}
+
+#[test]
+fn every_diagnostic_code_is_documented() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let page = std::fs::read_to_string(root.join("book/src/reference/diagnostics.md")).unwrap();
+    let mut codes = Vec::new();
+    for source in
+        ["lang/src/diagnostic.rs", "compiler/src/diagnostic.rs", "src/cli/output.rs", "src/cli/fmt.rs"]
+    {
+        let text = std::fs::read_to_string(root.join(source)).unwrap();
+        for piece in text.split("atamp::").skip(1) {
+            let code: String =
+                piece.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == ':').collect();
+            if code.contains("::") && !code.ends_with(":") {
+                codes.push(format!("atamp::{code}"));
+            }
+        }
+    }
+    assert!(codes.len() >= 20, "found only {codes:?}");
+    let missing: Vec<_> = codes.iter().filter(|code| !page.contains(&format!("`{code}`"))).collect();
+    assert!(missing.is_empty(), "undocumented codes: {missing:?}");
+}

@@ -1,0 +1,208 @@
+//! End-to-end tests of the `atamp` binary: exit codes, output formats, and hostile input.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// A scratch folder unique to one test, emptied first.
+fn scratch(test: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli").join(test);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn write(dir: &Path, name: &str, contents: impl AsRef<[u8]>) -> PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, contents).unwrap();
+    path
+}
+
+fn atamp(arguments: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_atamp")).args(arguments).output().unwrap()
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+fn fixture(path: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path).display().to_string()
+}
+
+const DOMAIN: &str =
+    "(define (domain d) (:requirements :strips) (:predicates (p)) (:action a :effect (p)))\n";
+const PROBLEM: &str = "(define (problem q) (:domain d) (:init) (:goal (p)))\n";
+
+#[test]
+fn clean_files_exit_zero() {
+    let dir = scratch("clean_files_exit_zero");
+    let domain = write(&dir, "domain.pddl", DOMAIN);
+    let problem = write(&dir, "p01.pddl", PROBLEM);
+    let output = atamp(&["check", domain.to_str().unwrap(), problem.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    assert!(stderr(&output).contains("checked 2 files: 0 errors, 0 warnings"), "{}", stderr(&output));
+}
+
+#[test]
+fn an_error_exits_thirty_with_code_and_position() {
+    let dir = scratch("an_error_exits_thirty_with_code_and_position");
+    let file = write(&dir, "bad.pddl", "(define (domain d)\n  (:predicats (p)))\n");
+    let output = atamp(&["check", file.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(30));
+    let text = stderr(&output);
+    assert!(
+        text.contains(&format!("{}:2:4: error[atamp::parse::unknown_section]", file.display())),
+        "{text}"
+    );
+    assert!(text.contains("help: did you mean `:predicates`?"), "{text}");
+}
+
+#[test]
+fn warnings_never_change_the_exit_code() {
+    let dir = scratch("warnings_never_change_the_exit_code");
+    let file = write(&dir, "d.pddl", "(define (domain d) (:requirements :strps) (:predicates (p)))\n");
+    let output = atamp(&["check", file.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(0));
+    assert!(stderr(&output).contains("warning[atamp::parse::unknown_requirement]"), "{}", stderr(&output));
+}
+
+#[test]
+fn a_problem_alone_warns_about_its_missing_domain() {
+    let dir = scratch("a_problem_alone_warns_about_its_missing_domain");
+    let problem = write(&dir, "p01.pddl", PROBLEM);
+    let output = atamp(&["check", problem.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(0));
+    assert!(stderr(&output).contains("warning[atamp::link::missing_domain]"), "{}", stderr(&output));
+}
+
+#[test]
+fn json_format_gives_file_line_column_and_code() {
+    let dir = scratch("json_format_gives_file_line_column_and_code");
+    let file =
+        write(&dir, "bad.pddl", "(define (domain d)\n  (:predicates (p))\n  (:action a :effect (not)))\n");
+    let output = atamp(&["check", "--format", "json", file.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(30));
+    let document: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let first = &document["diagnostics"][0];
+    assert_eq!(first["file"], file.display().to_string());
+    assert_eq!(first["line"], 3);
+    assert_eq!(first["column"], 26);
+    assert_eq!(first["code"], "atamp::parse::syntax");
+    assert_eq!(first["severity"], "error");
+    assert_eq!(document["errors"], 1);
+}
+
+#[test]
+fn every_independent_error_is_reported_in_one_run() {
+    let dir = scratch("every_independent_error_is_reported_in_one_run");
+    let file = write(
+        &dir,
+        "bad.atamp",
+        "(define (domain d)\n  (:predicats (p))\n  (:action a :parameters (?x - ) :effect (p))\n  (:shape robot (disk)))\n(define (problem q) (:domain d) (:objects 1x) (:goal (p)))\n",
+    );
+    let output = atamp(&["check", "--format", "json", file.to_str().unwrap()]);
+    let document: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let lines: Vec<i64> =
+        document["diagnostics"].as_array().unwrap().iter().map(|d| d["line"].as_i64().unwrap()).collect();
+    assert_eq!(lines, [2, 3, 4, 5]);
+}
+
+#[test]
+fn invalid_utf8_and_nul_bytes_are_errors_with_positions() {
+    let dir = scratch("invalid_utf8_and_nul_bytes_are_errors_with_positions");
+    let utf8 = write(&dir, "utf8.pddl", b"(define (domain d)\n (:predicates (p\xc3)))\n");
+    let nul = write(&dir, "nul.pddl", b"(define (domain d)\n (:predicates (p)\x00))\n");
+    let output = atamp(&["check", utf8.to_str().unwrap(), nul.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(30));
+    let text = stderr(&output);
+    assert!(text.contains(&format!("{}:2:17: error[atamp::parse::invalid_utf8]", utf8.display())), "{text}");
+    assert!(text.contains(&format!("{}:2:18: error[atamp::parse::nul_byte]", nul.display())), "{text}");
+}
+
+#[test]
+fn binary_garbage_never_crashes() {
+    let dir = scratch("binary_garbage_never_crashes");
+    let bytes: Vec<u8> = (0..20_000u32).map(|i| (i.wrapping_mul(2_654_435_761) >> 13) as u8).collect();
+    let file = write(&dir, "garbage.pddl", bytes);
+    let output = atamp(&["check", file.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(30), "{}", stderr(&output));
+}
+
+#[test]
+fn deep_nesting_is_an_error_not_a_stack_overflow() {
+    let dir = scratch("deep_nesting_is_an_error_not_a_stack_overflow");
+    let deep = format!(
+        "(define (domain d) (:action a :precondition {}(p){}))",
+        "(and ".repeat(100_000),
+        ")".repeat(100_000)
+    );
+    let file = write(&dir, "deep.pddl", deep);
+    let output = atamp(&["check", file.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(30));
+    assert!(stderr(&output).contains("atamp::parse::nesting_too_deep"), "{}", stderr(&output));
+}
+
+#[test]
+fn ten_megabytes_of_parentheses_are_rejected() {
+    let dir = scratch("ten_megabytes_of_parentheses_are_rejected");
+    let opens = write(&dir, "opens.pddl", "(".repeat(10 << 20));
+    let pairs = write(&dir, "pairs.pddl", "()".repeat(5 << 20));
+    let closes = write(&dir, "closes.pddl", ")".repeat(10 << 20));
+    for file in [opens, pairs, closes] {
+        let output = atamp(&["check", "--format", "json", file.to_str().unwrap()]);
+        assert_eq!(output.status.code(), Some(30), "{}", file.display());
+        let document: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+        // The parser stops after a bounded number of errors instead of reporting millions.
+        assert!(document["diagnostics"].as_array().unwrap().len() <= 102, "{}", file.display());
+    }
+}
+
+#[test]
+fn folders_are_searched_for_sources() {
+    let output = atamp(&["check", &fixture("domains"), &fixture("tests/fixtures")]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    assert!(stderr(&output).contains("0 errors, 0 warnings"), "{}", stderr(&output));
+}
+
+#[test]
+fn an_unreadable_path_is_an_error() {
+    let output = atamp(&["check", "/nonexistent/atamp/file.pddl"]);
+    assert_eq!(output.status.code(), Some(30));
+    assert!(stderr(&output).contains("atamp::io::unreadable"), "{}", stderr(&output));
+}
+
+#[test]
+fn fmt_rewrites_in_place_and_check_reports() {
+    let dir = scratch("fmt_rewrites_in_place_and_check_reports");
+    let file =
+        write(&dir, "d.pddl", "(define (domain d)   (:predicates (p)) ; trailing\n (:action a :effect (p)))");
+    let path = file.to_str().unwrap();
+    let check = atamp(&["fmt", "--check", path]);
+    assert_eq!(check.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&check.stdout).contains("would reformat"));
+    assert_eq!(std::fs::read_to_string(&file).unwrap().lines().count(), 2, "--check changed the file");
+    let format = atamp(&["fmt", path]);
+    assert_eq!(format.status.code(), Some(0), "{}", stderr(&format));
+    let formatted = std::fs::read_to_string(&file).unwrap();
+    assert_eq!(
+        formatted,
+        "(define (domain d)\n  (:predicates (p)) ; trailing\n  (:action a\n    :effect (p)))\n"
+    );
+    assert_eq!(atamp(&["fmt", "--check", path]).status.code(), Some(0));
+}
+
+#[test]
+fn fmt_leaves_a_broken_file_alone() {
+    let dir = scratch("fmt_leaves_a_broken_file_alone");
+    let source = "(define (domain d) (:predicats (p)))";
+    let file = write(&dir, "d.pddl", source);
+    let output = atamp(&["fmt", file.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(30));
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), source);
+}
+
+#[test]
+fn shipped_files_are_formatted() {
+    let output = atamp(&["fmt", "--check", &fixture("domains"), &fixture("tests/fixtures/pddl")]);
+    assert_eq!(output.status.code(), Some(0), "{}", String::from_utf8_lossy(&output.stdout));
+}

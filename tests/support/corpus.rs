@@ -1,0 +1,65 @@
+//! Finding the IPC corpus, which lives outside the repository: its files are third-party data.
+//!
+//! One setting, `ATAMP_BENCHMARKS`, names the folder holding `ipc/` (tier 1) and `ipc-tier2/`;
+//! it defaults to `../shared/benchmarks` beside the checkout, where developers and CI have it.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+/// The corpus root: `$ATAMP_BENCHMARKS`, or `../shared/benchmarks` beside the checkout.
+pub fn root() -> PathBuf {
+    match std::env::var_os("ATAMP_BENCHMARKS") {
+        Some(dir) => PathBuf::from(dir),
+        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks"),
+    }
+}
+
+/// The corpus root if it exists. When it does not, a test fails under CI (where the corpus must
+/// be present) and, on a user's machine, says loudly that it did not run and returns `None`.
+pub fn require(test: &str) -> Option<PathBuf> {
+    let root = root();
+    if root.join("ipc").is_dir() {
+        return Some(root);
+    }
+    let message = format!(
+        "the IPC corpus was not found at {} (set ATAMP_BENCHMARKS to the folder holding ipc/)",
+        root.display()
+    );
+    if std::env::var_os("CI").is_some() {
+        panic!("{test}: {message}");
+    }
+    eprintln!("\n!!! {test} DID NOT RUN: {message}\n");
+    None
+}
+
+/// Every `.pddl` file under `dir`, sorted, searched recursively.
+pub fn pddl_files(dir: &Path) -> Vec<PathBuf> {
+    let mut found = Vec::new();
+    let mut pending = vec![dir.to_path_buf()];
+    while let Some(current) = pending.pop() {
+        let Ok(entries) = std::fs::read_dir(&current) else { continue };
+        for entry in entries.flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                pending.push(path);
+            } else if path.extension().is_some_and(|e| e == "pddl") {
+                found.push(path);
+            }
+        }
+    }
+    found.sort();
+    found
+}
+
+/// The tier-1 files (`ipc/`).
+pub fn tier1(root: &Path) -> Vec<PathBuf> {
+    pddl_files(&root.join("ipc"))
+}
+
+/// Every corpus file, both tiers.
+pub fn all(root: &Path) -> Vec<PathBuf> {
+    let mut files = pddl_files(&root.join("ipc"));
+    files.extend(pddl_files(&root.join("ipc-tier2")));
+    files
+}
