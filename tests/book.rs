@@ -1,4 +1,5 @@
-//! The book's promises: every `atamp` snippet parses (snippets marked `atamp,error` must not),
+//! The book's promises: every `atamp` snippet parses (snippets marked `atamp,error` must not,
+//! and `atamp,check-error` ones must parse but fail checking),
 //! and every diagnostic code the code base can emit is documented on the diagnostics page.
 
 use std::path::{Path, PathBuf};
@@ -44,14 +45,19 @@ fn every_atamp_snippet_parses_as_marked() {
     for page in book_pages() {
         let text = std::fs::read_to_string(&page).unwrap();
         for (info, body, line) in code_blocks(&text) {
-            let expect_error = match info.as_str() {
-                "atamp" => false,
-                "atamp,error" => true,
+            let (expect_error, expect_check_error) = match info.as_str() {
+                "atamp" => (false, false),
+                "atamp,error" => (true, false),
+                "atamp,check-error" => (false, true),
                 _ => continue,
             };
             let parsed = atamp_lang::parse(&body);
             let place = format!("{}:{line}", page.display());
-            if expect_error {
+            if expect_check_error {
+                assert!(!parsed.has_errors(), "{place}: `atamp,check-error` snippet does not parse");
+                let checked = atamp_compiler::check_files(&[(atamp_compiler::FileId(0), &parsed.file)]);
+                assert!(checked.has_errors(), "{place}: `atamp,check-error` snippet checks cleanly");
+            } else if expect_error {
                 assert!(parsed.has_errors(), "{place}: snippet marked `atamp,error` parses cleanly");
             } else {
                 assert!(

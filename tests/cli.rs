@@ -206,3 +206,34 @@ fn shipped_files_are_formatted() {
     let output = atamp(&["fmt", "--check", &fixture("domains"), &fixture("tests/fixtures/pddl")]);
     assert_eq!(output.status.code(), Some(0), "{}", String::from_utf8_lossy(&output.stdout));
 }
+
+#[test]
+fn emit_ir_prints_ron_that_reads_back() {
+    let output = atamp(&[
+        "check",
+        "--emit",
+        "ir",
+        &fixture("tests/fixtures/pddl/towers/domain.pddl"),
+        &fixture("tests/fixtures/pddl/towers/p01.pddl"),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let text = String::from_utf8(output.stdout).unwrap();
+    let program: atamp_compiler::ir::Program = ron::from_str(&text).unwrap();
+    assert_eq!(program.version, atamp_compiler::ir::IR_VERSION);
+    assert_eq!(program.domains[0].name, "towers");
+    assert_eq!(program.problems[0].name, "towers-p01");
+}
+
+#[test]
+fn a_type_error_exits_thirty_with_its_position() {
+    let dir = scratch("a_type_error_exits_thirty_with_its_position");
+    let file = write(
+        &dir,
+        "d.pddl",
+        "(define (domain d)\n  (:types block room)\n  (:predicates (in ?b - block))\n  (:action a :parameters (?r - room) :effect (in ?r)))\n",
+    );
+    let output = atamp(&["check", file.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(30));
+    let text = stderr(&output);
+    assert!(text.contains(&format!("{}:4:50: error[atamp::types::argument_type]", file.display())), "{text}");
+}

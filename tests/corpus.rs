@@ -44,3 +44,55 @@ fn every_ipc_file_round_trips_through_fmt() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// Parses and checks one corpus folder (a domain and its problems) together.
+fn check_folder(dir: &std::path::Path) -> (atamp_compiler::Checked, Vec<String>) {
+    let files = corpus::pddl_files(dir);
+    let parsed: Vec<_> =
+        files.iter().map(|p| atamp_lang::parse(&std::fs::read_to_string(p).unwrap())).collect();
+    let with_ids: Vec<_> =
+        parsed.iter().enumerate().map(|(i, p)| (atamp_compiler::FileId(i), &p.file)).collect();
+    let names = files.iter().map(|p| p.display().to_string()).collect();
+    (atamp_compiler::check_files(&with_ids), names)
+}
+
+#[test]
+fn every_ipc_domain_and_problem_type_checks() {
+    let Some(root) = corpus::require("every_ipc_domain_and_problem_type_checks") else { return };
+    let mut failures = Vec::new();
+    let mut problems = 0;
+    let mut problem_files = 0;
+    for tier in ["ipc", "ipc-tier2"] {
+        let mut dirs: Vec<_> =
+            std::fs::read_dir(root.join(tier)).unwrap().flatten().map(|e| e.path()).collect();
+        dirs.sort();
+        for dir in dirs.into_iter().filter(|d| d.is_dir()) {
+            let (checked, names) = check_folder(&dir);
+            problem_files += names.iter().filter(|n| !n.ends_with("domain.pddl")).count();
+            problems += checked.program.problems.len();
+            for error in checked.errors.iter().filter(|e| e.severity() == atamp_lang::Severity::Error) {
+                failures.push(format!("{}: {} ({})", names[error.file.0], error, error.code()));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    assert_eq!(problems, problem_files, "some problems did not compile");
+    assert!(problems >= 80);
+}
+
+#[test]
+fn ir_of_a_few_ipc_domains_is_pinned() {
+    let Some(root) = corpus::require("ir_of_a_few_ipc_domains_is_pinned") else { return };
+    for name in ["blocks", "gripper", "miconic-simpleadl", "elevators-opt08-strips"] {
+        let dir = root.join("ipc").join(name);
+        let domain = atamp_lang::parse(&std::fs::read_to_string(dir.join("domain.pddl")).unwrap());
+        let problem = atamp_lang::parse(&std::fs::read_to_string(dir.join("p01.pddl")).unwrap());
+        let checked = atamp_compiler::check_files(&[
+            (atamp_compiler::FileId(0), &domain.file),
+            (atamp_compiler::FileId(1), &problem.file),
+        ]);
+        assert!(!checked.has_errors(), "{name}: {:?}", checked.errors);
+        let ir = ron::ser::to_string_pretty(&checked.program, ron::ser::PrettyConfig::new()).unwrap();
+        insta::assert_snapshot!(format!("ipc_ir_{name}"), ir);
+    }
+}

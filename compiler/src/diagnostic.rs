@@ -1,4 +1,7 @@
 //! Compiler diagnostics: a kind carrying data, the file and span it concerns, and the words.
+//!
+//! Every kind has a stable code `atamp::<phase>::<kind>`, a message, and a help line with a
+//! concrete fix; the book's diagnostics page lists them all.
 
 use std::fmt;
 
@@ -8,8 +11,61 @@ use atamp_lang::{Severity, Span};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct FileId(pub usize);
 
-/// Everything the compiler can complain about so far.
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// What kind of name a diagnostic is about, for messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NameKind {
+    /// A type.
+    Type,
+    /// A predicate (or test).
+    Predicate,
+    /// A function or state variable.
+    Function,
+    /// An object or constant.
+    Object,
+    /// A variable.
+    Variable,
+    /// An action.
+    Action,
+    /// A sampler.
+    Sampler,
+    /// A region.
+    Region,
+    /// A domain.
+    Domain,
+    /// A definition (problem, task distribution, featurisation, scene).
+    Definition,
+    /// A task.
+    Task,
+}
+
+impl NameKind {
+    /// The word with its article: "an object", "a type".
+    pub fn with_article(self) -> String {
+        let word = self.word();
+        let article = if word.starts_with(['a', 'e', 'i', 'o', 'u']) { "an" } else { "a" };
+        format!("{article} {word}")
+    }
+
+    /// The word for messages.
+    pub fn word(self) -> &'static str {
+        match self {
+            NameKind::Type => "type",
+            NameKind::Predicate => "predicate",
+            NameKind::Function => "function",
+            NameKind::Object => "object",
+            NameKind::Variable => "variable",
+            NameKind::Action => "action",
+            NameKind::Sampler => "sampler",
+            NameKind::Region => "region",
+            NameKind::Domain => "domain",
+            NameKind::Definition => "definition",
+            NameKind::Task => "task",
+        }
+    }
+}
+
+/// Everything the compiler can complain about.
+#[derive(Clone, Debug, PartialEq)]
 pub enum CompileErrorKind {
     /// A problem (or task distribution, featurisation, scene) names a domain none of the given
     /// files defines. A warning: a problem file checked alone is still worth checking.
@@ -19,10 +75,145 @@ pub enum CompileErrorKind {
         /// The kind of definition that names it.
         definition: &'static str,
     },
+    /// A name that resolves to nothing of the kind expected.
+    Unknown {
+        /// What kind of name was expected.
+        kind: NameKind,
+        /// The name as written.
+        name: String,
+        /// The closest known name of that kind, if close.
+        suggestion: Option<String>,
+        /// What the name is instead, if it is something else (e.g. a type used as an object).
+        actually: Option<NameKind>,
+    },
+    /// A name declared twice in one scope.
+    Duplicate {
+        /// What kind of name.
+        kind: NameKind,
+        /// The name as written.
+        name: String,
+    },
+    /// A quantified variable or sampler binding with the name of a variable already in scope.
+    ShadowedVariable {
+        /// The variable's name, without `?`.
+        name: String,
+    },
+    /// A type that is its own ancestor.
+    CyclicType {
+        /// The type's name.
+        name: String,
+    },
+    /// A type name atamp reserves for continuous values or numbers.
+    ReservedType {
+        /// The name.
+        name: String,
+    },
+    /// A predicate, function or test applied to the wrong number of arguments.
+    Arity {
+        /// What was applied.
+        kind: NameKind,
+        /// Its name.
+        name: String,
+        /// How many arguments it takes.
+        expected: usize,
+        /// How many it was given.
+        found: usize,
+    },
+    /// An argument whose type cannot be the parameter's.
+    ArgumentType {
+        /// The argument as written.
+        argument: String,
+        /// Its type(s).
+        found: String,
+        /// The parameter's type(s).
+        expected: String,
+        /// The predicate or function.
+        callee: String,
+    },
+    /// A variable where only objects may stand (`:init`, a problem's goal).
+    VariableNotAllowed {
+        /// The variable, without `?`.
+        name: String,
+        /// Where, for the message: "the initial state".
+        place: &'static str,
+    },
+    /// An expression used as a number that is not one.
+    NotNumeric {
+        /// The expression as written (shortened).
+        expression: String,
+    },
+    /// A value of the wrong type for a function or state variable.
+    ValueType {
+        /// The function.
+        function: String,
+        /// The type it holds.
+        expected: String,
+        /// The type of the value given.
+        found: String,
+    },
+    /// A derived predicate set by an effect, or declared by `:derived` without being declared.
+    DerivedInEffect {
+        /// The predicate.
+        name: String,
+    },
+    /// A geometric test set by an effect other than a negation of the test, or in `:init`.
+    TestNotFluent {
+        /// The test.
+        name: String,
+    },
+    /// A continuous parameter that no `:sample` binds.
+    UnboundContinuousParameter {
+        /// The parameter, without `?`.
+        name: String,
+    },
+    /// A `:sample` binding whose outputs do not match the sampler's.
+    SampleMismatch {
+        /// The sampler.
+        sampler: String,
+        /// What is wrong, in words.
+        detail: String,
+    },
+    /// A problem without `:goal`.
+    MissingGoal {
+        /// The problem.
+        problem: String,
+    },
+    /// A section a definition may have once given twice.
+    DuplicateSection {
+        /// The section keyword.
+        section: String,
+    },
+    /// `(member-of ?x ?cs)` whose second argument is not a `(subset-of …)` task parameter.
+    NotASubset {
+        /// The argument as written.
+        argument: String,
+    },
+    /// A task weight that is not positive.
+    NonPositiveWeight {
+        /// The weight as written.
+        weight: String,
+    },
+    /// A requirement the file uses but does not declare (a warning: atamp reads what a file uses).
+    MissingRequirement {
+        /// The flag to add.
+        flag: &'static str,
+        /// What uses it, in words.
+        used_by: &'static str,
+    },
+    /// A declared requirement the file never uses (a warning).
+    UnusedRequirement {
+        /// The flag as declared.
+        flag: String,
+    },
+    /// A cost that is a negative number.
+    NegativeCost {
+        /// The cost as written.
+        cost: String,
+    },
 }
 
 /// One compiler diagnostic.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct CompileError {
     /// What went wrong.
     pub kind: CompileErrorKind,
@@ -33,38 +224,185 @@ pub struct CompileError {
 }
 
 impl CompileError {
+    /// A diagnostic of `kind` at `span` of `file`.
+    pub fn new(kind: CompileErrorKind, file: FileId, span: Span) -> CompileError {
+        CompileError { kind, file, span }
+    }
+
     /// The stable code, `atamp::<phase>::<kind>`.
     pub fn code(&self) -> &'static str {
-        match self.kind {
-            CompileErrorKind::MissingDomain { .. } => "atamp::link::missing_domain",
+        use CompileErrorKind as K;
+        match &self.kind {
+            K::MissingDomain { .. } => "atamp::link::missing_domain",
+            K::Unknown { kind, .. } => match kind {
+                NameKind::Type => "atamp::resolve::unknown_type",
+                NameKind::Predicate => "atamp::resolve::unknown_predicate",
+                NameKind::Function => "atamp::resolve::unknown_function",
+                NameKind::Object => "atamp::resolve::unknown_object",
+                NameKind::Variable => "atamp::resolve::unknown_variable",
+                NameKind::Action => "atamp::resolve::unknown_action",
+                NameKind::Sampler => "atamp::resolve::unknown_sampler",
+                NameKind::Region => "atamp::resolve::unknown_region",
+                NameKind::Domain => "atamp::resolve::unknown_domain",
+                NameKind::Definition => "atamp::resolve::unknown_definition",
+                NameKind::Task => "atamp::resolve::unknown_task",
+            },
+            K::Duplicate { kind, .. } => match kind {
+                NameKind::Type => "atamp::resolve::duplicate_type",
+                NameKind::Predicate => "atamp::resolve::duplicate_predicate",
+                NameKind::Function => "atamp::resolve::duplicate_function",
+                NameKind::Object => "atamp::resolve::duplicate_object",
+                NameKind::Variable => "atamp::resolve::duplicate_variable",
+                NameKind::Action => "atamp::resolve::duplicate_action",
+                NameKind::Sampler => "atamp::resolve::duplicate_sampler",
+                NameKind::Region => "atamp::resolve::duplicate_region",
+                NameKind::Domain => "atamp::resolve::duplicate_domain",
+                NameKind::Definition => "atamp::resolve::duplicate_definition",
+                NameKind::Task => "atamp::resolve::duplicate_task",
+            },
+            K::ShadowedVariable { .. } => "atamp::resolve::shadowed_variable",
+            K::CyclicType { .. } => "atamp::resolve::cyclic_type",
+            K::ReservedType { .. } => "atamp::resolve::reserved_type",
+            K::Arity { .. } => "atamp::types::arity",
+            K::ArgumentType { .. } => "atamp::types::argument_type",
+            K::VariableNotAllowed { .. } => "atamp::types::variable_not_allowed",
+            K::NotNumeric { .. } => "atamp::types::not_numeric",
+            K::ValueType { .. } => "atamp::types::value_type",
+            K::DerivedInEffect { .. } => "atamp::types::derived_in_effect",
+            K::TestNotFluent { .. } => "atamp::types::test_not_fluent",
+            K::UnboundContinuousParameter { .. } => "atamp::types::unbound_continuous_parameter",
+            K::SampleMismatch { .. } => "atamp::types::sample_mismatch",
+            K::MissingGoal { .. } => "atamp::check::missing_goal",
+            K::DuplicateSection { .. } => "atamp::check::duplicate_section",
+            K::NonPositiveWeight { .. } => "atamp::tasks::non_positive_weight",
+            K::NotASubset { .. } => "atamp::tasks::not_a_subset",
+            K::MissingRequirement { .. } => "atamp::requirements::missing",
+            K::UnusedRequirement { .. } => "atamp::requirements::unused",
+            K::NegativeCost { .. } => "atamp::types::negative_cost",
         }
     }
 
     /// How serious it is.
     pub fn severity(&self) -> Severity {
+        use CompileErrorKind as K;
         match self.kind {
-            CompileErrorKind::MissingDomain { .. } => Severity::Warning,
+            K::MissingDomain { .. } | K::MissingRequirement { .. } | K::UnusedRequirement { .. } => {
+                Severity::Warning
+            }
+            _ => Severity::Error,
         }
     }
 
-    /// The help line.
+    /// The help line: a concrete fix.
     pub fn help(&self) -> String {
+        use CompileErrorKind as K;
         match &self.kind {
-            CompileErrorKind::MissingDomain { domain, .. } => {
+            K::MissingDomain { domain, .. } => {
                 format!("pass the file defining `{domain}` too, e.g. `atamp check domain.pddl problem.pddl`")
             }
+            K::Unknown { suggestion: Some(s), .. } => format!("did you mean `{s}`?"),
+            K::Unknown { kind, actually: Some(actually), name, .. } => {
+                format!("`{name}` is {}, not {}", actually.with_article(), kind.with_article())
+            }
+            K::Unknown { kind: NameKind::Variable, name, .. } => {
+                format!("add `{name}` to the parameters, or bind it with `forall` or `exists`")
+            }
+            K::Unknown { kind: NameKind::Domain, .. } => {
+                "check the domain's name, or pass the file that defines it".to_string()
+            }
+            K::Unknown { kind, name, .. } => {
+                format!("declare the {} `{name}`, or check its spelling", kind.word())
+            }
+            K::Duplicate { kind, name } => {
+                format!("rename or remove one of the two {}s named `{name}`", kind.word())
+            }
+            K::ShadowedVariable { name } => {
+                format!("rename this `?{name}`: an enclosing variable already has the name")
+            }
+            K::CyclicType { name } => format!("break the cycle: `{name}` cannot be its own ancestor"),
+            K::ReservedType { name } => {
+                format!("`{name}` is atamp's built-in value type; choose another name")
+            }
+            K::Arity { expected, .. } => {
+                format!("give exactly {expected} argument{}", if *expected == 1 { "" } else { "s" })
+            }
+            K::ArgumentType { expected, .. } => format!("pass an argument of type {expected}"),
+            K::VariableNotAllowed { .. } => "use an object here: variables are not bound".to_string(),
+            K::NotNumeric { .. } => {
+                "use a number, a numeric function such as `(total-cost)`, or arithmetic".to_string()
+            }
+            K::ValueType { expected, .. } => format!("give {expected}"),
+            K::DerivedInEffect { name } => {
+                format!("derived predicates follow from their rules; remove `{name}` from the effect")
+            }
+            K::TestNotFluent { name } => {
+                format!("tests are computed from geometry; an effect may only clear one: `(not ({name} …))`")
+            }
+            K::UnboundContinuousParameter { name } => {
+                format!("add `:sample (?{name} SAMPLER ARG…)` to bind it during refinement")
+            }
+            K::SampleMismatch { sampler, .. } => {
+                format!("bind the outputs of `{sampler}` to parameters of the types it declares")
+            }
+            K::MissingGoal { .. } => "add `(:goal CONDITION)`".to_string(),
+            K::DuplicateSection { section } => format!("merge the two `{section}` sections"),
+            K::NonPositiveWeight { .. } => {
+                "weights are relative frequencies: give a number above 0".to_string()
+            }
+            K::NotASubset { argument } => format!(
+                "`member-of` tests membership in a class subset: declare `{argument} - (subset-of CLASS…)`"
+            ),
+            K::MissingRequirement { flag, .. } => format!("add `{flag}` to `(:requirements …)`"),
+            K::UnusedRequirement { flag } => format!("remove `{flag}` from `(:requirements …)`"),
+            K::NegativeCost { .. } => "action costs must be zero or more".to_string(),
         }
     }
 }
 
 impl fmt::Display for CompileError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use CompileErrorKind as K;
         match &self.kind {
-            CompileErrorKind::MissingDomain { domain, definition } => write!(
+            K::MissingDomain { domain, definition } => write!(
                 f,
                 "the domain `{domain}` of this {definition} is not among the files checked; \
                  checked on its own"
             ),
+            K::Unknown { kind, name, .. } => write!(f, "unknown {} `{name}`", kind.word()),
+            K::Duplicate { kind, name } => write!(f, "the {} `{name}` is declared twice", kind.word()),
+            K::ShadowedVariable { name } => write!(f, "`?{name}` shadows a variable of the same name"),
+            K::CyclicType { name } => write!(f, "the type `{name}` is its own ancestor"),
+            K::ReservedType { name } => write!(f, "`{name}` cannot be declared as an object type"),
+            K::Arity { kind, name, expected, found } => write!(
+                f,
+                "the {} `{name}` takes {expected} argument{}, but {found} {} given",
+                kind.word(),
+                if *expected == 1 { "" } else { "s" },
+                if *found == 1 { "was" } else { "were" }
+            ),
+            K::ArgumentType { argument, found, expected, callee } => {
+                write!(f, "`{argument}` is of type {found}, but `{callee}` expects {expected} here")
+            }
+            K::VariableNotAllowed { name, place } => write!(f, "variable `?{name}` in {place}"),
+            K::NotNumeric { expression } => write!(f, "`{expression}` is not a number"),
+            K::ValueType { function, expected, found } => {
+                write!(f, "`{function}` holds {expected}, but this value is {found}")
+            }
+            K::DerivedInEffect { name } => write!(f, "the derived predicate `{name}` is set by an effect"),
+            K::TestNotFluent { name } => write!(f, "the test `{name}` is set as if it were a fact"),
+            K::UnboundContinuousParameter { name } => {
+                write!(f, "the continuous parameter `?{name}` is never sampled")
+            }
+            K::SampleMismatch { sampler, detail } => write!(f, "`{sampler}` {detail}"),
+            K::MissingGoal { problem } => write!(f, "the problem `{problem}` has no goal"),
+            K::DuplicateSection { section } => write!(f, "`{section}` is given twice"),
+            K::NonPositiveWeight { weight } => write!(f, "task weight `{weight}` is not positive"),
+            K::NotASubset { argument } => write!(f, "`{argument}` is not a `(subset-of …)` task parameter"),
+            K::MissingRequirement { flag, used_by } => {
+                write!(f, "{used_by} needs `{flag}`, which is not declared")
+            }
+            K::UnusedRequirement { flag } => write!(f, "`{flag}` is declared but not used"),
+            K::NegativeCost { cost } => write!(f, "negative action cost `{cost}`"),
         }
     }
 }
@@ -89,7 +427,7 @@ impl miette::Diagnostic for CompileError {
     }
 
     fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
-        let label = miette::LabeledSpan::new_primary_with_span(Some("domain not given".into()), self.span);
+        let label = miette::LabeledSpan::new_primary_with_span(None, self.span);
         Some(Box::new(std::iter::once(label)))
     }
 }

@@ -1,11 +1,11 @@
-//! `atamp-compiler`: from parsed files to checked definitions (and, in later stages, the typed
-//! IR and the ground task).
+//! `atamp-compiler`: from parsed files to the typed IR (and, in later stages, the ground task).
 //!
 //! It is pure: it never touches the file system or prints. The CLI hands it parsed files,
 //! identified by [`FileId`], and renders the diagnostics it returns.
 
+pub mod check;
 pub mod diagnostic;
-pub mod link;
+pub mod ir;
 
-pub use diagnostic::{CompileError, CompileErrorKind, FileId};
-pub use link::link_domains;
+pub use check::{check_files, Checked};
+pub use diagnostic::{CompileError, CompileErrorKind, FileId, NameKind};

@@ -18,6 +18,16 @@ pub struct CheckArguments {
     /// How to show diagnostics.
     #[arg(long, value_enum, default_value_t = Format::Human)]
     pub format: Format,
+    /// Print an intermediate form on stdout when the files check cleanly: `ir`, the typed IR as RON.
+    #[arg(long, value_enum)]
+    pub emit: Option<Emit>,
+}
+
+/// What `--emit` prints.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Emit {
+    /// The typed IR, as RON (see the book's IR reference).
+    Ir,
 }
 
 /// Runs `atamp check`, returning the exit code.
@@ -35,17 +45,31 @@ pub fn run(arguments: &CheckArguments) -> i32 {
             Err(error) => reporter.unreadable(&name, &error),
         }
     }
-    let linked: Vec<_> = sources.iter().enumerate().map(|(i, (_, _, p))| (FileId(i), &p.file)).collect();
-    // A definition that did not parse would show up as a missing domain: link only clean sets.
+    let parsed: Vec<_> = sources.iter().enumerate().map(|(i, (_, _, p))| (FileId(i), &p.file)).collect();
+    // Definitions that did not parse are missing from the trees, and checking the rest would
+    // report them as unknown names: type checking runs once every file parses.
     let any_parse_error = sources.iter().any(|(_, _, p)| p.has_errors());
-    let link_errors = if any_parse_error { Vec::new() } else { atamp_compiler::link_domains(&linked) };
+    let checked = (!any_parse_error).then(|| atamp_compiler::check_files(&parsed));
+    let compile_errors = checked.as_ref().map(|c| c.errors.as_slice()).unwrap_or_default();
     for (index, (name, bytes, parsed)) in sources.iter().enumerate() {
         let file = SourceFile::new(name, bytes);
         for error in &parsed.errors {
             reporter.report(error, &file);
         }
-        for error in link_errors.iter().filter(|e| e.file == FileId(index)) {
+        for error in compile_errors.iter().filter(|e| e.file == FileId(index)) {
             reporter.report(error, &file);
+        }
+    }
+    if reporter.errors == 0 {
+        if let (Some(Emit::Ir), Some(checked)) = (arguments.emit, &checked) {
+            let config = ron::ser::PrettyConfig::new().struct_names(true);
+            match ron::ser::to_string_pretty(&checked.program, config) {
+                Ok(text) => println!("{text}"),
+                Err(error) => {
+                    eprintln!("error[atamp::io::emit]: cannot write the IR: {error}");
+                    return exit::INTERNAL;
+                }
+            }
         }
     }
     reporter.finish(files.len());

@@ -1,0 +1,132 @@
+//! Checking: resolves names and types across parsed files and builds the typed IR, reporting
+//! every error it finds in one run.
+
+mod domain;
+mod formula;
+mod problem;
+mod requirements;
+mod scope;
+mod symbols;
+mod types;
+
+use atamp_lang::ast::{Definition, File};
+use atamp_lang::{Severity, Span};
+
+use crate::diagnostic::{CompileError, CompileErrorKind, FileId, NameKind};
+use crate::ir::{self, Program};
+
+pub use symbols::DomainSymbols;
+
+/// Collects diagnostics for one file.
+pub struct Reporter<'e> {
+    file: FileId,
+    errors: &'e mut Vec<CompileError>,
+}
+
+impl Reporter<'_> {
+    /// Reports an error-level (or, by kind, warning-level) diagnostic at `span`.
+    pub fn error(&mut self, kind: CompileErrorKind, span: Span) {
+        self.errors.push(CompileError::new(kind, self.file, span));
+    }
+}
+
+/// The closest of `candidates` to `word`, if it is a plausible typo.
+pub fn suggest<'a>(word: &str, candidates: impl Iterator<Item = &'a str>) -> Option<String> {
+    let candidates: Vec<&str> = candidates.collect();
+    atamp_lang::diagnostic::closest(word, &candidates).map(str::to_string)
+}
+
+/// What checking produced: the IR of everything that checked, and every diagnostic.
+#[derive(Debug)]
+pub struct Checked {
+    /// The typed IR.
+    pub program: Program,
+    /// Every diagnostic, grouped by file in the order found.
+    pub errors: Vec<CompileError>,
+}
+
+impl Checked {
+    /// Whether any diagnostic is an error.
+    pub fn has_errors(&self) -> bool {
+        self.errors.iter().any(|e| e.severity() == Severity::Error)
+    }
+}
+
+/// Checks a set of parsed files together: domains first, then every definition that refers to
+/// one. Definitions whose domain is missing are checked on their own as far as possible.
+pub fn check_files(files: &[(FileId, &File)]) -> Checked {
+    let mut errors = Vec::new();
+    let mut program = Program { version: ir::IR_VERSION, domains: Vec::new(), problems: Vec::new() };
+    let mut symbols: Vec<DomainSymbols> = Vec::new();
+    for (file, parsed) in files {
+        for definition in &parsed.definitions {
+            let Definition::Domain(domain) = definition else { continue };
+            let mut reporter = Reporter { file: *file, errors: &mut errors };
+            if program.domains.iter().any(|d| d.name == domain.name.text.to_ascii_lowercase()) {
+                reporter.error(
+                    CompileErrorKind::Duplicate { kind: NameKind::Domain, name: domain.name.text.clone() },
+                    domain.name.span,
+                );
+                continue;
+            }
+            let (ir_domain, table) = domain::check_domain(domain, &mut reporter);
+            program.domains.push(ir_domain);
+            symbols.push(table);
+        }
+    }
+    // Problems may share a name across files (all of barman's are `prob`) but not in one file.
+    let mut definition_names: Vec<(String, &'static str, String, FileId)> = Vec::new();
+    for (file, parsed) in files {
+        for definition in &parsed.definitions {
+            let mut reporter = Reporter { file: *file, errors: &mut errors };
+            if !matches!(definition, Definition::Domain(_)) {
+                let kind = definition_kind(definition);
+                let key = (definition.name().text.to_ascii_lowercase(), kind, domain_of(definition), *file);
+                if definition_names.contains(&key) {
+                    reporter.error(
+                        CompileErrorKind::Duplicate {
+                            kind: NameKind::Definition,
+                            name: definition.name().text.clone(),
+                        },
+                        definition.name().span,
+                    );
+                    continue;
+                }
+                definition_names.push(key);
+            }
+            problem::check_definition(
+                definition,
+                &program.domains,
+                &symbols,
+                &mut program.problems,
+                &mut reporter,
+            );
+        }
+    }
+    Checked { program, errors }
+}
+
+/// The lower-cased name of the domain a definition refers to, or empty.
+fn domain_of(definition: &Definition) -> String {
+    let name = match definition {
+        Definition::Domain(d) => Some(&d.name),
+        Definition::Problem(p) => p.domain(),
+        Definition::Tasks(t) => t.domain.as_ref(),
+        Definition::Features(f) => f.domain.as_ref(),
+        Definition::Scene(s) => s.sections.iter().find_map(|section| match section {
+            atamp_lang::ast::SceneSection::Domain(name, _) => Some(name),
+            _ => None,
+        }),
+    };
+    name.map(|n| n.text.to_ascii_lowercase()).unwrap_or_default()
+}
+
+fn definition_kind(definition: &Definition) -> &'static str {
+    match definition {
+        Definition::Domain(_) => "domain",
+        Definition::Problem(_) => "problem",
+        Definition::Tasks(_) => "tasks",
+        Definition::Features(_) => "features",
+        Definition::Scene(_) => "scene",
+    }
+}

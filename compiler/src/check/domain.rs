@@ -1,0 +1,515 @@
+//! Checking a domain: its vocabulary first (types, constants, predicates, functions, tests,
+//! samplers, regions, robots), then every action, axiom, test body and sampler against it.
+
+use atamp_lang::ast::{self, DomainSection};
+
+use super::formula::{Context, ExpressionType};
+use super::requirements::{check_requirements, Usage};
+use super::scope::Scope;
+use super::symbols::{DomainSymbols, SamplerSignature};
+use super::types::{value_type, TypeTable};
+use super::{suggest, Reporter};
+use crate::diagnostic::{CompileErrorKind, NameKind};
+use crate::ir::{self, ObjectId, PredicateKind, TypeId, TypeSet, ValueType, VariableType};
+
+/// Checks one domain, returning its IR and its symbols (for its problems).
+pub fn check_domain(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> (ir::Domain, DomainSymbols) {
+    let mut usage = Usage::default();
+    let type_sections: Vec<&ast::TypedNames> = domain
+        .sections
+        .iter()
+        .filter_map(|s| match s {
+            DomainSection::Types(t, _) => Some(t),
+            _ => None,
+        })
+        .collect();
+    let types = TypeTable::build(&type_sections, reporter);
+    usage.typing |= types.types.len() > 1;
+    let mut symbols = DomainSymbols { types, ..DomainSymbols::default() };
+    let mut ir_domain = ir::Domain {
+        name: domain.name.text.to_ascii_lowercase(),
+        requirements: Vec::new(),
+        types: Vec::new(),
+        constants: Vec::new(),
+        predicates: Vec::new(),
+        functions: Vec::new(),
+        actions: Vec::new(),
+        axioms: Vec::new(),
+    };
+    declare_vocabulary(domain, &mut symbols, &mut ir_domain, reporter);
+
+    let object_types: Vec<TypeId> = ir_domain.constants.iter().map(|c| c.type_).collect();
+    let constants = symbols.constants.clone();
+    for section in &domain.sections {
+        let mut context = Context {
+            symbols: &symbols,
+            predicates: &ir_domain.predicates,
+            functions: &ir_domain.functions,
+            objects: &constants,
+            object_types: &object_types,
+            scope: Scope::default(),
+            reporter,
+            ground_only: None,
+            usage: &mut usage,
+            in_precondition: false,
+            subset_variables: Vec::new(),
+        };
+        match section {
+            DomainSection::Action(action) => {
+                let checked = check_action(action, &mut context);
+                ir_domain.actions.push(checked);
+            }
+            DomainSection::Derived(derived) => {
+                context.usage.derived = true;
+                if let Some(axiom) = check_axiom(derived, &mut context) {
+                    ir_domain.axioms.push(axiom);
+                }
+            }
+            DomainSection::Test(test) => {
+                context.scope.declare(&test.head.parameters, &symbols.types, context.reporter);
+                context.expression(&test.body);
+            }
+            DomainSection::Sampler(sampler) => {
+                context.scope.declare(&sampler.inputs, &symbols.types, context.reporter);
+                context.scope.declare(&sampler.outputs, &symbols.types, context.reporter);
+                for expression in sampler.draw.iter().chain(&sampler.certifies) {
+                    context.expression(expression);
+                }
+            }
+            _ => {}
+        }
+    }
+    ir_domain.requirements = check_requirements(&domain.sections, &usage, reporter);
+    ir_domain.types = symbols.types.types.clone();
+    (ir_domain, symbols)
+}
+
+/// Declares every name of the domain, in an order that lets sections refer to each other.
+fn declare_vocabulary(
+    domain: &ast::Domain,
+    symbols: &mut DomainSymbols,
+    ir_domain: &mut ir::Domain,
+    reporter: &mut Reporter<'_>,
+) {
+    for section in &domain.sections {
+        match section {
+            DomainSection::Constants(groups, _) => {
+                for group in groups {
+                    let type_ = group_type(&symbols.types, group.type_.as_ref(), reporter);
+                    for name in &group.items {
+                        declare_object(symbols, ir_domain, name, type_, reporter);
+                    }
+                }
+            }
+            DomainSection::Robot(robot) => {
+                declare_object(symbols, ir_domain, &robot.name, TypeId(0), reporter)
+            }
+            _ => {}
+        }
+    }
+    for section in &domain.sections {
+        match section {
+            DomainSection::Predicates(skeletons, _) => {
+                for skeleton in skeletons {
+                    declare_predicate(symbols, ir_domain, skeleton, PredicateKind::Fluent, reporter);
+                }
+            }
+            DomainSection::Test(test) => {
+                declare_predicate(symbols, ir_domain, &test.head, PredicateKind::Test, reporter)
+            }
+            DomainSection::Functions(groups, _) | DomainSection::State(groups, _) => {
+                let continuous = matches!(section, DomainSection::State(..));
+                for group in groups {
+                    let value =
+                        function_value(&symbols.types, group.value_type.as_ref(), continuous, reporter);
+                    for skeleton in &group.functions {
+                        declare_function(symbols, ir_domain, skeleton, value.clone(), continuous, reporter);
+                    }
+                }
+            }
+            DomainSection::Region(region) => declare_region(symbols, region, reporter),
+            DomainSection::Sampler(sampler) => declare_sampler(symbols, sampler, reporter),
+            DomainSection::Action(action) => {
+                let key = action.name.text.to_ascii_lowercase();
+                if symbols.actions.insert(key, action.name.span).is_some() {
+                    reporter.error(
+                        CompileErrorKind::Duplicate {
+                            kind: NameKind::Action,
+                            name: action.name.text.clone(),
+                        },
+                        action.name.span,
+                    );
+                }
+            }
+            _ => {}
+        }
+    }
+    for section in &domain.sections {
+        if let DomainSection::Derived(derived) = section {
+            match symbols.predicates.get(&derived.head.name.text.to_ascii_lowercase()) {
+                Some(id) => ir_domain.predicates[id.0 as usize].kind = PredicateKind::Derived,
+                None => {
+                    // PDDL declares derived predicates in `:predicates`; atamp declares them
+                    // from their rule when the file does not, as planners do.
+                    declare_predicate(symbols, ir_domain, &derived.head, PredicateKind::Derived, reporter);
+                }
+            }
+        }
+    }
+}
+
+/// The single type of a typed group of names (`- (either …)` is not an object's type).
+fn group_type(types: &TypeTable, type_: Option<&ast::TypeRef>, reporter: &mut Reporter<'_>) -> TypeId {
+    match type_ {
+        None => TypeId(0),
+        Some(written) => types.resolve(written, reporter).0.first().copied().unwrap_or(TypeId(0)),
+    }
+}
+
+/// Declares an object, or reports that the name is taken.
+pub fn declare_object(
+    symbols: &mut DomainSymbols,
+    ir_domain: &mut ir::Domain,
+    name: &ast::Name,
+    type_: TypeId,
+    reporter: &mut Reporter<'_>,
+) {
+    let key = name.text.to_ascii_lowercase();
+    if symbols.constants.contains_key(&key) {
+        reporter.error(
+            CompileErrorKind::Duplicate { kind: NameKind::Object, name: name.text.clone() },
+            name.span,
+        );
+        return;
+    }
+    symbols.constants.insert(key.clone(), ObjectId(ir_domain.constants.len() as u32));
+    ir_domain.constants.push(ir::Object { name: key, type_ });
+}
+
+/// The parameter types of a signature; continuous parameter types are errors here.
+fn parameter_types(
+    types: &TypeTable,
+    parameters: &ast::TypedVariables,
+    reporter: &mut Reporter<'_>,
+) -> Vec<TypeSet> {
+    let mut out = Vec::new();
+    for group in parameters {
+        let set = match &group.type_ {
+            None => TypeSet(vec![TypeId(0)]),
+            Some(written) => types.resolve(written, reporter),
+        };
+        out.extend(std::iter::repeat_n(set, group.items.len()));
+    }
+    out
+}
+
+fn declare_predicate(
+    symbols: &mut DomainSymbols,
+    ir_domain: &mut ir::Domain,
+    skeleton: &ast::AtomSkeleton,
+    kind: PredicateKind,
+    reporter: &mut Reporter<'_>,
+) {
+    let key = skeleton.name.text.to_ascii_lowercase();
+    if symbols.predicates.contains_key(&key) {
+        reporter.error(
+            CompileErrorKind::Duplicate { kind: NameKind::Predicate, name: skeleton.name.text.clone() },
+            skeleton.name.span,
+        );
+        return;
+    }
+    let parameters = parameter_types(&symbols.types, &skeleton.parameters, reporter);
+    symbols.predicates.insert(key.clone(), ir::PredicateId(ir_domain.predicates.len() as u32));
+    ir_domain.predicates.push(ir::Predicate { name: key, parameters, kind });
+}
+
+fn function_value(
+    types: &TypeTable,
+    written: Option<&ast::Name>,
+    continuous: bool,
+    reporter: &mut Reporter<'_>,
+) -> ValueType {
+    let Some(name) = written else { return ValueType::Number };
+    if let Some(value) = value_type(&name.text) {
+        return value;
+    }
+    match types.lookup(&name.text) {
+        Some(id) if !continuous => ValueType::Object(id),
+        _ => {
+            let candidates: Vec<&str> =
+                types.names().chain(super::types::VALUE_TYPES.iter().copied()).collect();
+            reporter.error(
+                CompileErrorKind::Unknown {
+                    kind: NameKind::Type,
+                    name: name.text.clone(),
+                    suggestion: suggest(&name.text, candidates.into_iter()),
+                    actually: None,
+                },
+                name.span,
+            );
+            ValueType::Number
+        }
+    }
+}
+
+fn declare_function(
+    symbols: &mut DomainSymbols,
+    ir_domain: &mut ir::Domain,
+    skeleton: &ast::AtomSkeleton,
+    value: ValueType,
+    continuous: bool,
+    reporter: &mut Reporter<'_>,
+) {
+    let key = skeleton.name.text.to_ascii_lowercase();
+    if symbols.functions.contains_key(&key) {
+        reporter.error(
+            CompileErrorKind::Duplicate { kind: NameKind::Function, name: skeleton.name.text.clone() },
+            skeleton.name.span,
+        );
+        return;
+    }
+    let parameters = parameter_types(&symbols.types, &skeleton.parameters, reporter);
+    symbols.functions.insert(key.clone(), ir::FunctionId(ir_domain.functions.len() as u32));
+    ir_domain.functions.push(ir::Function { name: key, parameters, value, continuous });
+}
+
+fn declare_region(symbols: &mut DomainSymbols, region: &ast::RegionDecl, reporter: &mut Reporter<'_>) {
+    let key = region.name.text.to_ascii_lowercase();
+    let mut parameters = Vec::new();
+    for argument in &region.parameters {
+        match argument {
+            ast::RegionArgument::Variables(group) => {
+                let set = match &group.type_ {
+                    None => TypeSet(vec![TypeId(0)]),
+                    Some(t) => symbols.types.resolve(t, reporter),
+                };
+                parameters.extend(std::iter::repeat_n(set, group.items.len()));
+            }
+            ast::RegionArgument::Constant(name) => {
+                match symbols.constants.get(&name.text.to_ascii_lowercase()) {
+                    Some(_) => parameters.push(TypeSet(vec![TypeId(0)])),
+                    None => {
+                        let candidates: Vec<&str> = symbols.constants.keys().map(String::as_str).collect();
+                        reporter.error(
+                            CompileErrorKind::Unknown {
+                                kind: NameKind::Object,
+                                name: name.text.clone(),
+                                suggestion: suggest(&name.text, candidates.into_iter()),
+                                actually: symbols.kind_of(&name.text),
+                            },
+                            name.span,
+                        );
+                    }
+                }
+            }
+        }
+    }
+    match symbols.regions.get(&key) {
+        // A family may be given case by case: `(inside cabinet)` and `(inside table)`.
+        Some(existing) if existing.len() == parameters.len() && !region.parameters.is_empty() => {}
+        Some(_) => reporter.error(
+            CompileErrorKind::Duplicate { kind: NameKind::Region, name: region.name.text.clone() },
+            region.name.span,
+        ),
+        None => {
+            symbols.regions.insert(key, parameters);
+        }
+    }
+}
+
+fn declare_sampler(symbols: &mut DomainSymbols, sampler: &ast::Sampler, reporter: &mut Reporter<'_>) {
+    let key = sampler.name.text.to_ascii_lowercase();
+    if symbols.samplers.contains_key(&key) {
+        reporter.error(
+            CompileErrorKind::Duplicate { kind: NameKind::Sampler, name: sampler.name.text.clone() },
+            sampler.name.span,
+        );
+        return;
+    }
+    let mut scope = Scope::default();
+    let inputs = scope.declare(&sampler.inputs, &symbols.types, reporter);
+    let outputs = scope.declare(&sampler.outputs, &symbols.types, reporter);
+    let signature = SamplerSignature {
+        inputs: inputs.iter().map(|slot| scope.variables[*slot as usize].clone()).collect(),
+        outputs: outputs.iter().map(|slot| scope.variables[*slot as usize].clone()).collect(),
+    };
+    symbols.samplers.insert(key, signature);
+}
+
+/// Checks an action's parameters, precondition, effects, samples, motion and cost.
+fn check_action(action: &ast::Action, context: &mut Context<'_, '_>) -> ir::Action {
+    context.usage.typing |= action.parameters.iter().any(|g| g.type_.is_some());
+    let parameters = context.scope.declare(&action.parameters, &context.symbols.types, context.reporter);
+    context.in_precondition = true;
+    let precondition = match &action.precondition {
+        Some(condition) => context.condition(condition),
+        None => ir::Condition::True,
+    };
+    context.in_precondition = false;
+    let mut effects = Vec::new();
+    let mut costs = Vec::new();
+    if let Some(effect) = &action.effect {
+        context.effect(effect, &[], &ir::Condition::True, &mut effects, &mut costs);
+    }
+    let mut sampled = Vec::new();
+    for binding in &action.samples {
+        sampled.extend(check_sample(binding, context));
+    }
+    for slot in &parameters {
+        let variable = &context.scope.variables[*slot as usize];
+        if matches!(variable.type_, VariableType::Value(_)) && !sampled.contains(slot) {
+            let name = variable.name.clone();
+            let span = action
+                .parameters
+                .iter()
+                .flat_map(|g| &g.items)
+                .find(|v| v.text.eq_ignore_ascii_case(&name))
+                .map_or(action.name.span, |v| v.span);
+            context.reporter.error(CompileErrorKind::UnboundContinuousParameter { name }, span);
+        }
+    }
+    if let Some(motion) = &action.motion {
+        context.expression(motion);
+    }
+    if let Some(cost) = &action.cost {
+        context.usage.action_costs = true;
+        let (expression, type_) = context.expression(cost);
+        if !matches!(type_, ExpressionType::Number | ExpressionType::Unknown) {
+            let expression = super::formula::describe_ast(cost);
+            context.reporter.error(CompileErrorKind::NotNumeric { expression }, cost.span());
+        }
+        super::formula::check_cost_sign(cost, context);
+        costs.push(expression);
+    }
+    let cost = match costs.len() {
+        0 => None,
+        1 => costs.pop(),
+        _ => Some(ir::Expression::Add(costs)),
+    };
+    ir::Action {
+        name: action.name.text.to_ascii_lowercase(),
+        variables: std::mem::take(&mut context.scope.variables),
+        parameters: parameters.len() as u32,
+        precondition,
+        effects,
+        cost,
+    }
+}
+
+/// Checks a `:sample` binding against its sampler; returns the slots it binds.
+fn check_sample(binding: &ast::SampleBinding, context: &mut Context<'_, '_>) -> Vec<u32> {
+    let key = binding.sampler.text.to_ascii_lowercase();
+    let Some(signature) = context.symbols.samplers.get(&key) else {
+        let candidates: Vec<&str> = context.symbols.samplers.keys().map(String::as_str).collect();
+        context.reporter.error(
+            CompileErrorKind::Unknown {
+                kind: NameKind::Sampler,
+                name: binding.sampler.text.clone(),
+                suggestion: suggest(&binding.sampler.text, candidates.into_iter()),
+                actually: context.symbols.kind_of(&binding.sampler.text),
+            },
+            binding.sampler.span,
+        );
+        return Vec::new();
+    };
+    let signature = signature.clone();
+    let mut bound = Vec::new();
+    if signature.outputs.len() != binding.outputs.len() {
+        context.reporter.error(
+            CompileErrorKind::SampleMismatch {
+                sampler: binding.sampler.text.clone(),
+                detail: format!(
+                    "draws {} value{}, but {} {} bound",
+                    signature.outputs.len(),
+                    if signature.outputs.len() == 1 { "" } else { "s" },
+                    binding.outputs.len(),
+                    if binding.outputs.len() == 1 { "is" } else { "are" }
+                ),
+            },
+            binding.span,
+        );
+    }
+    for (output, declared) in binding.outputs.iter().zip(&signature.outputs) {
+        let Some(slot) = context.scope.lookup(&output.text) else {
+            context.reporter.error(
+                CompileErrorKind::Unknown {
+                    kind: NameKind::Variable,
+                    name: format!("?{}", output.text),
+                    suggestion: None,
+                    actually: None,
+                },
+                output.span,
+            );
+            continue;
+        };
+        let bound_type = &context.scope.variables[slot as usize].type_;
+        if *bound_type != declared.type_ {
+            let words = |t: &VariableType| match t {
+                VariableType::Value(v) => format!("a `{}`", format!("{v:?}").to_ascii_lowercase()),
+                VariableType::Objects(set) => {
+                    format!("an object of type {}", context.symbols.types.describe(set))
+                }
+            };
+            context.reporter.error(
+                CompileErrorKind::SampleMismatch {
+                    sampler: binding.sampler.text.clone(),
+                    detail: format!(
+                        "draws {}, but `?{}` is {}",
+                        words(&declared.type_),
+                        output.text,
+                        words(bound_type)
+                    ),
+                },
+                output.span,
+            );
+        }
+        bound.push(slot);
+    }
+    if signature.inputs.len() != binding.arguments.len() {
+        context.reporter.error(
+            CompileErrorKind::Arity {
+                kind: NameKind::Sampler,
+                name: binding.sampler.text.clone(),
+                expected: signature.inputs.len(),
+                found: binding.arguments.len(),
+            },
+            binding.span,
+        );
+        return bound;
+    }
+    for (argument, input) in binding.arguments.iter().zip(&signature.inputs) {
+        let expected = match &input.type_ {
+            VariableType::Objects(set) => set.clone(),
+            VariableType::Value(_) => TypeSet(vec![TypeId(0)]),
+        };
+        context.argument(argument, &expected, &binding.sampler.text);
+    }
+    bound
+}
+
+/// Checks a derived predicate's rule.
+fn check_axiom(derived: &ast::Derived, context: &mut Context<'_, '_>) -> Option<ir::Axiom> {
+    let id = *context.symbols.predicates.get(&derived.head.name.text.to_ascii_lowercase())?;
+    let declared = context.predicates[id.0 as usize].parameters.clone();
+    let slots = context.scope.declare(&derived.head.parameters, &context.symbols.types, context.reporter);
+    if slots.len() != declared.len() {
+        context.reporter.error(
+            CompileErrorKind::Arity {
+                kind: NameKind::Predicate,
+                name: derived.head.name.text.clone(),
+                expected: declared.len(),
+                found: slots.len(),
+            },
+            derived.head.span,
+        );
+    }
+    context.in_precondition = true;
+    let body = context.condition(&derived.condition);
+    context.in_precondition = false;
+    Some(ir::Axiom {
+        predicate: id,
+        variables: std::mem::take(&mut context.scope.variables),
+        parameters: slots.len() as u32,
+        body,
+    })
+}

@@ -1,0 +1,481 @@
+//! Checking the definitions that refer to a domain: problems (objects, initial state, goal,
+//! metric), scenes, task distributions and featurisations.
+
+use std::collections::BTreeMap;
+
+use atamp_lang::ast::{self, Definition, InitElement, ProblemSection, SceneSection};
+
+use super::formula::{value_expression_type, Context, ExpressionType};
+use super::requirements::Usage;
+use super::scope::Scope;
+use super::symbols::DomainSymbols;
+use super::{suggest, Reporter};
+use crate::diagnostic::{CompileErrorKind, NameKind};
+use crate::ir::{self, ObjectId, PredicateKind, TypeId, TypeSet, VariableType};
+
+/// Checks one non-domain definition, appending a problem's IR to `problems`.
+pub fn check_definition(
+    definition: &Definition,
+    domains: &[ir::Domain],
+    symbols: &[DomainSymbols],
+    problems: &mut Vec<ir::Problem>,
+    reporter: &mut Reporter<'_>,
+) {
+    let (domain_name, noun) = match definition {
+        Definition::Domain(_) => return,
+        Definition::Problem(p) => (p.domain(), "problem"),
+        Definition::Tasks(t) => (t.domain.as_ref(), "task distribution"),
+        Definition::Features(f) => (f.domain.as_ref(), "featurisation"),
+        Definition::Scene(s) => (
+            s.sections.iter().find_map(|section| match section {
+                SceneSection::Domain(name, _) => Some(name),
+                _ => None,
+            }),
+            "scene",
+        ),
+    };
+    let Some(domain_name) = domain_name else {
+        reporter.error(
+            CompileErrorKind::Unknown {
+                kind: NameKind::Domain,
+                name: format!("(the {noun} names none)"),
+                suggestion: None,
+                actually: None,
+            },
+            definition.name().span,
+        );
+        return;
+    };
+    let key = domain_name.text.to_ascii_lowercase();
+    let Some(index) = domains.iter().position(|d| d.name == key) else {
+        reporter.error(
+            CompileErrorKind::MissingDomain { domain: domain_name.text.clone(), definition: noun },
+            domain_name.span,
+        );
+        return;
+    };
+    let (domain, table) = (&domains[index], &symbols[index]);
+    match definition {
+        Definition::Problem(problem) => {
+            if let Some(checked) = check_problem(problem, index as u32, domain, table, reporter) {
+                problems.push(checked);
+            }
+        }
+        Definition::Scene(scene) => check_scene(scene, domain, table, reporter),
+        Definition::Tasks(tasks) => check_tasks(tasks, domain, table, reporter),
+        Definition::Features(features) => check_features(features, domain, table, reporter),
+        Definition::Domain(_) => {}
+    }
+}
+
+/// The domain's constants followed by `groups`' objects; a constant listed again with the
+/// same type is accepted, as IPC problems sometimes do.
+fn objects_of(
+    groups: &[&ast::TypedNames],
+    domain: &ir::Domain,
+    table: &DomainSymbols,
+    reporter: &mut Reporter<'_>,
+) -> (Vec<ir::Object>, BTreeMap<String, ObjectId>) {
+    let mut objects = domain.constants.clone();
+    let mut by_name = table.constants.clone();
+    for group_list in groups {
+        for group in group_list.iter() {
+            let type_ = match &group.type_ {
+                None => TypeId(0),
+                Some(t) => table.types.resolve(t, reporter).0.first().copied().unwrap_or(TypeId(0)),
+            };
+            for name in &group.items {
+                let key = name.text.to_ascii_lowercase();
+                if let Some(existing) = by_name.get(&key) {
+                    if objects[existing.0 as usize].type_ != type_ || !table.constants.contains_key(&key) {
+                        reporter.error(
+                            CompileErrorKind::Duplicate { kind: NameKind::Object, name: name.text.clone() },
+                            name.span,
+                        );
+                    }
+                    continue;
+                }
+                by_name.insert(key.clone(), ObjectId(objects.len() as u32));
+                objects.push(ir::Object { name: key, type_ });
+            }
+        }
+    }
+    (objects, by_name)
+}
+
+/// Checks an `:init` list; returns its facts and values.
+fn check_init(
+    elements: &[InitElement],
+    context: &mut Context<'_, '_>,
+) -> (Vec<ir::GroundAtom>, Vec<ir::GroundValue>) {
+    let mut facts = Vec::new();
+    let mut values = Vec::new();
+    for element in elements {
+        match element {
+            InitElement::Fact(atom) => {
+                let Some((checked, kind)) = context.atom(atom) else { continue };
+                if kind == PredicateKind::Test {
+                    context.reporter.error(
+                        CompileErrorKind::TestNotFluent { name: atom.predicate.text.clone() },
+                        atom.span,
+                    );
+                }
+                facts.push(ir::GroundAtom {
+                    predicate: checked.predicate,
+                    arguments: ground(&checked.arguments),
+                });
+            }
+            InitElement::Value(target, value, span) => {
+                if let Some(checked) = check_value(target, value, *span, context) {
+                    values.push(checked);
+                }
+            }
+        }
+    }
+    facts.sort();
+    facts.dedup();
+    (facts, values)
+}
+
+fn ground(arguments: &[ir::Argument]) -> Vec<ObjectId> {
+    arguments
+        .iter()
+        .map(|a| match a {
+            ir::Argument::Object(o) => *o,
+            ir::Argument::Variable(_) => ObjectId(0),
+        })
+        .collect()
+}
+
+/// Checks `(= (FUNCTION OBJECT…) VALUE)`.
+fn check_value(
+    target: &ast::FunctionTerm,
+    value: &ast::Expression,
+    span: atamp_lang::Span,
+    context: &mut Context<'_, '_>,
+) -> Option<ir::GroundValue> {
+    let key = target.function.text.to_ascii_lowercase();
+    let Some(&id) = context.symbols.functions.get(&key) else {
+        let candidates: Vec<&str> = context.symbols.functions.keys().map(String::as_str).collect();
+        context.reporter.error(
+            CompileErrorKind::Unknown {
+                kind: NameKind::Function,
+                name: target.function.text.clone(),
+                suggestion: suggest(&target.function.text, candidates.into_iter()),
+                actually: context.symbols.kind_of(&target.function.text),
+            },
+            target.function.span,
+        );
+        return None;
+    };
+    let function = context.functions[id.0 as usize].clone();
+    if function.parameters.len() != target.arguments.len() {
+        context.reporter.error(
+            CompileErrorKind::Arity {
+                kind: NameKind::Function,
+                name: target.function.text.clone(),
+                expected: function.parameters.len(),
+                found: target.arguments.len(),
+            },
+            target.span,
+        );
+        return None;
+    }
+    let arguments: Vec<ir::Argument> = target
+        .arguments
+        .iter()
+        .zip(&function.parameters)
+        .map(|(term, expected)| context.argument(term, expected, &target.function.text))
+        .collect();
+    let (lowered, found) = context.expression(value);
+    let expected = value_expression_type(&function.value);
+    let constant = match (&expected, &found, &lowered) {
+        (ExpressionType::Number, ExpressionType::Number, ir::Expression::Number(n)) => {
+            Some(ir::Value::Number(*n))
+        }
+        (
+            ExpressionType::Object(want),
+            ExpressionType::Object(have),
+            ir::Expression::Argument(ir::Argument::Object(o)),
+        ) if context.symbols.types.within(have, want) => Some(ir::Value::Object(*o)),
+        (ExpressionType::Value(want), ExpressionType::Value(have), ir::Expression::Call(_, parts))
+            if want == have =>
+        {
+            let numbers: Option<Vec<f64>> = parts
+                .iter()
+                .map(|p| match p {
+                    ir::Expression::Number(n) => Some(*n),
+                    _ => None,
+                })
+                .collect();
+            numbers.map(ir::Value::Vector)
+        }
+        _ => None,
+    };
+    let Some(value) = constant else {
+        let describe = |t: &ExpressionType| match t {
+            ExpressionType::Number => "a number".to_string(),
+            ExpressionType::Value(v) => format!("a `{}`", format!("{v:?}").to_ascii_lowercase()),
+            ExpressionType::Object(set) => {
+                format!("an object of type {}", context.symbols.types.describe(set))
+            }
+            ExpressionType::Unknown => "not a constant".to_string(),
+        };
+        let (expected, found) = (describe(&expected), describe(&found));
+        context.reporter.error(
+            CompileErrorKind::ValueType { function: target.function.text.clone(), expected, found },
+            span,
+        );
+        return None;
+    };
+    Some(ir::GroundValue { function: id, arguments: ground(&arguments), value })
+}
+
+/// A context for a problem-level formula over `objects`.
+fn context<'a, 'e>(
+    table: &'a DomainSymbols,
+    domain: &'a ir::Domain,
+    by_name: &'a BTreeMap<String, ObjectId>,
+    object_types: &'a [TypeId],
+    usage: &'a mut Usage,
+    reporter: &'a mut Reporter<'e>,
+    place: Option<&'static str>,
+) -> Context<'a, 'e> {
+    Context {
+        symbols: table,
+        predicates: &domain.predicates,
+        functions: &domain.functions,
+        objects: by_name,
+        object_types,
+        scope: Scope::default(),
+        reporter,
+        ground_only: place,
+        usage,
+        in_precondition: false,
+        subset_variables: Vec::new(),
+    }
+}
+
+/// Reports a section given more than once.
+fn once(
+    seen: &mut Vec<&'static str>,
+    section: &'static str,
+    span: atamp_lang::Span,
+    reporter: &mut Reporter<'_>,
+) {
+    if seen.contains(&section) {
+        reporter.error(CompileErrorKind::DuplicateSection { section: section.to_string() }, span);
+    }
+    seen.push(section);
+}
+
+fn check_problem(
+    problem: &ast::Problem,
+    domain_index: u32,
+    domain: &ir::Domain,
+    table: &DomainSymbols,
+    reporter: &mut Reporter<'_>,
+) -> Option<ir::Problem> {
+    let groups: Vec<&ast::TypedNames> = problem
+        .sections
+        .iter()
+        .filter_map(|s| match s {
+            ProblemSection::Objects(o, _) => Some(o),
+            _ => None,
+        })
+        .collect();
+    let (objects, by_name) = objects_of(&groups, domain, table, reporter);
+    let object_types: Vec<TypeId> = objects.iter().map(|o| o.type_).collect();
+    let mut usage = Usage::default();
+    let mut init = (Vec::new(), Vec::new());
+    let mut goal = None;
+    let mut metric = None;
+    let mut seen = Vec::new();
+    for section in &problem.sections {
+        match section {
+            ProblemSection::Domain(_, span) => once(&mut seen, ":domain", *span, reporter),
+            ProblemSection::Init(elements, span) => {
+                once(&mut seen, ":init", *span, reporter);
+                let mut c = context(
+                    table,
+                    domain,
+                    &by_name,
+                    &object_types,
+                    &mut usage,
+                    reporter,
+                    Some("the initial state"),
+                );
+                init = check_init(elements, &mut c);
+            }
+            ProblemSection::Goal(condition, span) => {
+                once(&mut seen, ":goal", *span, reporter);
+                let mut c = context(
+                    table,
+                    domain,
+                    &by_name,
+                    &object_types,
+                    &mut usage,
+                    reporter,
+                    Some("a problem's goal"),
+                );
+                goal = Some(c.condition(condition));
+            }
+            ProblemSection::Metric(optimization, expression, span) => {
+                once(&mut seen, ":metric", *span, reporter);
+                let mut c =
+                    context(table, domain, &by_name, &object_types, &mut usage, reporter, Some("the metric"));
+                let (lowered, type_) = c.expression(expression);
+                if !matches!(type_, ExpressionType::Number | ExpressionType::Unknown) {
+                    reporter.error(
+                        CompileErrorKind::NotNumeric { expression: "the metric".into() },
+                        expression.span(),
+                    );
+                }
+                metric = Some(ir::Metric {
+                    minimize: *optimization == ast::Optimization::Minimize,
+                    expression: lowered,
+                });
+            }
+            ProblemSection::Objects(..) | ProblemSection::Requirements(..) => {}
+        }
+    }
+    let Some(goal) = goal else {
+        reporter
+            .error(CompileErrorKind::MissingGoal { problem: problem.name.text.clone() }, problem.name.span);
+        return None;
+    };
+    Some(ir::Problem {
+        name: problem.name.text.to_ascii_lowercase(),
+        domain: domain_index,
+        objects,
+        init: init.0,
+        values: init.1,
+        goal,
+        metric,
+    })
+}
+
+fn check_scene(scene: &ast::Scene, domain: &ir::Domain, table: &DomainSymbols, reporter: &mut Reporter<'_>) {
+    let groups: Vec<&ast::TypedNames> = scene
+        .sections
+        .iter()
+        .filter_map(|s| match s {
+            SceneSection::Objects(o, _) => Some(o),
+            _ => None,
+        })
+        .collect();
+    let (objects, by_name) = objects_of(&groups, domain, table, reporter);
+    let object_types: Vec<TypeId> = objects.iter().map(|o| o.type_).collect();
+    let mut usage = Usage::default();
+    for section in &scene.sections {
+        match section {
+            SceneSection::Init(elements, _) => {
+                let mut c =
+                    context(table, domain, &by_name, &object_types, &mut usage, reporter, Some("a scene"));
+                check_init(elements, &mut c);
+            }
+            SceneSection::Place(place) => {
+                let mut c = context(table, domain, &by_name, &object_types, &mut usage, reporter, None);
+                c.scope.declare(&place.variables, &table.types, c.reporter);
+                if let Some(state) = &place.state {
+                    let call = ast::Call {
+                        function: state.function.clone(),
+                        arguments: state
+                            .arguments
+                            .iter()
+                            .map(|t| match t {
+                                ast::Term::Variable(v) => ast::Expression::Variable(v.clone()),
+                                ast::Term::Name(n) => ast::Expression::Name(n.clone()),
+                            })
+                            .collect(),
+                        options: Vec::new(),
+                        span: state.span,
+                    };
+                    c.expression(&ast::Expression::Call(call));
+                }
+                for expression in place.draw.iter().chain(&place.certifies) {
+                    c.expression(expression);
+                }
+            }
+            SceneSection::Domain(..) | SceneSection::Objects(..) => {}
+        }
+    }
+}
+
+fn check_tasks(
+    tasks: &ast::TaskDistribution,
+    domain: &ir::Domain,
+    table: &DomainSymbols,
+    reporter: &mut Reporter<'_>,
+) {
+    let object_types: Vec<TypeId> = domain.constants.iter().map(|c| c.type_).collect();
+    let mut usage = Usage::default();
+    let mut names: Vec<String> = Vec::new();
+    for task in &tasks.tasks {
+        let key = task.name.text.to_ascii_lowercase();
+        if names.contains(&key) {
+            reporter.error(
+                CompileErrorKind::Duplicate { kind: NameKind::Task, name: task.name.text.clone() },
+                task.name.span,
+            );
+        }
+        names.push(key);
+        let mut c = context(table, domain, &table.constants, &object_types, &mut usage, reporter, None);
+        for group in &task.parameters {
+            let type_ = match &group.type_ {
+                None => VariableType::Objects(TypeSet(vec![TypeId(0)])),
+                Some(ast::TaskParameterType::Type(t)) => {
+                    VariableType::Objects(table.types.resolve(t, c.reporter))
+                }
+                Some(ast::TaskParameterType::SubsetOf(classes, _)) => {
+                    let either = ast::TypeRef::Either { types: classes.clone(), span: group.span };
+                    VariableType::Objects(table.types.resolve(&either, c.reporter))
+                }
+            };
+            let first = c.scope.mark();
+            for variable in &group.variables {
+                let slot = c.scope.declare_one(variable, type_.clone(), first, c.reporter);
+                if matches!(group.type_, Some(ast::TaskParameterType::SubsetOf(..))) {
+                    c.subset_variables.push(slot);
+                }
+            }
+        }
+        if let Some(goal) = &task.goal {
+            c.condition(goal);
+        }
+        if let Some(weight) = &task.weight {
+            if weight.value.is_nan() || weight.value <= 0.0 {
+                reporter
+                    .error(CompileErrorKind::NonPositiveWeight { weight: weight.text.clone() }, weight.span);
+            }
+        }
+    }
+}
+
+fn check_features(
+    features: &ast::Featurisation,
+    domain: &ir::Domain,
+    table: &DomainSymbols,
+    reporter: &mut Reporter<'_>,
+) {
+    let object_types: Vec<TypeId> = domain.constants.iter().map(|c| c.type_).collect();
+    let mut usage = Usage::default();
+    for nodes in &features.nodes {
+        let mut c = context(table, domain, &table.constants, &object_types, &mut usage, reporter, None);
+        c.scope.declare(&nodes.variables, &table.types, c.reporter);
+        for name in &nodes.include {
+            let term = ast::Term::Name(name.clone());
+            c.argument(&term, &TypeSet(vec![TypeId(0)]), ":include");
+        }
+        for feature in &nodes.features {
+            c.expression(&ast::Expression::Call(feature.clone()));
+        }
+    }
+    for edges in &features.edges {
+        let mut c = context(table, domain, &table.constants, &object_types, &mut usage, reporter, None);
+        c.scope.declare(&edges.variables, &table.types, c.reporter);
+        for feature in &edges.features {
+            c.expression(&ast::Expression::Call(feature.clone()));
+        }
+    }
+}

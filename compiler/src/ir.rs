@@ -1,0 +1,241 @@
+//! The typed intermediate representation: what the compiler hands the runtime, and the one
+//! documented, versioned format between them (`book/src/reference/ir.md`).
+//!
+//! Names are resolved to indices, types to type sets, every variable to a slot of its action or
+//! axiom; nothing here refers back to syntax. `atamp check --emit ir` prints it as RON.
+
+mod formula;
+
+pub use formula::*;
+
+use serde::{Deserialize, Serialize};
+
+/// The IR's version; bump it on any change a reader would notice.
+pub const IR_VERSION: u32 = 1;
+
+/// Everything compiled from a set of files.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Program {
+    /// [`IR_VERSION`] when written.
+    pub version: u32,
+    /// The domains, in the order their files were given.
+    pub domains: Vec<Domain>,
+    /// The problems; each names its domain by index.
+    pub problems: Vec<Problem>,
+}
+
+/// Index of a type in [`Domain::types`]; `0` is `object`, the root.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+pub struct TypeId(pub u32);
+
+/// A union of types (PDDL's `either`); a single type is a set of one.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct TypeSet(pub Vec<TypeId>);
+
+/// Index of a predicate in [`Domain::predicates`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+pub struct PredicateId(pub u32);
+
+/// Index of a function in [`Domain::functions`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+pub struct FunctionId(pub u32);
+
+/// Index of an object: the domain's constants first, then the problem's own objects.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+pub struct ObjectId(pub u32);
+
+/// A domain: its vocabulary and its actions.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Domain {
+    /// The domain's name, lower-cased.
+    pub name: String,
+    /// The requirement flags as declared, lower-cased.
+    pub requirements: Vec<String>,
+    /// The object types; `types[0]` is `object`.
+    pub types: Vec<Type>,
+    /// Objects every problem has; their ids are `0..constants.len()`.
+    pub constants: Vec<Object>,
+    /// Predicates, including derived ones and geometric tests.
+    pub predicates: Vec<Predicate>,
+    /// Numeric functions and continuous state variables.
+    pub functions: Vec<Function>,
+    /// The actions.
+    pub actions: Vec<Action>,
+    /// Rules of derived predicates.
+    pub axioms: Vec<Axiom>,
+}
+
+/// An object type.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Type {
+    /// Its name, lower-cased.
+    pub name: String,
+    /// Its parent types (more than one when declared `- (either …)`); empty only for `object`.
+    pub parents: Vec<TypeId>,
+}
+
+/// A named object.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Object {
+    /// Its name, lower-cased.
+    pub name: String,
+    /// Its type.
+    pub type_: TypeId,
+}
+
+/// Where a predicate's truth comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PredicateKind {
+    /// Set by `:init` and by action effects.
+    Fluent,
+    /// Defined by `:derived` rules.
+    Derived,
+    /// A geometric test computed by refinement from the continuous state.
+    Test,
+}
+
+/// A predicate's signature.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Predicate {
+    /// Its name, lower-cased.
+    pub name: String,
+    /// The type of each argument.
+    pub parameters: Vec<TypeSet>,
+    /// Where its truth comes from.
+    pub kind: PredicateKind,
+}
+
+/// The type of a function's value.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ValueType {
+    /// A number (PDDL's `number`, atamp's `real`).
+    Number,
+    /// An object of a type (object fluents).
+    Object(TypeId),
+    /// A 2-D pose (x, y, θ).
+    Pose2,
+    /// A 3-D pose (x, y, z, roll, pitch, yaw).
+    Pose3,
+    /// A robot configuration.
+    Conf,
+}
+
+/// A function's signature.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Function {
+    /// Its name, lower-cased.
+    pub name: String,
+    /// The type of each argument.
+    pub parameters: Vec<TypeSet>,
+    /// The type of its value.
+    pub value: ValueType,
+    /// Whether it is continuous state (`:state`) rather than a PDDL function.
+    pub continuous: bool,
+}
+
+/// A variable of an action or axiom: a parameter or a quantified variable.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Variable {
+    /// Its name without `?`, lower-cased.
+    pub name: String,
+    /// The objects it ranges over, or a continuous value type.
+    pub type_: VariableType,
+}
+
+/// What a variable ranges over.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum VariableType {
+    /// Objects of these types.
+    Objects(TypeSet),
+    /// A continuous value, bound by a sampler during refinement.
+    Value(ValueType),
+}
+
+/// An action schema.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Action {
+    /// Its name, lower-cased.
+    pub name: String,
+    /// Its variables: the parameters first (`0..parameters`), then every quantified variable.
+    pub variables: Vec<Variable>,
+    /// How many of `variables` are parameters.
+    pub parameters: u32,
+    /// The precondition.
+    pub precondition: Condition,
+    /// The effects, flattened: each with its own quantified variables and condition.
+    pub effects: Vec<Effect>,
+    /// The cost expression, from `:cost` or from increases of `total-cost`.
+    pub cost: Option<Expression>,
+}
+
+/// A rule `head :- body` of a derived predicate.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Axiom {
+    /// The derived predicate.
+    pub predicate: PredicateId,
+    /// Its variables: the head's first, then the body's quantified ones.
+    pub variables: Vec<Variable>,
+    /// The head's arity.
+    pub parameters: u32,
+    /// When the head holds.
+    pub body: Condition,
+}
+
+/// A problem: objects, initial state, goal.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Problem {
+    /// Its name, lower-cased.
+    pub name: String,
+    /// The index of its domain in [`Program::domains`].
+    pub domain: u32,
+    /// All objects: the domain's constants first, then the problem's own.
+    pub objects: Vec<Object>,
+    /// The true facts of the initial state.
+    pub init: Vec<GroundAtom>,
+    /// Initial values of functions.
+    pub values: Vec<GroundValue>,
+    /// The goal, over objects only.
+    pub goal: Condition,
+    /// The metric, if any; `minimize` is `true` unless the file says `maximize`.
+    pub metric: Option<Metric>,
+}
+
+/// A fact over objects.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct GroundAtom {
+    /// The predicate.
+    pub predicate: PredicateId,
+    /// Its arguments.
+    pub arguments: Vec<ObjectId>,
+}
+
+/// The initial value of a function at objects.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GroundValue {
+    /// The function.
+    pub function: FunctionId,
+    /// Its arguments.
+    pub arguments: Vec<ObjectId>,
+    /// The value.
+    pub value: Value,
+}
+
+/// A constant value.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Value {
+    /// A number.
+    Number(f64),
+    /// An object.
+    Object(ObjectId),
+    /// A pose or configuration: its coordinates, SI units.
+    Vector(Vec<f64>),
+}
+
+/// `(:metric minimize EXPRESSION)`
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Metric {
+    /// Whether the expression is minimised (else maximised).
+    pub minimize: bool,
+    /// The expression.
+    pub expression: Expression,
+}

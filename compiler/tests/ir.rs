@@ -1,0 +1,54 @@
+//! The typed IR of every shipped domain and fixture, pinned by snapshots, and its RON form
+//! read back unchanged.
+
+use atamp_compiler::{check_files, ir, FileId};
+
+fn repository_file(path: &str) -> String {
+    let full = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(path);
+    std::fs::read_to_string(&full).unwrap_or_else(|e| panic!("{}: {e}", full.display()))
+}
+
+fn compile(paths: &[&str]) -> ir::Program {
+    let parsed: Vec<_> = paths.iter().map(|p| atamp_lang::parse(&repository_file(p))).collect();
+    let files: Vec<_> = parsed.iter().enumerate().map(|(i, p)| (FileId(i), &p.file)).collect();
+    let checked = check_files(&files);
+    assert!(!checked.has_errors(), "{paths:?}: {:#?}", checked.errors);
+    checked.program
+}
+
+fn pin(name: &str, paths: &[&str]) {
+    let program = compile(paths);
+    let text = ron::ser::to_string_pretty(&program, ron::ser::PrettyConfig::new()).unwrap();
+    let back: ir::Program = ron::from_str(&text).unwrap();
+    assert_eq!(back, program, "{name}: RON does not read back");
+    assert_eq!(program.version, ir::IR_VERSION);
+    insta::assert_snapshot!(name, text);
+}
+
+#[test]
+fn namo() {
+    pin("namo", &["domains/namo/namo.atamp"]);
+}
+
+#[test]
+fn cabinet() {
+    pin("cabinet", &["domains/cabinet/cabinet.atamp"]);
+}
+
+#[test]
+fn delivery() {
+    pin("delivery", &["tests/fixtures/pddl/delivery/domain.pddl", "tests/fixtures/pddl/delivery/p01.pddl"]);
+}
+
+#[test]
+fn elevator_adl() {
+    pin(
+        "elevator_adl",
+        &["tests/fixtures/pddl/elevator-adl/domain.pddl", "tests/fixtures/pddl/elevator-adl/p01.pddl"],
+    );
+}
+
+#[test]
+fn towers() {
+    pin("towers", &["tests/fixtures/pddl/towers/domain.pddl", "tests/fixtures/pddl/towers/p01.pddl"]);
+}
