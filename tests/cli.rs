@@ -237,3 +237,11 @@ fn a_type_error_exits_thirty_with_its_position() {
     let text = stderr(&output);
     assert!(text.contains(&format!("{}:4:50: error[atamp::types::argument_type]", file.display())), "{text}");
 }
+
+#[test]
+fn stats_prints_ground_figures() {
+    let output = atamp(&["check", "--stats", &fixture("tests/fixtures/pddl/delivery")]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let text = String::from_utf8(output.stdout).unwrap();
+    assert!(text.starts_with("delivery/delivery-p01: 11 facts, 18 operators, 0 axioms, grounded in "), "{text}");
+}

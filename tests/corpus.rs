@@ -96,3 +96,29 @@ fn ir_of_a_few_ipc_domains_is_pinned() {
         insta::assert_snapshot!(format!("ipc_ir_{name}"), ir);
     }
 }
+
+#[test]
+fn every_ipc_problem_grounds_with_a_reachable_goal() {
+    let Some(root) = corpus::require("every_ipc_problem_grounds_with_a_reachable_goal") else { return };
+    let mut failures = Vec::new();
+    for tier in ["ipc", "ipc-tier2"] {
+        let mut dirs: Vec<_> =
+            std::fs::read_dir(root.join(tier)).unwrap().flatten().map(|e| e.path()).collect();
+        dirs.sort();
+        for dir in dirs.into_iter().filter(|d| d.is_dir()) {
+            let (checked, _) = check_folder(&dir);
+            for problem in &checked.program.problems {
+                let domain = &checked.program.domains[problem.domain as usize];
+                let task = atamp_compiler::ground::ground(domain, problem);
+                if !task.goal_relaxed_reachable || task.operators.is_empty() {
+                    failures.push(format!(
+                        "{}: {} does not ground to a solvable task",
+                        dir.display(),
+                        problem.name
+                    ));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

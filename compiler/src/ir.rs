@@ -194,8 +194,10 @@ pub struct Problem {
     pub init: Vec<GroundAtom>,
     /// Initial values of functions.
     pub values: Vec<GroundValue>,
-    /// The goal, over objects only.
+    /// The goal, over objects and the goal's own quantified variables.
     pub goal: Condition,
+    /// The variables the goal's quantifiers bind, by slot.
+    pub goal_variables: Vec<Variable>,
     /// The metric, if any; `minimize` is `true` unless the file says `maximize`.
     pub metric: Option<Metric>,
 }

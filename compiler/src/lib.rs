@@ -5,6 +5,7 @@
 
 pub mod check;
 pub mod diagnostic;
+pub mod ground;
 pub mod ir;
 
 pub use check::{check_files, Checked};

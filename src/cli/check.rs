@@ -21,6 +21,9 @@ pub struct CheckArguments {
     /// Print an intermediate form on stdout when the files check cleanly: `ir`, the typed IR as RON.
     #[arg(long, value_enum)]
     pub emit: Option<Emit>,
+    /// Ground every problem and print its ground facts, operators, axioms and grounding time.
+    #[arg(long)]
+    pub stats: bool,
 }
 
 /// What `--emit` prints.
@@ -72,10 +75,35 @@ pub fn run(arguments: &CheckArguments) -> i32 {
             }
         }
     }
+    if reporter.errors == 0 && arguments.stats {
+        if let Some(checked) = &checked {
+            print_stats(&checked.program);
+        }
+    }
     reporter.finish(files.len());
     if reporter.errors > 0 {
         exit::BAD_INPUT
     } else {
         exit::SUCCESS
+    }
+}
+
+/// Grounds every problem and prints one line of figures for each.
+fn print_stats(program: &atamp_compiler::ir::Program) {
+    for problem in &program.problems {
+        let domain = &program.domains[problem.domain as usize];
+        let start = std::time::Instant::now();
+        let task = atamp_compiler::ground::ground(domain, problem);
+        let elapsed = start.elapsed();
+        println!(
+            "{}/{}: {} facts, {} operators, {} axioms, grounded in {:.2} ms{}",
+            domain.name,
+            problem.name,
+            task.facts.len(),
+            task.operators.len(),
+            task.axioms.len(),
+            elapsed.as_secs_f64() * 1e3,
+            if task.goal_relaxed_reachable { "" } else { " (goal unreachable: unsolvable)" }
+        );
     }
 }

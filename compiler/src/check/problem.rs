@@ -289,6 +289,7 @@ fn check_problem(
     let mut usage = Usage::default();
     let mut init = (Vec::new(), Vec::new());
     let mut goal = None;
+    let mut goal_variables = Vec::new();
     let mut metric = None;
     let mut seen = Vec::new();
     for section in &problem.sections {
@@ -319,6 +320,7 @@ fn check_problem(
                     Some("a problem's goal"),
                 );
                 goal = Some(c.condition(condition));
+                goal_variables = std::mem::take(&mut c.scope.variables);
             }
             ProblemSection::Metric(optimization, expression, span) => {
                 once(&mut seen, ":metric", *span, reporter);
@@ -351,6 +353,7 @@ fn check_problem(
         init: init.0,
         values: init.1,
         goal,
+        goal_variables,
         metric,
     })
 }
