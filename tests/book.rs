@@ -94,3 +94,20 @@ fn every_diagnostic_code_is_documented() {
     let missing: Vec<_> = codes.iter().filter(|code| !page.contains(&format!("`{code}`"))).collect();
     assert!(missing.is_empty(), "undocumented codes: {missing:?}");
 }
+
+#[test]
+fn every_stdlib_builtin_is_documented() {
+    let page =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("book/src/reference/stdlib.md"))
+            .unwrap();
+    let stdlib = atamp_compiler::stdlib::stdlib();
+    assert!(stdlib.builtins.len() >= 15);
+    for (name, signature) in &stdlib.builtins {
+        assert!(
+            page.contains(&format!("`({name} ")) || page.contains(&format!("`({name})`")),
+            "{name} is not on the stdlib page"
+        );
+        assert!(page.contains(&format!("## `{}`", signature.module)), "{} has no section", signature.module);
+        assert!(!signature.doc.is_empty(), "{name} has no :doc");
+    }
+}

@@ -243,5 +243,8 @@ fn stats_prints_ground_figures() {
     let output = atamp(&["check", "--stats", &fixture("tests/fixtures/pddl/delivery")]);
     assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
     let text = String::from_utf8(output.stdout).unwrap();
-    assert!(text.starts_with("delivery/delivery-p01: 11 facts, 18 operators, 0 axioms, grounded in "), "{text}");
+    assert!(
+        text.starts_with("delivery/delivery-p01: 11 facts, 18 operators, 0 axioms, grounded in "),
+        "{text}"
+    );
 }

@@ -3,6 +3,7 @@
 
 mod domain;
 mod formula;
+mod module;
 mod problem;
 mod requirements;
 mod scope;
@@ -56,7 +57,12 @@ impl Checked {
 /// one. Definitions whose domain is missing are checked on their own as far as possible.
 pub fn check_files(files: &[(FileId, &File)]) -> Checked {
     let mut errors = Vec::new();
-    let mut program = Program { version: ir::IR_VERSION, domains: Vec::new(), problems: Vec::new() };
+    let mut program = Program {
+        version: ir::IR_VERSION,
+        domains: Vec::new(),
+        problems: Vec::new(),
+        featurisations: Vec::new(),
+    };
     let mut symbols: Vec<DomainSymbols> = Vec::new();
     for (file, parsed) in files {
         for definition in &parsed.definitions {
@@ -94,11 +100,15 @@ pub fn check_files(files: &[(FileId, &File)]) -> Checked {
                 }
                 definition_names.push(key);
             }
+            if let Definition::Module(module) = definition {
+                module::check_module(module, &mut reporter);
+                continue;
+            }
             problem::check_definition(
                 definition,
                 &program.domains,
                 &symbols,
-                &mut program.problems,
+                (&mut program.problems, &mut program.featurisations),
                 &mut reporter,
             );
         }
@@ -117,6 +127,7 @@ fn domain_of(definition: &Definition) -> String {
             atamp_lang::ast::SceneSection::Domain(name, _) => Some(name),
             _ => None,
         }),
+        Definition::Module(_) => None,
     };
     name.map(|n| n.text.to_ascii_lowercase()).unwrap_or_default()
 }
@@ -128,5 +139,6 @@ fn definition_kind(definition: &Definition) -> &'static str {
         Definition::Tasks(_) => "tasks",
         Definition::Features(_) => "features",
         Definition::Scene(_) => "scene",
+        Definition::Module(_) => "module",
     }
 }

@@ -36,6 +36,10 @@ pub enum NameKind {
     Definition,
     /// A task.
     Task,
+    /// A stdlib builtin.
+    Builtin,
+    /// A stdlib module.
+    Module,
 }
 
 impl NameKind {
@@ -60,6 +64,8 @@ impl NameKind {
             NameKind::Domain => "domain",
             NameKind::Definition => "definition",
             NameKind::Task => "task",
+            NameKind::Builtin => "builtin",
+            NameKind::Module => "module",
         }
     }
 }
@@ -205,6 +211,41 @@ pub enum CompileErrorKind {
         /// The flag as declared.
         flag: String,
     },
+    /// A stdlib builtin whose module the domain does not import.
+    NotImported {
+        /// The builtin as called.
+        builtin: String,
+        /// The module declaring it.
+        module: String,
+    },
+    /// A keyword option a builtin does not accept.
+    UnknownOption {
+        /// The option, without `:`.
+        option: String,
+        /// The builtin.
+        builtin: String,
+        /// The options it accepts.
+        accepted: Vec<String>,
+    },
+    /// An expression of the wrong kind for its place (a motion where a truth value is needed).
+    ExpressionKind {
+        /// What the place needs, in words.
+        expected: String,
+        /// What the expression is, in words.
+        found: String,
+        /// The place, in words: "a test", "`:motion`".
+        place: &'static str,
+    },
+    /// A feature that is not a builtin with a width.
+    NotAFeature {
+        /// The call as written.
+        name: String,
+    },
+    /// A word in a builtin's signature that is not a kind, or a `:width` that is not one.
+    InvalidSignature {
+        /// What is wrong, in words.
+        detail: String,
+    },
     /// A cost that is a negative number.
     NegativeCost {
         /// The cost as written.
@@ -246,6 +287,8 @@ impl CompileError {
                 NameKind::Domain => "atamp::resolve::unknown_domain",
                 NameKind::Definition => "atamp::resolve::unknown_definition",
                 NameKind::Task => "atamp::resolve::unknown_task",
+                NameKind::Builtin => "atamp::resolve::unknown_builtin",
+                NameKind::Module => "atamp::resolve::unknown_module",
             },
             K::Duplicate { kind, .. } => match kind {
                 NameKind::Type => "atamp::resolve::duplicate_type",
@@ -259,6 +302,8 @@ impl CompileError {
                 NameKind::Domain => "atamp::resolve::duplicate_domain",
                 NameKind::Definition => "atamp::resolve::duplicate_definition",
                 NameKind::Task => "atamp::resolve::duplicate_task",
+                NameKind::Builtin => "atamp::resolve::duplicate_builtin",
+                NameKind::Module => "atamp::resolve::duplicate_module",
             },
             K::ShadowedVariable { .. } => "atamp::resolve::shadowed_variable",
             K::CyclicType { .. } => "atamp::resolve::cyclic_type",
@@ -279,6 +324,11 @@ impl CompileError {
             K::MissingRequirement { .. } => "atamp::requirements::missing",
             K::UnusedRequirement { .. } => "atamp::requirements::unused",
             K::NegativeCost { .. } => "atamp::types::negative_cost",
+            K::NotImported { .. } => "atamp::resolve::not_imported",
+            K::UnknownOption { .. } => "atamp::types::unknown_option",
+            K::ExpressionKind { .. } => "atamp::types::expression_kind",
+            K::NotAFeature { .. } => "atamp::features::not_a_feature",
+            K::InvalidSignature { .. } => "atamp::stdlib::invalid_signature",
         }
     }
 
@@ -355,6 +405,23 @@ impl CompileError {
             K::MissingRequirement { flag, .. } => format!("add `{flag}` to `(:requirements …)`"),
             K::UnusedRequirement { flag } => format!("remove `{flag}` from `(:requirements …)`"),
             K::NegativeCost { .. } => "action costs must be zero or more".to_string(),
+            K::NotImported { module, .. } => format!("add `{module}` to the domain's `(:import …)`"),
+            K::UnknownOption { accepted, .. } if accepted.is_empty() => {
+                "this builtin takes no options".to_string()
+            }
+            K::UnknownOption { accepted, .. } => {
+                let list: Vec<String> = accepted.iter().map(|a| format!("`:{a}`")).collect();
+                format!("it accepts {}", list.join(", "))
+            }
+            K::ExpressionKind { expected, .. } => format!("give {expected} here"),
+            K::NotAFeature { .. } => {
+                "features are stdlib builtins with a `:width`, such as `(std/distance ?x ?y)`".to_string()
+            }
+            K::InvalidSignature { .. } => {
+                "kinds are object, real, pose2, pose3, pose, conf, region, type, word, bool and motion; \
+                 a width is a whole number, `classes` or `pose`"
+                    .to_string()
+            }
         }
     }
 }
@@ -403,6 +470,15 @@ impl fmt::Display for CompileError {
             }
             K::UnusedRequirement { flag } => write!(f, "`{flag}` is declared but not used"),
             K::NegativeCost { cost } => write!(f, "negative action cost `{cost}`"),
+            K::NotImported { builtin, module } => {
+                write!(f, "`{builtin}` is declared in `{module}`, which is not imported")
+            }
+            K::UnknownOption { option, builtin, .. } => write!(f, "`{builtin}` has no option `:{option}`"),
+            K::ExpressionKind { expected, found, place } => {
+                write!(f, "{place} needs {expected}, but this is {found}")
+            }
+            K::NotAFeature { name } => write!(f, "`{name}` is not a feature"),
+            K::InvalidSignature { detail } => write!(f, "{detail}"),
         }
     }
 }

@@ -22,6 +22,36 @@ pub struct Program {
     pub domains: Vec<Domain>,
     /// The problems; each names its domain by index.
     pub problems: Vec<Problem>,
+    /// The graph featurisations, with the width of every feature.
+    pub featurisations: Vec<Featurisation>,
+}
+
+/// A graph featurisation: which features make the node and edge tensors, and their widths.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Featurisation {
+    /// Its name, lower-cased.
+    pub name: String,
+    /// The index of its domain in [`Program::domains`].
+    pub domain: u32,
+    /// The node features, in column order.
+    pub node_features: Vec<Feature>,
+    /// The edge features, in column order.
+    pub edge_features: Vec<Feature>,
+    /// Columns of the node tensor: the sum of the node features' widths.
+    pub node_width: u32,
+    /// Columns of the edge tensor.
+    pub edge_width: u32,
+}
+
+/// One feature: a stdlib builtin applied to the node or edge variables.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Feature {
+    /// The builtin, e.g. `std/distance`.
+    pub builtin: String,
+    /// Its arguments and options, as the runtime evaluates them.
+    pub arguments: Vec<Expression>,
+    /// The columns it fills.
+    pub width: u32,
 }
 
 /// Index of a type in [`Domain::types`]; `0` is `object`, the root.

@@ -7,6 +7,7 @@ pub mod check;
 pub mod diagnostic;
 pub mod ground;
 pub mod ir;
+pub mod stdlib;
 
 pub use check::{check_files, Checked};
 pub use diagnostic::{CompileError, CompileErrorKind, FileId, NameKind};

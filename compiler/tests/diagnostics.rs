@@ -56,12 +56,12 @@ cases! {
     non_numeric_comparison: "(define (domain d) (:types block) (:constants b1 - block) (:predicates (p)) (:action a :precondition (< b1 3) :effect (p)))";
     derived_in_effect: "(define (domain d) (:predicates (p) (above ?x)) (:derived (above ?x) (p)) (:action a :parameters (?x) :effect (above ?x)))";
     derived_arity: "(define (domain d) (:predicates (p) (above ?x ?y)) (:derived (above ?x) (p)))";
-    unknown_sampler: "(define (domain d) (:types block) (:sampler spot :inputs (?o - block) :outputs (?p - pose2) :draw (std/uniform-pose floor)) (:predicates (placed ?o - block)) (:action put :parameters (?o - block ?p - pose2) :sample (?p sopt ?o) :effect (placed ?o)))";
+    unknown_sampler: "(define (domain d) (:import std/samplers) (:region floor (rect 0 0 1 1)) (:types block) (:sampler spot :inputs (?o - block) :outputs (?p - pose2) :draw (std/uniform-pose floor)) (:predicates (placed ?o - block)) (:action put :parameters (?o - block ?p - pose2) :sample (?p sopt ?o) :effect (placed ?o)))";
     unsampled_continuous_parameter: "(define (domain d) (:types block) (:predicates (placed ?o - block)) (:action put :parameters (?o - block ?p - pose2) :effect (placed ?o)))";
-    sample_output_count: "(define (domain d) (:types block) (:sampler spot :inputs (?o - block) :outputs (?p - pose2) :draw (std/uniform-pose floor)) (:predicates (placed ?o - block)) (:action put :parameters (?o - block ?p ?q - pose2) :sample (?p ?q spot ?o) :effect (placed ?o)))";
-    sample_output_type: "(define (domain d) (:types block) (:sampler spot :inputs (?o - block) :outputs (?p - pose3) :draw (std/uniform-pose floor)) (:predicates (placed ?o - block)) (:action put :parameters (?o - block ?p - pose2) :sample (?p spot ?o) :effect (placed ?o)))";
-    sample_input_arity: "(define (domain d) (:types block) (:sampler spot :inputs (?o - block) :outputs (?p - pose2) :draw (std/uniform-pose floor)) (:predicates (placed ?o - block)) (:action put :parameters (?o - block ?p - pose2) :sample (?p spot) :effect (placed ?o)))";
-    test_set_by_effect: "(define (domain d) (:types block) (:test (in-way ?a ?b - block) (std/blocks-route ?a ?b)) (:action a :parameters (?a ?b - block) :effect (in-way ?a ?b)))";
+    sample_output_count: "(define (domain d) (:import std/samplers) (:region floor (rect 0 0 1 1)) (:types block) (:sampler spot :inputs (?o - block) :outputs (?p - pose2) :draw (std/uniform-pose floor)) (:predicates (placed ?o - block)) (:action put :parameters (?o - block ?p ?q - pose2) :sample (?p ?q spot ?o) :effect (placed ?o)))";
+    sample_output_type: "(define (domain d) (:import std/samplers) (:region floor (rect 0 0 1 1)) (:types block) (:sampler spot :inputs (?o - block) :outputs (?p - pose3) :draw (std/uniform-pose floor)) (:predicates (placed ?o - block)) (:action put :parameters (?o - block ?p - pose2) :sample (?p spot ?o) :effect (placed ?o)))";
+    sample_input_arity: "(define (domain d) (:import std/samplers) (:region floor (rect 0 0 1 1)) (:types block) (:sampler spot :inputs (?o - block) :outputs (?p - pose2) :draw (std/uniform-pose floor)) (:predicates (placed ?o - block)) (:action put :parameters (?o - block ?p - pose2) :sample (?p spot) :effect (placed ?o)))";
+    test_set_by_effect: "(define (domain d) (:import std/geometry2d) (:types block) (:test (in-way ?a ?b - block) (std/blocks-route ?a ?b ?a)) (:action a :parameters (?a ?b - block) :effect (in-way ?a ?b)))";
     state_value_type: "(define (domain d) (:types block) (:state (pose ?b - block) - pose2) (:action a :parameters (?b - block) :effect (assign (pose ?b) 3)))";
     unknown_state_type: "(define (domain d) (:types block) (:state (pose ?b - block) - pose4))";
     unknown_function_call: "(define (domain d) (:predicates (p)) (:action a :effect (p) :cost (path-lenght)))";
@@ -91,6 +91,18 @@ cases! {
     scene_unknown_type: "(define (domain d) (:types block) (:state (pose ?b - block) - pose2)) (define (scene s) (:domain d) (:objects b1 - blok))";
     scene_state_value_type: "(define (domain d) (:types block) (:state (pose ?b - block) - pose2)) (define (scene s) (:domain d) (:objects b1 - block) (:init (= (pose b1) 4)))";
     requirements_missing_and_unused: "(define (domain d) (:requirements :strips :equality) (:types block) (:predicates (p ?b - block)) (:action a :parameters (?b - block) :precondition (not (p ?b)) :effect (p ?b)))";
+    unknown_stdlib_module: "(define (domain d) (:import std/geometry std/samplers))";
+    unknown_builtin: "(define (domain d) (:import std/geometry2d) (:predicates (p)) (:action a :effect (p) :cost (std/path-lenght)))";
+    builtin_not_imported: "(define (domain d) (:predicates (p)) (:action a :effect (p) :cost (std/path-length)))";
+    builtin_argument_kind: "(define (domain d) (:import std/geometry2d) (:types body) (:region floor (rect 0 0 1 1)) (:test (t ?a - body) (std/blocks-route ?a floor ?a)))";
+    builtin_unknown_option: "(define (domain d) (:import std/geometry2d) (:types body) (:test (t ?a ?b - body) (std/blocks-route ?a ?b ?a :fast 1)))";
+    test_body_not_a_truth_value: "(define (domain d) (:import std/geometry2d) (:types block) (:test (in-way ?a ?b - block) (std/path-length)))";
+    motion_not_a_motion: "(define (domain d) (:import std/geometry2d) (:predicates (p)) (:action a :effect (p) :motion (std/path-length)))";
+    draw_of_the_wrong_pose: "(define (domain d) (:import std/geometry2d) (:types block) (:sampler s :inputs (?o - block) :outputs (?p - pose3) :draw (pose2 0 0 0)))";
+    pose_literal_arity: "(define (domain d) (:types block) (:state (pose ?b - block) - pose2)) (define (problem q) (:domain d) (:objects b - block) (:init (= (pose b) (pose2 1 2))) (:goal (and)))";
+    feature_without_width: "(define (domain d) (:types body)) (define (features f) (:domain d) (:nodes (?x - body) (std/collision-free ?x ?x)))";
+    module_with_unknown_kind: "(define (module std/mine) (:builtin (f ?x - thing) - real))";
+    module_duplicate_builtin: "(define (module std/mine) (:builtin (f ?x - object) - real) (:builtin (f) - bool))";
     several_errors_in_one_run: "(define (domain d) (:types block) (:predicates (p ?b - block)) (:action a :parameters (?b - blok) :precondition (q ?b) :effect (p ?c)))";
 }
 

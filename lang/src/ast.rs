@@ -27,6 +27,8 @@ pub enum Definition {
     Features(Featurisation),
     /// `(define (scene …) …)`
     Scene(Scene),
+    /// `(define (module …) …)`
+    Module(Module),
 }
 
 impl Definition {
@@ -38,6 +40,7 @@ impl Definition {
             Definition::Tasks(t) => &t.name,
             Definition::Features(f) => &f.name,
             Definition::Scene(s) => &s.name,
+            Definition::Module(m) => &m.name,
         }
     }
 
@@ -49,6 +52,7 @@ impl Definition {
             Definition::Tasks(t) => t.span,
             Definition::Features(f) => f.span,
             Definition::Scene(s) => s.span,
+            Definition::Module(m) => m.span,
         }
     }
 }
@@ -778,6 +782,35 @@ pub struct Placement {
     pub certifies: Option<Expression>,
     /// Draws before giving up.
     pub attempts: Option<Number>,
+    /// The whole form.
+    pub span: Span,
+}
+
+/// `(define (module std/NAME) (:builtin …)…)`: declarations of functions the runtime implements.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Module {
+    /// The module's name, e.g. `std/geometry2d`.
+    pub name: Name,
+    /// Its builtins in order.
+    pub builtins: Vec<Builtin>,
+    /// The whole form.
+    pub span: Span,
+}
+
+/// `(:builtin (NAME ?x - KIND …) - RESULT :width N :options (WORD…) :doc "…")`
+#[derive(Clone, Debug, PartialEq)]
+pub struct Builtin {
+    /// The signature.
+    pub signature: AtomSkeleton,
+    /// The result kind, if written.
+    pub result: Option<Name>,
+    /// The number of feature columns it produces, for feature builtins: a number, or a word
+    /// (`classes`, `pose`) for a width the domain decides.
+    pub width: Option<Expression>,
+    /// The keyword options it accepts.
+    pub options: Vec<Name>,
+    /// Its documentation line.
+    pub doc: Option<StringLiteral>,
     /// The whole form.
     pub span: Span,
 }

@@ -32,16 +32,19 @@ pub enum DefinitionKind {
     Features,
     /// `(define (scene …) …)`
     Scene,
+    /// `(define (module …) …)`: the stdlib's declarations of builtins.
+    Module,
 }
 
 impl DefinitionKind {
     /// Every kind, in the order the book lists them.
-    pub const ALL: [DefinitionKind; 5] = [
+    pub const ALL: [DefinitionKind; 6] = [
         DefinitionKind::Domain,
         DefinitionKind::Problem,
         DefinitionKind::Tasks,
         DefinitionKind::Features,
         DefinitionKind::Scene,
+        DefinitionKind::Module,
     ];
 
     /// The keyword after `(define (`.
@@ -52,6 +55,7 @@ impl DefinitionKind {
             DefinitionKind::Tasks => "tasks",
             DefinitionKind::Features => "features",
             DefinitionKind::Scene => "scene",
+            DefinitionKind::Module => "module",
         }
     }
 
@@ -68,6 +72,7 @@ impl DefinitionKind {
             DefinitionKind::Tasks => "task distribution",
             DefinitionKind::Features => "featurisation",
             DefinitionKind::Scene => "scene",
+            DefinitionKind::Module => "module",
         }
     }
 
@@ -95,6 +100,7 @@ impl DefinitionKind {
             DefinitionKind::Tasks => &[":domain", ":task"],
             DefinitionKind::Features => &[":domain", ":nodes", ":edges"],
             DefinitionKind::Scene => &[":domain", ":objects", ":init", ":place"],
+            DefinitionKind::Module => &[":builtin"],
         }
     }
 }
@@ -324,7 +330,7 @@ impl ParseError {
                 format!("did you mean `{s}`?")
             }
             ParseErrorKind::UnknownDefinitionKind { suggestion: None, .. } => {
-                "the kinds are `domain`, `problem`, `tasks`, `features` and `scene`".into()
+                "the kinds are `domain`, `problem`, `tasks`, `features`, `scene` and `module`".into()
             }
             ParseErrorKind::UnknownSection { suggestion: Some(s), .. } => {
                 format!("did you mean `{s}`?")

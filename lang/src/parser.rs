@@ -198,6 +198,7 @@ fn empty_definition(kind: DefinitionKind, name: Name, span: Span) -> Definition 
             span,
         }),
         DefinitionKind::Scene => Definition::Scene(Scene { name, sections: Vec::new(), span }),
+        DefinitionKind::Module => Definition::Module(Module { name, builtins: Vec::new(), span }),
     }
 }
 
@@ -223,6 +224,11 @@ fn add_section(
         Definition::Scene(scene) => {
             if let Some(section) = lowerer.lower_scene_section(pair) {
                 scene.sections.push(section);
+            }
+        }
+        Definition::Module(module) => {
+            if pair.as_rule() == Rule::builtin {
+                module.builtins.push(lowerer.lower_builtin(pair));
             }
         }
     }
@@ -252,6 +258,7 @@ fn recovery_rules(kind: DefinitionKind) -> (Rule, Rule) {
         DefinitionKind::Tasks => (Rule::tasks_head_only, Rule::tasks_section_only),
         DefinitionKind::Features => (Rule::features_head_only, Rule::features_section_only),
         DefinitionKind::Scene => (Rule::scene_head_only, Rule::scene_section_only),
+        DefinitionKind::Module => (Rule::module_head_only, Rule::module_section_only),
     }
 }
 

@@ -12,6 +12,8 @@ pub fn shape_of(head: &str) -> Option<&'static str> {
         "tasks" => "(tasks NAME)",
         "features" => "(features NAME)",
         "scene" => "(scene NAME)",
+        "module" => "(module std/NAME)",
+        ":builtin" => "(:builtin (NAME ?x - KIND …) - RESULT :width N :options (WORD…) :doc \"…\")",
         ":requirements" => "(:requirements :strips :typing …)",
         ":types" => "(:types NAME… - PARENT …)",
         ":constants" => "(:constants NAME… - TYPE …)",

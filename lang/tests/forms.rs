@@ -347,3 +347,25 @@ fn spans_point_at_the_source() {
     let span = predicates[0].span;
     assert_eq!(&src[span.start..span.end], "(holding ?x)");
 }
+
+#[test]
+fn modules_declare_builtins() {
+    let Some(Definition::Module(module)) = parse_clean(
+        r#"(define (module std/geometry2d)
+             (:builtin (count-between ?a ?b - object ?kind - type) - real :width 1 :options (ignore) :doc "count")
+             (:builtin (one-hot-type ?x - object) - real :width classes)
+             (:builtin (path-length) - real))"#,
+    )
+    .pop() else {
+        panic!()
+    };
+    assert_eq!(module.name.text, "std/geometry2d");
+    assert_eq!(module.builtins.len(), 3);
+    let count = &module.builtins[0];
+    assert_eq!(count.signature.parameters.len(), 2);
+    assert_eq!(count.result.as_ref().map(|r| r.text.as_str()), Some("real"));
+    assert!(matches!(&count.width, Some(Expression::Number(n)) if n.value == 1.0));
+    assert_eq!(names(&count.options), ["ignore"]);
+    assert_eq!(count.doc.as_ref().map(|d| d.value.as_str()), Some("count"));
+    assert!(matches!(&module.builtins[1].width, Some(Expression::Name(n)) if n.text == "classes"));
+}

@@ -11,6 +11,7 @@ use super::types::{value_type, TypeTable};
 use super::{suggest, Reporter};
 use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::ir::{self, ObjectId, PredicateKind, TypeId, TypeSet, ValueType, VariableType};
+use crate::stdlib::{stdlib, Kind};
 
 /// Checks one domain, returning its IR and its symbols (for its problems).
 pub fn check_domain(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> (ir::Domain, DomainSymbols) {
@@ -38,6 +39,7 @@ pub fn check_domain(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> (ir::D
     };
     declare_vocabulary(domain, &mut symbols, &mut ir_domain, reporter);
 
+    let imports = check_imports(domain, reporter);
     let object_types: Vec<TypeId> = ir_domain.constants.iter().map(|c| c.type_).collect();
     let constants = symbols.constants.clone();
     for section in &domain.sections {
@@ -53,6 +55,7 @@ pub fn check_domain(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> (ir::D
             usage: &mut usage,
             in_precondition: false,
             subset_variables: Vec::new(),
+            imports: Some(&imports),
         };
         match section {
             DomainSection::Action(action) => {
@@ -67,13 +70,34 @@ pub fn check_domain(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> (ir::D
             }
             DomainSection::Test(test) => {
                 context.scope.declare(&test.head.parameters, &symbols.types, context.reporter);
-                context.expression(&test.body);
+                context.expect(&test.body, Kind::Bool, "a test");
             }
             DomainSection::Sampler(sampler) => {
                 context.scope.declare(&sampler.inputs, &symbols.types, context.reporter);
-                context.scope.declare(&sampler.outputs, &symbols.types, context.reporter);
-                for expression in sampler.draw.iter().chain(&sampler.certifies) {
-                    context.expression(expression);
+                let outputs = context.scope.declare(&sampler.outputs, &symbols.types, context.reporter);
+                if let Some(draw) = &sampler.draw {
+                    // A sampler of one continuous output draws a value of that type.
+                    let kind = match outputs.as_slice() {
+                        [slot] => match &context.scope.variables[*slot as usize].type_ {
+                            VariableType::Value(ValueType::Pose2) => Some(Kind::Pose2),
+                            VariableType::Value(ValueType::Pose3) => Some(Kind::Pose3),
+                            VariableType::Value(ValueType::Conf) => Some(Kind::Conf),
+                            VariableType::Value(ValueType::Number) => Some(Kind::Real),
+                            _ => None,
+                        },
+                        _ => None,
+                    };
+                    match kind {
+                        Some(kind) => {
+                            context.expect(draw, kind, "`:draw`");
+                        }
+                        None => {
+                            context.expression(draw);
+                        }
+                    }
+                }
+                if let Some(certifies) = &sampler.certifies {
+                    context.expect(certifies, Kind::Bool, "`:certifies`");
                 }
             }
             _ => {}
@@ -82,6 +106,34 @@ pub fn check_domain(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> (ir::D
     ir_domain.requirements = check_requirements(&domain.sections, &usage, reporter);
     ir_domain.types = symbols.types.types.clone();
     (ir_domain, symbols)
+}
+
+/// The stdlib modules a domain imports, reporting unknown ones.
+fn check_imports(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> Vec<String> {
+    let known = &stdlib().modules;
+    let mut imports = Vec::new();
+    for section in &domain.sections {
+        let DomainSection::Import(paths, _) = section else { continue };
+        for path in paths {
+            // Relative file imports are resolved by the CLI's source provider (not yet: see the
+            // book's roadmap); stdlib modules are embedded and checked here.
+            let ast::ModulePath::Module(name) = path else { continue };
+            if known.iter().any(|m| name.is(m)) {
+                imports.push(name.text.to_ascii_lowercase());
+            } else {
+                reporter.error(
+                    CompileErrorKind::Unknown {
+                        kind: NameKind::Module,
+                        name: name.text.clone(),
+                        suggestion: suggest(&name.text, known.iter().map(String::as_str)),
+                        actually: None,
+                    },
+                    name.span,
+                );
+            }
+        }
+    }
+    imports
 }
 
 /// Declares every name of the domain, in an order that lets sections refer to each other.
@@ -369,7 +421,7 @@ fn check_action(action: &ast::Action, context: &mut Context<'_, '_>) -> ir::Acti
         }
     }
     if let Some(motion) = &action.motion {
-        context.expression(motion);
+        context.expect(motion, Kind::Motion, "`:motion`");
     }
     if let Some(cost) = &action.cost {
         context.usage.action_costs = true;

@@ -11,6 +11,7 @@ use super::symbols::DomainSymbols;
 use super::{suggest, Reporter};
 use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::ir::{self, Argument, ObjectId, PredicateKind, TypeId, TypeSet, ValueType, VariableType};
+use crate::stdlib::{stdlib, Kind};
 
 /// What a checked expression evaluates to.
 #[derive(Clone, Debug, PartialEq)]
@@ -21,8 +22,73 @@ pub enum ExpressionType {
     Value(ValueType),
     /// An object of these types.
     Object(TypeSet),
-    /// Not known here (a stdlib call, whose signature the stdlib declares).
+    /// A region.
+    Region,
+    /// The name of an object type.
+    Type,
+    /// A word a builtin interprets.
+    Word,
+    /// A truth value.
+    Bool,
+    /// A motion to plan.
+    Motion,
+    /// Not known here (a pose of either dimension, a string).
     Unknown,
+}
+
+impl ExpressionType {
+    /// Words for messages.
+    pub fn words(&self) -> String {
+        match self {
+            ExpressionType::Number => "a number".into(),
+            ExpressionType::Value(ValueType::Pose2) => "a `pose2`".into(),
+            ExpressionType::Value(ValueType::Pose3) => "a `pose3`".into(),
+            ExpressionType::Value(ValueType::Conf) => "a `conf`".into(),
+            ExpressionType::Value(_) => "a value".into(),
+            ExpressionType::Object(_) => "an object".into(),
+            ExpressionType::Region => "a region".into(),
+            ExpressionType::Type => "a type name".into(),
+            ExpressionType::Word => "a word".into(),
+            ExpressionType::Bool => "a truth value".into(),
+            ExpressionType::Motion => "a motion".into(),
+            ExpressionType::Unknown => "unknown".into(),
+        }
+    }
+
+    /// Whether a value of this type may stand where `kind` is expected.
+    pub fn fits(&self, kind: Kind) -> bool {
+        matches!(
+            (self, kind),
+            (ExpressionType::Unknown, _)
+                | (ExpressionType::Object(_), Kind::Object)
+                | (ExpressionType::Number, Kind::Real)
+                | (ExpressionType::Value(ValueType::Pose2), Kind::Pose2 | Kind::Pose)
+                | (ExpressionType::Value(ValueType::Pose3), Kind::Pose3 | Kind::Pose)
+                | (ExpressionType::Value(ValueType::Conf), Kind::Conf)
+                | (ExpressionType::Value(ValueType::Number), Kind::Real)
+                | (ExpressionType::Region, Kind::Region)
+                | (ExpressionType::Type, Kind::Type | Kind::Word)
+                | (ExpressionType::Word, Kind::Word)
+                | (ExpressionType::Bool, Kind::Bool)
+                | (ExpressionType::Motion, Kind::Motion)
+        )
+    }
+}
+
+/// The expression type a builtin's result kind gives.
+pub fn result_type(kind: Kind) -> ExpressionType {
+    match kind {
+        Kind::Real => ExpressionType::Number,
+        Kind::Pose2 => ExpressionType::Value(ValueType::Pose2),
+        Kind::Pose3 => ExpressionType::Value(ValueType::Pose3),
+        Kind::Conf => ExpressionType::Value(ValueType::Conf),
+        Kind::Object => ExpressionType::Object(TypeSet(vec![TypeId(0)])),
+        Kind::Region => ExpressionType::Region,
+        Kind::Type | Kind::Word => ExpressionType::Word,
+        Kind::Bool => ExpressionType::Bool,
+        Kind::Motion => ExpressionType::Motion,
+        Kind::Pose => ExpressionType::Unknown,
+    }
 }
 
 /// Where formulas are being checked, and what they may refer to.
@@ -49,6 +115,9 @@ pub struct Context<'a, 'e> {
     pub in_precondition: bool,
     /// Slots of task parameters that range over subsets of classes, which `member-of` tests.
     pub subset_variables: Vec<u32>,
+    /// The stdlib modules in scope; `None` where every module is (definitions other than
+    /// domains).
+    pub imports: Option<&'a [String]>,
 }
 
 impl Context<'_, '_> {
@@ -474,7 +543,10 @@ impl Context<'_, '_> {
             );
         }
         if self.symbols.regions.contains_key(&key) {
-            return (ir::Expression::Call(format!("region:{key}"), Vec::new()), ExpressionType::Unknown);
+            return (ir::Expression::Call(format!("region:{key}"), Vec::new()), ExpressionType::Region);
+        }
+        if self.symbols.types.lookup(&key).is_some() {
+            return (ir::Expression::Call(format!("type:{key}"), Vec::new()), ExpressionType::Type);
         }
         if let Some(&id) = self.symbols.functions.get(&key) {
             // Some IPC files write `total-cost` without parentheses.
@@ -482,7 +554,7 @@ impl Context<'_, '_> {
             return (ir::Expression::Function(id, Vec::new()), value_expression_type(&value));
         }
         // Option values such as `same-class` are words the stdlib interprets.
-        (ir::Expression::Call(format!("word:{key}"), Vec::new()), ExpressionType::Unknown)
+        (ir::Expression::Call(format!("word:{key}"), Vec::new()), ExpressionType::Word)
     }
 
     /// A call: a function or state variable, a region family, a value constructor, or a stdlib
@@ -522,23 +594,156 @@ impl Context<'_, '_> {
             }
             return (ir::Expression::Function(id, arguments), value_expression_type(&function.value));
         }
-        let arguments: Vec<ir::Expression> = call.arguments.iter().map(|a| self.expression(a).0).collect();
+        let typed: Vec<(ir::Expression, ExpressionType)> =
+            call.arguments.iter().map(|a| self.expression(a)).collect();
         let options: Vec<ir::Expression> =
             call.options.iter().filter_map(|o| o.value.as_ref()).map(|v| self.expression(v).0).collect();
         let type_ = match key.as_str() {
-            "pose2" => ExpressionType::Value(ValueType::Pose2),
-            "pose3" => ExpressionType::Value(ValueType::Pose3),
-            _ if self.symbols.regions.contains_key(&key) => ExpressionType::Unknown,
-            _ if key.contains('/') => ExpressionType::Unknown,
+            "pose2" | "pose3" => {
+                let dimension = if key == "pose2" { 3 } else { 6 };
+                if typed.len() != dimension {
+                    self.reporter.error(
+                        CompileErrorKind::Arity {
+                            kind: NameKind::Function,
+                            name: call.function.text.clone(),
+                            expected: dimension,
+                            found: typed.len(),
+                        },
+                        call.span,
+                    );
+                }
+                for ((_, t), argument) in typed.iter().zip(&call.arguments) {
+                    if !t.fits(Kind::Real) {
+                        self.reporter.error(
+                            CompileErrorKind::NotNumeric { expression: describe_ast(argument) },
+                            argument.span(),
+                        );
+                    }
+                }
+                let value = if key == "pose2" { ValueType::Pose2 } else { ValueType::Pose3 };
+                ExpressionType::Value(value)
+            }
+            _ if self.symbols.regions.contains_key(&key) => {
+                let expected = self.symbols.regions.get(&key).map_or(0, Vec::len);
+                if expected != typed.len() {
+                    self.reporter.error(
+                        CompileErrorKind::Arity {
+                            kind: NameKind::Region,
+                            name: call.function.text.clone(),
+                            expected,
+                            found: typed.len(),
+                        },
+                        call.span,
+                    );
+                }
+                ExpressionType::Region
+            }
+            _ if key.starts_with("std/") => self.builtin_call(call, &key, &typed),
             _ => {
                 let candidates = self.symbols.functions.keys().map(String::as_str).collect();
                 self.unknown(NameKind::Function, &call.function, candidates);
                 ExpressionType::Unknown
             }
         };
-        let mut all = arguments;
+        let mut all: Vec<ir::Expression> = typed.into_iter().map(|(e, _)| e).collect();
         all.extend(options);
         (ir::Expression::Call(key, all), type_)
+    }
+
+    /// Checks a call of a stdlib builtin against its declared signature.
+    fn builtin_call(
+        &mut self,
+        call: &ast::Call,
+        key: &str,
+        typed: &[(ir::Expression, ExpressionType)],
+    ) -> ExpressionType {
+        let stdlib = stdlib();
+        let Some(signature) = stdlib.builtins.get(key) else {
+            let candidates = stdlib.builtins.keys().map(String::as_str);
+            let suggestion = suggest(&call.function.text, candidates);
+            self.reporter.error(
+                CompileErrorKind::Unknown {
+                    kind: NameKind::Builtin,
+                    name: call.function.text.clone(),
+                    suggestion,
+                    actually: None,
+                },
+                call.function.span,
+            );
+            return ExpressionType::Unknown;
+        };
+        if let Some(imports) = self.imports {
+            if !imports.iter().any(|m| m.eq_ignore_ascii_case(&signature.module)) {
+                self.reporter.error(
+                    CompileErrorKind::NotImported {
+                        builtin: call.function.text.clone(),
+                        module: signature.module.clone(),
+                    },
+                    call.function.span,
+                );
+            }
+        }
+        if signature.parameters.len() != typed.len() {
+            self.reporter.error(
+                CompileErrorKind::Arity {
+                    kind: NameKind::Builtin,
+                    name: call.function.text.clone(),
+                    expected: signature.parameters.len(),
+                    found: typed.len(),
+                },
+                call.span,
+            );
+        } else {
+            for (((_, found), kinds), argument) in
+                typed.iter().zip(&signature.parameters).zip(&call.arguments)
+            {
+                if !kinds.iter().any(|k| found.fits(*k)) {
+                    let expected: Vec<&str> = kinds.iter().map(|k| k.word()).collect();
+                    self.reporter.error(
+                        CompileErrorKind::ExpressionKind {
+                            expected: expected.join(" or "),
+                            found: found.words(),
+                            place: "this argument",
+                        },
+                        argument.span(),
+                    );
+                }
+            }
+        }
+        for option in &call.options {
+            if !signature.options.iter().any(|o| option.key.is(o)) {
+                self.reporter.error(
+                    CompileErrorKind::UnknownOption {
+                        option: option.key.text.clone(),
+                        builtin: call.function.text.clone(),
+                        accepted: signature.options.clone(),
+                    },
+                    option.span,
+                );
+            }
+        }
+        result_type(signature.result)
+    }
+
+    /// Checks that an expression is of `kind` where `place` needs it.
+    pub fn expect(
+        &mut self,
+        expression: &ast::Expression,
+        kind: Kind,
+        place: &'static str,
+    ) -> ir::Expression {
+        let (lowered, found) = self.expression(expression);
+        if !found.fits(kind) {
+            self.reporter.error(
+                CompileErrorKind::ExpressionKind {
+                    expected: kind.word().to_string(),
+                    found: found.words(),
+                    place,
+                },
+                expression.span(),
+            );
+        }
+        lowered
     }
 }
 
@@ -554,13 +759,8 @@ pub fn check_cost_sign(cost: &ast::Expression, context: &mut Context<'_, '_>) {
 /// Words for an expression type.
 fn describe_type(type_: &ExpressionType, types: &super::types::TypeTable) -> String {
     match type_ {
-        ExpressionType::Number => "a number".into(),
-        ExpressionType::Value(ValueType::Pose2) => "a `pose2`".into(),
-        ExpressionType::Value(ValueType::Pose3) => "a `pose3`".into(),
-        ExpressionType::Value(ValueType::Conf) => "a `conf`".into(),
-        ExpressionType::Value(_) => "a value".into(),
         ExpressionType::Object(set) => format!("an object of type {}", types.describe(set)),
-        ExpressionType::Unknown => "unknown".into(),
+        other => other.words(),
     }
 }
 

@@ -18,11 +18,11 @@ pub fn check_definition(
     definition: &Definition,
     domains: &[ir::Domain],
     symbols: &[DomainSymbols],
-    problems: &mut Vec<ir::Problem>,
+    (problems, featurisations): (&mut Vec<ir::Problem>, &mut Vec<ir::Featurisation>),
     reporter: &mut Reporter<'_>,
 ) {
     let (domain_name, noun) = match definition {
-        Definition::Domain(_) => return,
+        Definition::Domain(_) | Definition::Module(_) => return,
         Definition::Problem(p) => (p.domain(), "problem"),
         Definition::Tasks(t) => (t.domain.as_ref(), "task distribution"),
         Definition::Features(f) => (f.domain.as_ref(), "featurisation"),
@@ -63,8 +63,11 @@ pub fn check_definition(
         }
         Definition::Scene(scene) => check_scene(scene, domain, table, reporter),
         Definition::Tasks(tasks) => check_tasks(tasks, domain, table, reporter),
-        Definition::Features(features) => check_features(features, domain, table, reporter),
-        Definition::Domain(_) => {}
+        Definition::Features(features) => {
+            let checked = check_features(features, index as u32, domain, table, reporter);
+            featurisations.push(checked);
+        }
+        Definition::Domain(_) | Definition::Module(_) => {}
     }
 }
 
@@ -214,12 +217,11 @@ fn check_value(
     };
     let Some(value) = constant else {
         let describe = |t: &ExpressionType| match t {
-            ExpressionType::Number => "a number".to_string(),
-            ExpressionType::Value(v) => format!("a `{}`", format!("{v:?}").to_ascii_lowercase()),
             ExpressionType::Object(set) => {
                 format!("an object of type {}", context.symbols.types.describe(set))
             }
             ExpressionType::Unknown => "not a constant".to_string(),
+            other => other.words(),
         };
         let (expected, found) = (describe(&expected), describe(&found));
         context.reporter.error(
@@ -253,6 +255,7 @@ fn context<'a, 'e>(
         usage,
         in_precondition: false,
         subset_variables: Vec::new(),
+        imports: None,
     }
 }
 
@@ -457,12 +460,15 @@ fn check_tasks(
 
 fn check_features(
     features: &ast::Featurisation,
+    domain_index: u32,
     domain: &ir::Domain,
     table: &DomainSymbols,
     reporter: &mut Reporter<'_>,
-) {
+) -> ir::Featurisation {
     let object_types: Vec<TypeId> = domain.constants.iter().map(|c| c.type_).collect();
     let mut usage = Usage::default();
+    let mut node_features = Vec::new();
+    let mut edge_features = Vec::new();
     for nodes in &features.nodes {
         let mut c = context(table, domain, &table.constants, &object_types, &mut usage, reporter, None);
         c.scope.declare(&nodes.variables, &table.types, c.reporter);
@@ -471,14 +477,59 @@ fn check_features(
             c.argument(&term, &TypeSet(vec![TypeId(0)]), ":include");
         }
         for feature in &nodes.features {
-            c.expression(&ast::Expression::Call(feature.clone()));
+            node_features.extend(check_feature(feature, domain, &mut c));
         }
     }
     for edges in &features.edges {
         let mut c = context(table, domain, &table.constants, &object_types, &mut usage, reporter, None);
         c.scope.declare(&edges.variables, &table.types, c.reporter);
         for feature in &edges.features {
-            c.expression(&ast::Expression::Call(feature.clone()));
+            edge_features.extend(check_feature(feature, domain, &mut c));
         }
     }
+    let width = |list: &[ir::Feature]| list.iter().map(|f| f.width).sum();
+    ir::Featurisation {
+        name: features.name.text.to_ascii_lowercase(),
+        domain: domain_index,
+        node_width: width(&node_features),
+        edge_width: width(&edge_features),
+        node_features,
+        edge_features,
+    }
+}
+
+/// Checks one feature call: a stdlib builtin with a width; returns it with its width.
+fn check_feature(feature: &ast::Call, domain: &ir::Domain, c: &mut Context<'_, '_>) -> Option<ir::Feature> {
+    let (lowered, _) = c.expression(&ast::Expression::Call(feature.clone()));
+    let key = feature.function.text.to_ascii_lowercase();
+    let Some(signature) = crate::stdlib::stdlib().builtins.get(&key) else {
+        // An unknown builtin was reported by the expression check.
+        if !key.starts_with("std/") {
+            c.reporter
+                .error(CompileErrorKind::NotAFeature { name: feature.function.text.clone() }, feature.span);
+        }
+        return None;
+    };
+    let Some(width) = signature.width else {
+        c.reporter.error(CompileErrorKind::NotAFeature { name: feature.function.text.clone() }, feature.span);
+        return None;
+    };
+    let width = match width {
+        crate::stdlib::Width::Fixed(n) => n,
+        // One column per declared object type (every type but the root `object`).
+        crate::stdlib::Width::Classes => (domain.types.len().saturating_sub(1)).max(1) as u32,
+        crate::stdlib::Width::Pose => {
+            let spatial = domain.functions.iter().any(|f| f.continuous && f.value == ir::ValueType::Pose3);
+            if spatial {
+                6
+            } else {
+                3
+            }
+        }
+    };
+    let arguments = match lowered {
+        ir::Expression::Call(_, arguments) => arguments,
+        _ => Vec::new(),
+    };
+    Some(ir::Feature { builtin: key, arguments, width })
 }

@@ -50,12 +50,12 @@ impl TypeTable {
                     if key == "object" {
                         continue;
                     }
-                    if declared.contains_key(&key) && table.lookup(&key).is_some() {
-                        // Listing a type twice (`a - b` then `a - c`) is a real duplicate only
-                        // when the two declarations disagree; IPC files repeat harmlessly.
+                    // Listing a type again (`a - b` then `a - c`), or after it appeared as a
+                    // parent, adds parents, not a second type; IPC files repeat harmlessly.
+                    declared.entry(key.clone()).or_insert(name.span);
+                    if table.lookup(&key).is_some() {
                         continue;
                     }
-                    declared.insert(key.clone(), name.span);
                     table.insert(&key);
                 }
                 // A parent that is never listed on the left is declared implicitly, as PDDL

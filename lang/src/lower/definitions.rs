@@ -116,3 +116,32 @@ impl Lowerer<'_> {
         }
     }
 }
+
+impl Lowerer<'_> {
+    /// `builtin`
+    pub fn lower_builtin(&self, pair: &Pair<'_, Rule>) -> Builtin {
+        let mut builtin = Builtin {
+            signature: AtomSkeleton {
+                name: self.missing_name(pair),
+                parameters: Vec::new(),
+                span: self.span(pair),
+            },
+            result: None,
+            width: None,
+            options: Vec::new(),
+            doc: None,
+            span: self.span(pair),
+        };
+        for part in children(pair) {
+            match part.as_rule() {
+                Rule::atom_skeleton => builtin.signature = self.lower_atom_skeleton(&part),
+                Rule::value_type => builtin.result = Some(self.first_name(&part)),
+                Rule::width_key => builtin.width = children(&part).next().map(|n| self.lower_expression(&n)),
+                Rule::options_key => builtin.options = children(&part).map(|n| self.name(&n)).collect(),
+                Rule::doc_key => builtin.doc = children(&part).next().map(|s| self.string(&s)),
+                _ => {}
+            }
+        }
+        builtin
+    }
+}
