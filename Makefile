@@ -10,7 +10,7 @@ ATAMP := target/release/atamp
 
 ## Build atamp and check every shipped domain and sample file.
 demo: build
-	$(ATAMP) check domains tests/fixtures
+	$(ATAMP) check domains stdlib tests/fixtures
 
 build:
 	cargo build --release --locked
@@ -19,7 +19,7 @@ build:
 test: build $(MDBOOK)
 	cargo test --workspace --locked
 	cargo clippy --workspace --locked --lib --bins -- -D warnings
-	$(ATAMP) fmt --check domains tests/fixtures/pddl
+	$(ATAMP) fmt --check domains stdlib tests/fixtures/pddl
 	$(MDBOOK) build book
 
 book: $(MDBOOK)

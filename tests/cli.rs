@@ -203,7 +203,8 @@ fn fmt_leaves_a_broken_file_alone() {
 
 #[test]
 fn shipped_files_are_formatted() {
-    let output = atamp(&["fmt", "--check", &fixture("domains"), &fixture("tests/fixtures/pddl")]);
+    let output =
+        atamp(&["fmt", "--check", &fixture("domains"), &fixture("stdlib"), &fixture("tests/fixtures/pddl")]);
     assert_eq!(output.status.code(), Some(0), "{}", String::from_utf8_lossy(&output.stdout));
 }
 

@@ -84,11 +84,12 @@ pub fn print_tree(src: &str, tree: &Tree) -> String {
 /// `(forall (?x - t)`.
 const TWO_WORD_HEADS: &[&str] = &[
     "define", "forall", "exists", "when", ":action", ":derived", ":test", ":task", ":nodes", ":edges",
-    ":place", ":region", ":shape", ":sampler", ":robot",
+    ":place", ":region", ":shape", ":sampler", ":robot", ":builtin",
 ];
 
 /// Heads whose lists always break, since keyword forms read better one key a line.
-const ALWAYS_BROKEN: &[&str] = &["define", ":action", ":sampler", ":task", ":place", ":nodes", ":edges"];
+const ALWAYS_BROKEN: &[&str] =
+    &["define", ":action", ":sampler", ":task", ":place", ":nodes", ":edges", ":builtin"];
 
 /// Heads of typed lists, which break when they hold more than one typed group, one group a line.
 const TYPED_LISTS: &[&str] = &[":types", ":constants", ":objects"];
@@ -199,7 +200,7 @@ impl Printer<'_> {
             let joins = in_header
                 || (!must_break
                     && !child.blank_before
-                    && index > header_len
+                    && (index > header_len || self.text(child) == "-")
                     && last_on_line.is_some_and(|previous| self.joins_line(previous, child)));
             if index > 0 {
                 if joins {
@@ -232,6 +233,10 @@ impl Printer<'_> {
             return !(matches!(next.kind, ItemKind::Atom) && self.text(next).starts_with(':'));
         }
         let next_text = self.text(next);
+        if matches!(next.kind, ItemKind::Atom) && next_text == "-" {
+            // `(f ?x) - number`: a type marker stays with what it types.
+            return self.column() + 2 <= WIDTH;
+        }
         if is_plain_atom(previous, previous_text) && is_plain_atom(next, next_text) {
             // Pack runs of atoms, but end the line after a typed group's type.
             let previous_is_type = self.preceded_by_dash(previous);
