@@ -331,30 +331,7 @@ impl Context<'_, '_> {
         costs: &mut Vec<ir::Expression>,
     ) {
         let key = target.function.text.to_ascii_lowercase();
-        let Some(&id) = self.symbols.functions.get(&key) else {
-            let candidates = self.symbols.functions.keys().map(String::as_str).collect();
-            self.unknown(NameKind::Function, &target.function, candidates);
-            return;
-        };
-        let function = self.functions[id.0 as usize].clone();
-        if function.parameters.len() != target.arguments.len() {
-            self.reporter.error(
-                CompileErrorKind::Arity {
-                    kind: NameKind::Function,
-                    name: target.function.text.clone(),
-                    expected: function.parameters.len(),
-                    found: target.arguments.len(),
-                },
-                target.span,
-            );
-            return;
-        }
-        let arguments: Vec<Argument> = target
-            .arguments
-            .iter()
-            .zip(&function.parameters)
-            .map(|(term, expected)| self.argument(term, expected, &target.function.text))
-            .collect();
+        let Some((id, function, arguments)) = self.function_target(target) else { return };
         let (lowered, found) = self.expression(value);
         let expected = value_expression_type(&function.value);
         let compatible = match (&expected, &found) {
@@ -392,6 +369,40 @@ impl Context<'_, '_> {
             condition: condition.clone(),
             change: ir::Change::Assign { operator, function: id, arguments, value: lowered },
         });
+    }
+
+    /// Resolves `(FUNCTION ARG…)` where a value is set: the function, its declaration, and its
+    /// arguments checked against its parameters.
+    pub fn function_target(
+        &mut self,
+        target: &ast::FunctionTerm,
+    ) -> Option<(ir::FunctionId, ir::Function, Vec<Argument>)> {
+        let key = target.function.text.to_ascii_lowercase();
+        let Some(&id) = self.symbols.functions.get(&key) else {
+            let candidates = self.symbols.functions.keys().map(String::as_str).collect();
+            self.unknown(NameKind::Function, &target.function, candidates);
+            return None;
+        };
+        let function = self.functions[id.0 as usize].clone();
+        if function.parameters.len() != target.arguments.len() {
+            self.reporter.error(
+                CompileErrorKind::Arity {
+                    kind: NameKind::Function,
+                    name: target.function.text.clone(),
+                    expected: function.parameters.len(),
+                    found: target.arguments.len(),
+                },
+                target.span,
+            );
+            return None;
+        }
+        let arguments = target
+            .arguments
+            .iter()
+            .zip(&function.parameters)
+            .map(|(term, expected)| self.argument(term, expected, &target.function.text))
+            .collect();
+        Some((id, function, arguments))
     }
 
     /// Checks a condition.

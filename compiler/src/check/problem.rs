@@ -9,7 +9,7 @@ use super::formula::{value_expression_type, Context, ExpressionType};
 use super::requirements::Usage;
 use super::scope::Scope;
 use super::symbols::DomainSymbols;
-use super::{suggest, Reporter};
+use super::Reporter;
 use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::ir::{self, ObjectId, PredicateKind, TypeId, TypeSet, VariableType};
 
@@ -71,14 +71,14 @@ pub fn check_definition(
     }
 }
 
-/// The domain's constants followed by `groups`' objects; a constant listed again with the
-/// same type is accepted, as IPC problems sometimes do.
+/// The domain's constants followed by `groups`' objects, by name, and the type of each; a
+/// constant listed again with the same type is accepted, as IPC problems sometimes do.
 fn objects_of(
     groups: &[&ast::TypedNames],
     domain: &ir::Domain,
     table: &DomainSymbols,
     reporter: &mut Reporter<'_>,
-) -> (Vec<ir::Object>, BTreeMap<String, ObjectId>) {
+) -> (Vec<ir::Object>, BTreeMap<String, ObjectId>, Vec<TypeId>) {
     let mut objects = domain.constants.clone();
     let mut by_name = table.constants.clone();
     for group_list in groups {
@@ -103,7 +103,8 @@ fn objects_of(
             }
         }
     }
-    (objects, by_name)
+    let types = objects.iter().map(|o| o.type_).collect();
+    (objects, by_name, types)
 }
 
 /// Checks an `:init` list; returns its facts and values.
@@ -157,39 +158,7 @@ fn check_value(
     span: atamp_lang::Span,
     context: &mut Context<'_, '_>,
 ) -> Option<ir::GroundValue> {
-    let key = target.function.text.to_ascii_lowercase();
-    let Some(&id) = context.symbols.functions.get(&key) else {
-        let candidates: Vec<&str> = context.symbols.functions.keys().map(String::as_str).collect();
-        context.reporter.error(
-            CompileErrorKind::Unknown {
-                kind: NameKind::Function,
-                name: target.function.text.clone(),
-                suggestion: suggest(&target.function.text, candidates.into_iter()),
-                actually: context.symbols.kind_of(&target.function.text),
-            },
-            target.function.span,
-        );
-        return None;
-    };
-    let function = context.functions[id.0 as usize].clone();
-    if function.parameters.len() != target.arguments.len() {
-        context.reporter.error(
-            CompileErrorKind::Arity {
-                kind: NameKind::Function,
-                name: target.function.text.clone(),
-                expected: function.parameters.len(),
-                found: target.arguments.len(),
-            },
-            target.span,
-        );
-        return None;
-    }
-    let arguments: Vec<ir::Argument> = target
-        .arguments
-        .iter()
-        .zip(&function.parameters)
-        .map(|(term, expected)| context.argument(term, expected, &target.function.text))
-        .collect();
+    let (id, function, arguments) = context.function_target(target)?;
     let (lowered, found) = context.expression(value);
     let expected = value_expression_type(&function.value);
     let constant = match (&expected, &found, &lowered) {
@@ -287,8 +256,7 @@ fn check_problem(
             _ => None,
         })
         .collect();
-    let (objects, by_name) = objects_of(&groups, domain, table, reporter);
-    let object_types: Vec<TypeId> = objects.iter().map(|o| o.type_).collect();
+    let (objects, by_name, object_types) = objects_of(&groups, domain, table, reporter);
     let mut usage = Usage::default();
     let mut init = (Vec::new(), Vec::new());
     let mut goal = None;
@@ -370,8 +338,7 @@ fn check_scene(scene: &ast::Scene, domain: &ir::Domain, table: &DomainSymbols, r
             _ => None,
         })
         .collect();
-    let (objects, by_name) = objects_of(&groups, domain, table, reporter);
-    let object_types: Vec<TypeId> = objects.iter().map(|o| o.type_).collect();
+    let (_, by_name, object_types) = objects_of(&groups, domain, table, reporter);
     let mut usage = Usage::default();
     for section in &scene.sections {
         match section {
