@@ -29,7 +29,10 @@ pub fn require(test: &str) -> Option<PathBuf> {
     if std::env::var_os("CI").is_some() {
         panic!("{test}: {message}");
     }
-    eprintln!("\n!!! {test} DID NOT RUN: {message}\n");
+    // Written to stderr directly rather than with `eprintln!`, which the test harness captures
+    // and shows only for failing tests: a skipped corpus test must be seen.
+    use std::io::Write as _;
+    let _ = writeln!(std::io::stderr().lock(), "\n!!! {test} DID NOT RUN: {message}\n");
     None
 }
 
