@@ -62,6 +62,8 @@ pub fn check_files(files: &[(FileId, &File)]) -> Checked {
         domains: Vec::new(),
         problems: Vec::new(),
         featurisations: Vec::new(),
+        task_distributions: Vec::new(),
+        scenes: Vec::new(),
     };
     let mut symbols: Vec<DomainSymbols> = Vec::new();
     for (file, parsed) in files {
@@ -108,7 +110,12 @@ pub fn check_files(files: &[(FileId, &File)]) -> Checked {
                 definition,
                 &program.domains,
                 &symbols,
-                (&mut program.problems, &mut program.featurisations),
+                problem::Outputs {
+                    problems: &mut program.problems,
+                    featurisations: &mut program.featurisations,
+                    task_distributions: &mut program.task_distributions,
+                    scenes: &mut program.scenes,
+                },
                 &mut reporter,
             );
         }

@@ -380,7 +380,7 @@ fn predicates_in(condition: &ir::Condition, mut out: Vec<usize>) -> Vec<usize> {
         C::Not(inner) | C::Exists(_, inner) | C::Forall(_, inner) => out = predicates_in(inner, out),
         C::Imply(a, b) => out = predicates_in(b, predicates_in(a, out)),
         C::Atom(atom) => out.push(atom.predicate.0 as usize),
-        C::True | C::Equal(..) | C::Compare(..) => {}
+        C::True | C::Equal(..) | C::Compare(..) | C::MemberOf(..) => {}
     }
     out
 }

@@ -24,6 +24,84 @@ pub struct Program {
     pub problems: Vec<Problem>,
     /// The graph featurisations, with the width of every feature.
     pub featurisations: Vec<Featurisation>,
+    /// The task distributions.
+    pub task_distributions: Vec<TaskDistribution>,
+    /// The scenes and scene generators.
+    pub scenes: Vec<Scene>,
+}
+
+/// A task distribution: tasks, each a goal over its parameters, with weights.
+///
+/// A task with parameters stands for one instance per binding (per object of a type, per
+/// non-empty subset of classes); each instance carries its task's weight, and instances are
+/// drawn in proportion to their weights. `share` is a task's weight over the sum of all tasks'
+/// weights, for distributions without parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TaskDistribution {
+    /// Its name, lower-cased.
+    pub name: String,
+    /// The index of its domain in [`Program::domains`].
+    pub domain: u32,
+    /// The tasks in order.
+    pub tasks: Vec<Task>,
+}
+
+/// One task of a distribution.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Task {
+    /// Its name, lower-cased.
+    pub name: String,
+    /// Its variables: the parameters first, then the goal's quantified variables.
+    pub variables: Vec<Variable>,
+    /// What each parameter ranges over.
+    pub parameters: Vec<TaskParameter>,
+    /// The goal.
+    pub goal: Condition,
+    /// The weight as written (1 when absent).
+    pub weight: f64,
+    /// The weight over the sum of the distribution's weights.
+    pub share: f64,
+}
+
+/// What a task parameter ranges over.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum TaskParameter {
+    /// The objects of these types.
+    Objects(TypeSet),
+    /// The non-empty subsets of these classes.
+    SubsetOf(Vec<TypeId>),
+}
+
+/// A scene: objects, explicit initial values, and random placements.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Scene {
+    /// Its name, lower-cased.
+    pub name: String,
+    /// The index of its domain in [`Program::domains`].
+    pub domain: u32,
+    /// All objects: the domain's constants first, then the scene's own.
+    pub objects: Vec<Object>,
+    /// True facts.
+    pub init: Vec<GroundAtom>,
+    /// Explicit values.
+    pub values: Vec<GroundValue>,
+    /// Random placements; a scene with any is a generator.
+    pub placements: Vec<Placement>,
+}
+
+/// `(:place (?x - TYPE) :state (f ?x) :draw E :certifies E :attempts N)`
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Placement {
+    /// The placed objects' variables.
+    pub variables: Vec<Variable>,
+    /// The state variable set, and its arguments.
+    pub state: Option<(FunctionId, Vec<Argument>)>,
+    /// How a value is drawn.
+    pub draw: Expression,
+    /// What a drawn value must satisfy.
+    pub certifies: Option<Expression>,
+    /// Draws before giving up.
+    pub attempts: u32,
 }
 
 /// A graph featurisation: which features make the node and edge tensors, and their widths.

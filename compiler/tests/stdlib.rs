@@ -82,3 +82,22 @@ fn feature_widths_follow_the_domain() {
     let checked = check_files(&[(FileId(0), &parsed.file)]);
     assert_eq!(checked.program.featurisations[0].node_width, 5);
 }
+
+#[test]
+fn task_weights_are_normalised_and_subsets_recorded() {
+    let src = "(define (domain d) (:types mug bowl - item) (:constants shelf - object) (:predicates (in ?i - item ?c)))
+               (define (tasks t) (:domain d)
+                 (:task (load ?cs - (subset-of mug bowl)) :goal (forall (?i - item) (imply (member-of ?i ?cs) (in ?i shelf))) :weight 3)
+                 (:task (tidy) :goal (and)))";
+    let parsed = atamp_lang::parse(src);
+    let checked = check_files(&[(FileId(0), &parsed.file)]);
+    assert!(checked.errors.is_empty(), "{:#?}", checked.errors);
+    let tasks = &checked.program.task_distributions[0].tasks;
+    assert_eq!((tasks[0].weight, tasks[0].share), (3.0, 0.75));
+    assert_eq!((tasks[1].weight, tasks[1].share), (1.0, 0.25));
+    assert!(
+        matches!(&tasks[0].parameters[..], [atamp_compiler::ir::TaskParameter::SubsetOf(classes)] if classes.len() == 2)
+    );
+    let text = format!("{:?}", tasks[0].goal);
+    assert!(text.contains("MemberOf"), "{text}");
+}

@@ -198,10 +198,6 @@ impl Context<'_, '_> {
     /// Checks an atom's predicate, arity and argument types.
     pub fn atom(&mut self, atom: &ast::Atom) -> Option<(ir::Atom, PredicateKind)> {
         let key = atom.predicate.text.to_ascii_lowercase();
-        if key == "member-of" && !self.symbols.predicates.contains_key(&key) {
-            self.member_of(atom);
-            return None;
-        }
         let Some(&id) = self.symbols.predicates.get(&key) else {
             let candidates = self.symbols.predicates.keys().map(String::as_str).collect();
             self.unknown(NameKind::Predicate, &atom.predicate, candidates);
@@ -232,7 +228,7 @@ impl Context<'_, '_> {
 
     /// `(member-of ?x ?cs)` in a task goal: `?x` is an object, `?cs` a subset parameter. The
     /// task distribution expands it when it enumerates the subsets.
-    fn member_of(&mut self, atom: &ast::Atom) {
+    fn member_of(&mut self, atom: &ast::Atom) -> ir::Condition {
         if atom.arguments.len() != 2 {
             self.reporter.error(
                 CompileErrorKind::Arity {
@@ -243,20 +239,24 @@ impl Context<'_, '_> {
                 },
                 atom.span,
             );
-            return;
+            return ir::Condition::True;
         }
-        self.argument(&atom.arguments[0], &TypeSet(vec![TypeId(0)]), "member-of");
-        let is_subset = match &atom.arguments[1] {
+        let object = self.argument(&atom.arguments[0], &TypeSet(vec![TypeId(0)]), "member-of");
+        let subset = match &atom.arguments[1] {
             ast::Term::Variable(v) => {
-                self.scope.lookup(&v.text).is_some_and(|s| self.subset_variables.contains(&s))
+                self.scope.lookup(&v.text).filter(|s| self.subset_variables.contains(s))
             }
-            ast::Term::Name(_) => false,
+            ast::Term::Name(_) => None,
         };
-        if !is_subset {
-            self.reporter.error(
-                CompileErrorKind::NotASubset { argument: describe_term(&atom.arguments[1]) },
-                atom.arguments[1].span(),
-            );
+        match subset {
+            Some(slot) => ir::Condition::MemberOf(object, slot),
+            None => {
+                self.reporter.error(
+                    CompileErrorKind::NotASubset { argument: describe_term(&atom.arguments[1]) },
+                    atom.arguments[1].span(),
+                );
+                ir::Condition::True
+            }
         }
     }
 
@@ -448,6 +448,11 @@ impl Context<'_, '_> {
                 }
             }
             C::Compare(operator, left, right, span) => self.comparison(*operator, left, right, *span),
+            C::Atom(atom)
+                if atom.predicate.is("member-of") && !self.symbols.predicates.contains_key("member-of") =>
+            {
+                self.member_of(atom)
+            }
             C::Atom(atom) => match self.atom(atom) {
                 Some((atom, _)) => ir::Condition::Atom(atom),
                 None => ir::Condition::True,

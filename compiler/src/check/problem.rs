@@ -12,13 +12,26 @@ use super::symbols::DomainSymbols;
 use super::Reporter;
 use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::ir::{self, ObjectId, PredicateKind, TypeId, TypeSet, VariableType};
+use crate::stdlib::Kind;
 
-/// Checks one non-domain definition, appending a problem's IR to `problems`.
+/// Where checked definitions go.
+pub struct Outputs<'p> {
+    /// Problems.
+    pub problems: &'p mut Vec<ir::Problem>,
+    /// Featurisations.
+    pub featurisations: &'p mut Vec<ir::Featurisation>,
+    /// Task distributions.
+    pub task_distributions: &'p mut Vec<ir::TaskDistribution>,
+    /// Scenes.
+    pub scenes: &'p mut Vec<ir::Scene>,
+}
+
+/// Checks one non-domain definition, appending its IR to `outputs`.
 pub fn check_definition(
     definition: &Definition,
     domains: &[ir::Domain],
     symbols: &[DomainSymbols],
-    (problems, featurisations): (&mut Vec<ir::Problem>, &mut Vec<ir::Featurisation>),
+    outputs: Outputs<'_>,
     reporter: &mut Reporter<'_>,
 ) {
     let (domain_name, noun) = match definition {
@@ -58,14 +71,18 @@ pub fn check_definition(
     match definition {
         Definition::Problem(problem) => {
             if let Some(checked) = check_problem(problem, index as u32, domain, table, reporter) {
-                problems.push(checked);
+                outputs.problems.push(checked);
             }
         }
-        Definition::Scene(scene) => check_scene(scene, domain, table, reporter),
-        Definition::Tasks(tasks) => check_tasks(tasks, domain, table, reporter),
+        Definition::Scene(scene) => {
+            outputs.scenes.push(check_scene(scene, index as u32, domain, table, reporter))
+        }
+        Definition::Tasks(tasks) => {
+            outputs.task_distributions.push(check_tasks(tasks, index as u32, domain, table, reporter))
+        }
         Definition::Features(features) => {
             let checked = check_features(features, index as u32, domain, table, reporter);
-            featurisations.push(checked);
+            outputs.featurisations.push(checked);
         }
         Definition::Domain(_) | Definition::Module(_) => {}
     }
@@ -329,7 +346,13 @@ fn check_problem(
     })
 }
 
-fn check_scene(scene: &ast::Scene, domain: &ir::Domain, table: &DomainSymbols, reporter: &mut Reporter<'_>) {
+fn check_scene(
+    scene: &ast::Scene,
+    domain_index: u32,
+    domain: &ir::Domain,
+    table: &DomainSymbols,
+    reporter: &mut Reporter<'_>,
+) -> ir::Scene {
     let groups: Vec<&ast::TypedNames> = scene
         .sections
         .iter()
@@ -338,52 +361,60 @@ fn check_scene(scene: &ast::Scene, domain: &ir::Domain, table: &DomainSymbols, r
             _ => None,
         })
         .collect();
-    let (_, by_name, object_types) = objects_of(&groups, domain, table, reporter);
+    let (objects, by_name, object_types) = objects_of(&groups, domain, table, reporter);
     let mut usage = Usage::default();
+    let mut checked = ir::Scene {
+        name: scene.name.text.to_ascii_lowercase(),
+        domain: domain_index,
+        objects: objects.clone(),
+        init: Vec::new(),
+        values: Vec::new(),
+        placements: Vec::new(),
+    };
     for section in &scene.sections {
         match section {
             SceneSection::Init(elements, _) => {
                 let mut c =
                     context(table, domain, &by_name, &object_types, &mut usage, reporter, Some("a scene"));
-                check_init(elements, &mut c);
+                let (facts, values) = check_init(elements, &mut c);
+                checked.init.extend(facts);
+                checked.values.extend(values);
             }
             SceneSection::Place(place) => {
                 let mut c = context(table, domain, &by_name, &object_types, &mut usage, reporter, None);
                 c.scope.declare(&place.variables, &table.types, c.reporter);
-                if let Some(state) = &place.state {
-                    let call = ast::Call {
-                        function: state.function.clone(),
-                        arguments: state
-                            .arguments
-                            .iter()
-                            .map(|t| match t {
-                                ast::Term::Variable(v) => ast::Expression::Variable(v.clone()),
-                                ast::Term::Name(n) => ast::Expression::Name(n.clone()),
-                            })
-                            .collect(),
-                        options: Vec::new(),
-                        span: state.span,
-                    };
-                    c.expression(&ast::Expression::Call(call));
-                }
-                for expression in place.draw.iter().chain(&place.certifies) {
-                    c.expression(expression);
-                }
+                let state = place
+                    .state
+                    .as_ref()
+                    .and_then(|state| c.function_target(state).map(|(id, _, arguments)| (id, arguments)));
+                let draw = place.draw.as_ref().map(|d| c.expression(d).0);
+                let certifies = place.certifies.as_ref().map(|e| c.expect(e, Kind::Bool, "`:certifies`"));
+                let attempts = place.attempts.as_ref().map_or(1000, |n| n.value.max(1.0) as u32);
+                checked.placements.push(ir::Placement {
+                    variables: std::mem::take(&mut c.scope.variables),
+                    state,
+                    draw: draw.unwrap_or(ir::Expression::Number(0.0)),
+                    certifies,
+                    attempts,
+                });
             }
             SceneSection::Domain(..) | SceneSection::Objects(..) => {}
         }
     }
+    checked
 }
 
 fn check_tasks(
     tasks: &ast::TaskDistribution,
+    domain_index: u32,
     domain: &ir::Domain,
     table: &DomainSymbols,
     reporter: &mut Reporter<'_>,
-) {
+) -> ir::TaskDistribution {
     let object_types: Vec<TypeId> = domain.constants.iter().map(|c| c.type_).collect();
     let mut usage = Usage::default();
     let mut names: Vec<String> = Vec::new();
+    let mut checked = Vec::new();
     for task in &tasks.tasks {
         let key = task.name.text.to_ascii_lowercase();
         if names.contains(&key) {
@@ -392,17 +423,23 @@ fn check_tasks(
                 task.name.span,
             );
         }
-        names.push(key);
+        names.push(key.clone());
         let mut c = context(table, domain, &table.constants, &object_types, &mut usage, reporter, None);
+        let mut parameters = Vec::new();
         for group in &task.parameters {
-            let type_ = match &group.type_ {
-                None => VariableType::Objects(TypeSet(vec![TypeId(0)])),
+            let (type_, parameter) = match &group.type_ {
+                None => {
+                    let set = TypeSet(vec![TypeId(0)]);
+                    (VariableType::Objects(set.clone()), ir::TaskParameter::Objects(set))
+                }
                 Some(ast::TaskParameterType::Type(t)) => {
-                    VariableType::Objects(table.types.resolve(t, c.reporter))
+                    let set = table.types.resolve(t, c.reporter);
+                    (VariableType::Objects(set.clone()), ir::TaskParameter::Objects(set))
                 }
                 Some(ast::TaskParameterType::SubsetOf(classes, _)) => {
                     let either = ast::TypeRef::Either { types: classes.clone(), span: group.span };
-                    VariableType::Objects(table.types.resolve(&either, c.reporter))
+                    let set = table.types.resolve(&either, c.reporter);
+                    (VariableType::Objects(set.clone()), ir::TaskParameter::SubsetOf(set.0))
                 }
             };
             let first = c.scope.mark();
@@ -411,18 +448,27 @@ fn check_tasks(
                 if matches!(group.type_, Some(ast::TaskParameterType::SubsetOf(..))) {
                     c.subset_variables.push(slot);
                 }
+                parameters.push(parameter.clone());
             }
         }
-        if let Some(goal) = &task.goal {
-            c.condition(goal);
-        }
-        if let Some(weight) = &task.weight {
-            if weight.value.is_nan() || weight.value <= 0.0 {
+        let goal = task.goal.as_ref().map_or(ir::Condition::True, |g| c.condition(g));
+        let variables = std::mem::take(&mut c.scope.variables);
+        let weight = match &task.weight {
+            Some(weight) if weight.value.is_nan() || weight.value <= 0.0 => {
                 reporter
                     .error(CompileErrorKind::NonPositiveWeight { weight: weight.text.clone() }, weight.span);
+                1.0
             }
-        }
+            Some(weight) => weight.value,
+            None => 1.0,
+        };
+        checked.push(ir::Task { name: key, variables, parameters, goal, weight, share: 0.0 });
     }
+    let total: f64 = checked.iter().map(|t| t.weight).sum();
+    for task in &mut checked {
+        task.share = task.weight / total;
+    }
+    ir::TaskDistribution { name: tasks.name.text.to_ascii_lowercase(), domain: domain_index, tasks: checked }
 }
 
 fn check_features(

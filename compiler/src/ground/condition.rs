@@ -114,6 +114,8 @@ impl Grounder<'_> {
                 combine(parts, conjunction)
             }
             C::Atom(atom) => self.ground_atom(atom, binding, positive, register),
+            // Only task goals test class membership, and tasks are expanded before grounding.
+            C::MemberOf(..) => GroundCondition::True,
             C::Equal(a, b) => {
                 let object = |x: &Argument| match x {
                     Argument::Object(o) => Some(*o),

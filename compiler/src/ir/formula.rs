@@ -45,6 +45,9 @@ pub enum Condition {
     Equal(Argument, Argument),
     /// A numeric comparison.
     Compare(Comparison, Expression, Expression),
+    /// `(member-of ?x ?cs)` in a task goal: the object is of one of the classes of the subset
+    /// task parameter in slot `subset`.
+    MemberOf(Argument, u32),
 }
 
 /// A numeric comparison operator.
