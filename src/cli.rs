@@ -5,3 +5,4 @@ pub mod exit;
 pub mod fmt;
 pub mod inputs;
 pub mod output;
+pub mod sources;

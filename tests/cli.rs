@@ -249,3 +249,27 @@ fn stats_prints_ground_figures() {
         "{text}"
     );
 }
+
+#[test]
+fn relative_imports_are_read_from_disk_and_their_errors_named_by_file() {
+    let dir = scratch("relative_imports_are_read_from_disk_and_their_errors_named_by_file");
+    std::fs::create_dir_all(dir.join("modules")).unwrap();
+    write(
+        &dir,
+        "modules/lab.atamp",
+        "(define (module lab/grippers)\n  (:builtin (grasp-ok ?o - object) - bool :doc \"ok\"))\n",
+    );
+    write(&dir, "modules/broken.atamp", "(define (module lab/broken)\n  (:builtin (f ?x - thing) - real))\n");
+    let good = write(
+        &dir,
+        "good.atamp",
+        "(define (domain d) (:import \"modules/lab.atamp\") (:types block) (:test (g ?b - block) (lab/grasp-ok ?b)))\n",
+    );
+    let output = atamp(&["check", good.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let bad = write(&dir, "bad.atamp", "(define (domain d) (:import \"modules/broken.atamp\"))\n");
+    let output = atamp(&["check", bad.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(30));
+    let text = stderr(&output);
+    assert!(text.contains("modules/broken.atamp:2:21: error[atamp::stdlib::invalid_signature]"), "{text}");
+}

@@ -3,7 +3,7 @@
 
 mod domain;
 mod formula;
-mod module;
+pub(crate) mod module;
 mod problem;
 mod requirements;
 mod scope;
@@ -14,6 +14,7 @@ use atamp_lang::ast::{Definition, File};
 use atamp_lang::{Severity, Span};
 
 use crate::diagnostic::{CompileError, CompileErrorKind, FileId, NameKind};
+use crate::imports::ImportedBuiltins;
 use crate::ir::{self, Program};
 
 pub use symbols::DomainSymbols;
@@ -24,7 +25,12 @@ pub struct Reporter<'e> {
     errors: &'e mut Vec<CompileError>,
 }
 
-impl Reporter<'_> {
+impl<'e> Reporter<'e> {
+    /// A reporter for `file` that appends to `errors`.
+    pub fn new(file: FileId, errors: &'e mut Vec<CompileError>) -> Reporter<'e> {
+        Reporter { file, errors }
+    }
+
     /// Reports an error-level (or, by kind, warning-level) diagnostic at `span`.
     pub fn error(&mut self, kind: CompileErrorKind, span: Span) {
         self.errors.push(CompileError::new(kind, self.file, span));
@@ -55,7 +61,14 @@ impl Checked {
 
 /// Checks a set of parsed files together: domains first, then every definition that refers to
 /// one. Definitions whose domain is missing are checked on their own as far as possible.
+/// Relative imports need a source provider: use [`crate::compile`] for files that have them.
 pub fn check_files(files: &[(FileId, &File)]) -> Checked {
+    check_files_with(files, None)
+}
+
+/// [`check_files`] with the builtins each domain imports from files, as
+/// [`crate::imports::resolve_imports`] found them.
+pub fn check_files_with(files: &[(FileId, &File)], imported: Option<&ImportedBuiltins>) -> Checked {
     let mut errors = Vec::new();
     let mut program = Program {
         version: ir::IR_VERSION,
@@ -77,7 +90,9 @@ pub fn check_files(files: &[(FileId, &File)]) -> Checked {
                 );
                 continue;
             }
-            let (ir_domain, table) = domain::check_domain(domain, &mut reporter);
+            let local =
+                imported.map(|i| i.get(&domain.name.text.to_ascii_lowercase()).cloned().unwrap_or_default());
+            let (ir_domain, table) = domain::check_domain(domain, local.as_ref(), &mut reporter);
             program.domains.push(ir_domain);
             symbols.push(table);
         }

@@ -246,6 +246,23 @@ pub enum CompileErrorKind {
         /// What is wrong, in words.
         detail: String,
     },
+    /// An imported file that cannot be found or read.
+    UnresolvedImport {
+        /// The path as written.
+        path: String,
+        /// Why, in words.
+        reason: String,
+    },
+    /// An import that leads back to a file already being imported.
+    ImportCycle {
+        /// The path as written.
+        path: String,
+    },
+    /// An imported file that holds something other than modules.
+    ImportNotAModule {
+        /// The path as written.
+        path: String,
+    },
     /// A cost that is a negative number.
     NegativeCost {
         /// The cost as written.
@@ -329,6 +346,9 @@ impl CompileError {
             K::ExpressionKind { .. } => "atamp::types::expression_kind",
             K::NotAFeature { .. } => "atamp::features::not_a_feature",
             K::InvalidSignature { .. } => "atamp::stdlib::invalid_signature",
+            K::UnresolvedImport { .. } => "atamp::resolve::unresolved_import",
+            K::ImportCycle { .. } => "atamp::resolve::import_cycle",
+            K::ImportNotAModule { .. } => "atamp::resolve::import_not_a_module",
         }
     }
 
@@ -414,6 +434,13 @@ impl CompileError {
                 format!("it accepts {}", list.join(", "))
             }
             K::ExpressionKind { expected, .. } => format!("give {expected} here"),
+            K::UnresolvedImport { .. } => {
+                "imports are relative to the importing file's folder; check the path".to_string()
+            }
+            K::ImportCycle { .. } => "remove one import of the cycle; a module cannot import itself".to_string(),
+            K::ImportNotAModule { .. } => {
+                "an imported file holds `(define (module …))` forms only; pass domains and problems to `atamp check`".to_string()
+            }
             K::NotAFeature { .. } => {
                 "features are stdlib builtins with a `:width`, such as `(std/distance ?x ?y)`".to_string()
             }
@@ -478,6 +505,9 @@ impl fmt::Display for CompileError {
                 write!(f, "{place} needs {expected}, but this is {found}")
             }
             K::NotAFeature { name } => write!(f, "`{name}` is not a feature"),
+            K::UnresolvedImport { path, reason } => write!(f, "cannot import `{path}`: {reason}"),
+            K::ImportCycle { path } => write!(f, "importing `{path}` leads back to a file being imported"),
+            K::ImportNotAModule { path } => write!(f, "`{path}` holds definitions other than modules"),
             K::InvalidSignature { detail } => write!(f, "{detail}"),
         }
     }

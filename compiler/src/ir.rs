@@ -132,6 +132,20 @@ pub struct Feature {
     pub width: u32,
 }
 
+impl Program {
+    /// A program with nothing in it.
+    pub fn empty() -> Program {
+        Program {
+            version: IR_VERSION,
+            domains: Vec::new(),
+            problems: Vec::new(),
+            featurisations: Vec::new(),
+            task_distributions: Vec::new(),
+            scenes: Vec::new(),
+        }
+    }
+}
+
 /// Index of a type in [`Domain::types`]; `0` is `object`, the root.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 pub struct TypeId(pub u32);

@@ -4,10 +4,15 @@
 //! identified by [`FileId`], and renders the diagnostics it returns.
 
 pub mod check;
+pub mod compile;
 pub mod diagnostic;
 pub mod ground;
+pub mod imports;
 pub mod ir;
+pub mod source;
 pub mod stdlib;
 
 pub use check::{check_files, Checked};
+pub use compile::{compile, Compiled, Diagnostic};
 pub use diagnostic::{CompileError, CompileErrorKind, FileId, NameKind};
+pub use source::{MemorySources, SourceProvider};

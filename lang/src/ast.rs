@@ -791,6 +791,8 @@ pub struct Placement {
 pub struct Module {
     /// The module's name, e.g. `std/geometry2d`.
     pub name: Name,
+    /// The modules it imports (relative files), whose builtins it re-exports.
+    pub imports: Vec<ModulePath>,
     /// Its builtins in order.
     pub builtins: Vec<Builtin>,
     /// The whole form.

@@ -100,7 +100,7 @@ impl DefinitionKind {
             DefinitionKind::Tasks => &[":domain", ":task"],
             DefinitionKind::Features => &[":domain", ":nodes", ":edges"],
             DefinitionKind::Scene => &[":domain", ":objects", ":init", ":place"],
-            DefinitionKind::Module => &[":builtin"],
+            DefinitionKind::Module => &[":import", ":builtin"],
         }
     }
 }

@@ -198,7 +198,9 @@ fn empty_definition(kind: DefinitionKind, name: Name, span: Span) -> Definition 
             span,
         }),
         DefinitionKind::Scene => Definition::Scene(Scene { name, sections: Vec::new(), span }),
-        DefinitionKind::Module => Definition::Module(Module { name, builtins: Vec::new(), span }),
+        DefinitionKind::Module => {
+            Definition::Module(Module { name, imports: Vec::new(), builtins: Vec::new(), span })
+        }
     }
 }
 
@@ -226,11 +228,11 @@ fn add_section(
                 scene.sections.push(section);
             }
         }
-        Definition::Module(module) => {
-            if pair.as_rule() == Rule::builtin {
-                module.builtins.push(lowerer.lower_builtin(pair));
-            }
-        }
+        Definition::Module(module) => match pair.as_rule() {
+            Rule::builtin => module.builtins.push(lowerer.lower_builtin(pair)),
+            Rule::import => module.imports.extend(lowerer.lower_import(pair)),
+            _ => {}
+        },
     }
 }
 

@@ -3,11 +3,13 @@
 use std::path::PathBuf;
 
 use atamp_compiler::FileId;
+use atamp_compiler::SourceProvider;
 use atamp_lang::report::SourceFile;
 
 use super::exit;
 use super::inputs;
 use super::output::{Format, Reporter};
+use super::sources::FileSources;
 
 /// Arguments of `atamp check`.
 #[derive(clap::Args)]
@@ -37,36 +39,28 @@ pub enum Emit {
 pub fn run(arguments: &CheckArguments) -> i32 {
     let files = inputs::expand(&arguments.paths);
     let mut reporter = Reporter::new(arguments.format);
-    let mut sources = Vec::new();
+    let mut sources = FileSources::default();
+    let mut roots = Vec::new();
     for path in &files {
         let name = path.display().to_string();
         match std::fs::read(path) {
-            Ok(bytes) => {
-                let parsed = atamp_lang::parse_bytes(&bytes);
-                sources.push((name, bytes, parsed));
-            }
+            Ok(bytes) => roots.push(sources.add(name, path.clone(), bytes)),
             Err(error) => reporter.unreadable(&name, &error),
         }
     }
-    let parsed: Vec<_> = sources.iter().enumerate().map(|(i, (_, _, p))| (FileId(i), &p.file)).collect();
-    // Definitions that did not parse are missing from the trees, and checking the rest would
-    // report them as unknown names: type checking runs once every file parses.
-    let any_parse_error = sources.iter().any(|(_, _, p)| p.has_errors());
-    let checked = (!any_parse_error).then(|| atamp_compiler::check_files(&parsed));
-    let compile_errors = checked.as_ref().map(|c| c.errors.as_slice()).unwrap_or_default();
-    for (index, (name, bytes, parsed)) in sources.iter().enumerate() {
-        let file = SourceFile::new(name, bytes);
-        for error in &parsed.errors {
-            reporter.report(error, &file);
-        }
-        for error in compile_errors.iter().filter(|e| e.file == FileId(index)) {
-            reporter.report(error, &file);
+    let compiled = atamp_compiler::compile(&roots, &mut sources);
+    // Diagnostics are shown file by file, in the order the files were given (imports last).
+    for index in 0..sources.len() {
+        let file = FileId(index);
+        let source = SourceFile::new(sources.name(file), sources.bytes(file));
+        for diagnostic in compiled.diagnostics.iter().filter(|d| d.file() == file) {
+            reporter.report(diagnostic.as_miette(), &source);
         }
     }
     if reporter.errors == 0 {
-        if let (Some(Emit::Ir), Some(checked)) = (arguments.emit, &checked) {
+        if arguments.emit == Some(Emit::Ir) {
             let config = ron::ser::PrettyConfig::new().struct_names(true);
-            match ron::ser::to_string_pretty(&checked.program, config) {
+            match ron::ser::to_string_pretty(&compiled.program, config) {
                 Ok(text) => println!("{text}"),
                 Err(error) => {
                     eprintln!("error[atamp::io::emit]: cannot write the IR: {error}");
@@ -74,10 +68,8 @@ pub fn run(arguments: &CheckArguments) -> i32 {
                 }
             }
         }
-    }
-    if reporter.errors == 0 && arguments.stats {
-        if let Some(checked) = &checked {
-            print_stats(&checked.program);
+        if arguments.stats {
+            print_stats(&compiled.program);
         }
     }
     reporter.finish(files.len());

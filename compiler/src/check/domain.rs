@@ -11,10 +11,18 @@ use super::types::{value_type, TypeTable};
 use super::{suggest, Reporter};
 use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::ir::{self, ObjectId, PredicateKind, TypeId, TypeSet, ValueType, VariableType};
-use crate::stdlib::{stdlib, Kind};
+use crate::stdlib::{stdlib, Kind, Signature};
+use std::collections::BTreeMap;
 
 /// Checks one domain, returning its IR and its symbols (for its problems).
-pub fn check_domain(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> (ir::Domain, DomainSymbols) {
+///
+/// `imported` holds the builtins the domain's relative imports bring; `None` when no source
+/// provider resolved them, which makes every relative import an error.
+pub fn check_domain(
+    domain: &ast::Domain,
+    imported: Option<&BTreeMap<String, Signature>>,
+    reporter: &mut Reporter<'_>,
+) -> (ir::Domain, DomainSymbols) {
     let mut usage = Usage::default();
     let type_sections: Vec<&ast::TypedNames> = domain
         .sections
@@ -39,7 +47,9 @@ pub fn check_domain(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> (ir::D
     };
     declare_vocabulary(domain, &mut symbols, &mut ir_domain, reporter);
 
-    let imports = check_imports(domain, reporter);
+    let imports = check_imports(domain, imported.is_some(), reporter);
+    let no_builtins = BTreeMap::new();
+    let local_builtins = imported.unwrap_or(&no_builtins);
     let object_types: Vec<TypeId> = ir_domain.constants.iter().map(|c| c.type_).collect();
     let constants = symbols.constants.clone();
     for section in &domain.sections {
@@ -56,6 +66,7 @@ pub fn check_domain(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> (ir::D
             in_precondition: false,
             subset_variables: Vec::new(),
             imports: Some(&imports),
+            local_builtins,
         };
         match section {
             DomainSection::Action(action) => {
@@ -109,15 +120,28 @@ pub fn check_domain(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> (ir::D
 }
 
 /// The stdlib modules a domain imports, reporting unknown ones.
-fn check_imports(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> Vec<String> {
+fn check_imports(domain: &ast::Domain, resolved: bool, reporter: &mut Reporter<'_>) -> Vec<String> {
     let known = &stdlib().modules;
     let mut imports = Vec::new();
     for section in &domain.sections {
         let DomainSection::Import(paths, _) = section else { continue };
         for path in paths {
-            // Relative file imports are resolved by the CLI's source provider (not yet: see the
-            // book's roadmap); stdlib modules are embedded and checked here.
-            let ast::ModulePath::Module(name) = path else { continue };
+            // Relative files were read through the source provider before checking; stdlib
+            // modules are embedded and checked here.
+            let name = match path {
+                ast::ModulePath::Module(name) => name,
+                ast::ModulePath::File(file) if !resolved => {
+                    reporter.error(
+                        CompileErrorKind::UnresolvedImport {
+                            path: file.value.clone(),
+                            reason: "no source provider was given to read it".into(),
+                        },
+                        file.span,
+                    );
+                    continue;
+                }
+                ast::ModulePath::File(_) => continue,
+            };
             if known.iter().any(|m| name.is(m)) {
                 imports.push(name.text.to_ascii_lowercase());
             } else {

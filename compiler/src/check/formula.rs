@@ -118,6 +118,8 @@ pub struct Context<'a, 'e> {
     /// The stdlib modules in scope; `None` where every module is (definitions other than
     /// domains).
     pub imports: Option<&'a [String]>,
+    /// Builtins imported from files, by the name they are called by.
+    pub local_builtins: &'a BTreeMap<String, crate::stdlib::Signature>,
 }
 
 impl Context<'_, '_> {
@@ -654,7 +656,7 @@ impl Context<'_, '_> {
                 }
                 ExpressionType::Region
             }
-            _ if key.starts_with("std/") => self.builtin_call(call, &key, &typed),
+            _ if key.contains('/') => self.builtin_call(call, &key, &typed),
             _ => {
                 let candidates = self.symbols.functions.keys().map(String::as_str).collect();
                 self.unknown(NameKind::Function, &call.function, candidates);
@@ -674,8 +676,13 @@ impl Context<'_, '_> {
         typed: &[(ir::Expression, ExpressionType)],
     ) -> ExpressionType {
         let stdlib = stdlib();
+        if let Some(signature) = self.local_builtins.get(key) {
+            // A builtin imported from a file: in scope by its import.
+            let signature = signature.clone();
+            return self.check_builtin_arguments(call, &signature, typed);
+        }
         let Some(signature) = stdlib.builtins.get(key) else {
-            let candidates = stdlib.builtins.keys().map(String::as_str);
+            let candidates = stdlib.builtins.keys().chain(self.local_builtins.keys()).map(String::as_str);
             let suggestion = suggest(&call.function.text, candidates);
             self.reporter.error(
                 CompileErrorKind::Unknown {
@@ -699,6 +706,16 @@ impl Context<'_, '_> {
                 );
             }
         }
+        self.check_builtin_arguments(call, signature, typed)
+    }
+
+    /// Checks a builtin call's arity, argument kinds and options; returns its result type.
+    fn check_builtin_arguments(
+        &mut self,
+        call: &ast::Call,
+        signature: &crate::stdlib::Signature,
+        typed: &[(ir::Expression, ExpressionType)],
+    ) -> ExpressionType {
         if signature.parameters.len() != typed.len() {
             self.reporter.error(
                 CompileErrorKind::Arity {

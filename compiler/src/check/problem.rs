@@ -14,6 +14,13 @@ use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::ir::{self, ObjectId, PredicateKind, TypeId, TypeSet, VariableType};
 use crate::stdlib::Kind;
 
+/// No builtins from files: definitions other than domains see the stdlib only.
+fn no_local_builtins() -> &'static BTreeMap<String, crate::stdlib::Signature> {
+    static EMPTY: std::sync::OnceLock<BTreeMap<String, crate::stdlib::Signature>> =
+        std::sync::OnceLock::new();
+    EMPTY.get_or_init(BTreeMap::new)
+}
+
 /// Where checked definitions go.
 pub struct Outputs<'p> {
     /// Problems.
@@ -242,6 +249,7 @@ fn context<'a, 'e>(
         in_precondition: false,
         subset_variables: Vec::new(),
         imports: None,
+        local_builtins: no_local_builtins(),
     }
 }
 

@@ -177,7 +177,7 @@ impl Lowerer<'_> {
     }
 
     /// `import`
-    fn lower_import(&self, pair: &Pair<'_, Rule>) -> Vec<ModulePath> {
+    pub fn lower_import(&self, pair: &Pair<'_, Rule>) -> Vec<ModulePath> {
         children(pair)
             .filter_map(|path| children(&path).next())
             .map(|inner| match inner.as_rule() {
