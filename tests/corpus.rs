@@ -122,3 +122,18 @@ fn every_ipc_problem_grounds_with_a_reachable_goal() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+#[test]
+fn atamp_check_of_the_corpus_folders_is_clean() {
+    let Some(root) = corpus::require("atamp_check_of_the_corpus_folders_is_clean") else { return };
+    // Each domain folder is its own unit, though several hold domains of the same name.
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_atamp"))
+        .args(["check", "--format", "json"])
+        .arg(root.join("ipc"))
+        .arg(root.join("ipc-tier2"))
+        .output()
+        .unwrap();
+    let document: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(document["errors"], 0, "{document}");
+    assert_eq!(output.status.code(), Some(0));
+}

@@ -37,42 +37,50 @@ pub enum Emit {
 
 /// Runs `atamp check`, returning the exit code.
 pub fn run(arguments: &CheckArguments) -> i32 {
-    let files = inputs::expand(&arguments.paths);
     let mut reporter = Reporter::new(arguments.format);
     let mut sources = FileSources::default();
-    let mut roots = Vec::new();
-    for path in &files {
-        let name = path.display().to_string();
-        match std::fs::read(path) {
-            Ok(bytes) => roots.push(sources.add(name, path.clone(), bytes)),
-            Err(error) => reporter.unreadable(&name, &error),
-        }
-    }
-    let compiled = atamp_compiler::compile(&roots, &mut sources);
-    // Diagnostics are shown file by file, in the order the files were given (imports last).
-    for index in 0..sources.len() {
-        let file = FileId(index);
-        let source = SourceFile::new(sources.name(file), sources.bytes(file));
-        for diagnostic in compiled.diagnostics.iter().filter(|d| d.file() == file) {
-            reporter.report(diagnostic.as_miette(), &source);
-        }
-    }
-    if reporter.errors == 0 {
-        if arguments.emit == Some(Emit::Ir) {
-            let config = ron::ser::PrettyConfig::new().struct_names(true);
-            match ron::ser::to_string_pretty(&compiled.program, config) {
-                Ok(text) => println!("{text}"),
-                Err(error) => {
-                    eprintln!("error[atamp::io::emit]: cannot write the IR: {error}");
-                    return exit::INTERNAL;
-                }
+    let mut files = 0usize;
+    let mut programs = Vec::new();
+    for unit in inputs::units(&arguments.paths) {
+        let mut roots = Vec::new();
+        for path in &unit {
+            files += 1;
+            let name = path.display().to_string();
+            match std::fs::read(path) {
+                Ok(bytes) => roots.push(sources.add(name, path.clone(), bytes)),
+                Err(error) => reporter.unreadable(&name, &error),
             }
         }
-        if arguments.stats {
-            print_stats(&compiled.program);
+        let first = sources.len() - roots.len();
+        let compiled = atamp_compiler::compile(&roots, &mut sources);
+        // Diagnostics are shown file by file, in the order the files were given (imports last).
+        for index in first..sources.len() {
+            let file = FileId(index);
+            let source = SourceFile::new(sources.name(file), sources.bytes(file));
+            for diagnostic in compiled.diagnostics.iter().filter(|d| d.file() == file) {
+                reporter.report(diagnostic.as_miette(), &source);
+            }
+        }
+        programs.push(compiled.program);
+    }
+    if reporter.errors == 0 {
+        for program in &programs {
+            if arguments.emit == Some(Emit::Ir) {
+                let config = ron::ser::PrettyConfig::new().struct_names(true);
+                match ron::ser::to_string_pretty(program, config) {
+                    Ok(text) => println!("{text}"),
+                    Err(error) => {
+                        eprintln!("error[atamp::io::emit]: cannot write the IR: {error}");
+                        return exit::INTERNAL;
+                    }
+                }
+            }
+            if arguments.stats {
+                print_stats(program);
+            }
         }
     }
-    reporter.finish(files.len());
+    reporter.finish(files);
     if reporter.errors > 0 {
         exit::BAD_INPUT
     } else {

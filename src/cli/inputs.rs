@@ -1,5 +1,6 @@
-//! Turning the paths on the command line into the list of files to read: files as given,
-//! folders searched recursively for `.atamp` and `.pddl` files, in sorted order.
+//! Turning the paths on the command line into the files to read: files as given, folders
+//! searched recursively for `.atamp` and `.pddl` files, in sorted order; and, for `check`, into
+//! compilation units.
 
 use std::path::{Path, PathBuf};
 
@@ -23,6 +24,37 @@ pub fn expand(paths: &[PathBuf]) -> Vec<PathBuf> {
         }
     }
     files
+}
+
+/// The compilation units `paths` name: the files given by name form one unit, checked together;
+/// every folder under a folder given forms a unit of the source files directly in it. So
+/// `atamp check benchmarks/` checks each domain folder with its own problems, even where two
+/// folders hold domains of the same name.
+pub fn units(paths: &[PathBuf]) -> Vec<Vec<PathBuf>> {
+    let mut named = Vec::new();
+    let mut units = Vec::new();
+    for path in paths {
+        if path.is_dir() {
+            let mut found = Vec::new();
+            collect(path, &mut found);
+            found.sort();
+            let mut by_folder: Vec<(PathBuf, Vec<PathBuf>)> = Vec::new();
+            for file in found {
+                let folder = file.parent().map(Path::to_path_buf).unwrap_or_default();
+                match by_folder.last_mut() {
+                    Some((last, files)) if *last == folder => files.push(file),
+                    _ => by_folder.push((folder, vec![file])),
+                }
+            }
+            units.extend(by_folder.into_iter().map(|(_, files)| files));
+        } else {
+            named.push(path.clone());
+        }
+    }
+    if !named.is_empty() {
+        units.insert(0, named);
+    }
+    units
 }
 
 fn collect(dir: &Path, found: &mut Vec<PathBuf>) {
