@@ -5,4 +5,7 @@ pub mod exit;
 pub mod fmt;
 pub mod inputs;
 pub mod output;
+pub mod plan;
 pub mod sources;
+pub mod task;
+pub mod validate;

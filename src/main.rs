@@ -24,6 +24,13 @@ enum Command {
     ///
     /// With `--check`, only reports: exits 1 when a file would change.
     Fmt(cli::fmt::FmtArguments),
+    /// Find a plan for a problem (greedy best-first search on h_FF) and write it in IPC format.
+    ///
+    /// Exits 0 with a plan, 10 or 11 when the problem is proven unsolvable, 20 at the time
+    /// limit, 30 on bad input. Every plan is validated before it is written.
+    Plan(cli::plan::PlanArguments),
+    /// Check a plan file against a domain and problem: exits 0 for a valid plan, 31 otherwise.
+    Validate(cli::validate::ValidateArguments),
 }
 
 fn main() {
@@ -31,6 +38,8 @@ fn main() {
     let code = match arguments.command {
         Command::Check(check) => cli::check::run(&check),
         Command::Fmt(fmt) => cli::fmt::run(&fmt),
+        Command::Plan(plan) => cli::plan::run(&plan),
+        Command::Validate(validate) => cli::validate::run(&validate),
     };
     std::process::exit(code);
 }

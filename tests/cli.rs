@@ -273,3 +273,50 @@ fn relative_imports_are_read_from_disk_and_their_errors_named_by_file() {
     let text = stderr(&output);
     assert!(text.contains("modules/broken.atamp:2:21: error[atamp::stdlib::invalid_signature]"), "{text}");
 }
+
+#[test]
+fn plan_writes_a_validated_ipc_plan_and_validate_accepts_it() {
+    let dir = scratch("plan_writes_a_validated_ipc_plan_and_validate_accepts_it");
+    let domain = fixture("tests/fixtures/pddl/delivery/domain.pddl");
+    let problem = fixture("tests/fixtures/pddl/delivery/p01.pddl");
+    let plan_file = dir.join("plan");
+    let output = atamp(&["plan", &domain, &problem, "--plan-file", plan_file.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let plan = std::fs::read_to_string(&plan_file).unwrap();
+    assert!(plan.starts_with("(drive t1 "), "{plan}");
+    assert!(plan.trim_end().ends_with("(general cost)"), "{plan}");
+    let output = atamp(&["validate", &domain, &problem, plan_file.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    assert!(String::from_utf8_lossy(&output.stdout).starts_with("plan valid: "));
+}
+
+#[test]
+fn validate_rejects_a_bad_plan_with_its_line() {
+    let dir = scratch("validate_rejects_a_bad_plan_with_its_line");
+    let plan = write(&dir, "plan", "(drive t1 hq a)\n(unload p1 t1 a)\n");
+    let output = atamp(&[
+        "validate",
+        &fixture("tests/fixtures/pddl/delivery/domain.pddl"),
+        &fixture("tests/fixtures/pddl/delivery/p01.pddl"),
+        plan.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(31));
+    assert!(stderr(&output).contains(":2:1: error[atamp::plan::invalid]: step 2"), "{}", stderr(&output));
+}
+
+#[test]
+fn plan_exit_codes_for_unsolvable_problems() {
+    let dir = scratch("plan_exit_codes_for_unsolvable_problems");
+    let domain = write(
+        &dir,
+        "domain.pddl",
+        "(define (domain d) (:predicates (s) (p) (q) (never)) (:action a :precondition (s) :effect (and (p) (not (s)))) (:action b :precondition (and (s) (p)) :effect (q)))",
+    );
+    let exhausted = write(&dir, "p1.pddl", "(define (problem x) (:domain d) (:init (s)) (:goal (q)))");
+    let unreachable = write(&dir, "p2.pddl", "(define (problem y) (:domain d) (:init (s)) (:goal (never)))");
+    let domain = domain.to_str().unwrap();
+    assert_eq!(atamp(&["plan", domain, exhausted.to_str().unwrap()]).status.code(), Some(11));
+    assert_eq!(atamp(&["plan", domain, unreachable.to_str().unwrap()]).status.code(), Some(10));
+    let broken = write(&dir, "p3.pddl", "(define (problem z) (:domain d) (:goal (nope)))");
+    assert_eq!(atamp(&["plan", domain, broken.to_str().unwrap()]).status.code(), Some(30));
+}

@@ -137,3 +137,33 @@ fn atamp_check_of_the_corpus_folders_is_clean() {
     assert_eq!(document["errors"], 0, "{document}");
     assert_eq!(output.status.code(), Some(0));
 }
+
+#[test]
+fn gbfs_solves_every_tier1_problem_with_a_valid_plan() {
+    let Some(root) = corpus::require("gbfs_solves_every_tier1_problem_with_a_valid_plan") else { return };
+    let mut failures = Vec::new();
+    let mut dirs: Vec<_> = std::fs::read_dir(root.join("ipc")).unwrap().flatten().map(|e| e.path()).collect();
+    dirs.sort();
+    for dir in dirs.into_iter().filter(|d| d.is_dir()) {
+        let (checked, _) = check_folder(&dir);
+        for problem in &checked.program.problems {
+            let task =
+                atamp_compiler::ground::ground(&checked.program.domains[problem.domain as usize], problem);
+            match atamp_search::greedy_best_first(&task, std::time::Duration::from_secs(60)).0 {
+                atamp_search::Outcome::Solved(plan) => {
+                    let text: String = plan
+                        .operators
+                        .iter()
+                        .map(|o| format!("({})\n", task.operators[*o as usize].name))
+                        .collect();
+                    let steps = atamp_validate::parse_plan(&text).unwrap();
+                    if atamp_validate::validate(&task, &steps).map(|v| v.cost) != Ok(plan.cost) {
+                        failures.push(format!("{}/{}: plan does not validate", dir.display(), problem.name));
+                    }
+                }
+                other => failures.push(format!("{}/{}: {other:?}", dir.display(), problem.name)),
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

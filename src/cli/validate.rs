@@ -1,0 +1,81 @@
+//! `atamp validate DOMAIN PROBLEM PLAN`: replay an IPC plan file on the ground task.
+
+use std::path::PathBuf;
+
+use super::exit;
+use super::task::{load_task, LoadedTask};
+
+/// Arguments of `atamp validate`.
+#[derive(clap::Args)]
+pub struct ValidateArguments {
+    /// The domain file.
+    pub domain: PathBuf,
+    /// The problem file.
+    pub problem: PathBuf,
+    /// The plan file, in IPC format.
+    pub plan: PathBuf,
+}
+
+/// Runs `atamp validate`, returning the exit code.
+pub fn run(arguments: &ValidateArguments) -> i32 {
+    let LoadedTask { task, .. } = match load_task(&arguments.domain, &arguments.problem) {
+        Ok(loaded) => loaded,
+        Err(code) => return code,
+    };
+    let name = arguments.plan.display().to_string();
+    let text = match std::fs::read_to_string(&arguments.plan) {
+        Ok(text) => text,
+        Err(error) => {
+            eprintln!("{name}:1:1: error[atamp::io::unreadable]: cannot read `{name}`: {error}");
+            return exit::BAD_INPUT;
+        }
+    };
+    let steps = match atamp_validate::parse_plan(&text) {
+        Ok(steps) => steps,
+        Err(error) => {
+            eprintln!(
+                "{name}:{}:1: error[atamp::plan::syntax]: expected `(ACTION ARG…)`, found `{}`",
+                error.line, error.text
+            );
+            eprintln!("  help: a plan file has one `(action arg …)` a line, and `;` comments");
+            return exit::INVALID_PLAN;
+        }
+    };
+    match atamp_validate::validate(&task, &steps) {
+        Ok(valid) => {
+            println!("plan valid: {} steps, cost {}", valid.steps, valid.cost);
+            exit::SUCCESS
+        }
+        Err(invalid) => {
+            let (line, message) = match &invalid {
+                atamp_validate::Invalid::UnknownStep { step } => (
+                    step.line,
+                    format!(
+                        "`({})` is not an action of the problem (or its arguments are wrong)",
+                        step.operator_name()
+                    ),
+                ),
+                atamp_validate::Invalid::PreconditionFails { step, index } => (
+                    step.line,
+                    format!(
+                        "step {index}, `({})`, is not applicable: its precondition fails",
+                        step.operator_name()
+                    ),
+                ),
+                atamp_validate::Invalid::Continuous { step } => (
+                    step.line,
+                    format!(
+                        "`({})` needs continuous values: validate it with refinement",
+                        step.operator_name()
+                    ),
+                ),
+                atamp_validate::Invalid::GoalNotReached => (
+                    steps.last().map_or(1, |s| s.line),
+                    "the goal does not hold after the last step".to_string(),
+                ),
+            };
+            eprintln!("{name}:{line}:1: error[atamp::plan::invalid]: {message}");
+            exit::INVALID_PLAN
+        }
+    }
+}
