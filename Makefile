@@ -8,9 +8,11 @@ ATAMP := target/release/atamp
 
 .PHONY: demo test build book bench fuzz
 
-## Build atamp and check every shipped domain and sample file.
+## Build atamp, check every shipped domain and sample file, ground them, and plan a sample.
 demo: build
 	$(ATAMP) check domains stdlib tests/fixtures
+	$(ATAMP) check --stats tests/fixtures/pddl
+	$(ATAMP) plan tests/fixtures/pddl/delivery/domain.pddl tests/fixtures/pddl/delivery/p01.pddl
 
 build:
 	cargo build --release --locked
