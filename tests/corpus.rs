@@ -151,12 +151,7 @@ fn gbfs_solves_every_tier1_problem_with_a_valid_plan() {
                 atamp_compiler::ground::ground(&checked.program.domains[problem.domain as usize], problem);
             match atamp_search::greedy_best_first(&task, std::time::Duration::from_secs(60)).0 {
                 atamp_search::Outcome::Solved(plan) => {
-                    let text: String = plan
-                        .operators
-                        .iter()
-                        .map(|o| format!("({})\n", task.operators[*o as usize].name))
-                        .collect();
-                    let steps = atamp_validate::parse_plan(&text).unwrap();
+                    let steps = atamp_validate::parse_plan(&plan.ipc_text(&task)).unwrap();
                     if atamp_validate::validate(&task, &steps).map(|v| v.cost) != Ok(plan.cost) {
                         failures.push(format!("{}/{}: plan does not validate", dir.display(), problem.name));
                     }

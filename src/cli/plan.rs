@@ -59,11 +59,7 @@ pub fn run(arguments: &PlanArguments) -> i32 {
             return exit::TIME_LIMIT;
         }
     };
-    let mut text = String::new();
-    for operator in &plan.operators {
-        text.push_str(&format!("({})\n", task.operators[*operator as usize].name));
-    }
-    text.push_str(&format!("; cost = {} (general cost)\n", plan.cost));
+    let text = plan.ipc_text(&task);
     // Every plan is validated, by code independent of the search, before it is printed.
     let steps = match atamp_validate::parse_plan(&text) {
         Ok(steps) => steps,

@@ -22,6 +22,20 @@ pub struct Plan {
     pub cost: f64,
 }
 
+impl Plan {
+    /// The plan in IPC format: one `(operator args)` a line, then `; cost = N (general cost)`.
+    pub fn ipc_text(&self, task: &GroundTask) -> String {
+        let mut text = String::new();
+        for operator in &self.operators {
+            text.push('(');
+            text.push_str(&task.operators[*operator as usize].name);
+            text.push_str(")\n");
+        }
+        text.push_str(&format!("; cost = {} (general cost)\n", self.cost));
+        text
+    }
+}
+
 /// Counters of a search run.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Statistics {

@@ -29,9 +29,7 @@ fn solve(task: &GroundTask) -> atamp_search::Plan {
 }
 
 fn validate(task: &GroundTask, plan: &atamp_search::Plan) -> f64 {
-    let text: String =
-        plan.operators.iter().map(|o| format!("({})\n", task.operators[*o as usize].name)).collect();
-    let steps = atamp_validate::parse_plan(&text).unwrap();
+    let steps = atamp_validate::parse_plan(&plan.ipc_text(task)).unwrap();
     atamp_validate::validate(task, &steps).unwrap().cost
 }
 
