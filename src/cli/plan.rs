@@ -19,7 +19,7 @@ pub struct PlanArguments {
     /// Write the plan here instead of to stdout.
     #[arg(long)]
     pub plan_file: Option<PathBuf>,
-    /// Give up after this many seconds of search.
+    /// Give up after this many seconds (grounding included).
     #[arg(long, default_value_t = 1800.0)]
     pub time_limit: f64,
 }
@@ -36,7 +36,8 @@ pub fn run(arguments: &PlanArguments) -> i32 {
         eprintln!("unsolvable: the goal cannot be reached even ignoring deletes");
         return exit::UNSOLVABLE;
     }
-    let limit = Duration::from_secs_f64(arguments.time_limit.max(0.0));
+    // The limit covers the whole run: grounding has already used part of it.
+    let limit = Duration::from_secs_f64(arguments.time_limit.max(0.0)).saturating_sub(start.elapsed());
     let (outcome, statistics) = atamp_search::greedy_best_first(&task, limit);
     eprintln!(
         "facts {}, operators {}, grounding {:.3} s; expanded {}, generated {}, evaluated {}, search {:.3} s",

@@ -89,7 +89,8 @@ pub fn greedy_best_first(task: &GroundTask, time_limit: Duration) -> (Outcome, S
 
     let mut turn = 0u64;
     loop {
-        if statistics.expanded % 256 == 0 && start.elapsed() > time_limit {
+        // Checked every expansion: one expansion can evaluate thousands of successors.
+        if start.elapsed() > time_limit {
             return (Outcome::TimeLimit, statistics);
         }
         turn += 1;
