@@ -4,8 +4,10 @@
 
 pub mod gbfs;
 pub mod heuristic;
+pub mod lazy;
 pub mod state;
 pub mod successor;
 
 pub use gbfs::{greedy_best_first, Outcome, Plan, Statistics};
+pub use lazy::lazy_greedy_best_first;
 pub use state::{SearchTask, State};

@@ -95,3 +95,31 @@ fn conditional_effects_apply_only_when_their_condition_holds() {
     let names: Vec<&str> = plan.operators.iter().map(|o| task.operators[*o as usize].name.as_str()).collect();
     assert_eq!(names, ["switch", "press", "finish"]);
 }
+
+#[test]
+fn lazy_search_solves_the_fixtures_deterministically() {
+    for name in ["delivery", "elevator-adl", "towers"] {
+        let task = task(
+            &fixture(&format!("tests/fixtures/pddl/{name}/domain.pddl")),
+            &fixture(&format!("tests/fixtures/pddl/{name}/p01.pddl")),
+        );
+        let run = || atamp_search::lazy_greedy_best_first(&task, Duration::from_secs(30));
+        let (outcome, statistics) = run();
+        let Outcome::Solved(plan) = &outcome else { panic!("{name}: {outcome:?}") };
+        assert_eq!(validate(&task, plan), plan.cost, "{name}");
+        // Lazy search evaluates each expanded state once, not each generated one.
+        assert!(statistics.evaluated <= statistics.generated + 1, "{name}: {statistics:?}");
+        assert_eq!(run(), (outcome, statistics), "{name}: not deterministic");
+    }
+}
+
+#[test]
+fn lazy_search_proves_unsolvability_too() {
+    let task = task(
+        "(define (domain d) (:predicates (s) (p) (q))
+           (:action a :precondition (s) :effect (and (p) (not (s))))
+           (:action b :precondition (and (s) (p)) :effect (q)))",
+        "(define (problem x) (:domain d) (:init (s)) (:goal (q)))",
+    );
+    assert_eq!(atamp_search::lazy_greedy_best_first(&task, Duration::from_secs(30)).0, Outcome::Unsolvable);
+}
