@@ -162,3 +162,47 @@ fn gbfs_solves_every_tier1_problem_with_a_valid_plan() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+#[test]
+fn astar_hmax_matches_known_optimal_costs() {
+    let Some(root) = corpus::require("astar_hmax_matches_known_optimal_costs") else { return };
+    let table = std::fs::read_to_string(root.join("ipc/optimal-costs.tsv")).unwrap();
+    let mut lines = table.lines();
+    let header: Vec<&str> = lines.next().unwrap().split('\t').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (domain_column, problem_column, cost_column) =
+        (column("domain"), column("problem"), column("opt_cost"));
+    let (mut checked, mut mismatches) = (0, Vec::new());
+    for line in lines {
+        let cells: Vec<&str> = line.split('\t').collect();
+        let Ok(optimal) = cells[cost_column].parse::<f64>() else { continue };
+        let dir = root.join("ipc").join(cells[domain_column]);
+        let domain = atamp_lang::parse(&std::fs::read_to_string(dir.join("domain.pddl")).unwrap());
+        let problem = atamp_lang::parse(
+            &std::fs::read_to_string(dir.join(format!("{}.pddl", cells[problem_column]))).unwrap(),
+        );
+        let compiled = atamp_compiler::check_files(&[
+            (atamp_compiler::FileId(0), &domain.file),
+            (atamp_compiler::FileId(1), &problem.file),
+        ]);
+        let program = &compiled.program;
+        let task = atamp_compiler::ground::ground(&program.domains[0], &program.problems[0]);
+        let heuristic = atamp_search::heuristic::HMax::new(&task);
+        // Small budgets: h_max is weak, and this checks optimality where A* finishes.
+        let (outcome, _) = atamp_search::astar(&task, &heuristic, std::time::Duration::from_secs(1));
+        if let atamp_search::Outcome::Solved(plan) = outcome {
+            checked += 1;
+            if plan.cost != optimal {
+                mismatches.push(format!(
+                    "{}/{}: {} != {optimal}",
+                    cells[domain_column], cells[problem_column], plan.cost
+                ));
+            }
+        }
+    }
+    assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
+    use std::io::Write as _;
+    let _ =
+        writeln!(std::io::stderr().lock(), "astar(hmax()) matched the optimal cost on {checked} problems");
+    assert!(checked >= 20, "only {checked} problems solved optimally within the budget");
+}

@@ -122,3 +122,9 @@ impl FfHeuristic {
 fn state_holds(state: &State, fact: u32, facts: usize) -> bool {
     (fact as usize) < facts && state.holds(FactId(fact))
 }
+
+impl super::admissible::Heuristic for FfHeuristic {
+    fn value(&self, state: &State) -> Option<f64> {
+        self.evaluate(state).0
+    }
+}
