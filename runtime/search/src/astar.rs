@@ -8,20 +8,11 @@ use std::time::{Duration, Instant};
 
 use atamp_compiler::ground::GroundTask;
 
-use crate::gbfs::{Outcome, Plan, Statistics};
+use crate::gbfs::{Outcome, Statistics};
 use crate::heuristic::admissible::Heuristic;
+use crate::node::{extract_plan, priority, Node};
 use crate::state::{SearchTask, State};
 use crate::successor::SuccessorGenerator;
-
-struct Node {
-    state: State,
-    parent: Option<(usize, u32)>,
-    g: f64,
-}
-
-fn key(x: f64) -> u64 {
-    (x * 1e6).round() as u64
-}
 
 /// Runs A* with `heuristic`, stopping after `time_limit`.
 pub fn astar(task: &GroundTask, heuristic: &dyn Heuristic, time_limit: Duration) -> (Outcome, Statistics) {
@@ -32,6 +23,7 @@ pub fn astar(task: &GroundTask, heuristic: &dyn Heuristic, time_limit: Duration)
     let mut nodes: Vec<Node> = Vec::new();
     let mut best: HashMap<State, usize> = HashMap::new();
     let mut heuristic_of: Vec<f64> = Vec::new();
+    let mut g_of: Vec<f64> = Vec::new();
     let mut open: BinaryHeap<Reverse<(u64, u64, u64, usize)>> = BinaryHeap::new();
     let mut counter = 0u64;
 
@@ -39,32 +31,33 @@ pub fn astar(task: &GroundTask, heuristic: &dyn Heuristic, time_limit: Duration)
     statistics.evaluated += 1;
     let Some(h) = heuristic.value(&initial) else { return (Outcome::Unsolvable, statistics) };
     best.insert(initial.clone(), 0);
-    nodes.push(Node { state: initial, parent: None, g: 0.0 });
+    nodes.push(Node { state: initial, parent: None });
+    g_of.push(0.0);
     heuristic_of.push(h);
-    open.push(Reverse((key(h), key(h), counter, 0)));
+    open.push(Reverse((priority(h), priority(h), counter, 0)));
     while let Some(Reverse((f, _, _, index))) = open.pop() {
         if start.elapsed() > time_limit {
             return (Outcome::TimeLimit, statistics);
         }
         // Skip entries made stale by a cheaper path to the same node.
-        if f != key(nodes[index].g + heuristic_of[index]) {
+        if f != priority(g_of[index] + heuristic_of[index]) {
             continue;
         }
         let state = nodes[index].state.clone();
         if search.is_goal(&state) {
-            return (Outcome::Solved(extract(task, &nodes, index)), statistics);
+            return (Outcome::Solved(extract_plan(task, &nodes, index)), statistics);
         }
         statistics.expanded += 1;
         for operator in successors.applicable(&search, &state) {
             statistics.generated += 1;
             let op = &task.operators[operator as usize];
             let child = search.apply(op, &state);
-            let g = nodes[index].g + op.cost;
+            let g = g_of[index] + op.cost;
             let child_index = match best.get(&child) {
-                Some(&existing) if nodes[existing].g <= g => continue,
+                Some(&existing) if g_of[existing] <= g => continue,
                 Some(&existing) => {
                     // Reopen: a cheaper path to a state seen before.
-                    nodes[existing].g = g;
+                    g_of[existing] = g;
                     nodes[existing].parent = Some((index, operator));
                     existing
                 }
@@ -73,27 +66,16 @@ pub fn astar(task: &GroundTask, heuristic: &dyn Heuristic, time_limit: Duration)
                     let Some(h) = heuristic.value(&child) else { continue };
                     let id = nodes.len();
                     best.insert(child.clone(), id);
-                    nodes.push(Node { state: child, parent: Some((index, operator)), g });
+                    nodes.push(Node { state: child, parent: Some((index, operator)) });
+                    g_of.push(g);
                     heuristic_of.push(h);
                     id
                 }
             };
             counter += 1;
             let h = heuristic_of[child_index];
-            open.push(Reverse((key(g + h), key(h), counter, child_index)));
+            open.push(Reverse((priority(g + h), priority(h), counter, child_index)));
         }
     }
     (Outcome::Unsolvable, statistics)
-}
-
-fn extract(task: &GroundTask, nodes: &[Node], goal: usize) -> Plan {
-    let mut operators = Vec::new();
-    let mut current = goal;
-    while let Some((parent, operator)) = nodes[current].parent {
-        operators.push(operator);
-        current = parent;
-    }
-    operators.reverse();
-    let cost = operators.iter().map(|o| task.operators[*o as usize].cost).sum();
-    Plan { operators, cost }
 }

@@ -10,6 +10,7 @@ use std::time::{Duration, Instant};
 use atamp_compiler::ground::GroundTask;
 
 use crate::heuristic::FfHeuristic;
+use crate::node::{extract_plan, priority, Node};
 use crate::state::{SearchTask, State};
 use crate::successor::SuccessorGenerator;
 
@@ -58,12 +59,6 @@ pub enum Outcome {
     TimeLimit,
 }
 
-struct Node {
-    state: State,
-    parent: Option<(usize, u32)>,
-    g: f64,
-}
-
 /// Runs eager GBFS with h_FF from the initial state, stopping after `time_limit`.
 pub fn greedy_best_first(task: &GroundTask, time_limit: Duration) -> (Outcome, Statistics) {
     let start = Instant::now();
@@ -83,9 +78,9 @@ pub fn greedy_best_first(task: &GroundTask, time_limit: Duration) -> (Outcome, S
     let (h, helpful) = heuristic.evaluate(&initial);
     let Some(h) = h else { return (Outcome::Unsolvable, statistics) };
     seen.insert(initial.clone(), 0);
-    nodes.push(Node { state: initial, parent: None, g: 0.0 });
+    nodes.push(Node { state: initial, parent: None });
     plans.push(helpful);
-    open.push(Reverse((key(h), 0)));
+    open.push(Reverse((priority(h), 0)));
 
     let mut turn = 0u64;
     loop {
@@ -102,7 +97,7 @@ pub fn greedy_best_first(task: &GroundTask, time_limit: Duration) -> (Outcome, S
         let Some(Reverse((_, index))) = next else { return (Outcome::Unsolvable, statistics) };
         let state = nodes[index].state.clone();
         if search.is_goal(&state) {
-            return (Outcome::Solved(extract(task, &nodes, index)), statistics);
+            return (Outcome::Solved(extract_plan(task, &nodes, index)), statistics);
         }
         statistics.expanded += 1;
         let helpful = std::mem::take(&mut plans[index]);
@@ -117,32 +112,13 @@ pub fn greedy_best_first(task: &GroundTask, time_limit: Duration) -> (Outcome, S
             let (h, child_helpful) = heuristic.evaluate(&child);
             let id = nodes.len();
             seen.insert(child.clone(), id);
-            let g = nodes[index].g + op.cost;
-            nodes.push(Node { state: child, parent: Some((index, operator)), g });
+            nodes.push(Node { state: child, parent: Some((index, operator)) });
             plans.push(child_helpful);
             let Some(h) = h else { continue };
-            open.push(Reverse((key(h), id)));
+            open.push(Reverse((priority(h), id)));
             if helpful.contains(&operator) {
-                preferred.push(Reverse((key(h), id)));
+                preferred.push(Reverse((priority(h), id)));
             }
         }
     }
-}
-
-/// A heuristic value as an integer key (costs are whole numbers in PDDL; fractions are kept to
-/// a millionth).
-fn key(h: f64) -> u64 {
-    (h * 1e6).round() as u64
-}
-
-fn extract(task: &GroundTask, nodes: &[Node], goal: usize) -> Plan {
-    let mut operators = Vec::new();
-    let mut current = goal;
-    while let Some((parent, operator)) = nodes[current].parent {
-        operators.push(operator);
-        current = parent;
-    }
-    operators.reverse();
-    let cost = operators.iter().map(|o| task.operators[*o as usize].cost).sum();
-    Plan { operators, cost }
 }

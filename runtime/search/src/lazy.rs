@@ -10,15 +10,11 @@ use std::time::{Duration, Instant};
 
 use atamp_compiler::ground::GroundTask;
 
-use crate::gbfs::{Outcome, Plan, Statistics};
+use crate::gbfs::{Outcome, Statistics};
 use crate::heuristic::FfHeuristic;
+use crate::node::{extract_plan, priority, Node};
 use crate::state::{SearchTask, State};
 use crate::successor::SuccessorGenerator;
-
-struct Node {
-    state: State,
-    parent: Option<(usize, u32)>,
-}
 
 /// A queue entry: parent's heuristic value, insertion counter, parent node, operator.
 type Entry = Reverse<(u64, u64, usize, u32)>;
@@ -67,13 +63,13 @@ pub fn lazy_greedy_best_first(task: &GroundTask, time_limit: Duration) -> (Outco
         let index = nodes.len();
         nodes.push(Node { state: state.clone(), parent });
         if search.is_goal(&state) {
-            return (Outcome::Solved(extract(task, &nodes, index)), statistics);
+            return (Outcome::Solved(extract_plan(task, &nodes, index)), statistics);
         }
         statistics.evaluated += 1;
         let (h, helpful) = heuristic.evaluate(&state);
         let Some(h) = h else { continue };
         statistics.expanded += 1;
-        let key = (h * 1e6).round() as u64;
+        let key = priority(h);
         let applicable = successors.applicable(&search, &state);
         // Preferred successors first, so that among equal values they are tried first.
         let (first, rest): (Vec<u32>, Vec<u32>) = applicable.into_iter().partition(|o| helpful.contains(o));
@@ -86,16 +82,4 @@ pub fn lazy_greedy_best_first(task: &GroundTask, time_limit: Duration) -> (Outco
             preferred.push(Reverse((key, counter, index, operator)));
         }
     }
-}
-
-fn extract(task: &GroundTask, nodes: &[Node], goal: usize) -> Plan {
-    let mut operators = Vec::new();
-    let mut current = goal;
-    while let Some((parent, operator)) = nodes[current].parent {
-        operators.push(operator);
-        current = parent;
-    }
-    operators.reverse();
-    let cost = operators.iter().map(|o| task.operators[*o as usize].cost).sum();
-    Plan { operators, cost }
 }

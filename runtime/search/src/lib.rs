@@ -6,6 +6,7 @@ pub mod astar;
 pub mod gbfs;
 pub mod heuristic;
 pub mod lazy;
+mod node;
 pub mod state;
 pub mod successor;
 

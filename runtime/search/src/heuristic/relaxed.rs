@@ -3,7 +3,12 @@
 //! condition in disjunctive normal form (negative literals dropped). The goal becomes one more
 //! fact, reached by one action per goal clause.
 
-use atamp_compiler::ground::{GroundCondition, GroundTask};
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use atamp_compiler::ground::{FactId, GroundCondition, GroundTask};
+
+use crate::state::State;
 
 /// Conditions whose normal form would exceed this many clauses keep only the facts every model
 /// needs: still a relaxation, just a weaker one.
@@ -116,5 +121,94 @@ impl RelaxedTask {
             }
         }
         RelaxedTask { actions, precondition_of, goal }
+    }
+}
+
+/// How an action's precondition costs combine: their sum (h_add, under h_FF) or their maximum
+/// (h_max).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Aggregation {
+    /// The sum of the precondition costs.
+    Sum,
+    /// The largest precondition cost.
+    Max,
+}
+
+/// The costs of reaching every fact from a state in the relaxation, and the action that
+/// reached each one most cheaply.
+pub struct Exploration {
+    /// The cost of each fact (and, last, of the goal); infinite when unreachable.
+    pub cost: Vec<f64>,
+    /// The best supporter of each fact, if it was reached by an action.
+    pub supporter: Vec<Option<u32>>,
+}
+
+/// A queue entry: a fact and its cost, ordered cheapest first, then by fact for determinism.
+#[derive(PartialEq)]
+struct Entry(f64, u32);
+
+impl Eq for Entry {}
+
+impl Ord for Entry {
+    fn cmp(&self, other: &Entry) -> Ordering {
+        other.0.total_cmp(&self.0).then_with(|| other.1.cmp(&self.1))
+    }
+}
+
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Entry) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl RelaxedTask {
+    /// Explores the relaxation from `state` with generalised Dijkstra, until the goal fact is
+    /// settled or nothing more is reachable.
+    pub fn explore(&self, state: &State, aggregation: Aggregation) -> Exploration {
+        let facts = self.goal as usize;
+        let mut cost = vec![f64::INFINITY; facts + 1];
+        let mut supporter: Vec<Option<u32>> = vec![None; facts + 1];
+        let mut remaining: Vec<usize> = self.actions.iter().map(|a| a.precondition.len()).collect();
+        let mut accumulated = vec![0.0f64; self.actions.len()];
+        let mut queue = BinaryHeap::new();
+        for (fact, value) in cost.iter_mut().enumerate().take(facts) {
+            if state.holds(FactId(fact as u32)) {
+                *value = 0.0;
+                queue.push(Entry(0.0, fact as u32));
+            }
+        }
+        for (index, action) in self.actions.iter().enumerate() {
+            if action.precondition.is_empty() && action.cost < cost[action.add as usize] {
+                cost[action.add as usize] = action.cost;
+                supporter[action.add as usize] = Some(index as u32);
+                queue.push(Entry(action.cost, action.add));
+            }
+        }
+        while let Some(Entry(c, fact)) = queue.pop() {
+            if c > cost[fact as usize] {
+                continue;
+            }
+            if fact == self.goal {
+                break;
+            }
+            for &a in &self.precondition_of[fact as usize] {
+                let a = a as usize;
+                remaining[a] -= 1;
+                accumulated[a] = match aggregation {
+                    Aggregation::Sum => accumulated[a] + c,
+                    Aggregation::Max => accumulated[a].max(c),
+                };
+                if remaining[a] == 0 {
+                    let action = &self.actions[a];
+                    let reached = accumulated[a] + action.cost;
+                    if reached < cost[action.add as usize] {
+                        cost[action.add as usize] = reached;
+                        supporter[action.add as usize] = Some(a as u32);
+                        queue.push(Entry(reached, action.add));
+                    }
+                }
+            }
+        }
+        Exploration { cost, supporter }
     }
 }
