@@ -38,6 +38,10 @@ pub(crate) struct Grounder<'a> {
     pub reachable: HashSet<Fact>,
     /// Reachable facts by predicate, for joins (a snapshot per round keeps rounds deterministic).
     pub reachable_by_predicate: Vec<Vec<Vec<ObjectId>>>,
+    /// A clock that ticks with every newly reached fact.
+    pub clock: u64,
+    /// For each predicate, the tick of its latest reached fact.
+    pub changed: Vec<u64>,
     /// Values of static functions.
     pub static_values: HashMap<(u32, Vec<ObjectId>), f64>,
     /// Registered facts (only in the final pass).
@@ -95,20 +99,24 @@ impl<'a> Grounder<'a> {
             init_by_predicate,
             reachable,
             reachable_by_predicate,
+            clock: 1,
+            changed: vec![1; domain.predicates.len()],
             static_values,
             fact_ids: HashMap::new(),
             facts: Vec::new(),
         }
     }
 
-    /// Adds a fact to the reachable set; returns whether it is new.
-    fn reach(&mut self, fact: Fact) -> bool {
+    /// Adds a fact to the reachable set, ticking the clock of its predicate if it is new.
+    fn reach(&mut self, fact: Fact) {
         if self.reachable.contains(&fact) {
-            return false;
+            return;
         }
-        self.reachable_by_predicate[fact.predicate.0 as usize].push(fact.arguments.clone());
+        let predicate = fact.predicate.0 as usize;
+        self.reachable_by_predicate[predicate].push(fact.arguments.clone());
         self.reachable.insert(fact);
-        true
+        self.clock += 1;
+        self.changed[predicate] = self.clock;
     }
 
     /// Grows the reachable facts until nothing new is reached.
@@ -121,9 +129,7 @@ impl<'a> Grounder<'a> {
         let reads: Vec<Vec<usize>> = domain.actions.iter().map(read_predicates).collect();
         let axiom_reads: Vec<Vec<usize>> =
             domain.axioms.iter().map(|a| predicates_in(&a.body, Vec::new())).collect();
-        // A clock ticks with every new fact; `changed[p]` is the tick of `p`'s latest fact.
-        let mut clock = 1u64;
-        let mut changed = vec![1u64; domain.predicates.len()];
+        // A schema is stale when a predicate it reads ticked after it was last evaluated.
         let mut action_seen = vec![0u64; domain.actions.len()];
         let mut axiom_seen = vec![0u64; domain.axioms.len()];
         let stale = |reads: &[usize], seen: u64, changed: &[u64]| {
@@ -132,11 +138,11 @@ impl<'a> Grounder<'a> {
         loop {
             let mut evaluated = false;
             for (index, action) in domain.actions.iter().enumerate() {
-                if !stale(&reads[index], action_seen[index], &changed) {
+                if !stale(&reads[index], action_seen[index], &self.changed) {
                     continue;
                 }
                 evaluated = true;
-                action_seen[index] = clock;
+                action_seen[index] = self.clock;
                 for binding in self.bindings(&action.variables, action.parameters, &action.precondition) {
                     let precondition =
                         self.ground(&action.variables, &action.precondition, &binding, true, false);
@@ -149,31 +155,23 @@ impl<'a> Grounder<'a> {
                             let c = self.ground(&action.variables, &effect.condition, &inner, true, false);
                             if condition::relaxed_true(&c) {
                                 let fact = self.fact_of(atom, &inner);
-                                let predicate = fact.predicate.0 as usize;
-                                if self.reach(fact) {
-                                    clock += 1;
-                                    changed[predicate] = clock;
-                                }
+                                self.reach(fact);
                             }
                         }
                     }
                 }
             }
             for (index, axiom) in domain.axioms.iter().enumerate() {
-                if !stale(&axiom_reads[index], axiom_seen[index], &changed) {
+                if !stale(&axiom_reads[index], axiom_seen[index], &self.changed) {
                     continue;
                 }
                 evaluated = true;
-                axiom_seen[index] = clock;
+                axiom_seen[index] = self.clock;
                 for binding in self.bindings(&axiom.variables, axiom.parameters, &axiom.body) {
                     let body = self.ground(&axiom.variables, &axiom.body, &binding, true, false);
                     if condition::relaxed_true(&body) {
                         let fact = self.fact_of(&head_atom(axiom), &binding);
-                        let predicate = fact.predicate.0 as usize;
-                        if self.reach(fact) {
-                            clock += 1;
-                            changed[predicate] = clock;
-                        }
+                        self.reach(fact);
                     }
                 }
             }
