@@ -521,11 +521,7 @@ impl miette::Diagnostic for CompileError {
     }
 
     fn severity(&self) -> Option<miette::Severity> {
-        Some(match CompileError::severity(self) {
-            Severity::Advice => miette::Severity::Advice,
-            Severity::Warning => miette::Severity::Warning,
-            Severity::Error => miette::Severity::Error,
-        })
+        Some(CompileError::severity(self).into())
     }
 
     fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {

@@ -19,6 +19,16 @@ pub enum Severity {
     Error,
 }
 
+impl From<Severity> for miette::Severity {
+    fn from(severity: Severity) -> miette::Severity {
+        match severity {
+            Severity::Advice => miette::Severity::Advice,
+            Severity::Warning => miette::Severity::Warning,
+            Severity::Error => miette::Severity::Error,
+        }
+    }
+}
+
 /// The kinds of definition a file may hold, for messages.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum DefinitionKind {
@@ -424,11 +434,7 @@ impl miette::Diagnostic for ParseError {
     }
 
     fn severity(&self) -> Option<miette::Severity> {
-        Some(match ParseError::severity(self) {
-            Severity::Advice => miette::Severity::Advice,
-            Severity::Warning => miette::Severity::Warning,
-            Severity::Error => miette::Severity::Error,
-        })
+        Some(ParseError::severity(self).into())
     }
 
     fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
