@@ -2,10 +2,6 @@
 
 use std::path::PathBuf;
 
-use atamp_compiler::FileId;
-use atamp_compiler::SourceProvider;
-use atamp_lang::report::SourceFile;
-
 use super::exit;
 use super::inputs;
 use super::output::{Format, Reporter};
@@ -42,25 +38,8 @@ pub fn run(arguments: &CheckArguments) -> i32 {
     let mut files = 0usize;
     let mut programs = Vec::new();
     for unit in inputs::units(&arguments.paths) {
-        let mut roots = Vec::new();
-        for path in &unit {
-            files += 1;
-            let name = path.display().to_string();
-            match std::fs::read(path) {
-                Ok(bytes) => roots.push(sources.add(name, path.clone(), bytes)),
-                Err(error) => reporter.unreadable(&name, &error),
-            }
-        }
-        let first = sources.len() - roots.len();
-        let compiled = atamp_compiler::compile(&roots, &mut sources);
-        // Diagnostics are shown file by file, in the order the files were given (imports last).
-        for index in first..sources.len() {
-            let file = FileId(index);
-            let source = SourceFile::new(sources.name(file), sources.bytes(file));
-            for diagnostic in compiled.diagnostics.iter().filter(|d| d.file() == file) {
-                reporter.report(diagnostic.as_miette(), &source);
-            }
-        }
+        files += unit.len();
+        let (_, compiled) = sources.compile_unit(&unit, &mut reporter);
         programs.push(compiled.program);
     }
     if reporter.errors == 0 {

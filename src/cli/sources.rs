@@ -3,17 +3,24 @@
 
 use std::path::PathBuf;
 
-use atamp_compiler::{FileId, SourceProvider};
+use atamp_compiler::{Compiled, FileId, SourceProvider};
+use atamp_lang::report::SourceFile;
+
+use super::output::Reporter;
 
 /// Files read from disk, by id: what `atamp check` was given, then what they import.
 #[derive(Default)]
 pub struct FileSources {
     files: Vec<(String, PathBuf, Vec<u8>)>,
+    /// Each file's canonical path (once, when it is added), so an import can find a file
+    /// already read without touching the disk for every known file.
+    canonical: Vec<Option<PathBuf>>,
 }
 
 impl FileSources {
     /// Adds a file the user named, already read.
     pub fn add(&mut self, name: String, path: PathBuf, bytes: Vec<u8>) -> FileId {
+        self.canonical.push(std::fs::canonicalize(&path).ok());
         self.files.push((name, path, bytes));
         FileId(self.files.len() - 1)
     }
@@ -27,6 +34,30 @@ impl FileSources {
     pub fn len(&self) -> usize {
         self.files.len()
     }
+
+    /// Reads `paths` and compiles them as one unit; a file that cannot be read is reported and
+    /// left out. Returns how many files were read, and what compiling them gave.
+    pub fn compile_unit(&mut self, paths: &[PathBuf], reporter: &mut Reporter) -> (usize, Compiled) {
+        let mut roots = Vec::new();
+        for path in paths {
+            let name = path.display().to_string();
+            match std::fs::read(path) {
+                Ok(bytes) => roots.push(self.add(name, path.clone(), bytes)),
+                Err(error) => reporter.unreadable(&name, &error),
+            }
+        }
+        let first = self.len() - roots.len();
+        let compiled = atamp_compiler::compile(&roots, self);
+        // Diagnostics are shown file by file, in the order the files were given (imports last).
+        for index in first..self.len() {
+            let file = FileId(index);
+            let source = SourceFile::new(self.name(file), self.bytes(file));
+            for diagnostic in compiled.diagnostics.iter().filter(|d| d.file() == file) {
+                reporter.report(diagnostic.as_miette(), &source);
+            }
+        }
+        (roots.len(), compiled)
+    }
 }
 
 impl SourceProvider for FileSources {
@@ -38,8 +69,7 @@ impl SourceProvider for FileSources {
         let base = self.files.get(from.0).map(|(_, p, _)| p.clone()).unwrap_or_default();
         let wanted = base.parent().map_or_else(|| PathBuf::from(path), |folder| folder.join(path));
         let canonical = std::fs::canonicalize(&wanted).map_err(|e| format!("{}: {e}", wanted.display()))?;
-        let known =
-            self.files.iter().position(|(_, p, _)| std::fs::canonicalize(p).is_ok_and(|c| c == canonical));
+        let known = self.canonical.iter().position(|c| c.as_ref() == Some(&canonical));
         if let Some(index) = known {
             return Ok(FileId(index));
         }

@@ -4,8 +4,6 @@
 use std::path::Path;
 
 use atamp_compiler::ground::GroundTask;
-use atamp_compiler::SourceProvider;
-use atamp_lang::report::SourceFile;
 
 use super::exit;
 use super::output::{Format, Reporter};
@@ -22,24 +20,9 @@ pub struct LoadedTask {
 pub fn load_task(domain: &Path, problem: &Path) -> Result<LoadedTask, i32> {
     let mut reporter = Reporter::new(Format::Human);
     let mut sources = FileSources::default();
-    let mut roots = Vec::new();
-    for path in [domain, problem] {
-        let name = path.display().to_string();
-        match std::fs::read(path) {
-            Ok(bytes) => roots.push(sources.add(name, path.to_path_buf(), bytes)),
-            Err(error) => reporter.unreadable(&name, &error),
-        }
-    }
-    if roots.len() < 2 {
-        return Err(exit::BAD_INPUT);
-    }
-    let compiled = atamp_compiler::compile(&roots, &mut sources);
-    for diagnostic in &compiled.diagnostics {
-        let file = diagnostic.file();
-        let source = SourceFile::new(sources.name(file), sources.bytes(file));
-        reporter.report(diagnostic.as_miette(), &source);
-    }
-    if reporter.errors > 0 {
+    let paths = [domain.to_path_buf(), problem.to_path_buf()];
+    let (read, compiled) = sources.compile_unit(&paths, &mut reporter);
+    if read < 2 || reporter.errors > 0 {
         return Err(exit::BAD_INPUT);
     }
     let program = &compiled.program;
