@@ -43,10 +43,7 @@ fn main() {
     let (mut ours_total, mut fd_total) = (0.0f64, 0.0f64);
     for tier in ["ipc", "ipc-tier2"] {
         let fd = fd_rows(&root.join(tier).join("fd-lama-first.tsv"));
-        let mut dirs: Vec<_> =
-            std::fs::read_dir(root.join(tier)).into_iter().flatten().flatten().map(|e| e.path()).collect();
-        dirs.sort();
-        for dir in dirs.into_iter().filter(|d| d.is_dir()) {
+        for dir in corpus::domain_folders(&root.join(tier)) {
             let folder = dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
             let domain_text = std::fs::read_to_string(dir.join("domain.pddl")).unwrap_or_default();
             for problem_path in corpus::pddl_files(&dir).into_iter().filter(|p| !p.ends_with("domain.pddl")) {

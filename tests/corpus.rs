@@ -63,10 +63,7 @@ fn every_ipc_domain_and_problem_type_checks() {
     let mut problems = 0;
     let mut problem_files = 0;
     for tier in ["ipc", "ipc-tier2"] {
-        let mut dirs: Vec<_> =
-            std::fs::read_dir(root.join(tier)).unwrap().flatten().map(|e| e.path()).collect();
-        dirs.sort();
-        for dir in dirs.into_iter().filter(|d| d.is_dir()) {
+        for dir in corpus::domain_folders(&root.join(tier)) {
             let (checked, names) = check_folder(&dir);
             problem_files += names.iter().filter(|n| !n.ends_with("domain.pddl")).count();
             problems += checked.program.problems.len();
@@ -102,10 +99,7 @@ fn every_ipc_problem_grounds_with_a_reachable_goal() {
     let Some(root) = corpus::require("every_ipc_problem_grounds_with_a_reachable_goal") else { return };
     let mut failures = Vec::new();
     for tier in ["ipc", "ipc-tier2"] {
-        let mut dirs: Vec<_> =
-            std::fs::read_dir(root.join(tier)).unwrap().flatten().map(|e| e.path()).collect();
-        dirs.sort();
-        for dir in dirs.into_iter().filter(|d| d.is_dir()) {
+        for dir in corpus::domain_folders(&root.join(tier)) {
             let (checked, _) = check_folder(&dir);
             for problem in &checked.program.problems {
                 let domain = &checked.program.domains[problem.domain as usize];
@@ -142,9 +136,7 @@ fn atamp_check_of_the_corpus_folders_is_clean() {
 fn gbfs_solves_every_tier1_problem_with_a_valid_plan() {
     let Some(root) = corpus::require("gbfs_solves_every_tier1_problem_with_a_valid_plan") else { return };
     let mut failures = Vec::new();
-    let mut dirs: Vec<_> = std::fs::read_dir(root.join("ipc")).unwrap().flatten().map(|e| e.path()).collect();
-    dirs.sort();
-    for dir in dirs.into_iter().filter(|d| d.is_dir()) {
+    for dir in corpus::domain_folders(&root.join("ipc")) {
         let (checked, _) = check_folder(&dir);
         for problem in &checked.program.problems {
             let task =

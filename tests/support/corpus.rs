@@ -55,6 +55,19 @@ pub fn pddl_files(dir: &Path) -> Vec<PathBuf> {
     found
 }
 
+/// The domain folders of a tier, sorted.
+pub fn domain_folders(tier: &Path) -> Vec<PathBuf> {
+    let mut folders: Vec<PathBuf> = std::fs::read_dir(tier)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .map(|entry| entry.path())
+        .filter(|path| path.is_dir())
+        .collect();
+    folders.sort();
+    folders
+}
+
 /// The tier-1 files (`ipc/`).
 pub fn tier1(root: &Path) -> Vec<PathBuf> {
     pddl_files(&root.join("ipc"))
