@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 use atamp_compiler::ground::GroundTask;
 
 use crate::heuristic::FfHeuristic;
-use crate::node::{extract_plan, priority, Node};
+use crate::node::{extract_plan, pop_alternating, priority, Node};
 use crate::state::{SearchTask, State};
 use crate::successor::SuccessorGenerator;
 
@@ -89,11 +89,7 @@ pub fn greedy_best_first(task: &GroundTask, time_limit: Duration) -> (Outcome, S
             return (Outcome::TimeLimit, statistics);
         }
         turn += 1;
-        let next = if turn % 2 == 0 {
-            preferred.pop().or_else(|| open.pop())
-        } else {
-            open.pop().or_else(|| preferred.pop())
-        };
+        let next = pop_alternating(turn, &mut open, &mut preferred);
         let Some(Reverse((_, index))) = next else { return (Outcome::Unsolvable, statistics) };
         let state = nodes[index].state.clone();
         if search.is_goal(&state) {

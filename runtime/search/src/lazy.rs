@@ -12,7 +12,7 @@ use atamp_compiler::ground::GroundTask;
 
 use crate::gbfs::{Outcome, Statistics};
 use crate::heuristic::FfHeuristic;
-use crate::node::{extract_plan, priority, Node};
+use crate::node::{extract_plan, pop_alternating, priority, Node};
 use crate::state::{SearchTask, State};
 use crate::successor::SuccessorGenerator;
 
@@ -43,11 +43,7 @@ pub fn lazy_greedy_best_first(task: &GroundTask, time_limit: Duration) -> (Outco
             Some(first) => first,
             None => {
                 turn += 1;
-                let next = if turn % 2 == 0 {
-                    preferred.pop().or_else(|| open.pop())
-                } else {
-                    open.pop().or_else(|| preferred.pop())
-                };
+                let next = pop_alternating(turn, &mut open, &mut preferred);
                 let Some(Reverse((_, _, parent, operator))) = next else {
                     return (Outcome::Unsolvable, statistics);
                 };

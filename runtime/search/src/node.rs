@@ -1,6 +1,8 @@
 //! What every search engine keeps per state: the state and how it was reached, and the plan
 //! read back from a goal node to the initial state.
 
+use std::collections::BinaryHeap;
+
 use atamp_compiler::ground::GroundTask;
 
 use crate::gbfs::Plan;
@@ -29,4 +31,18 @@ pub(crate) fn extract_plan(task: &GroundTask, nodes: &[Node], goal: usize) -> Pl
 /// are kept to a millionth).
 pub(crate) fn priority(value: f64) -> u64 {
     (value * 1e6).round() as u64
+}
+
+/// The next entry of two queues, the preferred one on even turns: each queue is tried first
+/// every other time, and the other is the fallback when it is empty.
+pub(crate) fn pop_alternating<T: Ord>(
+    turn: u64,
+    open: &mut BinaryHeap<T>,
+    preferred: &mut BinaryHeap<T>,
+) -> Option<T> {
+    if turn % 2 == 0 {
+        preferred.pop().or_else(|| open.pop())
+    } else {
+        open.pop().or_else(|| preferred.pop())
+    }
 }
