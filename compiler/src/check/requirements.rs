@@ -4,6 +4,7 @@
 //! opted out of declaring).
 
 use atamp_lang::ast::DomainSection;
+use atamp_lang::KNOWN_REQUIREMENTS;
 
 use super::Reporter;
 use crate::diagnostic::CompileErrorKind;
@@ -64,19 +65,11 @@ fn expands(flag: &str) -> &'static [&'static str] {
         ],
         ":quantified-preconditions" => &[":existential-preconditions", ":universal-preconditions"],
         ":fluents" => &[":numeric-fluents", ":object-fluents"],
-        ":strips" => &[":strips"],
-        ":typing" => &[":typing"],
-        ":negative-preconditions" => &[":negative-preconditions"],
-        ":disjunctive-preconditions" => &[":disjunctive-preconditions"],
-        ":equality" => &[":equality"],
-        ":existential-preconditions" => &[":existential-preconditions"],
-        ":universal-preconditions" => &[":universal-preconditions"],
-        ":conditional-effects" => &[":conditional-effects"],
-        ":action-costs" => &[":action-costs"],
-        ":derived-predicates" => &[":derived-predicates"],
-        ":numeric-fluents" => &[":numeric-fluents"],
-        ":object-fluents" => &[":object-fluents"],
-        _ => &[],
+        // Every other known flag stands for itself.
+        _ => KNOWN_REQUIREMENTS
+            .iter()
+            .position(|known| *known == flag)
+            .map_or(&[], |index| &KNOWN_REQUIREMENTS[index..=index]),
     }
 }
 
