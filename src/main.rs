@@ -24,10 +24,10 @@ enum Command {
     ///
     /// With `--check`, only reports: exits 1 when a file would change.
     Fmt(cli::fmt::FmtArguments),
-    /// Find a plan for a problem (greedy best-first search on h_FF) and write it in IPC format.
+    /// Find a plan for a problem (`--search`, by default lama-first) and write it in IPC format.
     ///
     /// Exits 0 with a plan, 10 or 11 when the problem is proven unsolvable, 20 at the time
-    /// limit, 30 on bad input. Every plan is validated before it is written.
+    /// limit, 21 at the memory limit, 30 on bad input. Every plan is validated before it is written.
     Plan(cli::plan::PlanArguments),
     /// Check a plan file against a domain and problem: exits 0 for a valid plan, 31 otherwise.
     Validate(cli::validate::ValidateArguments),

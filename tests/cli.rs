@@ -320,3 +320,62 @@ fn plan_exit_codes_for_unsolvable_problems() {
     let broken = write(&dir, "p3.pddl", "(define (problem z) (:domain d) (:goal (nope)))");
     assert_eq!(atamp(&["plan", domain, broken.to_str().unwrap()]).status.code(), Some(30));
 }
+
+#[test]
+fn plan_exit_codes_for_limits() {
+    let domain = fixture("tests/fixtures/pddl/delivery/domain.pddl");
+    let problem = fixture("tests/fixtures/pddl/delivery/p01.pddl");
+    let output = atamp(&["plan", &domain, &problem, "--time-limit", "0"]);
+    assert_eq!(output.status.code(), Some(20), "{}", stderr(&output));
+    assert!(stderr(&output).contains("time limit"), "{}", stderr(&output));
+    // Any process takes more than one megabyte.
+    let output = atamp(&["plan", &domain, &problem, "--memory-limit", "1"]);
+    assert_eq!(output.status.code(), Some(21), "{}", stderr(&output));
+    assert!(stderr(&output).contains("memory limit of 1 MB"), "{}", stderr(&output));
+}
+
+#[test]
+fn plan_search_strings_choose_the_engine() {
+    let domain = fixture("tests/fixtures/pddl/delivery/domain.pddl");
+    let problem = fixture("tests/fixtures/pddl/delivery/p01.pddl");
+    let output = atamp(&["plan", &domain, &problem, "--search", "astar(lmcut())", "--format", "json"]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let document: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(document["status"], "solved");
+    assert_eq!(document["search"], "astar(lmcut())");
+    assert_eq!(document["cost"], 15.0);
+    assert_eq!(document["plan"].as_array().map(Vec::len), Some(7));
+    assert!(document["statistics"]["expanded"].as_u64().is_some_and(|n| n > 0), "{document}");
+    // The default is lama-first, and the same run prints the same bytes.
+    let first = atamp(&["plan", &domain, &problem]);
+    let second = atamp(&["plan", &domain, &problem]);
+    assert_eq!(first.status.code(), Some(0));
+    assert_eq!(first.stdout, second.stdout);
+    let json = atamp(&["plan", &domain, &problem, "--format", "json"]);
+    let document: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert!(document["search"].as_str().is_some_and(|s| s.starts_with("lazy_gbfs([ff(cost_type=one)")));
+}
+
+#[test]
+fn plan_rejects_a_bad_search_string_with_its_position() {
+    let domain = fixture("tests/fixtures/pddl/delivery/domain.pddl");
+    let problem = fixture("tests/fixtures/pddl/delivery/p01.pddl");
+    let output = atamp(&["plan", &domain, &problem, "--search", "lazy_gbfs(ff(), prefered=ff())"]);
+    assert_eq!(output.status.code(), Some(30));
+    let text = stderr(&output);
+    assert!(text.contains("error[atamp::search::option]: `lazy_gbfs` has no option `prefered`"), "{text}");
+    assert!(text.contains("--> --search:1:17"), "{text}");
+    assert!(text.contains("help: its options are evals, preferred"), "{text}");
+}
+
+#[test]
+fn help_search_lists_every_component_and_alias() {
+    let output = atamp(&["plan", "--help-search"]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let text = String::from_utf8_lossy(&output.stdout);
+    for needle in
+        ["lazy_gbfs(evals, preferred=[]", "astar(eval, cost_type=normal)", "lmcut(", "lmcount(", "lama-first"]
+    {
+        assert!(text.contains(needle), "missing {needle}:\n{text}");
+    }
+}

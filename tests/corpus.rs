@@ -133,15 +133,19 @@ fn atamp_check_of_the_corpus_folders_is_clean() {
 }
 
 #[test]
-fn gbfs_solves_every_tier1_problem_with_a_valid_plan() {
-    let Some(root) = corpus::require("gbfs_solves_every_tier1_problem_with_a_valid_plan") else { return };
+fn lama_first_solves_every_tier1_problem_with_a_valid_plan() {
+    let Some(root) = corpus::require("lama_first_solves_every_tier1_problem_with_a_valid_plan") else {
+        return;
+    };
+    let lama = atamp_search::parse_search("lama-first").unwrap();
     let mut failures = Vec::new();
     for dir in corpus::domain_folders(&root.join("ipc")) {
         let (checked, _) = check_folder(&dir);
         for problem in &checked.program.problems {
             let task =
                 atamp_compiler::ground::ground(&checked.program.domains[problem.domain as usize], problem);
-            match atamp_search::greedy_best_first(&task, std::time::Duration::from_secs(60)).0 {
+            let limits = atamp_search::Limits::time(std::time::Duration::from_secs(60));
+            match atamp_search::run(&task, &lama, &limits).0 {
                 atamp_search::Outcome::Solved(plan) => {
                     let steps = atamp_validate::parse_plan(&plan.ipc_text(&task)).unwrap();
                     if atamp_validate::validate(&task, &steps).map(|v| v.cost) != Ok(plan.cost) {
@@ -156,8 +160,9 @@ fn gbfs_solves_every_tier1_problem_with_a_valid_plan() {
 }
 
 #[test]
-fn astar_hmax_matches_known_optimal_costs() {
-    let Some(root) = corpus::require("astar_hmax_matches_known_optimal_costs") else { return };
+fn astar_lmcut_matches_known_optimal_costs() {
+    let Some(root) = corpus::require("astar_lmcut_matches_known_optimal_costs") else { return };
+    let lmcut = atamp_search::parse_search("astar(lmcut())").unwrap();
     let table = std::fs::read_to_string(root.join("ipc/optimal-costs.tsv")).unwrap();
     let mut lines = table.lines();
     let header: Vec<&str> = lines.next().unwrap().split('\t').collect();
@@ -179,9 +184,10 @@ fn astar_hmax_matches_known_optimal_costs() {
         ]);
         let program = &compiled.program;
         let task = atamp_compiler::ground::ground(&program.domains[0], &program.problems[0]);
-        let heuristic = atamp_search::heuristic::HMax::new(&task);
-        // Small budgets: h_max is weak, and this checks optimality where A* finishes.
-        let (outcome, _) = atamp_search::astar(&task, &heuristic, std::time::Duration::from_secs(1));
+        // Small budgets: this checks optimality where A* finishes quickly; the peer bench
+        // measures coverage.
+        let limits = atamp_search::Limits::time(std::time::Duration::from_secs(2));
+        let (outcome, _) = atamp_search::run(&task, &lmcut, &limits);
         if let atamp_search::Outcome::Solved(plan) = outcome {
             checked += 1;
             if plan.cost != optimal {
@@ -195,6 +201,6 @@ fn astar_hmax_matches_known_optimal_costs() {
     assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
     use std::io::Write as _;
     let _ =
-        writeln!(std::io::stderr().lock(), "astar(hmax()) matched the optimal cost on {checked} problems");
+        writeln!(std::io::stderr().lock(), "astar(lmcut()) matched the optimal cost on {checked} problems");
     assert!(checked >= 20, "only {checked} problems solved optimally within the budget");
 }

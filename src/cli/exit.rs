@@ -12,6 +12,8 @@ pub const UNSOLVABLE: i32 = 10;
 pub const SEARCH_EXHAUSTED: i32 = 11;
 /// The time limit ran out.
 pub const TIME_LIMIT: i32 = 20;
+/// The memory limit ran out.
+pub const MEMORY_LIMIT: i32 = 21;
 /// At least one error-level diagnostic (a file that cannot be read counts as one).
 pub const BAD_INPUT: i32 = 30;
 /// A plan given to `atamp validate` is not valid (or not a plan file).

@@ -1,93 +1,207 @@
-//! `atamp plan DOMAIN PROBLEM`: compile, ground, search (GBFS with h_FF), validate the plan with
-//! the independent validator, and write it in IPC format.
+//! `atamp plan DOMAIN PROBLEM`: compile, ground, search (the `--search` string, `lama-first` by
+//! default), validate the plan with the independent validator, and write it in IPC format;
+//! statistics go to stderr, or as one JSON document to stdout with `--format json`.
 
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use atamp_search::Outcome;
+use atamp_search::{Exceeded, Limits, Outcome, Plan, SearchSpec, Statistics};
 
 use super::exit;
+use super::search_error::report_spec_error;
 use super::task::{load_task, LoadedTask};
+
+/// The search when `--search` is not given.
+pub const DEFAULT_SEARCH: &str = "lama-first";
+
+/// How `atamp plan` reports.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum PlanFormat {
+    /// The plan on stdout (or in `--plan-file`), statistics on stderr.
+    #[default]
+    Human,
+    /// One JSON document on stdout: status, plan, cost and statistics.
+    Json,
+}
 
 /// Arguments of `atamp plan`.
 #[derive(clap::Args)]
 pub struct PlanArguments {
     /// The domain file.
-    pub domain: PathBuf,
+    #[arg(required_unless_present = "help_search")]
+    pub domain: Option<PathBuf>,
     /// The problem file.
-    pub problem: PathBuf,
+    #[arg(required_unless_present = "help_search")]
+    pub problem: Option<PathBuf>,
+    /// The search: a component expression such as `astar(lmcut())` or an alias.
+    #[arg(long, default_value = DEFAULT_SEARCH)]
+    pub search: String,
+    /// List every search engine, heuristic and alias with its options, and exit.
+    #[arg(long)]
+    pub help_search: bool,
     /// Write the plan here instead of to stdout.
     #[arg(long)]
     pub plan_file: Option<PathBuf>,
     /// Give up after this many seconds (grounding included).
     #[arg(long, default_value_t = 1800.0)]
     pub time_limit: f64,
+    /// Give up when the process's resident memory passes this many megabytes.
+    #[arg(long)]
+    pub memory_limit: Option<u64>,
+    /// How to report: `human`, or `json` for tools.
+    #[arg(long, value_enum, default_value_t)]
+    pub format: PlanFormat,
+}
+
+/// What one run measured, for the report.
+struct Report<'a> {
+    status: &'static str,
+    code: i32,
+    spec: &'a SearchSpec,
+    facts: usize,
+    operators: usize,
+    grounding: Duration,
+    search: Duration,
+    statistics: &'a Statistics,
+    plan: Option<(&'a Plan, Vec<String>)>,
 }
 
 /// Runs `atamp plan`, returning the exit code.
 pub fn run(arguments: &PlanArguments) -> i32 {
+    if arguments.help_search {
+        print!("{}", atamp_search::describe_components());
+        return exit::SUCCESS;
+    }
+    let (Some(domain), Some(problem)) = (&arguments.domain, &arguments.problem) else {
+        return exit::BAD_INPUT;
+    };
+    let spec = match atamp_search::parse_search(&arguments.search) {
+        Ok(spec) => spec,
+        Err(error) => {
+            report_spec_error(&arguments.search, &error);
+            return exit::BAD_INPUT;
+        }
+    };
     let start = Instant::now();
-    let LoadedTask { task, .. } = match load_task(&arguments.domain, &arguments.problem) {
+    let LoadedTask { task, .. } = match load_task(domain, problem) {
         Ok(loaded) => loaded,
         Err(code) => return code,
     };
     let grounded = start.elapsed();
+    let mut report = Report {
+        status: "unsolvable",
+        code: exit::UNSOLVABLE,
+        spec: &spec,
+        facts: task.facts.len(),
+        operators: task.operators.len(),
+        grounding: grounded,
+        search: Duration::ZERO,
+        statistics: &Statistics::default(),
+        plan: None,
+    };
     if !task.goal_relaxed_reachable {
-        eprintln!("unsolvable: the goal cannot be reached even ignoring deletes");
-        return exit::UNSOLVABLE;
+        return finish(arguments, &report, "unsolvable: the goal cannot be reached even ignoring deletes");
     }
     // The limit covers the whole run: grounding has already used part of it.
-    let limit = Duration::from_secs_f64(arguments.time_limit.max(0.0)).saturating_sub(start.elapsed());
-    let (outcome, statistics) = atamp_search::greedy_best_first(&task, limit);
-    eprintln!(
-        "facts {}, operators {}, grounding {:.3} s; expanded {}, generated {}, evaluated {}, search {:.3} s",
-        task.facts.len(),
-        task.operators.len(),
-        grounded.as_secs_f64(),
-        statistics.expanded,
-        statistics.generated,
-        statistics.evaluated,
-        (start.elapsed() - grounded).as_secs_f64()
-    );
+    let time = Duration::from_secs_f64(arguments.time_limit.max(0.0)).saturating_sub(start.elapsed());
+    let limits = Limits {
+        deadline: Instant::now() + time,
+        memory_bytes: arguments.memory_limit.map(|mb| mb.saturating_mul(1 << 20)),
+    };
+    let (outcome, statistics) = atamp_search::run(&task, &spec, &limits);
+    report.search = start.elapsed() - grounded;
+    report.statistics = &statistics;
     let plan = match outcome {
         Outcome::Solved(plan) => plan,
         Outcome::Unsolvable => {
-            eprintln!("unsolvable: every reachable state was expanded");
-            return exit::SEARCH_EXHAUSTED;
+            report.code = exit::SEARCH_EXHAUSTED;
+            return finish(arguments, &report, "unsolvable: every reachable state was expanded");
         }
-        Outcome::TimeLimit => {
-            eprintln!("time limit of {} s reached", arguments.time_limit);
-            return exit::TIME_LIMIT;
+        Outcome::Limit(Exceeded::Time) => {
+            (report.status, report.code) = ("time-limit", exit::TIME_LIMIT);
+            let message = format!("time limit of {} s reached", arguments.time_limit);
+            return finish(arguments, &report, &message);
+        }
+        Outcome::Limit(Exceeded::Memory) => {
+            (report.status, report.code) = ("memory-limit", exit::MEMORY_LIMIT);
+            let message = format!("memory limit of {} MB reached", arguments.memory_limit.unwrap_or(0));
+            return finish(arguments, &report, &message);
         }
     };
     let text = plan.ipc_text(&task);
     // Every plan is validated, by code independent of the search, before it is printed.
-    let steps = match atamp_validate::parse_plan(&text) {
-        Ok(steps) => steps,
-        Err(error) => {
+    if let Err(problem) = validate_own_plan(&task, &text, &plan) {
+        eprintln!("error[atamp::plan::invalid]: internal: the plan found does not validate: {problem}");
+        return exit::INTERNAL_INVALID_PLAN;
+    }
+    if let Some(path) = &arguments.plan_file {
+        if let Err(error) = std::fs::write(path, &text) {
+            eprintln!("error[atamp::io::unwritable]: cannot write {}: {error}", path.display());
+            return exit::INTERNAL;
+        }
+    } else if arguments.format == PlanFormat::Human {
+        print!("{text}");
+    }
+    let names = plan.operators.iter().map(|o| task.operators[*o as usize].name.clone()).collect();
+    (report.status, report.code, report.plan) = ("solved", exit::SUCCESS, Some((&plan, names)));
+    let message = format!("solved: {} steps, cost {}", plan.operators.len(), plan.cost);
+    finish(arguments, &report, &message)
+}
+
+/// Replays the plan's text on the ground task and compares the cost.
+fn validate_own_plan(
+    task: &atamp_compiler::ground::GroundTask,
+    text: &str,
+    plan: &Plan,
+) -> Result<(), String> {
+    let steps = atamp_validate::parse_plan(text)
+        .map_err(|error| format!("it does not read back at line {}", error.line))?;
+    match atamp_validate::validate(task, &steps) {
+        Ok(valid) if valid.cost == plan.cost => Ok(()),
+        other => Err(format!("{other:?}")),
+    }
+}
+
+/// Writes the statistics and the outcome, and returns the exit code.
+fn finish(arguments: &PlanArguments, report: &Report<'_>, message: &str) -> i32 {
+    let statistics = report.statistics;
+    match arguments.format {
+        PlanFormat::Human => {
             eprintln!(
-                "error[atamp::plan::invalid]: internal: the plan does not read back at line {}",
-                error.line
+                "facts {}, operators {}, grounding {:.3} s; expanded {}, generated {}, evaluated {}, \
+                 search {:.3} s",
+                report.facts,
+                report.operators,
+                report.grounding.as_secs_f64(),
+                statistics.expanded,
+                statistics.generated,
+                statistics.evaluated,
+                report.search.as_secs_f64()
             );
-            return exit::INTERNAL_INVALID_PLAN;
+            eprintln!("{message}");
         }
-    };
-    match atamp_validate::validate(&task, &steps) {
-        Ok(valid) if valid.cost == plan.cost => {}
-        other => {
-            eprintln!("error[atamp::plan::invalid]: internal: the plan found does not validate: {other:?}");
-            return exit::INTERNAL_INVALID_PLAN;
+        PlanFormat::Json => {
+            let document = serde_json::json!({
+                "status": report.status,
+                "exit_code": report.code,
+                "search": report.spec.text,
+                "cost": report.plan.as_ref().map(|(plan, _)| plan.cost),
+                "plan": report.plan.as_ref().map(|(_, names)| names),
+                "statistics": {
+                    "facts": report.facts,
+                    "operators": report.operators,
+                    "expanded": statistics.expanded,
+                    "generated": statistics.generated,
+                    "evaluated": statistics.evaluated,
+                    "dead_ends": statistics.dead_ends,
+                    "reopened": statistics.reopened,
+                    "grounding_seconds": report.grounding.as_secs_f64(),
+                    "search_seconds": report.search.as_secs_f64(),
+                    "peak_resident_bytes": atamp_search::limits::resident_bytes(),
+                },
+            });
+            println!("{document:#}");
         }
     }
-    eprintln!("solved: {} steps, cost {}", plan.operators.len(), plan.cost);
-    match &arguments.plan_file {
-        Some(path) => {
-            if let Err(error) = std::fs::write(path, &text) {
-                eprintln!("error[atamp::io::unwritable]: cannot write {}: {error}", path.display());
-                return exit::INTERNAL;
-            }
-        }
-        None => print!("{text}"),
-    }
-    exit::SUCCESS
+    report.code
 }

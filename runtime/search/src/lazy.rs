@@ -1,81 +1,107 @@
-//! Lazy greedy best-first search on h_FF with preferred operators, as LAMA's first iteration
-//! searches: a successor enters the queues with its parent's heuristic value and is evaluated
-//! only when it is taken out, so each expansion costs one evaluation instead of one per
-//! successor. Preferred successors also enter a second queue, taken every other time. Ties break
-//! by insertion order, so the search is deterministic.
-
-use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashSet};
-use std::time::{Duration, Instant};
+//! Lazy best-first search, as LAMA's first iteration searches: a successor enters the queues
+//! with its parent's heuristic values and is evaluated only when it is taken out, so each
+//! expansion costs one evaluation instead of one per successor. Preferred successors also enter
+//! the preferred-only queues, which progress boosts.
 
 use atamp_compiler::ground::GroundTask;
 
-use crate::gbfs::{Outcome, Statistics};
-use crate::heuristic::FfHeuristic;
-use crate::node::{extract_plan, pop_alternating, priority, Node};
-use crate::state::{SearchTask, State};
+use crate::engine::{
+    clear_marks, extract_plan, key, mark_preferred, open_list, EngineConfig, Evaluation, NodeInfo, Priority,
+};
+use crate::limits::{LimitCheck, Limits};
+use crate::plan::{Outcome, Statistics};
+use crate::state::SearchTask;
+use crate::state_store::{StateId, StateStore};
 use crate::successor::SuccessorGenerator;
 
-/// A queue entry: parent's heuristic value, insertion counter, parent node, operator.
-type Entry = Reverse<(u64, u64, usize, u32)>;
+/// A queue entry: the parent's state id and the operator to apply to it.
+type Entry = (StateId, u32);
 
-/// Runs lazy GBFS with h_FF from the initial state, stopping after `time_limit`.
-pub fn lazy_greedy_best_first(task: &GroundTask, time_limit: Duration) -> (Outcome, Statistics) {
-    let start = Instant::now();
+/// Runs lazy best-first search as `config` says.
+pub fn lazy_search(task: &GroundTask, config: &mut EngineConfig, limits: &Limits) -> (Outcome, Statistics) {
+    let mut check = LimitCheck::new(limits);
     let search = SearchTask::new(task);
     let successors = SuccessorGenerator::new(&search);
-    let heuristic = FfHeuristic::new(task);
     let mut statistics = Statistics::default();
-    let mut nodes: Vec<Node> = Vec::new();
-    let mut closed: HashSet<State> = HashSet::new();
-    let mut open: BinaryHeap<Entry> = BinaryHeap::new();
-    let mut preferred: BinaryHeap<Entry> = BinaryHeap::new();
-    let mut counter = 0u64;
+    let mut store = StateStore::new(task.facts.len());
+    let mut nodes: Vec<NodeInfo> = Vec::new();
+    let mut open = open_list::<Entry>(config);
+    let queues = open.queues();
+    let mut evaluation = Evaluation::new(config);
+    let mut marks = vec![false; task.operators.len()];
+    let mut applicable = Vec::new();
 
     let initial = search.initial_state();
-    let mut pending = Some((initial, None::<(usize, u32)>));
-    let mut turn = 0u64;
+    for evaluator in config.evaluators.iter_mut() {
+        evaluator.notify_initial(&initial);
+    }
+    let mut pending: Option<(crate::state::State, Option<Entry>)> = Some((initial, None));
     loop {
-        if start.elapsed() > time_limit {
-            return (Outcome::TimeLimit, statistics);
+        if let Some(exceeded) = check.exceeded() {
+            return (Outcome::Limit(exceeded), statistics);
         }
         let (state, parent) = match pending.take() {
             Some(first) => first,
             None => {
-                turn += 1;
-                let next = pop_alternating(turn, &mut open, &mut preferred);
-                let Some(Reverse((_, _, parent, operator))) = next else {
-                    return (Outcome::Unsolvable, statistics);
-                };
+                let Some((parent, operator)) = open.pop() else { return (Outcome::Unsolvable, statistics) };
                 statistics.generated += 1;
-                let child = search.apply(&task.operators[operator as usize], &nodes[parent].state);
+                let child = search.apply(&task.operators[operator as usize], &store.get(parent));
                 (child, Some((parent, operator)))
             }
         };
-        if closed.contains(&state) {
-            continue;
+        let g = match parent {
+            Some((p, operator)) => {
+                nodes[p as usize].g + config.cost_type.adjust(task.operators[operator as usize].cost)
+            }
+            None => 0.0,
+        };
+        let (id, new) = store.insert(&state);
+        if new {
+            nodes.push(NodeInfo { parent, g, closed: true, dead: false });
+        } else {
+            let node = &mut nodes[id as usize];
+            if node.dead || !config.reopen_closed || node.g <= g {
+                continue;
+            }
+            node.g = g;
+            node.parent = parent;
+            statistics.reopened += 1;
         }
-        closed.insert(state.clone());
-        let index = nodes.len();
-        nodes.push(Node { state: state.clone(), parent });
+        if new {
+            if let Some((p, operator)) = parent {
+                for evaluator in config.evaluators.iter_mut() {
+                    evaluator.notify_transition(p as usize, operator, &state, id as usize);
+                }
+            }
+        }
         if search.is_goal(&state) {
-            return (Outcome::Solved(extract_plan(task, &nodes, index)), statistics);
+            return (Outcome::Solved(extract_plan(task, &nodes, id)), statistics);
         }
         statistics.evaluated += 1;
-        let (h, helpful) = heuristic.evaluate(&state);
-        let Some(h) = h else { continue };
+        if !evaluation.evaluate(&mut config.evaluators, &state, id) {
+            nodes[id as usize].dead = true;
+            statistics.dead_ends += 1;
+            continue;
+        }
+        if evaluation.progressed(&config.open) && config.boost > 0 {
+            open.boost_preferred();
+        }
         statistics.expanded += 1;
-        let key = priority(h);
-        let applicable = successors.applicable(&search, &state);
-        // Preferred successors first, so that among equal values they are tried first.
-        let (first, rest): (Vec<u32>, Vec<u32>) = applicable.into_iter().partition(|o| helpful.contains(o));
-        for operator in first.iter().chain(&rest) {
-            counter += 1;
-            open.push(Reverse((key, counter, index, *operator)));
+        mark_preferred(&evaluation.preferred, &mut marks);
+        successors.applicable_into(&search, &state, &mut applicable);
+        for &operator in &applicable {
+            // Keys from the parent's values; weighted search adds the successor's g.
+            let child_g = match config.priority {
+                Priority::Greedy => 0.0,
+                Priority::Weighted(_) => g + config.cost_type.adjust(task.operators[operator as usize].cost),
+            };
+            let is_preferred = marks[operator as usize];
+            for queue in 0..queues {
+                if !open.is_preferred_only(queue) || is_preferred {
+                    open.push(queue, key(config, queues, queue, child_g, &evaluation.values), (id, operator));
+                }
+            }
         }
-        for operator in first {
-            counter += 1;
-            preferred.push(Reverse((key, counter, index, operator)));
-        }
+        clear_marks(&evaluation.preferred, &mut marks);
     }
 }

@@ -12,13 +12,38 @@ pub struct State {
 impl State {
     /// The state where no fact holds.
     pub fn empty(facts: usize) -> State {
-        State { bits: vec![0; facts.div_ceil(64)] }
+        // At least one word, so that every state of a task has the same number of words.
+        State { bits: vec![0; facts.div_ceil(64).max(1)] }
     }
 
     /// Whether `fact` holds.
     pub fn holds(&self, fact: FactId) -> bool {
         let index = fact.0 as usize;
         self.bits.get(index / 64).is_some_and(|word| word >> (index % 64) & 1 == 1)
+    }
+
+    /// A state from its words, as [`State::words`] gives them.
+    pub fn from_words(words: &[u64]) -> State {
+        State { bits: words.to_vec() }
+    }
+
+    /// The bits, 64 facts a word, fact 0 in the lowest bit of the first word.
+    pub fn words(&self) -> &[u64] {
+        &self.bits
+    }
+
+    /// The facts that hold, in increasing order.
+    pub fn facts(&self) -> impl Iterator<Item = FactId> + '_ {
+        self.bits.iter().enumerate().flat_map(|(index, &word)| {
+            let mut rest = word;
+            std::iter::from_fn(move || {
+                (rest != 0).then(|| {
+                    let bit = rest.trailing_zeros();
+                    rest &= rest - 1;
+                    FactId(index as u32 * 64 + bit)
+                })
+            })
+        })
     }
 
     /// Makes `fact` hold or not.

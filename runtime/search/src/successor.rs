@@ -36,16 +36,24 @@ impl SuccessorGenerator {
         SuccessorGenerator { by_fact, always }
     }
 
-    /// The operators applicable in `state`, in increasing index order.
-    pub fn applicable(&self, task: &SearchTask<'_>, state: &State) -> Vec<u32> {
-        let mut out: Vec<u32> = self.always.clone();
-        for (fact, operators) in self.by_fact.iter().enumerate() {
-            if !operators.is_empty() && state.holds(atamp_compiler::ground::FactId(fact as u32)) {
+    /// The operators applicable in `state`, in increasing index order, into `out` (cleared
+    /// first). Only the facts that hold are visited, a word of the state at a time.
+    pub fn applicable_into(&self, task: &SearchTask<'_>, state: &State, out: &mut Vec<u32>) {
+        out.clear();
+        out.extend(&self.always);
+        for fact in state.facts() {
+            if let Some(operators) = self.by_fact.get(fact.0 as usize) {
                 out.extend(operators);
             }
         }
         out.retain(|&o| task.applicable(&task.task.operators[o as usize], state));
         out.sort_unstable();
+    }
+
+    /// The operators applicable in `state`, in increasing index order.
+    pub fn applicable(&self, task: &SearchTask<'_>, state: &State) -> Vec<u32> {
+        let mut out = Vec::new();
+        self.applicable_into(task, state, &mut out);
         out
     }
 }

@@ -1,11 +1,11 @@
-//! GBFS with h_FF on small tasks: plans are found, validate independently, are deterministic;
+//! The default search (lama-first) and eager GBFS on small tasks: plans are found, validate independently, are deterministic;
 //! unsolvable tasks are proven so; derived facts and conditional effects are respected.
 
 use std::time::Duration;
 
 use atamp_compiler::ground::{ground, GroundTask};
 use atamp_compiler::{compile, MemorySources};
-use atamp_search::{greedy_best_first, Outcome};
+use atamp_search::{Limits, Outcome};
 
 fn task(domain: &str, problem: &str) -> GroundTask {
     let mut sources = MemorySources::new();
@@ -21,8 +21,12 @@ fn fixture(path: &str) -> String {
         .unwrap()
 }
 
+fn run(task: &GroundTask, search: &str) -> (Outcome, atamp_search::Statistics) {
+    atamp_search::solve(task, search, &Limits::time(Duration::from_secs(30))).unwrap()
+}
+
 fn solve(task: &GroundTask) -> atamp_search::Plan {
-    match greedy_best_first(task, Duration::from_secs(30)).0 {
+    match run(task, "lama-first").0 {
         Outcome::Solved(plan) => plan,
         other => panic!("not solved: {other:?}"),
     }
@@ -52,9 +56,11 @@ fn search_is_deterministic() {
         &fixture("tests/fixtures/pddl/delivery/domain.pddl"),
         &fixture("tests/fixtures/pddl/delivery/p01.pddl"),
     );
-    let first = greedy_best_first(&task, Duration::from_secs(30));
-    for _ in 0..3 {
-        assert_eq!(greedy_best_first(&task, Duration::from_secs(30)), first);
+    for search in ["lama-first", "gbfs-ff", "astar(lmcut())"] {
+        let first = run(&task, search);
+        for _ in 0..3 {
+            assert_eq!(run(&task, search), first, "{search}");
+        }
     }
 }
 
@@ -68,7 +74,9 @@ fn exhausting_the_state_space_proves_unsolvability() {
         "(define (problem x) (:domain d) (:init (s)) (:goal (q)))",
     );
     assert!(task.goal_relaxed_reachable);
-    assert_eq!(greedy_best_first(&task, Duration::from_secs(30)).0, Outcome::Unsolvable);
+    for search in ["lama-first", "gbfs-ff", "astar(blind())", "astar(lmcut())"] {
+        assert_eq!(run(&task, search).0, Outcome::Unsolvable, "{search}");
+    }
 }
 
 #[test]
@@ -103,23 +111,12 @@ fn lazy_search_solves_the_fixtures_deterministically() {
             &fixture(&format!("tests/fixtures/pddl/{name}/domain.pddl")),
             &fixture(&format!("tests/fixtures/pddl/{name}/p01.pddl")),
         );
-        let run = || atamp_search::lazy_greedy_best_first(&task, Duration::from_secs(30));
-        let (outcome, statistics) = run();
+        let lazy = || run(&task, "lazy_gbfs(ff(), preferred=ff())");
+        let (outcome, statistics) = lazy();
         let Outcome::Solved(plan) = &outcome else { panic!("{name}: {outcome:?}") };
         assert_eq!(validate(&task, plan), plan.cost, "{name}");
         // Lazy search evaluates each expanded state once, not each generated one.
         assert!(statistics.evaluated <= statistics.generated + 1, "{name}: {statistics:?}");
-        assert_eq!(run(), (outcome, statistics), "{name}: not deterministic");
+        assert_eq!(lazy(), (outcome, statistics), "{name}: not deterministic");
     }
-}
-
-#[test]
-fn lazy_search_proves_unsolvability_too() {
-    let task = task(
-        "(define (domain d) (:predicates (s) (p) (q))
-           (:action a :precondition (s) :effect (and (p) (not (s))))
-           (:action b :precondition (and (s) (p)) :effect (q)))",
-        "(define (problem x) (:domain d) (:init (s)) (:goal (q)))",
-    );
-    assert_eq!(atamp_search::lazy_greedy_best_first(&task, Duration::from_secs(30)).0, Outcome::Unsolvable);
 }

@@ -1,62 +1,78 @@
 //! The FF heuristic (Hoffmann & Nebel 2001): the cost of a relaxed plan extracted from the best
-//! supporters of an h_add exploration, each operator counted once. Conditional effects and
-//! axioms are relaxed actions of their own; an infinite value proves a dead end.
+//! supporters of an h_add exploration, each operator counted once; its operators are the
+//! preferred ones. Conditional effects and axioms are relaxed actions of their own; an infinite
+//! value proves a dead end.
 
 use atamp_compiler::ground::GroundTask;
 
-use super::relaxed::{Aggregation, RelaxedTask};
+use super::relaxed::{Aggregation, Exploration, RelaxedTask};
+use crate::evaluator::{CostType, Evaluator};
 use crate::state::State;
 
 /// h_FF over a task's delete relaxation.
 pub struct FfHeuristic {
     relaxed: RelaxedTask,
     operator_costs: Vec<f64>,
+    exploration: Exploration,
+    marked: Vec<bool>,
+    in_plan: Vec<bool>,
+    plan: Vec<u32>,
+    pending: Vec<u32>,
 }
 
 impl FfHeuristic {
-    /// h_FF for `task`, with operator costs adjusted to `cost + 1` so that zero-cost actions
-    /// still count (as LAMA does).
-    pub fn new(task: &GroundTask) -> FfHeuristic {
-        let adjusted = |c: f64| c + 1.0;
+    /// h_FF for `task`, counting operator costs as `cost_type` says.
+    pub fn new(task: &GroundTask, cost_type: CostType) -> FfHeuristic {
+        let adjusted = |c: f64| cost_type.adjust(c);
+        let relaxed = RelaxedTask::new(task, adjusted);
         FfHeuristic {
-            relaxed: RelaxedTask::new(task, adjusted),
+            marked: vec![false; relaxed.goal as usize + 1],
+            in_plan: vec![false; task.operators.len()],
+            relaxed,
             operator_costs: task.operators.iter().map(|o| adjusted(o.cost)).collect(),
+            exploration: Exploration::default(),
+            plan: Vec::new(),
+            pending: Vec::new(),
         }
     }
 
-    /// The heuristic value of `state`, or `None` for a dead end; also the operators of the
-    /// relaxed plan (the preferred ones among them are those applicable in `state`).
-    pub fn evaluate(&self, state: &State) -> (Option<f64>, Vec<u32>) {
-        let exploration = self.relaxed.explore(state, Aggregation::Sum);
-        if exploration.cost[self.relaxed.goal as usize].is_infinite() {
-            return (None, Vec::new());
+    /// The heuristic value of `state`, or `None` for a dead end; the operators of the relaxed
+    /// plan are left in `self.plan`.
+    fn relaxed_plan(&mut self, state: &State) -> Option<f64> {
+        self.exploration.run(&self.relaxed, state, Aggregation::Sum);
+        if self.exploration.goal_cost().is_infinite() {
+            return None;
         }
-        // Extract the relaxed plan: walk best supporters back from the goal. Facts true in
-        // `state` have no supporter, so the walk stops at them.
-        let mut marked = vec![false; exploration.cost.len()];
-        let mut in_plan = vec![false; self.operator_costs.len()];
-        let mut plan = Vec::new();
-        let mut pending = vec![self.relaxed.goal];
-        while let Some(fact) = pending.pop() {
-            if std::mem::replace(&mut marked[fact as usize], true) {
+        for operator in self.plan.drain(..) {
+            self.in_plan[operator as usize] = false;
+        }
+        self.marked.fill(false);
+        // Walk best supporters back from the goal. Facts true in `state` have no supporter, so
+        // the walk stops at them.
+        self.pending.push(self.relaxed.goal);
+        while let Some(fact) = self.pending.pop() {
+            if std::mem::replace(&mut self.marked[fact as usize], true) {
                 continue;
             }
-            let Some(a) = exploration.supporter[fact as usize] else { continue };
+            let Some(a) = self.exploration.supporter[fact as usize] else { continue };
             let action = &self.relaxed.actions[a as usize];
             if let Some(operator) = action.operator {
-                if !std::mem::replace(&mut in_plan[operator as usize], true) {
-                    plan.push(operator);
+                if !std::mem::replace(&mut self.in_plan[operator as usize], true) {
+                    self.plan.push(operator);
                 }
             }
-            pending.extend(&action.precondition);
+            self.pending.extend(&action.precondition);
         }
-        let value = plan.iter().map(|o| self.operator_costs[*o as usize]).sum();
-        (Some(value), plan)
+        Some(self.plan.iter().map(|o| self.operator_costs[*o as usize]).sum())
     }
 }
 
-impl super::admissible::Heuristic for FfHeuristic {
-    fn value(&self, state: &State) -> Option<f64> {
-        self.evaluate(state).0
+impl Evaluator for FfHeuristic {
+    fn evaluate(&mut self, state: &State, _node: usize, preferred: Option<&mut Vec<u32>>) -> Option<f64> {
+        let value = self.relaxed_plan(state)?;
+        if let Some(preferred) = preferred {
+            preferred.extend(&self.plan);
+        }
+        Some(value)
     }
 }

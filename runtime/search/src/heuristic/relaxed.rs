@@ -6,7 +6,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use atamp_compiler::ground::{FactId, GroundCondition, GroundTask};
+use atamp_compiler::ground::{GroundCondition, GroundTask};
 
 use crate::state::State;
 
@@ -35,6 +35,10 @@ pub struct RelaxedTask {
     pub precondition_of: Vec<Vec<u32>>,
     /// The extra fact standing for the goal.
     pub goal: u32,
+    /// The number of preconditions of each action.
+    pub precondition_counts: Vec<u32>,
+    /// The actions without preconditions.
+    pub unconditional: Vec<u32>,
 }
 
 /// The clauses of a condition's disjunctive normal form, over positive facts.
@@ -120,7 +124,10 @@ impl RelaxedTask {
                 precondition_of[*fact as usize].push(index as u32);
             }
         }
-        RelaxedTask { actions, precondition_of, goal }
+        let precondition_counts = actions.iter().map(|a| a.precondition.len() as u32).collect();
+        let unconditional =
+            (0..actions.len() as u32).filter(|&a| actions[a as usize].precondition.is_empty()).collect();
+        RelaxedTask { actions, precondition_of, goal, precondition_counts, unconditional }
     }
 }
 
@@ -135,17 +142,21 @@ pub enum Aggregation {
 }
 
 /// The costs of reaching every fact from a state in the relaxation, and the action that
-/// reached each one most cheaply.
+/// reached each one most cheaply; its buffers are reused from one state to the next.
+#[derive(Default)]
 pub struct Exploration {
     /// The cost of each fact (and, last, of the goal); infinite when unreachable.
     pub cost: Vec<f64>,
     /// The best supporter of each fact, if it was reached by an action.
     pub supporter: Vec<Option<u32>>,
+    remaining: Vec<u32>,
+    accumulated: Vec<f64>,
+    queue: BinaryHeap<Entry>,
 }
 
 /// A queue entry: a fact and its cost, ordered cheapest first, then by fact for determinism.
 #[derive(PartialEq)]
-struct Entry(f64, u32);
+pub(crate) struct Entry(f64, u32);
 
 impl Eq for Entry {}
 
@@ -161,54 +172,63 @@ impl PartialOrd for Entry {
     }
 }
 
-impl RelaxedTask {
-    /// Explores the relaxation from `state` with generalised Dijkstra, until the goal fact is
-    /// settled or nothing more is reachable.
-    pub fn explore(&self, state: &State, aggregation: Aggregation) -> Exploration {
-        let facts = self.goal as usize;
-        let mut cost = vec![f64::INFINITY; facts + 1];
-        let mut supporter: Vec<Option<u32>> = vec![None; facts + 1];
-        let mut remaining: Vec<usize> = self.actions.iter().map(|a| a.precondition.len()).collect();
-        let mut accumulated = vec![0.0f64; self.actions.len()];
-        let mut queue = BinaryHeap::new();
-        for (fact, value) in cost.iter_mut().enumerate().take(facts) {
-            if state.holds(FactId(fact as u32)) {
+impl Exploration {
+    /// Explores `task` from `state` with generalised Dijkstra, until the goal fact is settled or
+    /// nothing more is reachable.
+    pub fn run(&mut self, task: &RelaxedTask, state: &State, aggregation: Aggregation) {
+        let facts = task.goal as usize;
+        self.cost.clear();
+        self.cost.resize(facts + 1, f64::INFINITY);
+        self.supporter.clear();
+        self.supporter.resize(facts + 1, None);
+        self.remaining.clear();
+        self.remaining.extend_from_slice(&task.precondition_counts);
+        self.accumulated.clear();
+        self.accumulated.resize(task.actions.len(), 0.0);
+        self.queue.clear();
+        for fact in state.facts() {
+            if let Some(value) = self.cost.get_mut(fact.0 as usize) {
                 *value = 0.0;
-                queue.push(Entry(0.0, fact as u32));
+                self.queue.push(Entry(0.0, fact.0));
             }
         }
-        for (index, action) in self.actions.iter().enumerate() {
-            if action.precondition.is_empty() && action.cost < cost[action.add as usize] {
-                cost[action.add as usize] = action.cost;
-                supporter[action.add as usize] = Some(index as u32);
-                queue.push(Entry(action.cost, action.add));
+        for &index in &task.unconditional {
+            let action = &task.actions[index as usize];
+            if action.cost < self.cost[action.add as usize] {
+                self.cost[action.add as usize] = action.cost;
+                self.supporter[action.add as usize] = Some(index);
+                self.queue.push(Entry(action.cost, action.add));
             }
         }
-        while let Some(Entry(c, fact)) = queue.pop() {
-            if c > cost[fact as usize] {
+        while let Some(Entry(c, fact)) = self.queue.pop() {
+            if c > self.cost[fact as usize] {
                 continue;
             }
-            if fact == self.goal {
+            if fact == task.goal {
                 break;
             }
-            for &a in &self.precondition_of[fact as usize] {
+            for &a in &task.precondition_of[fact as usize] {
                 let a = a as usize;
-                remaining[a] -= 1;
-                accumulated[a] = match aggregation {
-                    Aggregation::Sum => accumulated[a] + c,
-                    Aggregation::Max => accumulated[a].max(c),
+                self.remaining[a] -= 1;
+                self.accumulated[a] = match aggregation {
+                    Aggregation::Sum => self.accumulated[a] + c,
+                    Aggregation::Max => self.accumulated[a].max(c),
                 };
-                if remaining[a] == 0 {
-                    let action = &self.actions[a];
-                    let reached = accumulated[a] + action.cost;
-                    if reached < cost[action.add as usize] {
-                        cost[action.add as usize] = reached;
-                        supporter[action.add as usize] = Some(a as u32);
-                        queue.push(Entry(reached, action.add));
+                if self.remaining[a] == 0 {
+                    let action = &task.actions[a];
+                    let reached = self.accumulated[a] + action.cost;
+                    if reached < self.cost[action.add as usize] {
+                        self.cost[action.add as usize] = reached;
+                        self.supporter[action.add as usize] = Some(a as u32);
+                        self.queue.push(Entry(reached, action.add));
                     }
                 }
             }
         }
-        Exploration { cost, supporter }
+    }
+
+    /// The cost of the goal found by the last run.
+    pub fn goal_cost(&self) -> f64 {
+        self.cost.last().copied().unwrap_or(f64::INFINITY)
     }
 }

@@ -1,0 +1,221 @@
+//! LM-cut (Helmert & Domshlak 2009), admissible, with conditional effects and axioms. The
+//! relaxation is the one h_max uses: a unary action per operator, effect and precondition
+//! clause. Each round computes h_max with the current costs, picks for every action the
+//! precondition fact of highest cost (its supporter), grows the goal zone backwards through
+//! zero-cost actions, and cuts the actions that enter the zone from the facts reachable without
+//! it. Costs live on operators, not on unary actions: the cut's operators form a disjunctive
+//! action landmark (some operator of it must be applied with the effect's condition true), so
+//! each operator in the cut pays the landmark's cost once, however many of its effects cross.
+//! That is what keeps conditional effects admissible, where Fast Downward's LM-cut refuses them.
+
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+use atamp_compiler::ground::GroundTask;
+
+use super::relaxed::RelaxedTask;
+use crate::engine::priority;
+use crate::evaluator::{CostType, Evaluator};
+use crate::state::State;
+
+/// Costs below this are zero: guards against rounding in fractional costs.
+const EPSILON: f64 = 1e-9;
+
+/// The LM-cut heuristic.
+pub struct LmCut {
+    relaxed: RelaxedTask,
+    /// For each fact, the actions adding it.
+    achievers: Vec<Vec<u32>>,
+    operator_costs: Vec<f64>,
+    // Buffers of one evaluation.
+    remaining_cost: Vec<f64>,
+    cost: Vec<f64>,
+    supporter: Vec<Option<u32>>,
+    unsatisfied: Vec<u32>,
+    in_goal_zone: Vec<bool>,
+    reached: Vec<bool>,
+    reduced: Vec<bool>,
+    cut: Vec<u32>,
+}
+
+impl LmCut {
+    /// LM-cut for `task`, at its costs counted as `cost_type` says.
+    pub fn new(task: &GroundTask, cost_type: CostType) -> LmCut {
+        let relaxed = RelaxedTask::new(task, |c| cost_type.adjust(c));
+        let mut achievers = vec![Vec::new(); relaxed.goal as usize + 1];
+        for (index, action) in relaxed.actions.iter().enumerate() {
+            achievers[action.add as usize].push(index as u32);
+        }
+        let facts = relaxed.goal as usize + 1;
+        LmCut {
+            achievers,
+            operator_costs: task.operators.iter().map(|o| cost_type.adjust(o.cost)).collect(),
+            remaining_cost: Vec::new(),
+            cost: vec![f64::INFINITY; facts],
+            supporter: vec![None; relaxed.actions.len()],
+            unsatisfied: Vec::new(),
+            in_goal_zone: vec![false; facts],
+            reached: vec![false; facts],
+            reduced: vec![false; task.operators.len()],
+            cut: Vec::new(),
+            relaxed,
+        }
+    }
+
+    /// The current cost of relaxed action `action`: its operator's remaining cost, or 0 for an
+    /// axiom or the goal.
+    fn action_cost(&self, action: u32) -> f64 {
+        self.relaxed.actions[action as usize].operator.map_or(0.0, |o| self.remaining_cost[o as usize])
+    }
+
+    /// h_max from `state` with the remaining costs; records each action's supporter (the
+    /// precondition reached last, so of the highest cost), `None` for actions without
+    /// preconditions.
+    fn hmax(&mut self, state: &State) {
+        self.cost.fill(f64::INFINITY);
+        self.supporter.fill(None);
+        self.unsatisfied.clear();
+        self.unsatisfied.extend_from_slice(&self.relaxed.precondition_counts);
+        let mut queue: BinaryHeap<Reverse<(u64, u32)>> = BinaryHeap::new();
+        for fact in state.facts() {
+            if let Some(cost) = self.cost.get_mut(fact.0 as usize) {
+                *cost = 0.0;
+                queue.push(Reverse((0, fact.0)));
+            }
+        }
+        for &action in &self.relaxed.unconditional {
+            let add = self.relaxed.actions[action as usize].add as usize;
+            let reached = self.action_cost(action);
+            if reached < self.cost[add] {
+                self.cost[add] = reached;
+                queue.push(Reverse((priority(reached), add as u32)));
+            }
+        }
+        while let Some(Reverse((key, fact))) = queue.pop() {
+            let value = self.cost[fact as usize];
+            if key > priority(value) {
+                continue;
+            }
+            for index in 0..self.relaxed.precondition_of[fact as usize].len() {
+                let action = self.relaxed.precondition_of[fact as usize][index];
+                let left = &mut self.unsatisfied[action as usize];
+                *left -= 1;
+                if *left == 0 {
+                    self.supporter[action as usize] = Some(fact);
+                    let add = self.relaxed.actions[action as usize].add as usize;
+                    let reached = value + self.action_cost(action);
+                    if reached < self.cost[add] {
+                        self.cost[add] = reached;
+                        queue.push(Reverse((priority(reached), add as u32)));
+                    }
+                }
+            }
+        }
+    }
+
+    /// Whether every precondition of `action` was reached by the last h_max.
+    fn enabled(&self, action: u32) -> bool {
+        self.unsatisfied[action as usize] == 0
+    }
+
+    /// Marks the goal zone: the goal and, backwards, the supporters of zero-cost achievers.
+    fn mark_goal_zone(&mut self) {
+        self.in_goal_zone.fill(false);
+        let mut stack = vec![self.relaxed.goal];
+        self.in_goal_zone[self.relaxed.goal as usize] = true;
+        while let Some(fact) = stack.pop() {
+            for index in 0..self.achievers[fact as usize].len() {
+                let action = self.achievers[fact as usize][index];
+                if !self.enabled(action) || self.action_cost(action) > EPSILON {
+                    continue;
+                }
+                if let Some(supporter) = self.supporter[action as usize] {
+                    if !std::mem::replace(&mut self.in_goal_zone[supporter as usize], true) {
+                        stack.push(supporter);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The cut: actions whose supporter is reachable from `state` without entering the goal
+    /// zone and whose effect lies in it.
+    fn find_cut(&mut self, state: &State) {
+        self.cut.clear();
+        self.reached.fill(false);
+        let mut stack: Vec<u32> = Vec::new();
+        for fact in state.facts() {
+            if (fact.0 as usize) < self.reached.len() && !self.in_goal_zone[fact.0 as usize] {
+                self.reached[fact.0 as usize] = true;
+                stack.push(fact.0);
+            }
+        }
+        for index in 0..self.relaxed.unconditional.len() {
+            let action = self.relaxed.unconditional[index];
+            self.cross(action, &mut stack);
+        }
+        while let Some(fact) = stack.pop() {
+            for index in 0..self.relaxed.precondition_of[fact as usize].len() {
+                let action = self.relaxed.precondition_of[fact as usize][index];
+                if self.enabled(action) && self.supporter[action as usize] == Some(fact) {
+                    self.cross(action, &mut stack);
+                }
+            }
+        }
+    }
+
+    /// Follows `action` in the cut search: into the cut if it enters the goal zone, else to its
+    /// effect.
+    fn cross(&mut self, action: u32, stack: &mut Vec<u32>) {
+        let add = self.relaxed.actions[action as usize].add as usize;
+        if self.in_goal_zone[add] {
+            self.cut.push(action);
+        } else if !std::mem::replace(&mut self.reached[add], true) {
+            stack.push(add as u32);
+        }
+    }
+}
+
+impl Evaluator for LmCut {
+    fn evaluate(&mut self, state: &State, _node: usize, _preferred: Option<&mut Vec<u32>>) -> Option<f64> {
+        self.remaining_cost.clear();
+        self.remaining_cost.extend_from_slice(&self.operator_costs);
+        let mut value = 0.0;
+        loop {
+            self.hmax(state);
+            let goal = self.cost[self.relaxed.goal as usize];
+            if goal.is_infinite() {
+                return None;
+            }
+            if goal <= EPSILON {
+                return Some(value);
+            }
+            self.mark_goal_zone();
+            self.find_cut(state);
+            let landmark_cost = self.cut.iter().map(|&a| self.action_cost(a)).fold(f64::INFINITY, f64::min);
+            if !landmark_cost.is_finite() || landmark_cost <= EPSILON {
+                // Cannot happen for a goal of positive cost (every cut action costs more than 0);
+                // the h_max value is still admissible.
+                return Some(value.max(goal));
+            }
+            value += landmark_cost;
+            for index in 0..self.cut.len() {
+                let Some(operator) = self.relaxed.actions[self.cut[index] as usize].operator else {
+                    continue;
+                };
+                if !std::mem::replace(&mut self.reduced[operator as usize], true) {
+                    self.remaining_cost[operator as usize] -= landmark_cost;
+                }
+            }
+            for index in 0..self.cut.len() {
+                if let Some(operator) = self.relaxed.actions[self.cut[index] as usize].operator {
+                    self.reduced[operator as usize] = false;
+                }
+            }
+        }
+    }
+
+    fn is_admissible(&self) -> bool {
+        true
+    }
+}
