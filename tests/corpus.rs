@@ -151,6 +151,16 @@ fn lama_first_solves_every_tier1_problem_with_a_valid_plan() {
                     if atamp_validate::validate(&task, &steps).map(|v| v.cost) != Ok(plan.cost) {
                         failures.push(format!("{}/{}: plan does not validate", dir.display(), problem.name));
                     }
+                    let domain = &checked.program.domains[problem.domain as usize];
+                    if atamp_validate::validate_lifted(domain, problem, &steps).map(|v| v.cost)
+                        != Ok(plan.cost)
+                    {
+                        failures.push(format!(
+                            "{}/{}: plan does not validate lifted",
+                            dir.display(),
+                            problem.name
+                        ));
+                    }
                 }
                 other => failures.push(format!("{}/{}: {other:?}", dir.display(), problem.name)),
             }

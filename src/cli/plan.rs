@@ -83,7 +83,8 @@ pub fn run(arguments: &PlanArguments) -> i32 {
         }
     };
     let start = Instant::now();
-    let LoadedTask { task, .. } = match load_task(domain, problem) {
+    let LoadedTask { task, domain: lifted_domain, problem: lifted_problem } = match load_task(domain, problem)
+    {
         Ok(loaded) => loaded,
         Err(code) => return code,
     };
@@ -130,7 +131,7 @@ pub fn run(arguments: &PlanArguments) -> i32 {
     };
     let text = plan.ipc_text(&task);
     // Every plan is validated, by code independent of the search, before it is printed.
-    if let Err(problem) = validate_own_plan(&task, &text, &plan) {
+    if let Err(problem) = validate_own_plan(&task, (&lifted_domain, &lifted_problem), &text, &plan) {
         eprintln!("error[atamp::plan::invalid]: internal: the plan found does not validate: {problem}");
         return exit::INTERNAL_INVALID_PLAN;
     }
@@ -148,17 +149,22 @@ pub fn run(arguments: &PlanArguments) -> i32 {
     finish(arguments, &report, &message)
 }
 
-/// Replays the plan's text on the ground task and compares the cost.
+/// Replays the plan's text on the ground task and on the lifted domain, and compares the costs.
 fn validate_own_plan(
     task: &atamp_compiler::ground::GroundTask,
+    (domain, problem): (&atamp_compiler::ir::Domain, &atamp_compiler::ir::Problem),
     text: &str,
     plan: &Plan,
 ) -> Result<(), String> {
     let steps = atamp_validate::parse_plan(text)
         .map_err(|error| format!("it does not read back at line {}", error.line))?;
     match atamp_validate::validate(task, &steps) {
-        Ok(valid) if valid.cost == plan.cost => Ok(()),
-        other => Err(format!("{other:?}")),
+        Ok(valid) if valid.cost == plan.cost => {}
+        other => return Err(format!("on the ground task: {other:?}")),
+    }
+    match atamp_validate::validate_lifted(domain, problem, &steps) {
+        Ok(valid) if (valid.cost - plan.cost).abs() <= 1e-9 * plan.cost.abs().max(1.0) => Ok(()),
+        other => Err(format!("on the lifted domain: {other:?}")),
     }
 }
 

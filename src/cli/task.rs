@@ -9,10 +9,14 @@ use super::exit;
 use super::output::{Format, Reporter};
 use super::sources::FileSources;
 
-/// A grounded problem.
+/// A grounded problem, with the lifted domain and problem it came from.
 pub struct LoadedTask {
     /// The ground task.
     pub task: GroundTask,
+    /// The domain.
+    pub domain: atamp_compiler::ir::Domain,
+    /// The problem.
+    pub problem: atamp_compiler::ir::Problem,
 }
 
 /// Compiles `domain` and `problem` and grounds the problem; on bad input, reports it and returns
@@ -34,6 +38,7 @@ pub fn load_task(domain: &Path, problem: &Path) -> Result<LoadedTask, i32> {
         eprintln!("  help: give the domain file, then one problem file of that domain");
         return Err(exit::BAD_INPUT);
     };
-    let task = atamp_compiler::ground::ground(&program.domains[problem.domain as usize], problem);
-    Ok(LoadedTask { task })
+    let domain = &program.domains[problem.domain as usize];
+    let task = atamp_compiler::ground::ground(domain, problem);
+    Ok(LoadedTask { task, domain: domain.clone(), problem: problem.clone() })
 }

@@ -1,4 +1,5 @@
-//! `atamp validate DOMAIN PROBLEM PLAN`: replay an IPC plan file on the ground task.
+//! `atamp validate DOMAIN PROBLEM PLAN`: replay an IPC plan file on the ground task and on the
+//! lifted domain; the two replays must agree.
 
 use std::path::PathBuf;
 
@@ -18,7 +19,7 @@ pub struct ValidateArguments {
 
 /// Runs `atamp validate`, returning the exit code.
 pub fn run(arguments: &ValidateArguments) -> i32 {
-    let LoadedTask { task, .. } = match load_task(&arguments.domain, &arguments.problem) {
+    let LoadedTask { task, domain, problem } = match load_task(&arguments.domain, &arguments.problem) {
         Ok(loaded) => loaded,
         Err(code) => return code,
     };
@@ -41,7 +42,21 @@ pub fn run(arguments: &ValidateArguments) -> i32 {
             return exit::INVALID_PLAN;
         }
     };
-    match atamp_validate::validate(&task, &steps) {
+    let ground = atamp_validate::validate(&task, &steps);
+    let lifted = atamp_validate::validate_lifted(&domain, &problem, &steps);
+    let agree = match (&ground, &lifted) {
+        (Ok(a), Ok(b)) => (a.cost - b.cost).abs() <= 1e-9 * a.cost.abs().max(1.0),
+        (Err(_), Err(_)) => true,
+        _ => false,
+    };
+    if !agree {
+        eprintln!(
+            "error[atamp::plan::disagree]: internal: the ground replay says {ground:?}, the lifted one {lifted:?}"
+        );
+        eprintln!("  help: this is a bug in the grounder or a validator; please report it with the files");
+        return exit::INTERNAL;
+    }
+    match ground {
         Ok(valid) => {
             println!("plan valid: {} steps, cost {}", valid.steps, valid.cost);
             exit::SUCCESS

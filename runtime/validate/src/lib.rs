@@ -1,9 +1,12 @@
-//! `atamp-validate`: checks a plan against a ground task, with its own replay, independent of
-//! the search code: every precondition is checked, effects (conditional ones included) applied,
-//! derived facts recomputed, the goal checked and the cost recomputed.
+//! `atamp-validate`: checks a plan with replays independent of the search code, one on the
+//! ground task and one on the lifted domain (independent of the grounder too): every
+//! precondition is checked, effects (conditional ones included) applied, derived facts
+//! recomputed, the goal checked and the cost recomputed.
 
+mod lifted;
 mod plan_file;
 mod replay;
 
+pub use lifted::validate_lifted;
 pub use plan_file::{parse_plan, PlanStep, PlanSyntaxError};
 pub use replay::{validate, Invalid, Valid};
