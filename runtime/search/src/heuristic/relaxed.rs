@@ -149,9 +149,20 @@ pub struct Exploration {
     pub cost: Vec<f64>,
     /// The best supporter of each fact, if it was reached by an action.
     pub supporter: Vec<Option<u32>>,
-    remaining: Vec<u32>,
-    accumulated: Vec<f64>,
+    /// Each action's counters, together so that touching an action touches one cache line.
+    counters: Vec<Counter>,
+    run: u32,
     queue: BinaryHeap<Entry>,
+}
+
+/// What a run keeps per action. `stamp` is the run in which the counters were last reset:
+/// they are reset when the action is first touched in a run, so a run costs what it touches,
+/// not the task's size.
+#[derive(Clone, Copy, Default)]
+struct Counter {
+    stamp: u32,
+    remaining: u32,
+    accumulated: f64,
 }
 
 /// A queue entry: a fact and its cost, ordered cheapest first, then by fact for determinism.
@@ -181,10 +192,11 @@ impl Exploration {
         self.cost.resize(facts + 1, f64::INFINITY);
         self.supporter.clear();
         self.supporter.resize(facts + 1, None);
-        self.remaining.clear();
-        self.remaining.extend_from_slice(&task.precondition_counts);
-        self.accumulated.clear();
-        self.accumulated.resize(task.actions.len(), 0.0);
+        if self.counters.len() != task.actions.len() || self.run == u32::MAX {
+            self.counters = vec![Counter::default(); task.actions.len()];
+            self.run = 0;
+        }
+        self.run += 1;
         self.queue.clear();
         for fact in state.facts() {
             if let Some(value) = self.cost.get_mut(fact.0 as usize) {
@@ -209,14 +221,20 @@ impl Exploration {
             }
             for &a in &task.precondition_of[fact as usize] {
                 let a = a as usize;
-                self.remaining[a] -= 1;
-                self.accumulated[a] = match aggregation {
-                    Aggregation::Sum => self.accumulated[a] + c,
-                    Aggregation::Max => self.accumulated[a].max(c),
+                let counter = &mut self.counters[a];
+                if counter.stamp != self.run {
+                    *counter =
+                        Counter { stamp: self.run, remaining: task.precondition_counts[a], accumulated: 0.0 };
+                }
+                counter.remaining -= 1;
+                counter.accumulated = match aggregation {
+                    Aggregation::Sum => counter.accumulated + c,
+                    Aggregation::Max => counter.accumulated.max(c),
                 };
-                if self.remaining[a] == 0 {
+                if counter.remaining == 0 {
+                    let accumulated = counter.accumulated;
                     let action = &task.actions[a];
-                    let reached = self.accumulated[a] + action.cost;
+                    let reached = accumulated + action.cost;
                     if reached < self.cost[action.add as usize] {
                         self.cost[action.add as usize] = reached;
                         self.supporter[action.add as usize] = Some(a as u32);
