@@ -21,6 +21,26 @@ use crate::state::State;
 /// Costs below this are zero: guards against rounding in fractional costs.
 const EPSILON: f64 = 1e-9;
 
+/// Facts by cost, cheapest first and, among equal costs, the last pushed first (as Fast
+/// Downward's bucket queue): which of equally costly preconditions becomes an action's
+/// supporter decides the cuts, and this order gives Fast Downward's values.
+#[derive(Default)]
+struct CostQueue {
+    heap: BinaryHeap<(Reverse<u64>, u32, u32)>,
+    pushed: u32,
+}
+
+impl CostQueue {
+    fn push(&mut self, key: u64, fact: u32) {
+        self.pushed += 1;
+        self.heap.push((Reverse(key), self.pushed, fact));
+    }
+
+    fn pop(&mut self) -> Option<(u64, u32)> {
+        self.heap.pop().map(|(Reverse(key), _, fact)| (key, fact))
+    }
+}
+
 /// The LM-cut heuristic.
 pub struct LmCut {
     relaxed: RelaxedTask,
@@ -31,10 +51,23 @@ pub struct LmCut {
     remaining_cost: Vec<f64>,
     cost: Vec<f64>,
     supporter: Vec<Option<u32>>,
+    /// The h_max cost of each action's supporter (0 without preconditions).
+    supporter_cost: Vec<f64>,
+    /// The relaxed actions of each operator: a cut lowers the cost of all of them.
+    operator_actions: Vec<Vec<u32>>,
     unsatisfied: Vec<u32>,
     in_goal_zone: Vec<bool>,
     reached: Vec<bool>,
     reduced: Vec<bool>,
+    /// Operators with an unconditional effect in the goal zone: applying one always enters the
+    /// zone, so the cut search follows none of their other effects (as Fast Downward's LM-cut
+    /// treats an operator with any effect in the zone).
+    enters_zone: Vec<bool>,
+    entering: Vec<u32>,
+    /// Whether each fact is on the goal zone's border, valid in round `border_round`.
+    border: Vec<bool>,
+    border_round: Vec<u32>,
+    round: u32,
     cut: Vec<u32>,
 }
 
@@ -47,7 +80,15 @@ impl LmCut {
             achievers[action.add as usize].push(index as u32);
         }
         let facts = relaxed.goal as usize + 1;
+        let mut operator_actions = vec![Vec::new(); task.operators.len()];
+        for (index, action) in relaxed.actions.iter().enumerate() {
+            if let Some(operator) = action.operator {
+                operator_actions[operator as usize].push(index as u32);
+            }
+        }
         LmCut {
+            supporter_cost: vec![0.0; relaxed.actions.len()],
+            operator_actions,
             achievers,
             operator_costs: task.operators.iter().map(|o| cost_type.adjust(o.cost)).collect(),
             remaining_cost: Vec::new(),
@@ -57,6 +98,11 @@ impl LmCut {
             in_goal_zone: vec![false; facts],
             reached: vec![false; facts],
             reduced: vec![false; task.operators.len()],
+            enters_zone: vec![false; task.operators.len()],
+            border: vec![false; facts],
+            border_round: vec![0; facts],
+            round: 0,
+            entering: Vec::new(),
             cut: Vec::new(),
             relaxed,
         }
@@ -74,13 +120,14 @@ impl LmCut {
     fn hmax(&mut self, state: &State) {
         self.cost.fill(f64::INFINITY);
         self.supporter.fill(None);
+        self.supporter_cost.fill(0.0);
         self.unsatisfied.clear();
         self.unsatisfied.extend_from_slice(&self.relaxed.precondition_counts);
-        let mut queue: BinaryHeap<Reverse<(u64, u32)>> = BinaryHeap::new();
+        let mut queue: CostQueue = CostQueue::default();
         for fact in state.facts() {
             if let Some(cost) = self.cost.get_mut(fact.0 as usize) {
                 *cost = 0.0;
-                queue.push(Reverse((0, fact.0)));
+                queue.push(0, fact.0);
             }
         }
         for &action in &self.relaxed.unconditional {
@@ -88,10 +135,10 @@ impl LmCut {
             let reached = self.action_cost(action);
             if reached < self.cost[add] {
                 self.cost[add] = reached;
-                queue.push(Reverse((priority(reached), add as u32)));
+                queue.push(priority(reached), add as u32);
             }
         }
-        while let Some(Reverse((key, fact))) = queue.pop() {
+        while let Some((key, fact)) = queue.pop() {
             let value = self.cost[fact as usize];
             if key > priority(value) {
                 continue;
@@ -102,12 +149,64 @@ impl LmCut {
                 *left -= 1;
                 if *left == 0 {
                     self.supporter[action as usize] = Some(fact);
+                    self.supporter_cost[action as usize] = value;
                     let add = self.relaxed.actions[action as usize].add as usize;
                     let reached = value + self.action_cost(action);
                     if reached < self.cost[add] {
                         self.cost[add] = reached;
-                        queue.push(Reverse((priority(reached), add as u32)));
+                        queue.push(priority(reached), add as u32);
                     }
+                }
+            }
+        }
+    }
+
+    /// Brings h_max up to date after the cut's operators got cheaper (Fast Downward's
+    /// incremental exploration): the effects of their actions may get cheaper, and from there
+    /// every action supported by a fact that got cheaper picks its costliest precondition
+    /// again. Costs only fall, so propagating the decreases is exact.
+    fn hmax_after_cut(&mut self, reduced: &[u32]) {
+        let mut queue: CostQueue = CostQueue::default();
+        for &operator in reduced {
+            for index in 0..self.operator_actions[operator as usize].len() {
+                let action = self.operator_actions[operator as usize][index];
+                if !self.enabled(action) {
+                    continue;
+                }
+                let add = self.relaxed.actions[action as usize].add as usize;
+                let target = self.supporter_cost[action as usize] + self.action_cost(action);
+                if target < self.cost[add] {
+                    self.cost[add] = target;
+                    queue.push(priority(target), add as u32);
+                }
+            }
+        }
+        while let Some((key, fact)) = queue.pop() {
+            let value = self.cost[fact as usize];
+            if key > priority(value) {
+                continue;
+            }
+            for index in 0..self.relaxed.precondition_of[fact as usize].len() {
+                let action = self.relaxed.precondition_of[fact as usize][index];
+                if self.supporter[action as usize] != Some(fact)
+                    || self.supporter_cost[action as usize] <= value
+                {
+                    continue;
+                }
+                // The supporter got cheaper: the costliest precondition may now be another.
+                let (mut best, mut best_cost) = (fact, value);
+                for &p in &self.relaxed.actions[action as usize].precondition {
+                    if self.cost[p as usize] > best_cost {
+                        (best, best_cost) = (p, self.cost[p as usize]);
+                    }
+                }
+                self.supporter[action as usize] = Some(best);
+                self.supporter_cost[action as usize] = best_cost;
+                let add = self.relaxed.actions[action as usize].add as usize;
+                let target = best_cost + self.action_cost(action);
+                if target < self.cost[add] {
+                    self.cost[add] = target;
+                    queue.push(priority(target), add as u32);
                 }
             }
         }
@@ -121,14 +220,24 @@ impl LmCut {
     /// Marks the goal zone: the goal and, backwards, the supporters of zero-cost achievers.
     fn mark_goal_zone(&mut self) {
         self.in_goal_zone.fill(false);
+        for operator in self.entering.drain(..) {
+            self.enters_zone[operator as usize] = false;
+        }
         let mut stack = vec![self.relaxed.goal];
         self.in_goal_zone[self.relaxed.goal as usize] = true;
         while let Some(fact) = stack.pop() {
             for index in 0..self.achievers[fact as usize].len() {
                 let action = self.achievers[fact as usize][index];
+                let relaxed = &self.relaxed.actions[action as usize];
+                if let (true, Some(operator)) = (relaxed.unconditional, relaxed.operator) {
+                    if !std::mem::replace(&mut self.enters_zone[operator as usize], true) {
+                        self.entering.push(operator);
+                    }
+                }
                 if !self.enabled(action) || self.action_cost(action) > EPSILON {
                     continue;
                 }
+                self.break_supporter_ties(action);
                 if let Some(supporter) = self.supporter[action as usize] {
                     if !std::mem::replace(&mut self.in_goal_zone[supporter as usize], true) {
                         stack.push(supporter);
@@ -136,6 +245,34 @@ impl LmCut {
                 }
             }
         }
+    }
+
+    /// Among the preconditions as costly as a zero-cost action's supporter, prefers one on the
+    /// border of the goal zone (no zero-cost achiever) or already in it, as Fast Downward does:
+    /// a supporter reached through zero-cost actions would pull cuts already taken into the
+    /// zone again, and the next cut would be a weaker, wider landmark.
+    fn break_supporter_ties(&mut self, action: u32) {
+        let cost = self.supporter_cost[action as usize];
+        for index in 0..self.relaxed.actions[action as usize].precondition.len() {
+            let fact = self.relaxed.actions[action as usize].precondition[index];
+            if self.cost[fact as usize] != cost {
+                continue;
+            }
+            if self.in_goal_zone[fact as usize] || self.on_border(fact) {
+                self.supporter[action as usize] = Some(fact);
+                return;
+            }
+        }
+    }
+
+    /// Whether every achiever of `fact` costs more than 0 now; remembered for the round.
+    fn on_border(&mut self, fact: u32) -> bool {
+        let index = fact as usize;
+        if self.border_round[index] != self.round {
+            self.border_round[index] = self.round;
+            self.border[index] = self.achievers[index].iter().all(|&a| self.action_cost(a) > EPSILON);
+        }
+        self.border[index]
     }
 
     /// The cut: actions whose supporter is reachable from `state` without entering the goal
@@ -167,9 +304,12 @@ impl LmCut {
     /// Follows `action` in the cut search: into the cut if it enters the goal zone, else to its
     /// effect.
     fn cross(&mut self, action: u32, stack: &mut Vec<u32>) {
-        let add = self.relaxed.actions[action as usize].add as usize;
+        let relaxed = &self.relaxed.actions[action as usize];
+        let add = relaxed.add as usize;
         if self.in_goal_zone[add] {
             self.cut.push(action);
+        } else if relaxed.operator.is_some_and(|o| self.enters_zone[o as usize]) {
+            // Applying this operator enters the zone anyway: its other effects come after.
         } else if !std::mem::replace(&mut self.reached[add], true) {
             stack.push(add as u32);
         }
@@ -181,14 +321,20 @@ impl Evaluator for LmCut {
         self.remaining_cost.clear();
         self.remaining_cost.extend_from_slice(&self.operator_costs);
         let mut value = 0.0;
+        self.hmax(state);
+        let mut reduced: Vec<u32> = Vec::new();
         loop {
-            self.hmax(state);
             let goal = self.cost[self.relaxed.goal as usize];
             if goal.is_infinite() {
                 return None;
             }
             if goal <= EPSILON {
                 return Some(value);
+            }
+            self.round = self.round.wrapping_add(1);
+            if self.round == 0 {
+                self.border_round.fill(0);
+                self.round = 1;
             }
             self.mark_goal_zone();
             self.find_cut(state);
@@ -199,19 +345,20 @@ impl Evaluator for LmCut {
                 return Some(value.max(goal));
             }
             value += landmark_cost;
+            reduced.clear();
             for index in 0..self.cut.len() {
                 let Some(operator) = self.relaxed.actions[self.cut[index] as usize].operator else {
                     continue;
                 };
                 if !std::mem::replace(&mut self.reduced[operator as usize], true) {
                     self.remaining_cost[operator as usize] -= landmark_cost;
+                    reduced.push(operator);
                 }
             }
-            for index in 0..self.cut.len() {
-                if let Some(operator) = self.relaxed.actions[self.cut[index] as usize].operator {
-                    self.reduced[operator as usize] = false;
-                }
+            for &operator in &reduced {
+                self.reduced[operator as usize] = false;
             }
+            self.hmax_after_cut(&reduced);
         }
     }
 

@@ -25,6 +25,8 @@ pub struct RelaxedAction {
     pub add: u32,
     /// Its cost.
     pub cost: f64,
+    /// Whether its effect happens whenever its operator is applied (no effect condition).
+    pub unconditional: bool,
 }
 
 /// The relaxed task.
@@ -101,6 +103,7 @@ impl RelaxedTask {
                         precondition.sort_unstable();
                         precondition.dedup();
                         actions.push(RelaxedAction {
+                            unconditional: effect.condition == GroundCondition::True,
                             operator: Some(index as u32),
                             precondition,
                             add: effect.fact.0,
@@ -112,11 +115,23 @@ impl RelaxedTask {
         }
         for axiom in &task.axioms {
             for precondition in clauses(&axiom.body) {
-                actions.push(RelaxedAction { operator: None, precondition, add: axiom.head.0, cost: 0.0 });
+                actions.push(RelaxedAction {
+                    operator: None,
+                    precondition,
+                    add: axiom.head.0,
+                    cost: 0.0,
+                    unconditional: false,
+                });
             }
         }
         for precondition in clauses(&task.goal) {
-            actions.push(RelaxedAction { operator: None, precondition, add: goal, cost: 0.0 });
+            actions.push(RelaxedAction {
+                operator: None,
+                precondition,
+                add: goal,
+                cost: 0.0,
+                unconditional: false,
+            });
         }
         let mut precondition_of = vec![Vec::new(); task.facts.len() + 1];
         for (index, action) in actions.iter().enumerate() {
