@@ -1,0 +1,114 @@
+//! A robot's collision shapes placed by forward kinematics: compiled once, then posed for each
+//! configuration a planner checks.
+
+use atamp_geometry::{Pose3, Probe, Spatial};
+
+use crate::chain::Chain;
+use crate::error::RobotError;
+use crate::model::{JointKind, RobotModel};
+
+/// The collision shapes of the links that a chain moves, compiled, with their link-frame poses.
+#[derive(Clone, Debug)]
+pub struct LinkShapes {
+    /// Per shape: the link it belongs to, its pose in the link frame, the compiled shape.
+    pub shapes: Vec<(usize, Pose3, Probe<Spatial>)>,
+    /// The largest distance from each movable joint's axis to any point of the shapes it moves,
+    /// base first: bounds how far the robot's surface moves when that joint turns (m/rad).
+    pub reach: Vec<f64>,
+}
+
+impl LinkShapes {
+    /// The shapes of the chain's links after its first movable joint. Links hanging off the chain
+    /// (fingers, sensors) are not included; neither are the base's, which the chain does not move.
+    pub fn of_chain(model: &RobotModel, chain: &Chain) -> Result<LinkShapes, RobotError> {
+        let first_movable = chain.joints.iter().position(|j| chain.movable.first() == Some(j)).unwrap_or(0);
+        let moved: Vec<usize> =
+            chain.joints[first_movable..].iter().map(|&j| model.joints[j].child).collect();
+        let mut shapes = Vec::new();
+        for &link in &moved {
+            for (origin, shape) in &model.links[link].collisions {
+                shapes.push((link, *origin, Probe::new(shape)?));
+            }
+        }
+        let reach = reach_bounds(model, chain, &shapes)?;
+        Ok(LinkShapes { shapes, reach })
+    }
+
+    /// Each shape's pose in the chain's base frame at configuration `q`, composed with `base`.
+    pub fn placed(
+        &self,
+        model: &RobotModel,
+        chain: &Chain,
+        base: &Pose3,
+        q: &[f64],
+    ) -> Result<Vec<Pose3>, RobotError> {
+        let poses = chain.link_poses(model, q)?;
+        Ok(self
+            .shapes
+            .iter()
+            .map(|(link, origin, _)| {
+                let link_pose =
+                    poses.iter().find(|(l, _)| l == link).map(|(_, p)| *p).unwrap_or_else(Pose3::identity);
+                base * link_pose * origin
+            })
+            .collect())
+    }
+}
+
+/// For each movable joint `k`, a bound on how far any moved point lies from its axis, valid for
+/// every configuration: by the triangle inequality along the chain, the distance from joint `k`
+/// to a point `P` on a link after joint `m` is at most the sum of the joint-to-joint distances
+/// from `k` to `m` plus the distance from joint `m` to `P`. Rotation about a joint keeps distances
+/// to points on its axis, so those terms are the same in every configuration; a prismatic joint
+/// adds at most its travel. A prismatic joint `k` itself moves every point by exactly its own
+/// displacement, so its weight is 1.
+fn reach_bounds(
+    model: &RobotModel,
+    chain: &Chain,
+    shapes: &[(usize, Pose3, Probe<Spatial>)],
+) -> Result<Vec<f64>, RobotError> {
+    use atamp_geometry::Dimension;
+    let zero = vec![0.0; chain.dof()];
+    let frames = chain.frames(model, &zero)?;
+    let poses = chain.link_poses(model, &zero)?;
+    let travel: Vec<f64> = chain
+        .movable
+        .iter()
+        .map(|&j| match (model.joints[j].kind, model.joints[j].limits) {
+            (JointKind::Prismatic, Some((lower, upper))) => lower.abs().max(upper.abs()),
+            _ => 0.0,
+        })
+        .collect();
+    // The last movable joint before each link of the chain.
+    let mut last_movable = Vec::new();
+    let mut seen = None;
+    for &j in &chain.joints {
+        if let Some(index) = chain.movable.iter().position(|&m| m == j) {
+            seen = Some(index);
+        }
+        last_movable.push((model.joints[j].child, seen));
+    }
+    let segment = |i: usize| (frames.axes[i + 1].position - frames.axes[i].position).norm() + travel[i];
+    let mut reach = Vec::with_capacity(chain.dof());
+    for k in 0..chain.dof() {
+        if frames.axes[k].kind == JointKind::Prismatic {
+            reach.push(1.0);
+            continue;
+        }
+        let mut farthest: f64 = 0.0;
+        for (link, origin, probe) in shapes {
+            let Some(m) = last_movable.iter().find(|(l, _)| l == link).and_then(|(_, m)| *m) else {
+                continue;
+            };
+            if m < k {
+                continue;
+            }
+            let Some(link_pose) = poses.iter().find(|(l, _)| l == link).map(|(_, p)| *p) else { continue };
+            let (centre, radius) = Spatial::bounding_sphere(probe.collider(), &(link_pose * origin));
+            let along: f64 = (k..m).map(segment).sum();
+            farthest = farthest.max(along + (centre - frames.axes[m].position).norm() + travel[m] + radius);
+        }
+        reach.push(farthest);
+    }
+    Ok(reach)
+}
