@@ -8,6 +8,7 @@ pub mod ik;
 pub mod load;
 pub mod model;
 pub mod placed;
+pub mod spheres;
 
 pub use chain::Chain;
 pub use error::RobotError;
@@ -15,3 +16,4 @@ pub use ik::{solve_ik, IkOptions, IkTarget};
 pub use load::{load_urdf, parse_urdf, PackageMap};
 pub use model::{Joint, JointKind, Link, RobotModel};
 pub use placed::LinkShapes;
+pub use spheres::{covering_spheres, Sphere};

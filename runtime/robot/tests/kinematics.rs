@@ -115,8 +115,7 @@ fn fetch_inverse_kinematics_round_trips() -> Result<(), Box<dyn std::error::Erro
         let q_true = random_configuration(&limits, &mut rng);
         let target_pose = chain.tip_pose(&robot, &q_true)?;
         let target = IkTarget::pose(&target_pose);
-        let Some(q) = solve_ik(&robot, &chain, &target, &[0.0; 8], &IkOptions::default(), &mut rng)?
-        else {
+        let Some(q) = solve_ik(&robot, &chain, &target, &[0.0; 8], &IkOptions::default(), &mut rng)? else {
             continue;
         };
         let reached = chain.tip_pose(&robot, &q)?;
@@ -151,5 +150,47 @@ fn fetch_inverse_kinematics_round_trips() -> Result<(), Box<dyn std::error::Erro
     )?;
     assert_eq!(first, again);
     assert!(first.is_some());
+    Ok(())
+}
+
+#[test]
+fn covering_spheres_contain_their_shapes() -> Result<(), Box<dyn std::error::Error>> {
+    use atamp_geometry::{pose3, Shape3};
+    let pose = pose3(0.3, -0.2, 1.0, 0.4, -0.7, 1.1);
+    let shapes = [
+        Shape3::cuboid(0.3, 0.1, 0.05),
+        Shape3::Cylinder { half_height: 0.2, radius: 0.05 },
+        Shape3::Capsule { half_length: 0.1, radius: 0.04 },
+        Shape3::Sphere { radius: 0.1 },
+    ];
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for shape in &shapes {
+        let spheres = atamp_robot::covering_spheres(shape, &pose);
+        let probe = atamp_geometry::Probe::<atamp_geometry::Spatial>::new(shape)?;
+        // Points of the shape's bounds that lie in the shape must lie in some sphere.
+        let (lo, hi) =
+            <atamp_geometry::Spatial as atamp_geometry::Dimension>::bounds_corners(&probe.bounds(&pose));
+        let mut inside = 0;
+        for _ in 0..20_000 {
+            use rand::RngExt;
+            let p = Vector3::new(
+                rng.random_range(lo.x..hi.x),
+                rng.random_range(lo.y..hi.y),
+                rng.random_range(lo.z..hi.z),
+            );
+            if <atamp_geometry::Spatial as atamp_geometry::Dimension>::contains_point(
+                probe.collider(),
+                &pose,
+                &p,
+            ) {
+                inside += 1;
+                assert!(
+                    spheres.iter().any(|s| (s.center.coords - p).norm() <= s.radius + 1e-9),
+                    "{shape:?} at {p:?}"
+                );
+            }
+        }
+        assert!(inside > 100, "{shape:?}: {inside}");
+    }
     Ok(())
 }
