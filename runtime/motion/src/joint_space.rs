@@ -1,0 +1,143 @@
+//! Joint space: a kinematic chain's coordinates within their limits (continuous joints wrap),
+//! valid where the chain's link shapes, placed by forward kinematics, touch no obstacle.
+
+use std::cell::Cell;
+
+use atamp_geometry::{BodyId, Pose3, World3};
+use atamp_robot::{Chain, LinkShapes, RobotModel};
+use rand_chacha::ChaCha8Rng;
+
+use crate::error::MotionError;
+use crate::obstacles::Obstacles;
+use crate::space::{angle_difference, wrap_angle, Conf, ConfigurationSpace};
+
+/// The configuration space of a chain mounted at a pose in a spatial world.
+pub struct JointSpace<'a> {
+    model: &'a RobotModel,
+    chain: &'a Chain,
+    shapes: LinkShapes,
+    base: Pose3,
+    world: &'a World3,
+    limits: Vec<Option<(f64, f64)>>,
+    resolution: f64,
+    obstacles: Obstacles,
+    checks: Cell<u64>,
+}
+
+impl<'a> JointSpace<'a> {
+    /// The space of `chain` of `model`, its base link at `base` in `world`, avoiding `obstacles`,
+    /// with edges checked so that no point of the links moves more than `resolution` metres
+    /// between checks. Self-collision is not checked: the chain's links are modelled apart.
+    pub fn new(
+        model: &'a RobotModel,
+        chain: &'a Chain,
+        base: Pose3,
+        world: &'a World3,
+        resolution: f64,
+        obstacles: Obstacles,
+    ) -> Result<JointSpace<'a>, MotionError> {
+        let shapes = LinkShapes::of_chain(model, chain)?;
+        let limits = chain.limits(model);
+        Ok(JointSpace {
+            model,
+            chain,
+            shapes,
+            base,
+            world,
+            limits,
+            resolution,
+            obstacles,
+            checks: Cell::new(0),
+        })
+    }
+
+    /// Each coordinate's limits; `None` for a continuous joint.
+    pub fn limits(&self) -> &[Option<(f64, f64)>] {
+        &self.limits
+    }
+
+    /// The chain's link shapes.
+    pub fn shapes(&self) -> &LinkShapes {
+        &self.shapes
+    }
+
+    fn difference(&self, i: usize, a: f64, b: f64) -> f64 {
+        match self.limits[i] {
+            Some(_) => b - a,
+            None => angle_difference(a, b),
+        }
+    }
+
+    fn first_hit(&self, q: &[f64], keep: impl Fn(BodyId) -> bool) -> Result<Option<BodyId>, MotionError> {
+        let poses = self.shapes.placed(self.model, self.chain, &self.base, q)?;
+        for ((_, _, probe), pose) in self.shapes.shapes.iter().zip(&poses) {
+            if let Some(hit) = self
+                .world
+                .first_collision(probe, pose, |id, body| self.obstacles.counts(id, body) && keep(id))?
+            {
+                return Ok(Some(hit));
+            }
+        }
+        Ok(None)
+    }
+}
+
+impl ConfigurationSpace for JointSpace<'_> {
+    fn dimension(&self) -> usize {
+        self.limits.len()
+    }
+
+    fn sample(&self, rng: &mut ChaCha8Rng) -> Conf {
+        atamp_robot::ik::random_configuration(&self.limits, rng)
+    }
+
+    /// Euclidean in the coordinates, continuous ones by their shortest angular difference.
+    fn distance(&self, a: &[f64], b: &[f64]) -> f64 {
+        (0..a.len()).map(|i| self.difference(i, a[i], b[i]).powi(2)).sum::<f64>().sqrt()
+    }
+
+    fn interpolate(&self, a: &[f64], b: &[f64], t: f64) -> Conf {
+        (0..a.len())
+            .map(|i| match self.limits[i] {
+                Some(_) => a[i] + t * (b[i] - a[i]),
+                None => wrap_angle(a[i] + t * angle_difference(a[i], b[i])),
+            })
+            .collect()
+    }
+
+    fn is_valid(&self, q: &[f64]) -> Result<bool, MotionError> {
+        self.checks.set(self.checks.get() + 1);
+        if q.len() != self.dimension() {
+            return Err(MotionError::WrongDimension { expected: self.dimension(), got: q.len() });
+        }
+        Ok(self.first_hit(q, |_| true)?.is_none())
+    }
+
+    /// Turning joint k by Δq_k moves no point farther than reach_k·|Δq_k| (reach_k bounds the
+    /// distance of every moved point from the axis; 1 for a prismatic joint), and the motions
+    /// add up along the chain, so Σ reach_k·|Δq_k| / resolution steps bound every point's motion
+    /// between checks by the resolution.
+    fn edge_steps(&self, a: &[f64], b: &[f64]) -> usize {
+        let sweep: f64 =
+            (0..a.len()).map(|i| self.shapes.reach[i] * self.difference(i, a[i], b[i]).abs()).sum();
+        (sweep / self.resolution).ceil() as usize
+    }
+
+    fn movable_collisions(&self, q: &[f64]) -> Result<Vec<BodyId>, MotionError> {
+        let poses = self.shapes.placed(self.model, self.chain, &self.base, q)?;
+        let mut hits = Vec::new();
+        for ((_, _, probe), pose) in self.shapes.shapes.iter().zip(&poses) {
+            for id in self.world.collisions(probe, pose, |id, body| {
+                body.is_movable() && !self.obstacles.ignored.contains(&id) && !hits.contains(&id)
+            })? {
+                hits.push(id);
+            }
+        }
+        hits.sort_unstable();
+        Ok(hits)
+    }
+
+    fn collision_checks(&self) -> u64 {
+        self.checks.get()
+    }
+}

@@ -1,0 +1,118 @@
+//! RRT-Connect in joint space: the Fetch arm reaching into a shelf, re-checked at fine
+//! resolution; the edge-checking bound on link motion; continuous joints that wrap.
+
+use std::path::Path;
+
+use atamp_motion::scenes::shelf_reach;
+use atamp_motion::space::ConfigurationSpace;
+use atamp_motion::{discretise, path_length, plan, PlannerOptions};
+use atamp_robot::{load_urdf, PackageMap, RobotModel};
+
+fn fetch() -> Result<RobotModel, Box<dyn std::error::Error>> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    Ok(load_urdf(&root.join("domains/fetch/fetch.urdf"), &PackageMap::default())?)
+}
+
+#[test]
+fn the_arm_reaches_into_the_shelf_without_touching_it() -> Result<(), Box<dyn std::error::Error>> {
+    let (scene, problem) = shelf_reach(&fetch()?)?;
+    let space = problem.space(scene.resolution)?;
+    let fine = problem.space(scene.resolution / 10.0)?;
+    assert!(space.is_valid(&scene.start)? && space.is_valid(&scene.goal)?);
+    for seed in 0..3 {
+        let options = PlannerOptions { seed, step_size: scene.step_size, ..PlannerOptions::default() };
+        let outcome = plan(&space, &scene.start, &scene.goal, &options)?;
+        let solution = outcome.solution().ok_or(format!("seed {seed}: {outcome:?}"))?;
+        for q in discretise(&fine, &solution.path) {
+            assert!(fine.is_valid(&q)?, "seed {seed}: {q:?}");
+            for (value, limit) in q.iter().zip(space.limits()) {
+                match limit {
+                    Some((lower, upper)) => assert!(value >= lower && value <= upper),
+                    None => assert!(value.abs() <= std::f64::consts::PI),
+                }
+            }
+        }
+        assert!(solution.length <= solution.first_length + 1e-9);
+        // Same seed, same path.
+        assert_eq!(
+            plan(&space, &scene.start, &scene.goal, &options)?.solution().map(|s| &s.path),
+            Some(&solution.path)
+        );
+    }
+    Ok(())
+}
+
+#[test]
+fn no_point_of_the_arm_moves_more_than_the_resolution_between_checks(
+) -> Result<(), Box<dyn std::error::Error>> {
+    let (scene, problem) = shelf_reach(&fetch()?)?;
+    let space = problem.space(scene.resolution)?;
+    let options = PlannerOptions { seed: 2, step_size: scene.step_size, ..PlannerOptions::default() };
+    let solution = plan(&space, &scene.start, &scene.goal, &options)?.solution().cloned().ok_or("no path")?;
+    let dense = discretise(&space, &solution.path);
+    let shapes = space.shapes();
+    // Each ball's radius, found by its link and origin in the sphere-covered model.
+    let radii: Vec<f64> = shapes
+        .shapes
+        .iter()
+        .map(|(link, origin, _)| {
+            problem.model.links[*link]
+                .collisions
+                .iter()
+                .find(|(o, _)| o == origin)
+                .map(|(_, shape)| match shape {
+                    atamp_geometry::Shape3::Sphere { radius } => *radius,
+                    _ => 0.0,
+                })
+                .unwrap_or(0.0)
+        })
+        .collect();
+    assert!(radii.iter().all(|r| *r > 0.0));
+    let mut largest: f64 = 0.0;
+    for w in dense.windows(2) {
+        let a = shapes.placed(&problem.model, &problem.chain, &problem.base, &w[0])?;
+        let b = shapes.placed(&problem.model, &problem.chain, &problem.base, &w[1])?;
+        for ((pa, pb), r) in a.iter().zip(&b).zip(&radii) {
+            // The ball's centre and the six extreme points of its surface.
+            let offsets = [
+                [0.0, 0.0, 0.0],
+                [*r, 0.0, 0.0],
+                [-r, 0.0, 0.0],
+                [0.0, *r, 0.0],
+                [0.0, -r, 0.0],
+                [0.0, 0.0, *r],
+                [0.0, 0.0, -r],
+            ];
+            for o in offsets {
+                let p = nalgebra::Point3::from(o);
+                let moved = (pa * p - pb * p).norm();
+                largest = largest.max(moved);
+                assert!(moved <= scene.resolution + 1e-9, "moved {moved}");
+            }
+        }
+    }
+    assert!(largest > scene.resolution / 4.0, "the bound is not vacuous: largest step {largest}");
+    Ok(())
+}
+
+#[test]
+fn continuous_joints_take_the_short_way_round() -> Result<(), Box<dyn std::error::Error>> {
+    let (scene, problem) = shelf_reach(&fetch()?)?;
+    let space = problem.space(scene.resolution)?;
+    // The upper-arm roll (coordinate 2) is continuous: from 3.0 to -3.0 is 0.283 rad, not 6.
+    let mut a = scene.start.clone();
+    let mut b = scene.start.clone();
+    a[2] = 3.0;
+    b[2] = -3.0;
+    let d = space.distance(&a, &b);
+    assert!((d - (std::f64::consts::TAU - 6.0)).abs() < 1e-12, "{d}");
+    let middle = space.interpolate(&a, &b, 0.5);
+    assert!((middle[2].abs() - std::f64::consts::PI).abs() < 1e-12, "{middle:?}");
+    assert!((path_length(&space, &[a.clone(), middle, b.clone()]) - d).abs() < 1e-12);
+    // The shoulder pan (coordinate 0) is limited: no wrapping.
+    let (mut c, mut e) = (scene.start.clone(), scene.start.clone());
+    c[0] = -1.5;
+    e[0] = 1.5;
+    assert!((space.distance(&c, &e) - 3.0).abs() < 1e-12);
+    Ok(())
+}
