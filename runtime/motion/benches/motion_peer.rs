@@ -12,6 +12,8 @@ use atamp_motion::scenes::{room_with_boxes, shelf_reach};
 use atamp_motion::space::ConfigurationSpace;
 use atamp_motion::{plan, MotionError, Obstacles, Outcome, PlannerOptions};
 use atamp_robot::{load_urdf, PackageMap};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
 
 /// One run's figures.
 struct Run {
@@ -56,7 +58,7 @@ fn runs<S: ConfigurationSpace>(
                 time: s.statistics.time_to_first_solution,
                 first_length: s.first_length,
                 length: s.length,
-                checks: s.statistics.collision_checks,
+                checks: s.statistics.first_solution_checks,
             },
             Outcome::Failed(_, statistics) => Run {
                 solved: false,
@@ -83,8 +85,25 @@ fn print_row(scene: &str, runs: &[Run]) {
     );
 }
 
-fn write_json(path: &Path, value: &impl serde::Serialize) -> Result<(), Box<dyn std::error::Error>> {
-    std::fs::write(path, serde_json::to_string_pretty(value)?)?;
+/// Writes the scene with `probes`: random configurations and whether atamp finds each valid, so
+/// that the peer can check that its collision checker agrees with parry on the same scene.
+fn write_scene<S: ConfigurationSpace>(
+    path: &Path,
+    scene: &impl serde::Serialize,
+    space: &S,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let mut rng = ChaCha8Rng::seed_from_u64(2024);
+    let mut probes = Vec::new();
+    for _ in 0..500 {
+        let q = space.sample(&mut rng);
+        let valid = space.is_valid(&q)?;
+        probes.push(serde_json::json!({ "q": q, "valid": valid }));
+    }
+    let mut value = serde_json::to_value(scene)?;
+    if let Some(object) = value.as_object_mut() {
+        object.insert("probes".to_string(), serde_json::Value::Array(probes));
+    }
+    std::fs::write(path, serde_json::to_string_pretty(&value)?)?;
     Ok(())
 }
 
@@ -97,20 +116,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     std::fs::create_dir_all(&out)?;
 
     let room = room_with_boxes();
-    write_json(&out.join("room.json"), &room)?;
+    let world = room.world()?;
+    let room_space = room.space(&world, Obstacles::all())?;
+    write_scene(&out.join("room.json"), &room, &room_space)?;
     let fetch = load_urdf(&root.join("domains/fetch/fetch.urdf"), &PackageMap::default())?;
     let (shelf, problem) = shelf_reach(&fetch)?;
-    write_json(&out.join("shelf.json"), &shelf)?;
+    let shelf_space = problem.space(shelf.resolution)?;
+    write_scene(&out.join("shelf.json"), &shelf, &shelf_space)?;
     println!("scenes written to {}", out.display());
     println!();
-    println!("| planner | scene | solved | median time to first solution (ms) | median first length | median shortcut length | median collision checks |");
+    println!("| planner | scene | solved | median time to first solution (ms) | median first length | median shortcut length | median collision checks to first solution |");
     println!("|---|---|---|---|---|---|---|");
 
-    let world = room.world()?;
-    let space = room.space(&world, Obstacles::all())?;
-    print_row("room (SE(2), 10 boxes)", &runs(&space, &room.start, &room.goal, room.step_size, seeds)?);
-
-    let space = problem.space(shelf.resolution)?;
-    print_row("shelf (7-DOF arm)", &runs(&space, &shelf.start, &shelf.goal, shelf.step_size, seeds)?);
+    print_row("room (SE(2), 10 boxes)", &runs(&room_space, &room.start, &room.goal, room.step_size, seeds)?);
+    print_row("shelf (7-DOF arm)", &runs(&shelf_space, &shelf.start, &shelf.goal, shelf.step_size, seeds)?);
     Ok(())
 }

@@ -53,6 +53,8 @@ pub struct Statistics {
     pub nodes: usize,
     /// Collision checks, shortcutting included.
     pub collision_checks: u64,
+    /// Collision checks until the trees met.
+    pub first_solution_checks: u64,
     /// Time until the trees met.
     pub time_to_first_solution: Duration,
     /// Time including shortcutting.
@@ -187,6 +189,7 @@ pub fn plan<S: ConfigurationSpace + ?Sized>(
         iterations,
         nodes,
         collision_checks: space.collision_checks() - checks_before,
+        first_solution_checks: 0,
         time_to_first_solution: Duration::ZERO,
         total_time: began.elapsed(),
     };
@@ -236,10 +239,12 @@ pub fn plan<S: ConfigurationSpace + ?Sized>(
                     from_a.reverse();
                 }
                 let time_to_first_solution = began.elapsed();
+                let first_solution_checks = space.collision_checks() - checks_before;
                 let first_length = path_length(space, &from_a);
                 let path = shortcut(space, &from_a, options.shortcut_iterations, &mut rng)?;
                 let mut stats = statistics(iteration + 1, a.nodes.len() + b.nodes.len());
                 stats.time_to_first_solution = time_to_first_solution;
+                stats.first_solution_checks = first_solution_checks;
                 return Ok(Outcome::Solved(Solution {
                     length: path_length(space, &path),
                     path,
