@@ -1,0 +1,309 @@
+//! `std/geometry2d`: distances, free placements, route obstruction, counts between bodies, base
+//! motions and their length, and planar regions.
+
+use atamp_geometry::route::{route_exists, RouteQuery};
+use atamp_geometry::sweep::count_between as count_bodies_between;
+use atamp_geometry::{pose2, yaw_of, BodyId, Dimension, Planar, Pose2, Region2};
+use atamp_motion::space::ConfigurationSpace;
+use atamp_motion::{plan, Obstacles, Outcome, PlannerOptions, Se2Space};
+use nalgebra::{Point2, Vector2};
+use rand::{Rng, RngExt};
+
+use super::{arity, object, reference_point, wrong};
+use crate::error::BuiltinError;
+use crate::registry::Context;
+use crate::scene::{Placement, Scene};
+use crate::value::{Motion, MotionKind, Region, Value};
+
+/// `(std/distance ?a ?b)`: between reference points; in the plane when both are planar, else in
+/// space with planar bodies on the floor.
+pub fn distance(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    _: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/distance";
+    arity(NAME, arguments, 2)?;
+    let (a, a_planar) = reference_point(NAME, context.scene, arguments, 0)?;
+    let (b, b_planar) = reference_point(NAME, context.scene, arguments, 1)?;
+    let d = if a_planar && b_planar { (a.xy() - b.xy()).norm() } else { (a - b).norm() };
+    Ok(Value::Real(d))
+}
+
+/// `(std/collision-free ?o ?p)`: body `?o` placed at `?p` overlaps no other body.
+pub fn collision_free(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    _: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/collision-free";
+    arity(NAME, arguments, 2)?;
+    let scene = context.scene;
+    let name = object(NAME, arguments, 0)?;
+    let free = match (&arguments[1], scene.placement(name)?) {
+        (Value::Pose2(pose), Placement::Planar(id)) => {
+            scene.planar.is_free(&scene.planar.body(id)?.probe, pose, |other, _| other != id)?
+        }
+        (Value::Pose3(pose), _) => {
+            let id = scene.spatial.find(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))?;
+            scene.spatial.is_free(&scene.spatial.body(id)?.probe, pose, |other, _| other != id)?
+        }
+        (other, _) => return Err(wrong(NAME, 1, "a pose of the object's world", other)),
+    };
+    Ok(Value::Bool(free))
+}
+
+/// The scene's one robot, for builtins whose signature names none.
+fn the_robot(scene: &Scene, builtin: &'static str) -> Result<String, BuiltinError> {
+    match scene.robots.as_slice() {
+        [robot] => Ok(robot.name.clone()),
+        robots => Err(BuiltinError::BadArguments {
+            builtin,
+            problem: format!("needs a scene with one robot, not {}", robots.len()),
+        }),
+    }
+}
+
+/// `(std/blocks-route ?from ?target ?obstacle)`: a route for the robot's footprint from `?from`
+/// to `?target` exists without `?obstacle` and none exists with it. Routes are searched on a grid
+/// at the robot's heading (see `atamp_geometry::route`); the robot, the target and `?from` (when
+/// an object) are not obstacles.
+pub fn blocks_route(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    _: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/blocks-route";
+    arity(NAME, arguments, 3)?;
+    let scene = context.scene;
+    let robot = the_robot(scene, NAME)?;
+    let robot_id = scene.planar.find(&robot).ok_or_else(|| BuiltinError::UnknownObject(robot.clone()))?;
+    let (from, _) = reference_point(NAME, scene, arguments, 0)?;
+    let (to, _) = reference_point(NAME, scene, arguments, 1)?;
+    let target = scene.planar.find(object(NAME, arguments, 1)?);
+    let from_object = match &arguments[0] {
+        Value::Object(name) => scene.planar.find(name),
+        _ => None,
+    };
+    let obstacle_name = object(NAME, arguments, 2)?;
+    let obstacle = scene
+        .planar
+        .find(obstacle_name)
+        .ok_or_else(|| BuiltinError::UnknownObject(obstacle_name.to_string()))?;
+    let robot_body = scene.planar.body(robot_id)?;
+    let query = RouteQuery {
+        probe: &robot_body.probe,
+        yaw: yaw_of(&robot_body.pose),
+        from: Point2::new(from.x, from.y),
+        to: Point2::new(to.x, to.y),
+        area: &scene.settings.area,
+        resolution: scene.settings.route_resolution,
+    };
+    let passable = |id: BodyId| id == robot_id || Some(id) == target || Some(id) == from_object;
+    let open_without = route_exists(&scene.planar, &query, |id, _| !passable(id) && id != obstacle)?;
+    let blocked = open_without && !route_exists(&scene.planar, &query, |id, _| !passable(id))?;
+    Ok(Value::Bool(blocked))
+}
+
+/// `(std/count-between ?a ?b ?kind :ignore same-class)`: movable bodies of `?kind` (or a
+/// subtype) on the segment between the two bodies' reference points.
+pub fn count_between(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    options: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/count-between";
+    arity(NAME, arguments, 3)?;
+    let scene = context.scene;
+    let kind = match &arguments[2] {
+        Value::Type(t) | Value::Word(t) | Value::Object(t) => t.as_str(),
+        other => return Err(wrong(NAME, 2, "a type name", other)),
+    };
+    let same_class = options.iter().any(|(key, value)| {
+        key == "ignore" && matches!(value, Value::Word(w) | Value::Type(w) if w == "same-class")
+    });
+    let (a, b) =
+        (scene.placement(object(NAME, arguments, 0)?)?, scene.placement(object(NAME, arguments, 1)?)?);
+    let count = match (a, b) {
+        (Placement::Planar(a), Placement::Planar(b)) => {
+            let skipped = [scene.planar.body(a)?.class.clone(), scene.planar.body(b)?.class.clone()];
+            count_bodies_between(&scene.planar, a, b, |_, body| {
+                scene.is_a(&body.class, kind) && !(same_class && skipped.contains(&body.class))
+            })?
+        }
+        (Placement::Spatial(a), Placement::Spatial(b)) => {
+            let skipped = [scene.spatial.body(a)?.class.clone(), scene.spatial.body(b)?.class.clone()];
+            count_bodies_between(&scene.spatial, a, b, |_, body| {
+                scene.is_a(&body.class, kind) && !(same_class && skipped.contains(&body.class))
+            })?
+        }
+        _ => count_mixed(scene, a, b, kind)?,
+    };
+    Ok(Value::Real(count as f64))
+}
+
+/// A planar and a spatial body: count in space, the planar one's point on the floor beneath it
+/// counting as a point of space.
+fn count_mixed(scene: &Scene, a: Placement, b: Placement, kind: &str) -> Result<usize, BuiltinError> {
+    let point = |p: Placement| -> Result<nalgebra::Vector3<f64>, BuiltinError> {
+        Ok(match p {
+            Placement::Planar(id) => {
+                let t = scene.planar.body(id)?.pose.translation;
+                nalgebra::Vector3::new(t.x, t.y, 0.0)
+            }
+            Placement::Spatial(id) => scene.spatial.body(id)?.pose.translation.vector,
+        })
+    };
+    let skip = |p: Placement| match p {
+        Placement::Spatial(id) => Some(id),
+        Placement::Planar(_) => None,
+    };
+    let (ends, from, to) = ([skip(a), skip(b)], point(a)?, point(b)?);
+    let hits = scene.spatial.bodies_on_segment(&from, &to, |id, body| {
+        body.is_movable() && !ends.contains(&Some(id)) && scene.is_a(&body.class, kind)
+    })?;
+    Ok(hits.len())
+}
+
+/// The planar bounds of the scene's motion area.
+fn area_bounds(area: &Region2) -> (Point2<f64>, Point2<f64>) {
+    match area {
+        Region2::Rect { min, max } => (*min, *max),
+        Region2::Disk { center, radius } => {
+            (center - Vector2::new(*radius, *radius), center + Vector2::new(*radius, *radius))
+        }
+    }
+}
+
+/// The robot's SE(2) space among every other body of the planar world.
+fn base_space<'s>(scene: &'s Scene, robot: &str) -> Result<(Se2Space<'s>, Pose2), BuiltinError> {
+    let id = scene.planar.find(robot).ok_or_else(|| BuiltinError::UnknownObject(robot.to_string()))?;
+    let body = scene.planar.body(id)?;
+    let (min, max) = area_bounds(&scene.settings.area);
+    let space = Se2Space::new(
+        &scene.planar,
+        &body.shape,
+        min,
+        max,
+        scene.settings.resolution,
+        Obstacles::all().ignoring(id),
+    )?;
+    Ok((space, body.pose))
+}
+
+fn conf_of(pose: &Pose2) -> Vec<f64> {
+    vec![pose.translation.x, pose.translation.y, yaw_of(pose)]
+}
+
+/// Planner options whose seed comes from the call's random stream.
+fn seeded(options: &PlannerOptions, rng: &mut impl Rng) -> PlannerOptions {
+    PlannerOptions { seed: rng.random(), ..options.clone() }
+}
+
+/// `(std/base-path ?robot ?to)`: a collision-free base motion from the robot's pose to `?to`.
+pub fn base_path(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    _: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/base-path";
+    arity(NAME, arguments, 2)?;
+    let robot = object(NAME, arguments, 0)?;
+    let Value::Pose2(to) = &arguments[1] else { return Err(wrong(NAME, 1, "a `pose2`", &arguments[1])) };
+    let (space, start) = base_space(context.scene, robot)?;
+    let options = seeded(&context.scene.settings.planner, context.rng);
+    Ok(match plan(&space, &conf_of(&start), &conf_of(to), &options)? {
+        Outcome::Solved(s) => {
+            Value::Motion(Motion { kind: MotionKind::Base, path: s.path, length: s.length })
+        }
+        Outcome::Failed(..) => Value::Nothing,
+    })
+}
+
+/// `(std/base-round-trip ?robot ?target)`: to a free pose facing `?target`, just clear of it,
+/// and back along the same path.
+pub fn base_round_trip(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    _: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/base-round-trip";
+    arity(NAME, arguments, 2)?;
+    let scene = context.scene;
+    let robot = object(NAME, arguments, 0)?;
+    let target = object(NAME, arguments, 1)?;
+    let (space, start) = base_space(scene, robot)?;
+    let target_id =
+        scene.planar.find(target).ok_or_else(|| BuiltinError::UnknownObject(target.to_string()))?;
+    let target_body = scene.planar.body(target_id)?;
+    let robot_body = scene
+        .planar
+        .body(scene.planar.find(robot).ok_or_else(|| BuiltinError::UnknownObject(robot.to_string()))?)?;
+    let (_, target_radius) = Planar::bounding_sphere(target_body.probe.collider(), &target_body.pose);
+    let (_, robot_radius) = Planar::bounding_sphere(robot_body.probe.collider(), &pose2(0.0, 0.0, 0.0));
+    let centre = target_body.pose.translation.vector;
+    let standoff = target_radius + robot_radius + scene.settings.resolution;
+    for _ in 0..scene.settings.attempts {
+        let angle = context.rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
+        let at = centre + standoff * Vector2::new(angle.cos(), angle.sin());
+        // Facing the target.
+        let approach = vec![
+            at.x,
+            at.y,
+            (angle + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI,
+        ];
+        if !space.is_valid(&approach)? {
+            continue;
+        }
+        let options = seeded(&scene.settings.planner, context.rng);
+        if let Outcome::Solved(s) = plan(&space, &conf_of(&start), &approach, &options)? {
+            let mut path = s.path.clone();
+            path.extend(s.path.iter().rev().skip(1).cloned());
+            return Ok(Value::Motion(Motion { kind: MotionKind::Base, path, length: 2.0 * s.length }));
+        }
+    }
+    Ok(Value::Nothing)
+}
+
+/// `(std/path-length)`: the length of the motion the action planned.
+pub fn path_length(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    _: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    arity("std/path-length", arguments, 0)?;
+    context.motion.map(|m| Value::Real(m.length)).ok_or(BuiltinError::NoMotion)
+}
+
+/// `(std/around ?o ?radius)`: the disk of `?radius` around the body's reference point.
+pub fn around(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    _: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/around";
+    arity(NAME, arguments, 2)?;
+    let (centre, _) = reference_point(NAME, context.scene, arguments, 0)?;
+    let Value::Real(radius) = arguments[1] else { return Err(wrong(NAME, 1, "a number", &arguments[1])) };
+    Ok(Value::Region(Region::Planar(Region2::Disk { center: Point2::new(centre.x, centre.y), radius })))
+}
+
+/// `(std/room-floor ?room)`: the region the scene names after the room, else the bounds of the
+/// room's footprint in the planar world.
+pub fn room_floor(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    _: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/room-floor";
+    arity(NAME, arguments, 1)?;
+    let scene = context.scene;
+    let room = object(NAME, arguments, 0)?;
+    if let Some(region) = scene.regions.get(room) {
+        return Ok(Value::Region(region.clone()));
+    }
+    let id = scene.planar.find(room).ok_or_else(|| BuiltinError::UnknownObject(room.to_string()))?;
+    let body = scene.planar.body(id)?;
+    let (min, max) = Planar::bounds_corners(&body.probe.bounds(&body.pose));
+    Ok(Value::Region(Region::Planar(Region2::Rect { min: Point2::from(min), max: Point2::from(max) })))
+}

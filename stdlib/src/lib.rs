@@ -1,0 +1,18 @@
+//! The stdlib's builtins as Rust functions, registered by the names `stdlib/std/*.atamp` declares
+//! (`std/distance`, `std/blocks-route`, …). The `.atamp` files are the one source of the
+//! signatures; this crate is the one source of the implementations, and a test checks that the
+//! two name the same builtins.
+//!
+//! Every builtin is about shapes, poses, bodies, regions and robots of a [`Scene`]; none knows
+//! a domain.
+
+pub mod builtins;
+pub mod error;
+pub mod registry;
+pub mod scene;
+pub mod value;
+
+pub use error::BuiltinError;
+pub use registry::{call, find, registry, Builtin, Context};
+pub use scene::{Scene, SceneRobot, Settings};
+pub use value::{Motion, MotionKind, Region, Value};

@@ -1,0 +1,85 @@
+//! The registry: every builtin's stdlib name and the function that computes it.
+
+use rand_chacha::ChaCha8Rng;
+
+use crate::builtins::{features, geometry2d, geometry3d, kinematics, samplers};
+use crate::error::BuiltinError;
+use crate::scene::Scene;
+use crate::value::{Motion, Value};
+
+/// What a builtin call sees: the scene, the call's random stream, and the motion the action
+/// being refined has planned (for `std/path-length`).
+pub struct Context<'a> {
+    /// The scene.
+    pub scene: &'a Scene,
+    /// Every random choice of the call.
+    pub rng: &'a mut ChaCha8Rng,
+    /// The action's planned motion, if any.
+    pub motion: Option<&'a Motion>,
+}
+
+/// A builtin's implementation: arguments in the order of its signature, then keyword options.
+pub type Function = fn(&mut Context<'_>, &[Value], &[(String, Value)]) -> Result<Value, BuiltinError>;
+
+/// A registered builtin.
+#[derive(Clone, Copy)]
+pub struct Builtin {
+    /// Its called name, `std/NAME`, as its `.atamp` module declares it.
+    pub name: &'static str,
+    /// The module that declares it.
+    pub module: &'static str,
+    /// Its implementation.
+    pub function: Function,
+}
+
+impl std::fmt::Debug for Builtin {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Builtin").field("name", &self.name).field("module", &self.module).finish()
+    }
+}
+
+const fn builtin(name: &'static str, module: &'static str, function: Function) -> Builtin {
+    Builtin { name, module, function }
+}
+
+const REGISTRY: &[Builtin] = &[
+    builtin("std/distance", "std/geometry2d", geometry2d::distance),
+    builtin("std/collision-free", "std/geometry2d", geometry2d::collision_free),
+    builtin("std/blocks-route", "std/geometry2d", geometry2d::blocks_route),
+    builtin("std/count-between", "std/geometry2d", geometry2d::count_between),
+    builtin("std/base-round-trip", "std/geometry2d", geometry2d::base_round_trip),
+    builtin("std/base-path", "std/geometry2d", geometry2d::base_path),
+    builtin("std/path-length", "std/geometry2d", geometry2d::path_length),
+    builtin("std/around", "std/geometry2d", geometry2d::around),
+    builtin("std/room-floor", "std/geometry2d", geometry2d::room_floor),
+    builtin("std/blocks-grasp", "std/geometry3d", geometry3d::blocks_grasp),
+    builtin("std/inside", "std/geometry3d", geometry3d::inside),
+    builtin("std/arm-reach", "std/kinematics", kinematics::arm_reach),
+    builtin("std/ik-conf", "std/kinematics", kinematics::ik_conf),
+    builtin("std/uniform-pose", "std/samplers", samplers::uniform_pose),
+    builtin("std/one-hot-type", "std/features", features::one_hot_type),
+    builtin("std/one-hot-kind", "std/features", features::one_hot_kind),
+    builtin("std/pose", "std/features", features::pose),
+];
+
+/// Every registered builtin.
+pub fn registry() -> &'static [Builtin] {
+    REGISTRY
+}
+
+/// The builtin called `name` (`std/NAME`, or `NAME` alone).
+pub fn find(name: &str) -> Option<&'static Builtin> {
+    let name = name.to_ascii_lowercase();
+    REGISTRY.iter().find(|b| b.name == name || b.name.strip_prefix("std/") == Some(name.as_str()))
+}
+
+/// Calls the builtin named `name`.
+pub fn call(
+    name: &str,
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    options: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    let builtin = find(name).ok_or_else(|| BuiltinError::UnknownBuiltin(name.to_string()))?;
+    (builtin.function)(context, arguments, options)
+}

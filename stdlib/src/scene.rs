@@ -1,0 +1,139 @@
+//! What builtins compute on: a planar world (floors, bases, boxes), a spatial world (shelves,
+//! items), the robots, the domain's classes, named regions, and the settings of the queries.
+
+use std::collections::BTreeMap;
+
+use atamp_geometry::{pose3, yaw_of, BodyId, Pose2, Pose3, Region2, Shape3, World2, World3};
+use atamp_motion::PlannerOptions;
+use atamp_robot::{Chain, IkOptions, RobotModel};
+use nalgebra::Point2;
+
+use crate::error::BuiltinError;
+use crate::value::Region;
+
+/// A robot's arm: its kinematics, where it is mounted, where it is, and its gripper.
+#[derive(Clone, Debug)]
+pub struct Arm {
+    /// The robot's model.
+    pub model: RobotModel,
+    /// The chain from the mount to the gripper's frame.
+    pub chain: Chain,
+    /// The chain base's pose in the robot's base frame.
+    pub mount: Pose3,
+    /// The arm's current configuration.
+    pub conf: Vec<f64>,
+    /// The gripper's shape in the chain tip's frame, its x axis the approach direction.
+    pub gripper: Shape3,
+}
+
+/// A robot of the scene: a body of the planar world (its base footprint) and perhaps an arm.
+#[derive(Clone, Debug)]
+pub struct SceneRobot {
+    /// Its name, also the name of its base body in the planar world.
+    pub name: String,
+    /// Its arm, if it has one.
+    pub arm: Option<Arm>,
+}
+
+/// How finely and how long the builtins' queries work.
+#[derive(Clone, Debug)]
+pub struct Settings {
+    /// The area base motions and routes stay in.
+    pub area: Region2,
+    /// The most any robot point moves between two edge checks (m).
+    pub resolution: f64,
+    /// The grid step of route queries (m).
+    pub route_resolution: f64,
+    /// The motion planner's settings (the seed is drawn from the call's random stream).
+    pub planner: PlannerOptions,
+    /// The inverse-kinematics solver's settings.
+    pub ik: IkOptions,
+    /// How far from an item a grasp approach starts (m).
+    pub standoff: f64,
+    /// How many horizontal directions grasp approaches are tried from.
+    pub approach_directions: usize,
+    /// How many candidate poses or IK solutions a builtin draws before giving up.
+    pub attempts: usize,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            area: Region2::Rect { min: Point2::new(0.0, 0.0), max: Point2::new(10.0, 10.0) },
+            resolution: 0.05,
+            route_resolution: 0.1,
+            planner: PlannerOptions::default(),
+            ik: IkOptions::default(),
+            standoff: 0.3,
+            approach_directions: 8,
+            attempts: 32,
+        }
+    }
+}
+
+/// Everything builtins see.
+#[derive(Debug, Default)]
+pub struct Scene {
+    /// Bodies on the floor: robot bases, boxes, walls, furniture footprints.
+    pub planar: World2,
+    /// Bodies in space: shelves, cabinets, items.
+    pub spatial: World3,
+    /// The robots.
+    pub robots: Vec<SceneRobot>,
+    /// The domain's object types, in the order of one-hot columns.
+    pub classes: Vec<String>,
+    /// Each type's ancestors, for queries that select bodies of a type and its subtypes.
+    pub supertypes: BTreeMap<String, Vec<String>>,
+    /// Named regions (room floors, shelves' insides).
+    pub regions: BTreeMap<String, Region>,
+    /// The queries' settings.
+    pub settings: Settings,
+}
+
+/// Where an object is: in the plane, in space, or both.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Placement {
+    /// A body of the planar world.
+    Planar(BodyId),
+    /// A body of the spatial world.
+    Spatial(BodyId),
+}
+
+impl Scene {
+    /// The robot with this name.
+    pub fn robot(&self, name: &str) -> Result<&SceneRobot, BuiltinError> {
+        self.robots
+            .iter()
+            .find(|r| r.name == name)
+            .ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))
+    }
+
+    /// Whether `class` is `type_` or one of its subtypes.
+    pub fn is_a(&self, class: &str, type_: &str) -> bool {
+        class == type_
+            || self.supertypes.get(class).is_some_and(|ancestors| ancestors.iter().any(|a| a == type_))
+    }
+
+    /// The body named `name`, the planar world's first.
+    pub(crate) fn placement(&self, name: &str) -> Result<Placement, BuiltinError> {
+        if let Some(id) = self.planar.find(name) {
+            return Ok(Placement::Planar(id));
+        }
+        self.spatial
+            .find(name)
+            .map(Placement::Spatial)
+            .ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))
+    }
+
+    /// A robot's base pose in the plane.
+    pub fn base_pose(&self, robot: &str) -> Result<Pose2, BuiltinError> {
+        let id = self.planar.find(robot).ok_or_else(|| BuiltinError::UnknownObject(robot.to_string()))?;
+        Ok(self.planar.body(id)?.pose)
+    }
+
+    /// A robot's base pose in space: its planar pose on the floor (z = 0).
+    pub fn base_pose3(&self, robot: &str) -> Result<Pose3, BuiltinError> {
+        let base = self.base_pose(robot)?;
+        Ok(pose3(base.translation.x, base.translation.y, 0.0, 0.0, 0.0, yaw_of(&base)))
+    }
+}

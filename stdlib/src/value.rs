@@ -1,0 +1,82 @@
+//! The values builtins take and return, one variant per kind of the stdlib's signatures.
+
+use atamp_geometry::{Pose2, Pose3, Region2, Region3};
+
+/// A region of the plane or of space.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Region {
+    /// A planar region.
+    Planar(Region2),
+    /// A spatial region.
+    Spatial(Region3),
+}
+
+/// What a motion moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MotionKind {
+    /// The mobile base, in SE(2).
+    Base,
+    /// The arm, in joint space.
+    Arm,
+}
+
+/// A planned motion: its path and its length (the action's cost).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Motion {
+    /// What moves.
+    pub kind: MotionKind,
+    /// The configurations, start first.
+    pub path: Vec<Vec<f64>>,
+    /// The path's length in the space's metric.
+    pub length: f64,
+}
+
+/// A value of a builtin's parameter or result.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    /// An object of the scene, by name.
+    Object(String),
+    /// A number.
+    Real(f64),
+    /// A truth value.
+    Bool(bool),
+    /// A planar pose.
+    Pose2(Pose2),
+    /// A spatial pose.
+    Pose3(Pose3),
+    /// A robot configuration.
+    Conf(Vec<f64>),
+    /// A region.
+    Region(Region),
+    /// The name of an object type.
+    Type(String),
+    /// A word the builtin interprets.
+    Word(String),
+    /// A motion.
+    Motion(Motion),
+    /// Several columns of a feature.
+    Vector(Vec<f64>),
+    /// No value exists or was found: an unreachable target, no collision-free motion. Refinement
+    /// treats it as a failed sample or motion, not as an error.
+    Nothing,
+}
+
+impl Value {
+    /// The word for messages.
+    pub fn kind_word(&self) -> &'static str {
+        match self {
+            Value::Object(_) => "an object",
+            Value::Real(_) => "a number",
+            Value::Bool(_) => "a truth value",
+            Value::Pose2(_) => "a `pose2`",
+            Value::Pose3(_) => "a `pose3`",
+            Value::Conf(_) => "a `conf`",
+            Value::Region(_) => "a region",
+            Value::Type(_) => "a type name",
+            Value::Word(_) => "a word",
+            Value::Motion(_) => "a motion",
+            Value::Vector(_) => "a vector",
+            Value::Nothing => "nothing",
+        }
+    }
+}
