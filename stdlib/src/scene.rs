@@ -76,7 +76,7 @@ impl Default for Settings {
 pub struct Scene {
     /// Bodies on the floor: robot bases, boxes, walls, furniture footprints.
     pub planar: World2,
-    /// Bodies in space: shelves, cabinets, items.
+    /// Bodies in space: shelves, tables, items.
     pub spatial: World3,
     /// The robots.
     pub robots: Vec<SceneRobot>,

@@ -8,10 +8,10 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use atamp_motion::scenes::{room_with_boxes, shelf_reach};
+use atamp_motion::scenes::{room_with_boxes, shelf_reach, ArmSetup};
 use atamp_motion::space::ConfigurationSpace;
 use atamp_motion::{plan, MotionError, Obstacles, Outcome, PlannerOptions};
-use atamp_robot::{load_urdf, PackageMap};
+use atamp_robot::{load_urdf, Chain, PackageMap, RobotModel};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -107,6 +107,19 @@ fn write_scene<S: ConfigurationSpace>(
     Ok(())
 }
 
+/// Fetch's seven arm joints, shoulder pan to wrist roll, on its torso at its lowest, the arm
+/// swung out to the right with the elbow bent, clear of the shelf.
+fn fetch_arm(robot: &RobotModel) -> Result<ArmSetup<'_>, Box<dyn std::error::Error>> {
+    let mount = Chain::new(robot, "base_link", "torso_lift_link")?.tip_pose(robot, &[0.0])?;
+    Ok(ArmSetup {
+        robot,
+        base_link: "torso_lift_link",
+        tip_link: "gripper_link",
+        mount,
+        start: vec![-1.3, 0.0, 0.0, 1.6, 0.0, 1.0, 0.0],
+    })
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let value_of = |flag: &str| args.iter().position(|a| a == flag).and_then(|i| args.get(i + 1)).cloned();
@@ -120,7 +133,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let room_space = room.space(&world, Obstacles::all())?;
     write_scene(&out.join("room.json"), &room, &room_space)?;
     let fetch = load_urdf(&root.join("domains/fetch/fetch.urdf"), &PackageMap::default())?;
-    let (shelf, problem) = shelf_reach(&fetch)?;
+    let (shelf, problem) = shelf_reach(&fetch_arm(&fetch)?)?;
     let shelf_space = problem.space(shelf.resolution)?;
     write_scene(&out.join("shelf.json"), &shelf, &shelf_space)?;
     println!("scenes written to {}", out.display());

@@ -1,6 +1,6 @@
 //! The benchmark scenes, as plain descriptions that serialise to JSON, so that atamp's planner
 //! and a peer planner (OMPL, through `bench/motion/ompl_peer.py`) build the identical problem
-//! from one file: a rigid planar robot crossing a walled room with ten boxes, and a 7-DOF arm
+//! from one file: a rigid planar robot crossing a walled room with ten boxes, and an arm
 //! reaching into a box-shaped shelf. The arm's links are covered by spheres (see
 //! [`atamp_robot::covering_spheres`]) so a peer can check them exactly as parry does.
 
@@ -224,7 +224,7 @@ fn shelf_boards() -> Vec<AxisBox> {
         center,
         half: [size[0] / 2.0, size[1] / 2.0, size[2] / 2.0],
     };
-    // A shelf 0.4 m deep and 0.9 m wide, its open face 0.72 m in front of the torso, with boards
+    // A shelf 0.4 m deep and 0.9 m wide, its open face 0.75 m in front of the world's origin, with boards
     // at 0.55, 0.85 and 1.15 m: two compartments 0.26 m high.
     vec![
         board("shelf-bottom", [0.95, 0.0, 0.55], [0.44, 0.94, 0.04]),
@@ -236,13 +236,28 @@ fn shelf_boards() -> Vec<AxisBox> {
     ]
 }
 
-/// The Fetch arm (torso link to gripper, seven joints, from `fetch`), its links covered by
-/// spheres, reaching from beside the shelf into its lower compartment. The goal is an IK
-/// solution, collision-free, for the gripper 0.2 m inside the compartment pointing in; it is
-/// found once with a fixed seed, so the scene is the same on every run.
-pub fn shelf_reach(fetch: &RobotModel) -> Result<(ArmScene, ArmProblem), MotionError> {
-    let mut model = fetch.clone();
-    let chain = Chain::new(&model, "torso_lift_link", "gripper_link")?;
+/// Which arm reaches into the shelf.
+#[derive(Clone, Debug)]
+pub struct ArmSetup<'a> {
+    /// The robot.
+    pub robot: &'a RobotModel,
+    /// The chain's base link.
+    pub base_link: &'a str,
+    /// The chain's tip link: the gripper's frame, its x axis pointing out of the hand.
+    pub tip_link: &'a str,
+    /// The chain base's pose in the world.
+    pub mount: Pose3,
+    /// The start configuration, clear of the shelf.
+    pub start: Vec<f64>,
+}
+
+/// An arm (the benchmark uses Fetch's seven arm joints), its links covered by spheres, reaching
+/// from its start into the shelf's lower compartment. The goal is an IK solution, collision-free,
+/// for the tip 0.2 m inside the compartment, level, pointing in; it is found once with a fixed
+/// seed, so the scene is the same on every run.
+pub fn shelf_reach(setup: &ArmSetup<'_>) -> Result<(ArmScene, ArmProblem), MotionError> {
+    let mut model = setup.robot.clone();
+    let chain = Chain::new(&model, setup.base_link, setup.tip_link)?;
     let mut spheres = Vec::new();
     for (index, &j) in chain.joints.iter().enumerate() {
         let link = model.joints[j].child;
@@ -260,9 +275,7 @@ pub fn shelf_reach(fetch: &RobotModel) -> Result<(ArmScene, ArmProblem), MotionE
             })
             .collect();
     }
-    // The torso at its lowest: the chain base where the base link puts it.
-    let torso =
-        fetch.joint("torso_lift_joint").map(|j| fetch.joints[j].origin).unwrap_or_else(Pose3::identity);
+    let mount = setup.mount;
     let boxes = shelf_boards();
     let mut world = World3::new();
     for b in &boxes {
@@ -270,14 +283,13 @@ pub fn shelf_reach(fetch: &RobotModel) -> Result<(ArmScene, ArmProblem), MotionE
         let pose = Pose3::translation(b.center[0], b.center[1], b.center[2]);
         world.add(&b.name, "shelf", shape, pose, Mobility::Fixed)?;
     }
-    let problem = ArmProblem { model, chain, base: torso, world };
+    let problem = ArmProblem { model, chain, base: mount, world };
     let resolution = 0.02;
     let space = problem.space(resolution)?;
-    // Arm swung out to the right, elbow bent: clear of the shelf.
-    let start = vec![-1.3, 0.0, 0.0, 1.6, 0.0, 1.0, 0.0];
+    let start = setup.start.clone();
     // The gripper frame 0.2 m inside the lower compartment, level, pointing into the shelf.
-    let inside = torso.inverse() * Point3::new(0.98, -0.1, 0.70);
-    let target = IkTarget { position: inside.coords, orientation: Some(torso.rotation.inverse()) };
+    let inside = mount.inverse() * Point3::new(0.98, -0.1, 0.70);
+    let target = IkTarget { position: inside.coords, orientation: Some(mount.rotation.inverse()) };
     let mut rng = ChaCha8Rng::seed_from_u64(11);
     let mut goal = None;
     for _ in 0..200 {
@@ -317,10 +329,10 @@ pub fn shelf_reach(fetch: &RobotModel) -> Result<(ArmScene, ArmProblem), MotionE
             }
         })
         .collect();
-    let q = torso.rotation.quaternion();
+    let q = mount.rotation.quaternion();
     let scene = ArmScene {
         joints,
-        base_xyz: torso.translation.vector.into(),
+        base_xyz: mount.translation.vector.into(),
         base_xyzw: [q.i, q.j, q.k, q.w],
         spheres,
         boxes,

@@ -3,19 +3,32 @@
 
 use std::path::Path;
 
-use atamp_motion::scenes::shelf_reach;
+use atamp_motion::scenes::{shelf_reach, ArmSetup};
 use atamp_motion::space::ConfigurationSpace;
 use atamp_motion::{discretise, path_length, plan, PlannerOptions};
-use atamp_robot::{load_urdf, PackageMap, RobotModel};
+use atamp_robot::{load_urdf, Chain, PackageMap, RobotModel};
 
 fn fetch() -> Result<RobotModel, Box<dyn std::error::Error>> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     Ok(load_urdf(&root.join("domains/fetch/fetch.urdf"), &PackageMap::default())?)
 }
 
+/// Fetch's seven arm joints, shoulder pan to wrist roll, on its torso at its lowest, the arm
+/// swung out to the right with the elbow bent, clear of the shelf.
+fn fetch_arm(robot: &RobotModel) -> Result<ArmSetup<'_>, Box<dyn std::error::Error>> {
+    let mount = Chain::new(robot, "base_link", "torso_lift_link")?.tip_pose(robot, &[0.0])?;
+    Ok(ArmSetup {
+        robot,
+        base_link: "torso_lift_link",
+        tip_link: "gripper_link",
+        mount,
+        start: vec![-1.3, 0.0, 0.0, 1.6, 0.0, 1.0, 0.0],
+    })
+}
+
 #[test]
 fn the_arm_reaches_into_the_shelf_without_touching_it() -> Result<(), Box<dyn std::error::Error>> {
-    let (scene, problem) = shelf_reach(&fetch()?)?;
+    let (scene, problem) = shelf_reach(&fetch_arm(&fetch()?)?)?;
     let space = problem.space(scene.resolution)?;
     let fine = problem.space(scene.resolution / 10.0)?;
     assert!(space.is_valid(&scene.start)? && space.is_valid(&scene.goal)?);
@@ -45,7 +58,7 @@ fn the_arm_reaches_into_the_shelf_without_touching_it() -> Result<(), Box<dyn st
 #[test]
 fn no_point_of_the_arm_moves_more_than_the_resolution_between_checks(
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let (scene, problem) = shelf_reach(&fetch()?)?;
+    let (scene, problem) = shelf_reach(&fetch_arm(&fetch()?)?)?;
     let space = problem.space(scene.resolution)?;
     let options = PlannerOptions { seed: 2, step_size: scene.step_size, ..PlannerOptions::default() };
     let solution = plan(&space, &scene.start, &scene.goal, &options)?.solution().cloned().ok_or("no path")?;
@@ -97,7 +110,7 @@ fn no_point_of_the_arm_moves_more_than_the_resolution_between_checks(
 
 #[test]
 fn continuous_joints_take_the_short_way_round() -> Result<(), Box<dyn std::error::Error>> {
-    let (scene, problem) = shelf_reach(&fetch()?)?;
+    let (scene, problem) = shelf_reach(&fetch_arm(&fetch()?)?)?;
     let space = problem.space(scene.resolution)?;
     // The upper-arm roll (coordinate 2) is continuous: from 3.0 to -3.0 is 0.283 rad, not 6.
     let mut a = scene.start.clone();
