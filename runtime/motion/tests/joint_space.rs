@@ -129,3 +129,50 @@ fn continuous_joints_take_the_short_way_round() -> Result<(), Box<dyn std::error
     assert!((space.distance(&c, &e) - 3.0).abs() < 1e-12);
     Ok(())
 }
+
+#[test]
+fn an_arm_ignoring_movable_bodies_names_the_item_in_its_way() -> Result<(), Box<dyn std::error::Error>> {
+    use atamp_geometry::{Mobility, Pose3, Shape3};
+    use atamp_motion::{plan_ignoring_movable, JointSpace, Obstacles};
+    let robot = fetch()?;
+    let (scene, mut problem) = shelf_reach(&fetch_arm(&robot)?)?;
+    // A box standing in the compartment's mouth, where every way in passes, and one off to the side.
+    let in_the_way = problem.world.add(
+        "in-the-way",
+        "item",
+        Shape3::cuboid(0.06, 0.85, 0.2),
+        Pose3::translation(0.76, 0.0, 0.68),
+        Mobility::Movable,
+    )?;
+    problem.world.add(
+        "aside",
+        "item",
+        Shape3::cuboid(0.1, 0.1, 0.1),
+        Pose3::translation(0.0, 1.5, 0.3),
+        Mobility::Movable,
+    )?;
+    let space = JointSpace::new(
+        &problem.model,
+        &problem.chain,
+        problem.base,
+        &problem.world,
+        scene.resolution,
+        Obstacles::fixed_only(),
+    )?;
+    let options = PlannerOptions { seed: 0, step_size: scene.step_size, ..PlannerOptions::default() };
+    let (outcome, obstructions) = plan_ignoring_movable(&space, &scene.start, &scene.goal, &options)?;
+    assert!(outcome.solution().is_some());
+    assert_eq!(obstructions, [in_the_way]);
+    // Counting movable bodies, the goal itself is in collision: the arm reaches through the box.
+    let all = JointSpace::new(
+        &problem.model,
+        &problem.chain,
+        problem.base,
+        &problem.world,
+        scene.resolution,
+        Obstacles::all(),
+    )?;
+    assert!(!all.is_valid(&scene.goal)?);
+    assert!(space.is_valid(&scene.goal)?);
+    Ok(())
+}
