@@ -131,6 +131,13 @@ fn base_motions_and_their_length() -> Result {
         return Err("no round trip".into());
     };
     assert_eq!(trip.path.first(), trip.path.last());
+    // The length is the distance driven, there and back.
+    let driven: f64 = trip
+        .path
+        .windows(2)
+        .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt())
+        .sum();
+    assert!((trip.length - driven).abs() < 1e-9);
     let mut rng = ChaCha8Rng::seed_from_u64(0);
     let length = call(
         "std/path-length",

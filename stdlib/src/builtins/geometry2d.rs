@@ -191,6 +191,12 @@ fn base_space<'s>(scene: &'s Scene, robot: &str) -> Result<(Se2Space<'s>, Pose2)
     Ok((space, body.pose))
 }
 
+/// The metres a base path travels: the planner's SE(2) metric also counts turning, but a base
+/// motion's cost (`std/path-length`) is the distance driven.
+fn travel(path: &[Vec<f64>]) -> f64 {
+    path.windows(2).map(|w| Vector2::new(w[1][0] - w[0][0], w[1][1] - w[0][1]).norm()).sum()
+}
+
 fn conf_of(pose: &Pose2) -> Vec<f64> {
     vec![pose.translation.x, pose.translation.y, yaw_of(pose)]
 }
@@ -214,7 +220,8 @@ pub fn base_path(
     let options = seeded(&context.scene.settings.planner, context.rng);
     Ok(match plan(&space, &conf_of(&start), &conf_of(to), &options)? {
         Outcome::Solved(s) => {
-            Value::Motion(Motion { kind: MotionKind::Base, path: s.path, length: s.length })
+            let length = travel(&s.path);
+            Value::Motion(Motion { kind: MotionKind::Base, path: s.path, length })
         }
         Outcome::Failed(..) => Value::Nothing,
     })
@@ -259,7 +266,8 @@ pub fn base_round_trip(
         if let Outcome::Solved(s) = plan(&space, &conf_of(&start), &approach, &options)? {
             let mut path = s.path.clone();
             path.extend(s.path.iter().rev().skip(1).cloned());
-            return Ok(Value::Motion(Motion { kind: MotionKind::Base, path, length: 2.0 * s.length }));
+            let length = travel(&path);
+            return Ok(Value::Motion(Motion { kind: MotionKind::Base, path, length }));
         }
     }
     Ok(Value::Nothing)
