@@ -1,0 +1,182 @@
+#!/usr/bin/env python3
+"""Runs atamp and Fast Downward side by side on the IPC corpus and prints a table per problem.
+
+For each problem, atamp and FD run one after the other (interleaved, so machine load hits both
+alike), each as a whole process under the same wall-clock limit. Both plans are checked with
+VAL when it is given. Prints one row per problem (solved, cost, expansions, wall time for both,
+and the ratios), then a summary: coverage, median wall-time ratio, median cost ratio, and for
+optimal configurations the expansion ratio on rows where FD ran LM-cut.
+
+  python3 bench/classical/peer.py --fd FAST_DOWNWARD_PY [--val VALIDATE] [--config lama-first|lmcut]
+        [--tier ipc] [--tier ipc-tier2] [--time-limit 60] [--domain NAME] [--tsv OUT.tsv]
+
+The corpus is read from $ATAMP_BENCHMARKS (default ../shared/benchmarks beside the checkout).
+"""
+
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+CONFIGS = {
+    # name: (atamp --search, FD arguments after the input files or before them)
+    "lama-first": ("lama-first", ["--alias", "lama-first"], []),
+    "lmcut": ("astar(lmcut())", [], ["--search", "astar(lmcut())"]),
+}
+
+
+def run_timed(command, cwd, limit):
+    """Runs `command`, returning (exit code, wall seconds, stdout, stderr); kills it at `limit`."""
+    start = time.monotonic()
+    try:
+        done = subprocess.run(command, cwd=cwd, capture_output=True, text=True, timeout=limit)
+        code, out, err = done.returncode, done.stdout, done.stderr
+    except subprocess.TimeoutExpired as expired:
+        code = 124
+        out = expired.stdout.decode() if isinstance(expired.stdout, bytes) else (expired.stdout or "")
+        err = ""
+    return code, time.monotonic() - start, out, err
+
+
+def validate(val, domain, problem, plan_path):
+    """VAL's verdict and plan value, or ('-', None) without VAL."""
+    if not val or not os.path.exists(plan_path):
+        return "-", None
+    done = subprocess.run([val, domain, problem, plan_path], capture_output=True, text=True)
+    value = re.search(r"Final value: (\S+)", done.stdout)
+    return ("yes" if done.returncode == 0 else "no"), (float(value.group(1)) if value else None)
+
+
+def plan_cost(plan_path):
+    """The `; cost = N` of a plan file."""
+    if not os.path.exists(plan_path):
+        return None
+    match = re.search(r"; cost = (\S+)", open(plan_path).read())
+    return float(match.group(1)) if match else None
+
+
+def run_atamp(binary, search, domain, problem, limit, val):
+    with tempfile.TemporaryDirectory() as work:
+        plan = os.path.join(work, "plan")
+        command = [binary, "plan", domain, problem, "--search", search, "--plan-file", plan,
+                   "--time-limit", str(limit), "--format", "json"]
+        code, wall, out, _ = run_timed(command, work, limit + 5)
+        expanded = re.search(r'"expanded": (\d+)', out)
+        valid, _ = validate(val, domain, problem, plan)
+        return {"solved": code == 0, "code": code, "cost": plan_cost(plan), "wall": wall,
+                "expanded": int(expanded.group(1)) if expanded else None, "valid": valid}
+
+
+def run_fd(fd, config, domain, problem, limit, val):
+    _, before, after = CONFIGS[config]
+    with tempfile.TemporaryDirectory() as work:
+        plan = os.path.join(work, "plan")
+        command = [sys.executable if fd.endswith(".py") else fd] + ([fd] if fd.endswith(".py") else [])
+        command += ["--plan-file", plan] + before + [domain, problem] + after
+        code, wall, out, _ = run_timed(command, work, limit)
+        expanded = re.findall(r"Expanded (\d+) state", out)
+        unsupported = code == 34 or "not supported" in out
+        valid, _ = validate(val, domain, problem, plan)
+        return {"solved": code == 0 and os.path.exists(plan), "code": code, "cost": plan_cost(plan),
+                "wall": wall, "expanded": int(expanded[-1]) if expanded else None, "valid": valid,
+                "unsupported": unsupported}
+
+
+def problems(corpus, tiers, only):
+    for tier in tiers:
+        base = os.path.join(corpus, tier)
+        for domain in sorted(os.listdir(base)):
+            folder = os.path.join(base, domain)
+            if not os.path.isdir(folder) or (only and domain not in only):
+                continue
+            names = sorted(f for f in os.listdir(folder) if re.fullmatch(r"[pq]\d+\.pddl", f))
+            for name in names:
+                yield tier, domain, os.path.join(folder, "domain.pddl"), os.path.join(folder, name)
+
+
+def fmt(value, digits=3):
+    if value is None:
+        return "-"
+    if isinstance(value, float):
+        return f"{value:.{digits}f}" if value != int(value) or digits else str(int(value))
+    return str(value)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--fd", required=True, help="fast-downward.py (or a driver binary)")
+    parser.add_argument("--val", help="VAL's Validate binary")
+    parser.add_argument("--atamp", default=os.path.join(ROOT, "target", "release", "atamp"))
+    parser.add_argument("--config", choices=sorted(CONFIGS), default="lama-first")
+    parser.add_argument("--tier", action="append", help="ipc, ipc-tier2 (default both)")
+    parser.add_argument("--time-limit", type=float, default=60.0)
+    parser.add_argument("--domain", action="append", help="only these domain folders")
+    parser.add_argument("--tsv", help="also write the rows here")
+    args = parser.parse_args()
+    corpus = os.environ.get("ATAMP_BENCHMARKS", os.path.join(ROOT, "..", "shared", "benchmarks"))
+    tiers = args.tier or ["ipc", "ipc-tier2"]
+    search = CONFIGS[args.config][0]
+
+    header = ["tier", "domain", "problem", "atamp", "cost", "expanded", "wall_s", "val",
+              "fd", "fd_cost", "fd_expanded", "fd_wall_s", "fd_val", "wall_ratio", "cost_ratio", "exp_ratio"]
+    rows = []
+    print("| " + " | ".join(header) + " |")
+    print("|" + "---|" * len(header))
+    for tier, domain, domain_path, problem_path in problems(corpus, tiers, args.domain):
+        ours = run_atamp(args.atamp, search, domain_path, problem_path, args.time_limit, args.val)
+        theirs = run_fd(args.fd, args.config, domain_path, problem_path, args.time_limit, args.val)
+        both = ours["solved"] and theirs["solved"]
+        wall_ratio = ours["wall"] / theirs["wall"] if both else None
+        cost_ratio = ours["cost"] / theirs["cost"] if both and theirs["cost"] else None
+        exp_ratio = (ours["expanded"] / theirs["expanded"]
+                     if both and ours["expanded"] is not None and theirs["expanded"] else None)
+        fd_status = "unsupported" if theirs.get("unsupported") else ("solved" if theirs["solved"] else f"rc{theirs['code']}")
+        row = [tier, domain, os.path.basename(problem_path)[:-5],
+               "solved" if ours["solved"] else f"rc{ours['code']}", fmt(ours["cost"], 0), fmt(ours["expanded"]),
+               fmt(ours["wall"]), ours["valid"], fd_status, fmt(theirs["cost"], 0), fmt(theirs["expanded"]),
+               fmt(theirs["wall"]), theirs["valid"], fmt(wall_ratio), fmt(cost_ratio), fmt(exp_ratio)]
+        rows.append((tier, ours, theirs, wall_ratio, cost_ratio, exp_ratio, fd_status))
+        print("| " + " | ".join(row) + " |", flush=True)
+        if args.tsv:
+            with open(args.tsv, "a") as out:
+                out.write("\t".join(row) + "\n")
+
+    print()
+    for tier in tiers:
+        tier_rows = [r for r in rows if r[0] == tier]
+        if not tier_rows:
+            continue
+        ours_solved = sum(r[1]["solved"] for r in tier_rows)
+        fd_solved = sum(r[2]["solved"] for r in tier_rows)
+        invalid = sum(r[1]["valid"] == "no" for r in tier_rows)
+        walls = [r[3] for r in tier_rows if r[3] is not None]
+        costs = [r[4] for r in tier_rows if r[4] is not None]
+        print(f"{tier}: atamp solved {ours_solved}/{len(tier_rows)}, FD {fd_solved}/{len(tier_rows)}; "
+              f"VAL rejected {invalid} of atamp's plans")
+        if walls:
+            print(f"  median wall ratio atamp/FD {statistics.median(walls):.3f} over {len(walls)} problems "
+                  f"(atamp median {statistics.median(r[1]['wall'] for r in tier_rows if r[3]):.3f} s, "
+                  f"FD {statistics.median(r[2]['wall'] for r in tier_rows if r[3]):.3f} s)")
+        if costs:
+            better = sum(c < 1 for c in costs)
+            worse = sum(c > 1 for c in costs)
+            print(f"  median cost ratio {statistics.median(costs):.3f}; cheaper on {better}, dearer on {worse}")
+        if args.config == "lmcut":
+            exps = [r[5] for r in tier_rows if r[5] is not None and r[6] == "solved"]
+            differs = [r for r in tier_rows if r[6] == "solved" and r[1]["solved"] and r[4] != 1.0]
+            print(f"  optimal cost differs from FD's LM-cut on {len(differs)} problems; "
+                  f"FD solved {sum(r[6] == 'solved' for r in tier_rows)}, atamp solved "
+                  f"{sum(r[6] == 'solved' and r[1]['solved'] for r in tier_rows)} of those")
+            if exps:
+                print(f"  expansions ratio (LM-cut rows): median {statistics.median(exps):.3f}, "
+                      f"max {max(exps):.3f} over {len(exps)} problems")
+
+
+if __name__ == "__main__":
+    main()
