@@ -212,5 +212,6 @@ fn astar_lmcut_matches_known_optimal_costs() {
     use std::io::Write as _;
     let _ =
         writeln!(std::io::stderr().lock(), "astar(lmcut()) matched the optimal cost on {checked} problems");
-    assert!(checked >= 20, "only {checked} problems solved optimally within the budget");
+    // 62 on a quiet machine; the margin absorbs a loaded one.
+    assert!(checked >= 50, "only {checked} problems solved optimally within the budget");
 }
