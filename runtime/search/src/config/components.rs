@@ -95,6 +95,39 @@ const PREFERRED: OptionSpec = OptionSpec {
     doc: "heuristics whose preferred operators feed the preferred-only queues",
 };
 
+const EVAL: OptionSpec =
+    OptionSpec { name: "eval", kind: OptionType::Heuristic, default: None, doc: "the heuristic" };
+
+const EVALS: OptionSpec = OptionSpec {
+    name: "evals",
+    kind: OptionType::Heuristics,
+    default: None,
+    doc: "the heuristics ordering the queues",
+};
+
+const WEIGHT: OptionSpec =
+    OptionSpec { name: "w", kind: OptionType::Number, default: Some("2"), doc: "the weight of h" };
+
+/// The `boost` option, with the engine's default.
+const fn boost(default: &'static str) -> OptionSpec {
+    OptionSpec {
+        name: "boost",
+        kind: OptionType::Count,
+        default: Some(default),
+        doc: "turns the preferred queues get ahead on progress",
+    }
+}
+
+/// The `reopen_closed` option, with the engine's default.
+const fn reopen_closed(default: &'static str) -> OptionSpec {
+    OptionSpec {
+        name: "reopen_closed",
+        kind: OptionType::Bool,
+        default: Some(default),
+        doc: "expand again states reached more cheaply after their expansion",
+    }
+}
+
 /// Every component.
 pub const COMPONENTS: &[Component] = &[
     Component {
@@ -103,34 +136,14 @@ pub const COMPONENTS: &[Component] = &[
         kind: Kind::Engine,
         doc: "A*: eager best-first on g + h, ties on smaller h, reopening states reached more cheaply; \
               optimal with an admissible heuristic",
-        options: &[
-            OptionSpec { name: "eval", kind: OptionType::Heuristic, default: None, doc: "the heuristic" },
-            COST_TYPE,
-        ],
+        options: &[EVAL, COST_TYPE],
     },
     Component {
         name: "wastar",
         synonyms: &["eager_wastar"],
         kind: Kind::Engine,
         doc: "weighted A*: eager best-first on g + w·h, reopening states reached more cheaply",
-        options: &[
-            OptionSpec { name: "eval", kind: OptionType::Heuristic, default: None, doc: "the heuristic" },
-            OptionSpec { name: "w", kind: OptionType::Number, default: Some("2"), doc: "the weight of h" },
-            PREFERRED,
-            OptionSpec {
-                name: "boost",
-                kind: OptionType::Count,
-                default: Some("0"),
-                doc: "turns the preferred queue gets ahead on progress",
-            },
-            OptionSpec {
-                name: "reopen_closed",
-                kind: OptionType::Bool,
-                default: Some("true"),
-                doc: "expand again states reached more cheaply after their expansion",
-            },
-            COST_TYPE,
-        ],
+        options: &[EVAL, WEIGHT, PREFERRED, boost("0"), reopen_closed("true"), COST_TYPE],
     },
     Component {
         name: "eager_gbfs",
@@ -138,22 +151,7 @@ pub const COMPONENTS: &[Component] = &[
         kind: Kind::Engine,
         doc: "eager greedy best-first: successors evaluated when generated; with several heuristics, \
               one queue each, taking turns",
-        options: &[
-            OptionSpec {
-                name: "evals",
-                kind: OptionType::Heuristics,
-                default: None,
-                doc: "the heuristics ordering the queues",
-            },
-            PREFERRED,
-            OptionSpec {
-                name: "boost",
-                kind: OptionType::Count,
-                default: Some("0"),
-                doc: "turns the preferred queues get ahead on progress",
-            },
-            COST_TYPE,
-        ],
+        options: &[EVALS, PREFERRED, boost("0"), COST_TYPE],
     },
     Component {
         name: "lazy_gbfs",
@@ -161,52 +159,14 @@ pub const COMPONENTS: &[Component] = &[
         kind: Kind::Engine,
         doc: "lazy greedy best-first: successors queued with the parent's values and evaluated when \
               taken out (LAMA's engine)",
-        options: &[
-            OptionSpec {
-                name: "evals",
-                kind: OptionType::Heuristics,
-                default: None,
-                doc: "the heuristics ordering the queues",
-            },
-            PREFERRED,
-            OptionSpec {
-                name: "boost",
-                kind: OptionType::Count,
-                default: Some("1000"),
-                doc: "turns the preferred queues get ahead on progress",
-            },
-            OptionSpec {
-                name: "reopen_closed",
-                kind: OptionType::Bool,
-                default: Some("false"),
-                doc: "expand again states reached more cheaply after their expansion",
-            },
-            COST_TYPE,
-        ],
+        options: &[EVALS, PREFERRED, boost("1000"), reopen_closed("false"), COST_TYPE],
     },
     Component {
         name: "lazy_wastar",
         synonyms: &[],
         kind: Kind::Engine,
         doc: "lazy weighted A*: successors queued on g + w·h of the parent's h, evaluated when taken out",
-        options: &[
-            OptionSpec { name: "eval", kind: OptionType::Heuristic, default: None, doc: "the heuristic" },
-            OptionSpec { name: "w", kind: OptionType::Number, default: Some("2"), doc: "the weight of h" },
-            PREFERRED,
-            OptionSpec {
-                name: "boost",
-                kind: OptionType::Count,
-                default: Some("1000"),
-                doc: "turns the preferred queue gets ahead on progress",
-            },
-            OptionSpec {
-                name: "reopen_closed",
-                kind: OptionType::Bool,
-                default: Some("true"),
-                doc: "expand again states reached more cheaply after their expansion",
-            },
-            COST_TYPE,
-        ],
+        options: &[EVAL, WEIGHT, PREFERRED, boost("1000"), reopen_closed("true"), COST_TYPE],
     },
     Component {
         name: "blind",

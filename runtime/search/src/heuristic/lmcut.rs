@@ -130,13 +130,9 @@ impl LmCut {
                 queue.push(0, fact.0);
             }
         }
-        for &action in &self.relaxed.unconditional {
-            let add = self.relaxed.actions[action as usize].add as usize;
-            let reached = self.action_cost(action);
-            if reached < self.cost[add] {
-                self.cost[add] = reached;
-                queue.push(priority(reached), add as u32);
-            }
+        for index in 0..self.relaxed.unconditional.len() {
+            let action = self.relaxed.unconditional[index];
+            self.lower(action, self.action_cost(action), &mut queue);
         }
         while let Some((key, fact)) = queue.pop() {
             let value = self.cost[fact as usize];
@@ -150,12 +146,7 @@ impl LmCut {
                 if *left == 0 {
                     self.supporter[action as usize] = Some(fact);
                     self.supporter_cost[action as usize] = value;
-                    let add = self.relaxed.actions[action as usize].add as usize;
-                    let reached = value + self.action_cost(action);
-                    if reached < self.cost[add] {
-                        self.cost[add] = reached;
-                        queue.push(priority(reached), add as u32);
-                    }
+                    self.lower(action, value + self.action_cost(action), &mut queue);
                 }
             }
         }
@@ -173,12 +164,8 @@ impl LmCut {
                 if !self.enabled(action) {
                     continue;
                 }
-                let add = self.relaxed.actions[action as usize].add as usize;
                 let target = self.supporter_cost[action as usize] + self.action_cost(action);
-                if target < self.cost[add] {
-                    self.cost[add] = target;
-                    queue.push(priority(target), add as u32);
-                }
+                self.lower(action, target, &mut queue);
             }
         }
         while let Some((key, fact)) = queue.pop() {
@@ -202,13 +189,17 @@ impl LmCut {
                 }
                 self.supporter[action as usize] = Some(best);
                 self.supporter_cost[action as usize] = best_cost;
-                let add = self.relaxed.actions[action as usize].add as usize;
-                let target = best_cost + self.action_cost(action);
-                if target < self.cost[add] {
-                    self.cost[add] = target;
-                    queue.push(priority(target), add as u32);
-                }
+                self.lower(action, best_cost + self.action_cost(action), &mut queue);
             }
+        }
+    }
+
+    /// Lowers the cost of the effect of `action` to `target` if that is cheaper.
+    fn lower(&mut self, action: u32, target: f64, queue: &mut CostQueue) {
+        let add = self.relaxed.actions[action as usize].add as usize;
+        if target < self.cost[add] {
+            self.cost[add] = target;
+            queue.push(priority(target), add as u32);
         }
     }
 
