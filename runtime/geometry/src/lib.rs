@@ -7,6 +7,7 @@
 
 pub mod convert;
 pub mod dimension;
+mod dimension_impl;
 pub mod error;
 pub mod placement;
 pub mod planar;
