@@ -1,6 +1,6 @@
 //! LM-cut (Helmert & Domshlak 2009), admissible, with conditional effects and axioms. The
-//! relaxation is the one h_max uses: a unary action per operator, effect and precondition
-//! clause. Each round computes h_max with the current costs, picks for every action the
+//! relaxation is the one h_max uses (a unary action per operator, effect and precondition
+//! clause), with an operator's actions that share a precondition grouped into one node. Each round computes h_max with the current costs, picks for every action the
 //! precondition fact of highest cost (its supporter), grows the goal zone backwards through
 //! zero-cost actions, and cuts the actions that enter the zone from the facts reachable without
 //! it. Costs live on operators, not on unary actions: the cut's operators form a disjunctive
@@ -36,14 +36,93 @@ impl CostQueue {
         self.heap.push((Reverse(key), self.pushed, fact));
     }
 
+    fn clear(&mut self) {
+        self.heap.clear();
+        self.pushed = 0;
+    }
+
     fn pop(&mut self) -> Option<(u64, u32)> {
         self.heap.pop().map(|(Reverse(key), _, fact)| (key, fact))
     }
 }
 
+/// A relaxed operator: the unary actions of one operator that share a precondition clause and
+/// conditionality, as one node with all their effects, so that h_max and the cut search visit
+/// it once (Fast Downward's relaxed operators; an operator's conditional effects and other
+/// precondition clauses make nodes of their own).
+struct Node {
+    operator: Option<u32>,
+    precondition: Vec<u32>,
+    effects: Vec<u32>,
+    /// Whether its effects happen whenever the operator is applied.
+    unconditional: bool,
+}
+
+/// The relaxation LM-cut works on: the delete relaxation's unary actions grouped into nodes.
+struct Relaxation {
+    actions: Vec<Node>,
+    precondition_of: Vec<Vec<u32>>,
+    precondition_counts: Vec<u32>,
+    /// The nodes without preconditions.
+    unconditional: Vec<u32>,
+    goal: u32,
+}
+
+impl Relaxation {
+    /// Groups the unary actions of `relaxed`, which come operator by operator.
+    fn new(relaxed: RelaxedTask) -> Relaxation {
+        let mut actions: Vec<Node> = Vec::new();
+        // The nodes of the operator being grouped: an operator has a handful of effects, so a
+        // linear scan beats hashing precondition lists.
+        let mut of_operator: Vec<u32> = Vec::new();
+        for action in relaxed.actions {
+            if action.operator.is_none() || actions.last().is_none_or(|last| last.operator != action.operator)
+            {
+                of_operator.clear();
+            }
+            let same = of_operator.iter().copied().find(|&node| {
+                let node = &actions[node as usize];
+                node.unconditional == action.unconditional && node.precondition == action.precondition
+            });
+            match same {
+                Some(node) => {
+                    let effects = &mut actions[node as usize].effects;
+                    if !effects.contains(&action.add) {
+                        effects.push(action.add);
+                    }
+                }
+                None => {
+                    of_operator.push(actions.len() as u32);
+                    actions.push(Node {
+                        operator: action.operator,
+                        precondition: action.precondition,
+                        effects: vec![action.add],
+                        unconditional: action.unconditional,
+                    });
+                }
+            }
+        }
+        let mut precondition_of = vec![Vec::new(); relaxed.goal as usize + 1];
+        for (node, action) in actions.iter().enumerate() {
+            for &fact in &action.precondition {
+                precondition_of[fact as usize].push(node as u32);
+            }
+        }
+        Relaxation {
+            precondition_counts: actions.iter().map(|a| a.precondition.len() as u32).collect(),
+            unconditional: (0..actions.len() as u32)
+                .filter(|&a| actions[a as usize].precondition.is_empty())
+                .collect(),
+            precondition_of,
+            actions,
+            goal: relaxed.goal,
+        }
+    }
+}
+
 /// The LM-cut heuristic.
 pub struct LmCut {
-    relaxed: RelaxedTask,
+    relaxed: Relaxation,
     /// For each fact, the actions adding it.
     achievers: Vec<Vec<u32>>,
     operator_costs: Vec<f64>,
@@ -69,15 +148,20 @@ pub struct LmCut {
     border_round: Vec<u32>,
     round: u32,
     cut: Vec<u32>,
+    /// The queue and stack of the explorations, kept so a round allocates nothing.
+    queue: CostQueue,
+    stack: Vec<u32>,
 }
 
 impl LmCut {
     /// LM-cut for `task`, at its costs counted as `cost_type` says.
     pub fn new(task: &GroundTask, cost_type: CostType) -> LmCut {
-        let relaxed = RelaxedTask::new(task, |c| cost_type.adjust(c));
+        let relaxed = Relaxation::new(RelaxedTask::new(task, |c| cost_type.adjust(c)));
         let mut achievers = vec![Vec::new(); relaxed.goal as usize + 1];
         for (index, action) in relaxed.actions.iter().enumerate() {
-            achievers[action.add as usize].push(index as u32);
+            for &add in &action.effects {
+                achievers[add as usize].push(index as u32);
+            }
         }
         let facts = relaxed.goal as usize + 1;
         let mut operator_actions = vec![Vec::new(); task.operators.len()];
@@ -104,6 +188,8 @@ impl LmCut {
             round: 0,
             entering: Vec::new(),
             cut: Vec::new(),
+            queue: CostQueue::default(),
+            stack: Vec::new(),
             relaxed,
         }
     }
@@ -123,7 +209,8 @@ impl LmCut {
         self.supporter_cost.fill(0.0);
         self.unsatisfied.clear();
         self.unsatisfied.extend_from_slice(&self.relaxed.precondition_counts);
-        let mut queue: CostQueue = CostQueue::default();
+        let mut queue = std::mem::take(&mut self.queue);
+        queue.clear();
         for fact in state.facts() {
             if let Some(cost) = self.cost.get_mut(fact.0 as usize) {
                 *cost = 0.0;
@@ -150,6 +237,7 @@ impl LmCut {
                 }
             }
         }
+        self.queue = queue;
     }
 
     /// Brings h_max up to date after the cut's operators got cheaper (Fast Downward's
@@ -157,7 +245,8 @@ impl LmCut {
     /// every action supported by a fact that got cheaper picks its costliest precondition
     /// again. Costs only fall, so propagating the decreases is exact.
     fn hmax_after_cut(&mut self, reduced: &[u32]) {
-        let mut queue: CostQueue = CostQueue::default();
+        let mut queue = std::mem::take(&mut self.queue);
+        queue.clear();
         for &operator in reduced {
             for index in 0..self.operator_actions[operator as usize].len() {
                 let action = self.operator_actions[operator as usize][index];
@@ -192,14 +281,17 @@ impl LmCut {
                 self.lower(action, best_cost + self.action_cost(action), &mut queue);
             }
         }
+        self.queue = queue;
     }
 
-    /// Lowers the cost of the effect of `action` to `target` if that is cheaper.
+    /// Lowers the cost of each effect of `action` to `target` where that is cheaper.
     fn lower(&mut self, action: u32, target: f64, queue: &mut CostQueue) {
-        let add = self.relaxed.actions[action as usize].add as usize;
-        if target < self.cost[add] {
-            self.cost[add] = target;
-            queue.push(priority(target), add as u32);
+        for index in 0..self.relaxed.actions[action as usize].effects.len() {
+            let add = self.relaxed.actions[action as usize].effects[index] as usize;
+            if target < self.cost[add] {
+                self.cost[add] = target;
+                queue.push(priority(target), add as u32);
+            }
         }
     }
 
@@ -214,7 +306,9 @@ impl LmCut {
         for operator in self.entering.drain(..) {
             self.enters_zone[operator as usize] = false;
         }
-        let mut stack = vec![self.relaxed.goal];
+        let mut stack = std::mem::take(&mut self.stack);
+        stack.clear();
+        stack.push(self.relaxed.goal);
         self.in_goal_zone[self.relaxed.goal as usize] = true;
         while let Some(fact) = stack.pop() {
             for index in 0..self.achievers[fact as usize].len() {
@@ -236,6 +330,7 @@ impl LmCut {
                 }
             }
         }
+        self.stack = stack;
     }
 
     /// Among the preconditions as costly as a zero-cost action's supporter, prefers one on the
@@ -271,7 +366,8 @@ impl LmCut {
     fn find_cut(&mut self, state: &State) {
         self.cut.clear();
         self.reached.fill(false);
-        let mut stack: Vec<u32> = Vec::new();
+        let mut stack = std::mem::take(&mut self.stack);
+        stack.clear();
         for fact in state.facts() {
             if (fact.0 as usize) < self.reached.len() && !self.in_goal_zone[fact.0 as usize] {
                 self.reached[fact.0 as usize] = true;
@@ -290,19 +386,25 @@ impl LmCut {
                 }
             }
         }
+        self.stack = stack;
     }
 
-    /// Follows `action` in the cut search: into the cut if it enters the goal zone, else to its
-    /// effect.
+    /// Follows `action` in the cut search: into the cut if one of its effects is in the goal
+    /// zone, else to its effects.
     fn cross(&mut self, action: u32, stack: &mut Vec<u32>) {
         let relaxed = &self.relaxed.actions[action as usize];
-        let add = relaxed.add as usize;
-        if self.in_goal_zone[add] {
+        if relaxed.effects.iter().any(|&add| self.in_goal_zone[add as usize]) {
             self.cut.push(action);
-        } else if relaxed.operator.is_some_and(|o| self.enters_zone[o as usize]) {
+            return;
+        }
+        if relaxed.operator.is_some_and(|o| self.enters_zone[o as usize]) {
             // Applying this operator enters the zone anyway: its other effects come after.
-        } else if !std::mem::replace(&mut self.reached[add], true) {
-            stack.push(add as u32);
+            return;
+        }
+        for &add in &relaxed.effects {
+            if !std::mem::replace(&mut self.reached[add as usize], true) {
+                stack.push(add);
+            }
         }
     }
 }
