@@ -8,11 +8,14 @@ ATAMP := target/release/atamp
 
 .PHONY: demo test build book bench fuzz
 
-## Build atamp, check every shipped domain and sample file, ground them, and plan a sample.
+## Build atamp, check every shipped domain and sample file, ground them, and plan a sample twice:
+## with the default lama-first (fast, unit costs) and optimally with A* on LM-cut.
 demo: build
 	$(ATAMP) check domains stdlib tests/fixtures
 	$(ATAMP) check --stats tests/fixtures/pddl
 	$(ATAMP) plan tests/fixtures/pddl/delivery/domain.pddl tests/fixtures/pddl/delivery/p01.pddl
+	$(ATAMP) plan tests/fixtures/pddl/delivery/domain.pddl tests/fixtures/pddl/delivery/p01.pddl \
+	  --search "astar(lmcut())"
 
 build:
 	cargo build --release --locked
