@@ -366,6 +366,10 @@ fn plan_rejects_a_bad_search_string_with_its_position() {
     assert!(text.contains("error[atamp::search::option]: `lazy_gbfs` has no option `prefered`"), "{text}");
     assert!(text.contains("--> --search:1:17"), "{text}");
     assert!(text.contains("help: its options are evals, preferred"), "{text}");
+    // A character of several bytes where the error is: reported, not a panic.
+    let output = atamp(&["plan", &domain, &problem, "--search", "astar(é)"]);
+    assert_eq!(output.status.code(), Some(30), "{}", stderr(&output));
+    assert!(stderr(&output).contains("--> --search:1:7"), "{}", stderr(&output));
 }
 
 #[test]

@@ -7,8 +7,9 @@ use atamp_search::SpecError;
 pub fn report_spec_error(text: &str, error: &SpecError) {
     let start = error.span.start.min(text.len());
     let end = error.span.end.clamp(start, text.len());
-    let column = text[..start].chars().count() + 1;
-    let width = text[start..end].chars().count().max(1);
+    // Spans from the parser fall on character boundaries; count by bytes if one ever does not.
+    let column = text.get(..start).map_or(start, |before| before.chars().count()) + 1;
+    let width = text.get(start..end).map_or(end - start, |span| span.chars().count()).max(1);
     eprintln!("error[{}]: {}", error.code, error.message);
     eprintln!("  --> --search:1:{column}");
     eprintln!("   |");

@@ -69,6 +69,8 @@ fn bad_strings_are_reported_with_code_span_and_help() {
         ("astar(lama-first)", "atamp::search::alias", 6..16, "write `--search lama-first` alone"),
         ("eager_gbfs([])", "atamp::search::option", 0..14, "give one"),
         ("ff(cost_type=one, cost_type=one)", "atamp::search::type", 0..2, "give a heuristic"),
+        // A two-byte character: the span covers all of it.
+        ("astar(é)", "atamp::search::syntax", 6..8, "components are written"),
     ];
     for (text, code, span, help) in cases {
         let error = error(text);

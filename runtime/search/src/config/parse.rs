@@ -75,7 +75,8 @@ impl Parser<'_> {
     }
 
     fn expected(&self, what: &str) -> SpecError {
-        let end = (self.at + 1).min(self.text.len()).max(self.at);
+        // The span covers the whole character found, so it always falls on character boundaries.
+        let end = if self.at < self.text.len() { self.next_boundary() } else { self.at };
         let found = match self.peek() {
             None => "the end of the string".to_string(),
             Some(_) => format!("`{}`", &self.text[self.at..self.next_boundary()]),
