@@ -60,6 +60,11 @@ pub fn lazy_search(task: &GroundTask, config: &mut EngineConfig, limits: &Limits
         let (id, new) = store.insert(&state);
         if new {
             nodes.push(NodeInfo { parent, g, closed: true, dead: false });
+            if let Some((p, operator)) = parent {
+                for evaluator in config.evaluators.iter_mut() {
+                    evaluator.notify_transition(p as usize, operator, &state, id as usize);
+                }
+            }
         } else {
             let node = &mut nodes[id as usize];
             if node.dead || !config.reopen_closed || node.g <= g {
@@ -68,13 +73,6 @@ pub fn lazy_search(task: &GroundTask, config: &mut EngineConfig, limits: &Limits
             node.g = g;
             node.parent = parent;
             statistics.reopened += 1;
-        }
-        if new {
-            if let Some((p, operator)) = parent {
-                for evaluator in config.evaluators.iter_mut() {
-                    evaluator.notify_transition(p as usize, operator, &state, id as usize);
-                }
-            }
         }
         if search.is_goal(&state) {
             return (Outcome::Solved(extract_plan(task, &nodes, id)), statistics);

@@ -9,9 +9,10 @@
 
 use std::collections::HashMap;
 
-use atamp_compiler::ground::{GroundCondition, GroundTask};
+use atamp_compiler::ground::{FactId, GroundCondition, GroundTask};
 
 use super::relaxed::RelaxedTask;
+use crate::state::State;
 
 /// A disjunctive landmark has at most this many facts (as in RHW).
 const MAX_DISJUNCTION: usize = 4;
@@ -33,6 +34,13 @@ pub struct Landmark {
     pub children: Vec<u32>,
     /// The operators whose relaxed actions add one of the facts.
     pub achievers: Vec<u32>,
+}
+
+impl Landmark {
+    /// Whether one of its facts holds in `state`.
+    pub fn holds_in(&self, state: &State) -> bool {
+        self.facts.iter().any(|&f| state.holds(FactId(f)))
+    }
 }
 
 /// The landmarks of a task and their greedy-necessary orderings.

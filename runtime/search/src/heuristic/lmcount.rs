@@ -5,7 +5,7 @@
 //! state whose parent had reached all landmarks ordered before it. Preferred operators are the
 //! achievers of landmarks not reached yet.
 
-use atamp_compiler::ground::{FactId, GroundTask};
+use atamp_compiler::ground::GroundTask;
 
 use super::landmarks::LandmarkGraph;
 use crate::evaluator::{CostType, Evaluator};
@@ -23,6 +23,11 @@ pub struct LandmarkCount {
 /// Whether bit `index` is set in `bits`.
 fn bit(bits: &[u64], index: usize) -> bool {
     bits[index / 64] >> (index % 64) & 1 == 1
+}
+
+/// Sets bit `index` in `bits`.
+fn set_bit(bits: &mut [u64], index: usize) {
+    bits[index / 64] |= 1 << (index % 64);
 }
 
 impl LandmarkCount {
@@ -56,10 +61,6 @@ impl LandmarkCount {
         &self.graph
     }
 
-    fn holds(&self, landmark: usize, state: &State) -> bool {
-        self.graph.landmarks[landmark].facts.iter().any(|&f| state.holds(FactId(f)))
-    }
-
     /// The reached set of `node`, allocated when first asked for.
     fn reached_of(&mut self, node: usize) -> &mut [u64] {
         let end = (node + 1) * self.words;
@@ -67,6 +68,16 @@ impl LandmarkCount {
             self.reached.resize(end, 0);
         }
         &mut self.reached[node * self.words..end]
+    }
+
+    /// Records `state`'s true landmarks as the reached set of `node`.
+    fn notify_initial_at(&mut self, state: &State, node: usize) {
+        let true_now: Vec<usize> =
+            (0..self.graph.landmarks.len()).filter(|&l| self.graph.landmarks[l].holds_in(state)).collect();
+        let reached = self.reached_of(node);
+        for landmark in true_now {
+            set_bit(reached, landmark);
+        }
     }
 }
 
@@ -84,8 +95,8 @@ impl Evaluator for LandmarkCount {
             }
             let parents_reached =
                 landmark.parents.iter().all(|&p| bit(&self.reached[parent * words..], p as usize));
-            if parents_reached && landmark.facts.iter().any(|&f| state.holds(FactId(f))) {
-                reached[index / 64] |= 1 << (index % 64);
+            if parents_reached && landmark.holds_in(state) {
+                set_bit(&mut reached, index);
             }
         }
         self.reached_of(node).copy_from_slice(&reached);
@@ -99,12 +110,14 @@ impl Evaluator for LandmarkCount {
         }
         let reached = &self.reached[node * words..(node + 1) * words];
         let mut value = 0.0;
-        let mut wanted: Vec<u32> = Vec::new();
+        let mut preferred = preferred;
         for (index, landmark) in self.graph.landmarks.iter().enumerate() {
             let needed = if !bit(reached, index) {
-                wanted.push(index as u32);
+                if let Some(preferred) = preferred.as_deref_mut() {
+                    preferred.extend(&landmark.achievers);
+                }
                 true
-            } else if landmark.facts.iter().any(|&f| state.holds(FactId(f))) {
+            } else if landmark.holds_in(state) {
                 false
             } else {
                 landmark.is_goal || landmark.children.iter().any(|&c| !bit(reached, c as usize))
@@ -113,23 +126,6 @@ impl Evaluator for LandmarkCount {
                 value += self.costs[index];
             }
         }
-        if let Some(preferred) = preferred {
-            for index in wanted {
-                preferred.extend(&self.graph.landmarks[index as usize].achievers);
-            }
-        }
         Some(value)
-    }
-}
-
-impl LandmarkCount {
-    /// Records `state`'s true landmarks as the reached set of `node`.
-    fn notify_initial_at(&mut self, state: &State, node: usize) {
-        let true_now: Vec<usize> =
-            (0..self.graph.landmarks.len()).filter(|&l| self.holds(l, state)).collect();
-        let reached = self.reached_of(node);
-        for landmark in true_now {
-            reached[landmark / 64] |= 1 << (landmark % 64);
-        }
     }
 }
