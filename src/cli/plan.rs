@@ -163,7 +163,7 @@ fn validate_own_plan(
         other => return Err(format!("on the ground task: {other:?}")),
     }
     match atamp_validate::validate_lifted(domain, problem, &steps) {
-        Ok(valid) if (valid.cost - plan.cost).abs() <= 1e-9 * plan.cost.abs().max(1.0) => Ok(()),
+        Ok(valid) if atamp_validate::costs_agree(valid.cost, plan.cost) => Ok(()),
         other => Err(format!("on the lifted domain: {other:?}")),
     }
 }

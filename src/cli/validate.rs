@@ -45,7 +45,7 @@ pub fn run(arguments: &ValidateArguments) -> i32 {
     let ground = atamp_validate::validate(&task, &steps);
     let lifted = atamp_validate::validate_lifted(&domain, &problem, &steps);
     let agree = match (&ground, &lifted) {
-        (Ok(a), Ok(b)) => (a.cost - b.cost).abs() <= 1e-9 * a.cost.abs().max(1.0),
+        (Ok(a), Ok(b)) => atamp_validate::costs_agree(b.cost, a.cost),
         (Err(_), Err(_)) => true,
         _ => false,
     };

@@ -7,6 +7,6 @@ mod lifted;
 mod plan_file;
 mod replay;
 
-pub use lifted::validate_lifted;
+pub use lifted::{costs_agree, validate_lifted};
 pub use plan_file::{parse_plan, PlanStep, PlanSyntaxError};
 pub use replay::{validate, Invalid, Valid};

@@ -266,6 +266,12 @@ impl<'a> World<'a> {
     }
 }
 
+/// Whether a cost recomputed by the lifted replay equals `expected`: the lifted replay evaluates
+/// cost expressions itself, so sums may differ in the last bits from the ground task's.
+pub fn costs_agree(lifted: f64, expected: f64) -> bool {
+    (lifted - expected).abs() <= 1e-9 * expected.abs().max(1.0)
+}
+
 /// Replays `steps` on `domain` and `problem` without grounding.
 pub fn validate_lifted(domain: &Domain, problem: &Problem, steps: &[PlanStep]) -> Result<Valid, Invalid> {
     let mut world = World::new(domain, problem);
