@@ -18,9 +18,11 @@ pub fn to_parry_point2(p: &Point2<f64>) -> p2::Vector {
     p2::Vector::new(p.x, p.y)
 }
 
-/// A planar pose for parry.
+/// A planar pose for parry. The rotation's unit complex number carries over as it is: going
+/// through its angle would cost an atan2 and a sincos on every collision check.
 pub fn to_parry_pose2(pose: &Pose2) -> p2::Pose {
-    p2::Pose::new(p2::Vector::new(pose.translation.x, pose.translation.y), pose.rotation.angle())
+    let rotation = p2::Rot2::from_cos_sin_unchecked(pose.rotation.re, pose.rotation.im);
+    p2::Pose::from_parts(p2::Vector::new(pose.translation.x, pose.translation.y), rotation)
 }
 
 /// A planar vector from parry.

@@ -51,6 +51,8 @@ pub trait Dimension: Copy + Debug + 'static {
     fn bounds_intersect(a: &Self::Bounds, b: &Self::Bounds) -> bool;
     /// The smallest bounds holding both.
     fn bounds_merged(a: &Self::Bounds, b: &Self::Bounds) -> Self::Bounds;
+    /// The bounds grown by `margin` on every side.
+    fn bounds_loosened(bounds: &Self::Bounds, margin: f64) -> Self::Bounds;
     /// Whether two placed colliders overlap (touching counts).
     fn intersects(
         a: &Self::Collider,

@@ -79,6 +79,10 @@ macro_rules! impl_dimension {
                 $parry::bounding_volume::BoundingVolume::merged(a, b)
             }
 
+            fn bounds_loosened(bounds: &Self::Bounds, margin: f64) -> Self::Bounds {
+                $parry::bounding_volume::BoundingVolume::loosened(bounds, margin)
+            }
+
             fn intersects(
                 a: &Self::Collider,
                 pose_a: &$pose,

@@ -73,8 +73,14 @@ impl<D: Dimension> Body<D> {
 /// Bodies and a bounding-volume hierarchy over them, kept in step on every change.
 pub struct World<D: Dimension> {
     bodies: Vec<Body<D>>,
+    /// Each body's world-space bounds, in body order.
+    bounds: Vec<D::Bounds>,
     broad_phase: D::BroadPhase,
 }
+
+/// Up to this many bodies, queries test every body's bounds in turn: for the tens of bodies of a
+/// room that is faster than walking the hierarchy, which pays off in larger worlds.
+const LINEAR_SCAN: usize = 32;
 
 /// A planar world.
 pub type World2 = World<Planar>;
@@ -83,7 +89,7 @@ pub type World3 = World<Spatial>;
 
 impl<D: Dimension> Default for World<D> {
     fn default() -> Self {
-        World { bodies: Vec::new(), broad_phase: D::broad_phase(&[]) }
+        World { bodies: Vec::new(), bounds: Vec::new(), broad_phase: D::broad_phase(&[]) }
     }
 }
 
@@ -95,7 +101,7 @@ impl<D: Dimension> std::fmt::Debug for World<D> {
 
 impl<D: Dimension> Clone for World<D> {
     fn clone(&self) -> Self {
-        let mut world = World { bodies: self.bodies.clone(), broad_phase: D::broad_phase(&[]) };
+        let mut world = World { bodies: self.bodies.clone(), bounds: Vec::new(), broad_phase: D::broad_phase(&[]) };
         world.rebuild_broad_phase();
         world
     }
@@ -133,8 +139,8 @@ impl<D: Dimension> World<D> {
     }
 
     fn rebuild_broad_phase(&mut self) {
-        let bounds: Vec<D::Bounds> = self.bodies.iter().map(|b| b.probe.bounds(&b.pose)).collect();
-        self.broad_phase = D::broad_phase(&bounds);
+        self.bounds = self.bodies.iter().map(|b| b.probe.bounds(&b.pose)).collect();
+        self.broad_phase = D::broad_phase(&self.bounds);
     }
 
     /// The body with this id.
@@ -168,7 +174,15 @@ impl<D: Dimension> World<D> {
         bounds: &D::Bounds,
         keep: &'a impl Fn(BodyId, &Body<D>) -> bool,
     ) -> impl Iterator<Item = (BodyId, &'a Body<D>)> + 'a {
-        D::broad_phase_query(&self.broad_phase, bounds).into_iter().filter_map(move |i| {
+        let indices = if self.bodies.len() <= LINEAR_SCAN {
+            let bounds = *bounds;
+            Indices::Linear(
+                (0..self.bodies.len()).filter(move |i| D::bounds_intersect(&self.bounds[*i], &bounds)),
+            )
+        } else {
+            Indices::Listed(D::broad_phase_query(&self.broad_phase, bounds).into_iter())
+        };
+        indices.filter_map(move |i| {
             let body = self.bodies.get(i)?;
             keep(BodyId(i), body).then_some((BodyId(i), body))
         })
@@ -213,6 +227,31 @@ impl<D: Dimension> World<D> {
         keep: impl Fn(BodyId, &Body<D>) -> bool,
     ) -> Result<bool, GeometryError> {
         Ok(self.first_collision(probe, pose, keep)?.is_none())
+    }
+
+    /// The distance from `probe` at `pose` to the nearest body `keep` accepts, looking no farther
+    /// than `horizon`: `horizon` when no such body is nearer, 0 when one overlaps. Motion checks
+    /// advance by it (conservative advancement): no point of the probe can reach a body before
+    /// it has moved this far.
+    pub fn clearance(
+        &self,
+        probe: &Probe<D>,
+        pose: &D::Pose,
+        horizon: f64,
+        keep: impl Fn(BodyId, &Body<D>) -> bool,
+    ) -> Result<f64, GeometryError> {
+        let near = D::bounds_loosened(&probe.bounds(pose), horizon);
+        let mut nearest = horizon;
+        for (_, body) in self.candidates(&near, &keep) {
+            let d = D::distance(probe.collider(), pose, body.probe.collider(), &body.pose)?;
+            if d < nearest {
+                nearest = d;
+                if nearest <= 0.0 {
+                    return Ok(0.0);
+                }
+            }
+        }
+        Ok(nearest)
     }
 
     /// The distance between two bodies' shapes; 0 when they overlap.
@@ -268,5 +307,22 @@ impl<D: Dimension> World<D> {
     ) -> Result<Vec<BodyId>, GeometryError> {
         let segment = Probe { collider: D::segment(a, b) };
         self.collisions(&segment, &D::identity(), keep)
+    }
+}
+
+/// Body indices from a linear scan or from the hierarchy, without boxing either.
+enum Indices<L, V> {
+    Linear(L),
+    Listed(V),
+}
+
+impl<L: Iterator<Item = usize>, V: Iterator<Item = usize>> Iterator for Indices<L, V> {
+    type Item = usize;
+
+    fn next(&mut self) -> Option<usize> {
+        match self {
+            Indices::Linear(l) => l.next(),
+            Indices::Listed(v) => v.next(),
+        }
     }
 }

@@ -103,4 +103,32 @@ impl ConfigurationSpace for Se2Space<'_> {
     fn collision_checks(&self) -> u64 {
         self.checks.get()
     }
+
+    /// Conservative advancement: at each configuration the clearance to the nearest obstacle
+    /// bounds how far the robot may move before it can touch one, and no point of the robot moves
+    /// farther than |Δp| + r_max·|Δθ| over the whole edge; so the edge is exactly free when the
+    /// clearance never drops below [`CONTACT`]. Open space takes a check or two per edge, and
+    /// the check cannot miss a thin obstacle between steps.
+    fn edge_free(&self, a: &[f64], b: &[f64]) -> Result<bool, MotionError> {
+        let sweep = Vector2::new(b[0] - a[0], b[1] - a[1]).norm() + self.robot_radius * angle_difference(a[2], b[2]).abs();
+        let keep = |id, body: &atamp_geometry::Body<Planar>| self.obstacles.counts(id, body);
+        let mut t = 0.0;
+        loop {
+            let q = if t >= 1.0 { b.to_vec() } else { self.interpolate(a, b, t) };
+            self.checks.set(self.checks.get() + 1);
+            let remaining = sweep * (1.0 - t.min(1.0));
+            let clearance = self.world.clearance(&self.robot, &pose2(q[0], q[1], q[2]), remaining + CONTACT, keep)?;
+            if clearance < CONTACT {
+                return Ok(false);
+            }
+            if t >= 1.0 || sweep <= 0.0 {
+                return Ok(true);
+            }
+            t = (t + clearance / sweep).min(1.0);
+        }
+    }
 }
+
+/// The clearance (m) below which an edge check calls the robot in contact: an edge is accepted
+/// only if the robot stays at least this far from every obstacle.
+pub const CONTACT: f64 = 5e-4;

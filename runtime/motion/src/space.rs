@@ -29,10 +29,27 @@ pub trait ConfigurationSpace {
     fn movable_collisions(&self, q: &[f64]) -> Result<Vec<BodyId>, MotionError>;
     /// The number of collision checks made so far.
     fn collision_checks(&self) -> u64;
+    /// Whether the whole edge from `a` to `b` is valid, `a` excluded (it is known valid). By
+    /// default checked in [`edge_steps`](Self::edge_steps) equal steps; a space that can measure
+    /// clearance may check it exactly instead.
+    fn edge_free(&self, a: &[f64], b: &[f64]) -> Result<bool, MotionError> {
+        stepped_edge_is_valid(self, a, b)
+    }
 }
 
-/// Whether the whole edge from `a` to `b` is valid, `a` excluded (it is known valid).
+/// Whether the whole edge from `a` to `b` is valid, `a` excluded (it is known valid), as the
+/// space checks edges.
 pub fn edge_is_valid<S: ConfigurationSpace + ?Sized>(
+    space: &S,
+    a: &[f64],
+    b: &[f64],
+) -> Result<bool, MotionError> {
+    space.edge_free(a, b)
+}
+
+/// Whether the edge is valid at [`ConfigurationSpace::edge_steps`] equal steps: no point of the
+/// robot moves more than the space's resolution between two checked configurations.
+pub fn stepped_edge_is_valid<S: ConfigurationSpace + ?Sized>(
     space: &S,
     a: &[f64],
     b: &[f64],
