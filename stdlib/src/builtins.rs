@@ -1,5 +1,6 @@
 //! The builtins, one file per stdlib module, and the argument readers they share.
 
+pub mod base_motion;
 pub mod features;
 pub mod geometry2d;
 pub mod geometry3d;

@@ -88,6 +88,41 @@ pub struct Scene {
     pub regions: BTreeMap<String, Region>,
     /// The queries' settings.
     pub settings: Settings,
+    /// Answers of recent obstruction queries, for the tests that ask the same one per obstacle.
+    pub sweeps: SweepMemo,
+}
+
+/// The movable bodies recent obstruction queries swept, keyed by a hash of the query and of
+/// every body's pose: an answer is reused only for the same question about the same world.
+#[derive(Debug, Default)]
+pub struct SweepMemo {
+    entries: std::cell::RefCell<Vec<(u64, Vec<BodyId>)>>,
+}
+
+impl SweepMemo {
+    /// How many answers are kept.
+    const CAPACITY: usize = 8;
+
+    /// The answer for `key`, if kept.
+    pub fn get(&self, key: u64) -> Option<Vec<BodyId>> {
+        self.entries.borrow().iter().find(|(k, _)| *k == key).map(|(_, v)| v.clone())
+    }
+
+    /// Keeps an answer, forgetting the oldest beyond the capacity.
+    pub fn put(&self, key: u64, swept: Vec<BodyId>) {
+        let mut entries = self.entries.borrow_mut();
+        if entries.len() >= Self::CAPACITY {
+            entries.remove(0);
+        }
+        entries.push((key, swept));
+    }
+}
+
+impl Clone for SweepMemo {
+    /// A fresh memo: a cloned scene is about to change.
+    fn clone(&self) -> Self {
+        SweepMemo::default()
+    }
 }
 
 /// Where an object is: in the plane, in space, or both.

@@ -3,17 +3,14 @@
 
 use atamp_geometry::route::{route_exists, RouteQuery};
 use atamp_geometry::sweep::count_between as count_bodies_between;
-use atamp_geometry::{pose2, yaw_of, BodyId, Dimension, Planar, Pose2, Region2};
-use atamp_motion::space::ConfigurationSpace;
-use atamp_motion::{plan, Obstacles, Outcome, PlannerOptions, Se2Space};
-use nalgebra::{Point2, Vector2};
-use rand::{Rng, RngExt};
+use atamp_geometry::{yaw_of, BodyId, Dimension, Planar, Region2};
+use nalgebra::Point2;
 
 use super::{arity, object, reference_point, wrong};
 use crate::error::BuiltinError;
 use crate::registry::Context;
 use crate::scene::{Placement, Scene};
-use crate::value::{Motion, MotionKind, Region, Value};
+use crate::value::{Region, Value};
 
 /// `(std/distance ?a ?b)`: between reference points; in the plane when both are planar, else in
 /// space with planar bodies on the floor.
@@ -54,7 +51,7 @@ pub fn collision_free(
 }
 
 /// The scene's one robot, for builtins whose signature names none.
-fn the_robot(scene: &Scene, builtin: &'static str) -> Result<String, BuiltinError> {
+pub(crate) fn the_robot(scene: &Scene, builtin: &'static str) -> Result<String, BuiltinError> {
     match scene.robots.as_slice() {
         [robot] => Ok(robot.name.clone()),
         robots => Err(BuiltinError::BadArguments {
@@ -163,114 +160,6 @@ fn count_mixed(scene: &Scene, a: Placement, b: Placement, kind: &str) -> Result<
         body.is_movable() && !ends.contains(&Some(id)) && scene.is_a(&body.class, kind)
     })?;
     Ok(hits.len())
-}
-
-/// The planar bounds of the scene's motion area.
-fn area_bounds(area: &Region2) -> (Point2<f64>, Point2<f64>) {
-    match area {
-        Region2::Rect { min, max } => (*min, *max),
-        Region2::Disk { center, radius } => {
-            (center - Vector2::new(*radius, *radius), center + Vector2::new(*radius, *radius))
-        }
-    }
-}
-
-/// The robot's SE(2) space among every other body of the planar world.
-fn base_space<'s>(scene: &'s Scene, robot: &str) -> Result<(Se2Space<'s>, Pose2), BuiltinError> {
-    let id = scene.planar.find(robot).ok_or_else(|| BuiltinError::UnknownObject(robot.to_string()))?;
-    let body = scene.planar.body(id)?;
-    let (min, max) = area_bounds(&scene.settings.area);
-    let space = Se2Space::new(
-        &scene.planar,
-        &body.shape,
-        min,
-        max,
-        scene.settings.resolution,
-        Obstacles::all().ignoring(id),
-    )?;
-    Ok((space, body.pose))
-}
-
-/// The metres a base path travels: the planner's SE(2) metric also counts turning, but a base
-/// motion's cost (`std/path-length`) is the distance driven.
-fn travel(path: &[Vec<f64>]) -> f64 {
-    path.windows(2).map(|w| Vector2::new(w[1][0] - w[0][0], w[1][1] - w[0][1]).norm()).sum()
-}
-
-fn conf_of(pose: &Pose2) -> Vec<f64> {
-    vec![pose.translation.x, pose.translation.y, yaw_of(pose)]
-}
-
-/// Planner options whose seed comes from the call's random stream.
-fn seeded(options: &PlannerOptions, rng: &mut impl Rng) -> PlannerOptions {
-    PlannerOptions { seed: rng.random(), ..options.clone() }
-}
-
-/// `(std/base-path ?robot ?to)`: a collision-free base motion from the robot's pose to `?to`.
-pub fn base_path(
-    context: &mut Context<'_>,
-    arguments: &[Value],
-    _: &[(String, Value)],
-) -> Result<Value, BuiltinError> {
-    const NAME: &str = "std/base-path";
-    arity(NAME, arguments, 2)?;
-    let robot = object(NAME, arguments, 0)?;
-    let Value::Pose2(to) = &arguments[1] else { return Err(wrong(NAME, 1, "a `pose2`", &arguments[1])) };
-    let (space, start) = base_space(context.scene, robot)?;
-    let options = seeded(&context.scene.settings.planner, context.rng);
-    Ok(match plan(&space, &conf_of(&start), &conf_of(to), &options)? {
-        Outcome::Solved(s) => {
-            let length = travel(&s.path);
-            Value::Motion(Motion { kind: MotionKind::Base, path: s.path, length })
-        }
-        Outcome::Failed(..) => Value::Nothing,
-    })
-}
-
-/// `(std/base-round-trip ?robot ?target)`: to a free pose facing `?target`, just clear of it,
-/// and back along the same path.
-pub fn base_round_trip(
-    context: &mut Context<'_>,
-    arguments: &[Value],
-    _: &[(String, Value)],
-) -> Result<Value, BuiltinError> {
-    const NAME: &str = "std/base-round-trip";
-    arity(NAME, arguments, 2)?;
-    let scene = context.scene;
-    let robot = object(NAME, arguments, 0)?;
-    let target = object(NAME, arguments, 1)?;
-    let (space, start) = base_space(scene, robot)?;
-    let target_id =
-        scene.planar.find(target).ok_or_else(|| BuiltinError::UnknownObject(target.to_string()))?;
-    let target_body = scene.planar.body(target_id)?;
-    let robot_body = scene
-        .planar
-        .body(scene.planar.find(robot).ok_or_else(|| BuiltinError::UnknownObject(robot.to_string()))?)?;
-    let (_, target_radius) = Planar::bounding_sphere(target_body.probe.collider(), &target_body.pose);
-    let (_, robot_radius) = Planar::bounding_sphere(robot_body.probe.collider(), &pose2(0.0, 0.0, 0.0));
-    let centre = target_body.pose.translation.vector;
-    let standoff = target_radius + robot_radius + scene.settings.resolution;
-    for _ in 0..scene.settings.attempts {
-        let angle = context.rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
-        let at = centre + standoff * Vector2::new(angle.cos(), angle.sin());
-        // Facing the target.
-        let approach = vec![
-            at.x,
-            at.y,
-            (angle + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI,
-        ];
-        if !space.is_valid(&approach)? {
-            continue;
-        }
-        let options = seeded(&scene.settings.planner, context.rng);
-        if let Outcome::Solved(s) = plan(&space, &conf_of(&start), &approach, &options)? {
-            let mut path = s.path.clone();
-            path.extend(s.path.iter().rev().skip(1).cloned());
-            let length = travel(&path);
-            return Ok(Value::Motion(Motion { kind: MotionKind::Base, path, length }));
-        }
-    }
-    Ok(Value::Nothing)
 }
 
 /// `(std/path-length)`: the length of the motion the action planned.
