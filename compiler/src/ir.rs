@@ -4,14 +4,16 @@
 //! Names are resolved to indices, types to type sets, every variable to a slot of its action or
 //! axiom; nothing here refers back to syntax. `atamp check --emit ir` prints it as RON.
 
+mod continuous;
 mod formula;
 
+pub use continuous::*;
 pub use formula::*;
 
 use serde::{Deserialize, Serialize};
 
 /// The IR's version; bump it on any change a reader would notice.
-pub const IR_VERSION: u32 = 1;
+pub const IR_VERSION: u32 = 2;
 
 /// Everything compiled from a set of files.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -185,6 +187,16 @@ pub struct Domain {
     pub actions: Vec<Action>,
     /// Rules of derived predicates.
     pub axioms: Vec<Axiom>,
+    /// Body shapes, by type or constant.
+    pub shapes: Vec<ShapeDef>,
+    /// The area bodies and motions stay in; walls enclose it.
+    pub workspace: Option<RegionSpec>,
+    /// Named regions.
+    pub regions: Vec<RegionDef>,
+    /// How each geometric test is decided.
+    pub tests: Vec<TestDef>,
+    /// The samplers of continuous values.
+    pub samplers: Vec<SamplerDef>,
 }
 
 /// An object type.
@@ -288,6 +300,10 @@ pub struct Action {
     pub effects: Vec<Effect>,
     /// The cost expression, from `:cost` or from increases of `total-cost`.
     pub cost: Option<Expression>,
+    /// The samplers binding its continuous parameters, in order.
+    pub samples: Vec<SampleUse>,
+    /// The motion refinement plans for it.
+    pub motion: Option<Expression>,
 }
 
 /// A rule `head :- body` of a derived predicate.

@@ -44,8 +44,14 @@ pub fn check_domain(
         functions: Vec::new(),
         actions: Vec::new(),
         axioms: Vec::new(),
+        shapes: Vec::new(),
+        workspace: None,
+        regions: Vec::new(),
+        tests: Vec::new(),
+        samplers: Vec::new(),
     };
     declare_vocabulary(domain, &mut symbols, &mut ir_domain, reporter);
+    let sampler_order = sampler_order(domain);
 
     let imports = check_imports(domain, imported.is_some(), reporter);
     let no_builtins = BTreeMap::new();
@@ -70,8 +76,29 @@ pub fn check_domain(
         };
         match section {
             DomainSection::Action(action) => {
-                let checked = check_action(action, &mut context);
+                let checked = check_action(action, &sampler_order, &mut context);
                 ir_domain.actions.push(checked);
+            }
+            DomainSection::Shape(shape) => {
+                if let Some(def) = check_shape(shape, context.symbols, context.reporter) {
+                    ir_domain.shapes.push(def);
+                }
+            }
+            DomainSection::Workspace(body, _) => {
+                ir_domain.workspace = Some(region_spec(body, &mut context));
+            }
+            DomainSection::Region(region) => {
+                for argument in &region.parameters {
+                    if let ast::RegionArgument::Variables(group) = argument {
+                        context.scope.declare(&vec![group.clone()], &symbols.types, context.reporter);
+                    }
+                }
+                let body = region_spec(&region.body, &mut context);
+                let name = region.name.text.to_ascii_lowercase();
+                if !ir_domain.regions.iter().any(|r| r.name == name) {
+                    let parameters = region.parameters.len() as u32;
+                    ir_domain.regions.push(ir::RegionDef { name, parameters, body });
+                }
             }
             DomainSection::Derived(derived) => {
                 context.usage.derived = true;
@@ -81,11 +108,18 @@ pub fn check_domain(
             }
             DomainSection::Test(test) => {
                 context.scope.declare(&test.head.parameters, &symbols.types, context.reporter);
-                context.expect(&test.body, Kind::Bool, "a test");
+                let body = context.expect(&test.body, Kind::Bool, "a test");
+                if let Some(&predicate) = symbols.predicates.get(&test.head.name.text.to_ascii_lowercase()) {
+                    if !ir_domain.tests.iter().any(|t| t.predicate == predicate) {
+                        let variables = std::mem::take(&mut context.scope.variables);
+                        ir_domain.tests.push(ir::TestDef { predicate, variables, body });
+                    }
+                }
             }
             DomainSection::Sampler(sampler) => {
-                context.scope.declare(&sampler.inputs, &symbols.types, context.reporter);
+                let inputs = context.scope.declare(&sampler.inputs, &symbols.types, context.reporter);
                 let outputs = context.scope.declare(&sampler.outputs, &symbols.types, context.reporter);
+                let mut draw_ir = None;
                 if let Some(draw) = &sampler.draw {
                     // A sampler of one continuous output draws a value of that type.
                     let kind = match outputs.as_slice() {
@@ -98,17 +132,22 @@ pub fn check_domain(
                         },
                         _ => None,
                     };
-                    match kind {
-                        Some(kind) => {
-                            context.expect(draw, kind, "`:draw`");
-                        }
-                        None => {
-                            context.expression(draw);
-                        }
-                    }
+                    draw_ir = Some(match kind {
+                        Some(kind) => context.expect(draw, kind, "`:draw`"),
+                        None => context.expression(draw).0,
+                    });
                 }
-                if let Some(certifies) = &sampler.certifies {
-                    context.expect(certifies, Kind::Bool, "`:certifies`");
+                let certifies =
+                    sampler.certifies.as_ref().map(|c| context.expect(c, Kind::Bool, "`:certifies`"));
+                let name = sampler.name.text.to_ascii_lowercase();
+                if !ir_domain.samplers.iter().any(|s| s.name == name) {
+                    ir_domain.samplers.push(ir::SamplerDef {
+                        name,
+                        variables: std::mem::take(&mut context.scope.variables),
+                        inputs: inputs.len() as u32,
+                        draw: draw_ir,
+                        certifies,
+                    });
                 }
             }
             _ => {}
@@ -413,7 +452,7 @@ fn declare_sampler(symbols: &mut DomainSymbols, sampler: &ast::Sampler, reporter
 }
 
 /// Checks an action's parameters, precondition, effects, samples, motion and cost.
-fn check_action(action: &ast::Action, context: &mut Context<'_, '_>) -> ir::Action {
+fn check_action(action: &ast::Action, sampler_order: &[String], context: &mut Context<'_, '_>) -> ir::Action {
     context.usage.typing |= action.parameters.iter().any(|g| g.type_.is_some());
     let parameters = context.scope.declare(&action.parameters, &context.symbols.types, context.reporter);
     context.in_precondition = true;
@@ -428,8 +467,14 @@ fn check_action(action: &ast::Action, context: &mut Context<'_, '_>) -> ir::Acti
         context.effect(effect, &[], &ir::Condition::True, &mut effects, &mut costs);
     }
     let mut sampled = Vec::new();
+    let mut samples = Vec::new();
     for binding in &action.samples {
-        sampled.extend(check_sample(binding, context));
+        let (outputs, arguments) = check_sample(binding, context);
+        sampled.extend(outputs.iter().copied());
+        let key = binding.sampler.text.to_ascii_lowercase();
+        if let Some(index) = sampler_order.iter().position(|s| *s == key) {
+            samples.push(ir::SampleUse { sampler: index as u32, arguments, outputs });
+        }
     }
     for slot in &parameters {
         let variable = &context.scope.variables[*slot as usize];
@@ -444,9 +489,7 @@ fn check_action(action: &ast::Action, context: &mut Context<'_, '_>) -> ir::Acti
             context.reporter.error(CompileErrorKind::UnboundContinuousParameter { name }, span);
         }
     }
-    if let Some(motion) = &action.motion {
-        context.expect(motion, Kind::Motion, "`:motion`");
-    }
+    let motion = action.motion.as_ref().map(|m| context.expect(m, Kind::Motion, "`:motion`"));
     if let Some(cost) = &action.cost {
         context.usage.action_costs = true;
         let (expression, type_) = context.expression(cost);
@@ -469,11 +512,13 @@ fn check_action(action: &ast::Action, context: &mut Context<'_, '_>) -> ir::Acti
         precondition,
         effects,
         cost,
+        samples,
+        motion,
     }
 }
 
-/// Checks a `:sample` binding against its sampler; returns the slots it binds.
-fn check_sample(binding: &ast::SampleBinding, context: &mut Context<'_, '_>) -> Vec<u32> {
+/// Checks a `:sample` binding against its sampler; returns the slots it binds and its inputs.
+fn check_sample(binding: &ast::SampleBinding, context: &mut Context<'_, '_>) -> (Vec<u32>, Vec<ir::Argument>) {
     let key = binding.sampler.text.to_ascii_lowercase();
     let Some(signature) = context.symbols.samplers.get(&key) else {
         let candidates: Vec<&str> = context.symbols.samplers.keys().map(String::as_str).collect();
@@ -486,7 +531,7 @@ fn check_sample(binding: &ast::SampleBinding, context: &mut Context<'_, '_>) -> 
             },
             binding.sampler.span,
         );
-        return Vec::new();
+        return (Vec::new(), Vec::new());
     };
     let signature = signature.clone();
     let mut bound = Vec::new();
@@ -551,16 +596,91 @@ fn check_sample(binding: &ast::SampleBinding, context: &mut Context<'_, '_>) -> 
             },
             binding.span,
         );
-        return bound;
+        return (bound, Vec::new());
     }
+    let mut arguments = Vec::new();
     for (argument, input) in binding.arguments.iter().zip(&signature.inputs) {
         let expected = match &input.type_ {
             VariableType::Objects(set) => set.clone(),
             VariableType::Value(_) => TypeSet(vec![TypeId(0)]),
         };
-        context.argument(argument, &expected, &binding.sampler.text);
+        arguments.push(context.argument(argument, &expected, &binding.sampler.text));
     }
-    bound
+    (bound, arguments)
+}
+
+/// The domain's samplers in declaration order, each name once: the indices of
+/// [`ir::SampleUse::sampler`].
+fn sampler_order(domain: &ast::Domain) -> Vec<String> {
+    let mut order: Vec<String> = Vec::new();
+    for section in &domain.sections {
+        if let DomainSection::Sampler(sampler) = section {
+            let name = sampler.name.text.to_ascii_lowercase();
+            if !order.contains(&name) {
+                order.push(name);
+            }
+        }
+    }
+    order
+}
+
+/// A `(:shape …)` declaration: its target (a type, else a constant) and its shape.
+fn check_shape(shape: &ast::ShapeDecl, symbols: &DomainSymbols, reporter: &mut Reporter<'_>) -> Option<ir::ShapeDef> {
+    let key = shape.target.text.to_ascii_lowercase();
+    let target = if let Some(type_) = symbols.types.lookup(&key) {
+        ir::ShapeTarget::Type(type_)
+    } else if let Some(&object) = symbols.constants.get(&key) {
+        ir::ShapeTarget::Object(object)
+    } else {
+        let candidates: Vec<&str> = symbols.types.names().chain(symbols.constants.keys().map(String::as_str)).collect();
+        reporter.error(
+            CompileErrorKind::Unknown {
+                kind: NameKind::Type,
+                name: shape.target.text.clone(),
+                suggestion: suggest(&shape.target.text, candidates.into_iter()),
+                actually: symbols.kind_of(&shape.target.text),
+            },
+            shape.target.span,
+        );
+        return None;
+    };
+    Some(ir::ShapeDef { target, shape: shape_spec(&shape.shape) })
+}
+
+/// The IR of a shape literal (the parser has checked its arity).
+fn shape_spec(shape: &ast::Shape) -> ir::ShapeSpec {
+    let numbers = |ns: &[ast::Number]| ns.iter().map(|n| n.value).collect::<Vec<f64>>();
+    match shape {
+        ast::Shape::Disk(r, _) => ir::ShapeSpec::Disk(r.value),
+        ast::Shape::Box(sizes, _) => ir::ShapeSpec::Box(numbers(sizes)),
+        ast::Shape::Cylinder(r, h, _) => ir::ShapeSpec::Cylinder(r.value, h.value),
+        ast::Shape::Capsule(r, h, _) => ir::ShapeSpec::Capsule(r.value, h.value),
+        ast::Shape::Hull(points, _) => ir::ShapeSpec::Hull(points.iter().map(|p| numbers(p)).collect()),
+        ast::Shape::Compound(parts, _) => ir::ShapeSpec::Compound(
+            parts.iter().map(|(pose, part)| (numbers(&pose.values), shape_spec(part))).collect(),
+        ),
+        ast::Shape::Link(robot, link, _) => {
+            ir::ShapeSpec::Link(robot.text.to_ascii_lowercase(), link.text.clone())
+        }
+    }
+}
+
+/// The IR of a region body; a call is checked as an expression.
+fn region_spec(body: &ast::RegionBody, context: &mut Context<'_, '_>) -> ir::RegionSpec {
+    let values = |ns: &[ast::Number]| ns.iter().map(|n| n.value).collect::<Vec<f64>>();
+    match body {
+        ast::RegionBody::Rect(ns, _) => {
+            let v = values(ns);
+            ir::RegionSpec::Rect([v[0], v[1], v[2], v[3]])
+        }
+        ast::RegionBody::Box(ns, _) => {
+            let v = values(ns);
+            ir::RegionSpec::Box([v[0], v[1], v[2], v[3], v[4], v[5]])
+        }
+        ast::RegionBody::Call(call) => {
+            ir::RegionSpec::Call(context.expression(&ast::Expression::Call(call.clone())).0)
+        }
+    }
 }
 
 /// Checks a derived predicate's rule.

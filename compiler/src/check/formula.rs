@@ -614,8 +614,15 @@ impl Context<'_, '_> {
         }
         let typed: Vec<(ir::Expression, ExpressionType)> =
             call.arguments.iter().map(|a| self.expression(a)).collect();
-        let options: Vec<ir::Expression> =
-            call.options.iter().filter_map(|o| o.value.as_ref()).map(|v| self.expression(v).0).collect();
+        // Options keep their keys: `:ignore same-class` is `(option:ignore same-class)`.
+        let options: Vec<ir::Expression> = call
+            .options
+            .iter()
+            .filter_map(|o| {
+                let value = self.expression(o.value.as_ref()?).0;
+                Some(ir::Expression::Call(format!("option:{}", o.key.text.to_ascii_lowercase()), vec![value]))
+            })
+            .collect();
         let type_ = match key.as_str() {
             "pose2" | "pose3" => {
                 let dimension = if key == "pose2" { 3 } else { 6 };
