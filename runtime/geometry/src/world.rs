@@ -101,7 +101,8 @@ impl<D: Dimension> std::fmt::Debug for World<D> {
 
 impl<D: Dimension> Clone for World<D> {
     fn clone(&self) -> Self {
-        let mut world = World { bodies: self.bodies.clone(), bounds: Vec::new(), broad_phase: D::broad_phase(&[]) };
+        let mut world =
+            World { bodies: self.bodies.clone(), bounds: Vec::new(), broad_phase: D::broad_phase(&[]) };
         world.rebuild_broad_phase();
         world
     }
@@ -240,18 +241,49 @@ impl<D: Dimension> World<D> {
         horizon: f64,
         keep: impl Fn(BodyId, &Body<D>) -> bool,
     ) -> Result<f64, GeometryError> {
+        Ok(self.nearest(probe, pose, horizon, keep)?.0)
+    }
+
+    /// As [`clearance`](Self::clearance), with the nearest body (the lowest id among equals),
+    /// `None` when none is nearer than `horizon`.
+    pub fn nearest(
+        &self,
+        probe: &Probe<D>,
+        pose: &D::Pose,
+        horizon: f64,
+        keep: impl Fn(BodyId, &Body<D>) -> bool,
+    ) -> Result<(f64, Option<BodyId>), GeometryError> {
         let near = D::bounds_loosened(&probe.bounds(pose), horizon);
-        let mut nearest = horizon;
-        for (_, body) in self.candidates(&near, &keep) {
+        let (mut nearest, mut which) = (horizon, None);
+        for (id, body) in self.candidates(&near, &keep) {
             let d = D::distance(probe.collider(), pose, body.probe.collider(), &body.pose)?;
             if d < nearest {
-                nearest = d;
+                (nearest, which) = (d, Some(id));
                 if nearest <= 0.0 {
-                    return Ok(0.0);
+                    return Ok((0.0, which));
                 }
             }
         }
-        Ok(nearest)
+        Ok((nearest, which))
+    }
+
+    /// The bodies `keep` accepts that `probe` at `pose` overlaps or comes nearer than `margin`
+    /// to, in id order.
+    pub fn within(
+        &self,
+        probe: &Probe<D>,
+        pose: &D::Pose,
+        margin: f64,
+        keep: impl Fn(BodyId, &Body<D>) -> bool,
+    ) -> Result<Vec<BodyId>, GeometryError> {
+        let near = D::bounds_loosened(&probe.bounds(pose), margin);
+        let mut hits = Vec::new();
+        for (id, body) in self.candidates(&near, &keep) {
+            if D::distance(probe.collider(), pose, body.probe.collider(), &body.pose)? < margin {
+                hits.push(id);
+            }
+        }
+        Ok(hits)
     }
 
     /// The distance between two bodies' shapes; 0 when they overlap.

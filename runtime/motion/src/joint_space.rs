@@ -128,7 +128,7 @@ impl ConfigurationSpace for JointSpace<'_> {
         let mut hits = Vec::new();
         for ((_, _, probe), pose) in self.shapes.shapes.iter().zip(&poses) {
             for id in self.world.collisions(probe, pose, |id, body| {
-                body.is_movable() && !self.obstacles.ignored.contains(&id) && !hits.contains(&id)
+                self.obstacles.passes_through(id, body) && !hits.contains(&id)
             })? {
                 hits.push(id);
             }

@@ -48,6 +48,50 @@ impl<'w> Se2Space<'w> {
     }
 }
 
+impl Se2Space<'_> {
+    /// Conservative advancement along the edge from `a` to `b` against the bodies `keep`
+    /// accepts: the first body the robot comes within [`CONTACT`] of, `None` when it stays
+    /// clear of all of them.
+    fn first_contact(
+        &self,
+        a: &[f64],
+        b: &[f64],
+        keep: impl Fn(BodyId, &atamp_geometry::Body<Planar>) -> bool,
+    ) -> Result<Option<BodyId>, MotionError> {
+        let sweep = Vector2::new(b[0] - a[0], b[1] - a[1]).norm()
+            + self.robot_radius * angle_difference(a[2], b[2]).abs();
+        let mut t: f64 = 0.0;
+        loop {
+            let q = if t >= 1.0 { b.to_vec() } else { self.interpolate(a, b, t) };
+            self.checks.set(self.checks.get() + 1);
+            let remaining = sweep * (1.0 - t.min(1.0));
+            let (clearance, nearest) =
+                self.world.nearest(&self.robot, &pose2(q[0], q[1], q[2]), remaining + CONTACT, &keep)?;
+            if clearance < CONTACT {
+                return Ok(nearest);
+            }
+            if t >= 1.0 || sweep <= 0.0 {
+                return Ok(None);
+            }
+            t = (t + clearance / sweep).min(1.0);
+        }
+    }
+
+    /// The movable bodies (not ignored) that stop the robot on the edge from `a` to `b`, in the
+    /// order it meets them: the exact edge check is run, the body it stops at set aside, and run
+    /// again, until it passes. With a space that ignores movable bodies, these are the ones that
+    /// must move for the edge.
+    pub fn movable_on_edge(&self, a: &[f64], b: &[f64]) -> Result<Vec<BodyId>, MotionError> {
+        let mut found: Vec<BodyId> = Vec::new();
+        while let Some(id) = self
+            .first_contact(a, b, |id, body| self.obstacles.passes_through(id, body) && !found.contains(&id))?
+        {
+            found.push(id);
+        }
+        Ok(found)
+    }
+}
+
 impl ConfigurationSpace for Se2Space<'_> {
     fn dimension(&self) -> usize {
         3
@@ -80,8 +124,11 @@ impl ConfigurationSpace for Se2Space<'_> {
         if q.len() != 3 {
             return Err(MotionError::WrongDimension { expected: 3, got: q.len() });
         }
+        // Valid means at least CONTACT from every obstacle, as exact edge checks demand: a robot
+        // left closer than that could never move again.
         let pose = pose2(q[0], q[1], q[2]);
-        Ok(self.world.is_free(&self.robot, &pose, |id, body| self.obstacles.counts(id, body))?)
+        Ok(self.world.clearance(&self.robot, &pose, CONTACT, |id, body| self.obstacles.counts(id, body))?
+            >= CONTACT)
     }
 
     /// A point at distance r from the origin moves at most |Δp| + r·|Δθ| along a straight
@@ -93,11 +140,13 @@ impl ConfigurationSpace for Se2Space<'_> {
         (sweep / self.resolution).ceil() as usize
     }
 
+    /// The movable bodies the robot at `q` overlaps or comes within [`CONTACT`] of: the bodies
+    /// an exact edge check would stop at.
     fn movable_collisions(&self, q: &[f64]) -> Result<Vec<BodyId>, MotionError> {
         let pose = pose2(q[0], q[1], q[2]);
-        Ok(self.world.collisions(&self.robot, &pose, |id, body| {
-            body.is_movable() && !self.obstacles.ignored.contains(&id)
-        })?)
+        Ok(self
+            .world
+            .within(&self.robot, &pose, CONTACT, |id, body| self.obstacles.passes_through(id, body))?)
     }
 
     fn collision_checks(&self) -> u64 {
@@ -110,22 +159,7 @@ impl ConfigurationSpace for Se2Space<'_> {
     /// clearance never drops below [`CONTACT`]. Open space takes a check or two per edge, and
     /// the check cannot miss a thin obstacle between steps.
     fn edge_free(&self, a: &[f64], b: &[f64]) -> Result<bool, MotionError> {
-        let sweep = Vector2::new(b[0] - a[0], b[1] - a[1]).norm() + self.robot_radius * angle_difference(a[2], b[2]).abs();
-        let keep = |id, body: &atamp_geometry::Body<Planar>| self.obstacles.counts(id, body);
-        let mut t = 0.0;
-        loop {
-            let q = if t >= 1.0 { b.to_vec() } else { self.interpolate(a, b, t) };
-            self.checks.set(self.checks.get() + 1);
-            let remaining = sweep * (1.0 - t.min(1.0));
-            let clearance = self.world.clearance(&self.robot, &pose2(q[0], q[1], q[2]), remaining + CONTACT, keep)?;
-            if clearance < CONTACT {
-                return Ok(false);
-            }
-            if t >= 1.0 || sweep <= 0.0 {
-                return Ok(true);
-            }
-            t = (t + clearance / sweep).min(1.0);
-        }
+        Ok(self.first_contact(a, b, |id, body| self.obstacles.counts(id, body))?.is_none())
     }
 }
 
