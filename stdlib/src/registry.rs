@@ -45,6 +45,7 @@ const fn builtin(name: &'static str, module: &'static str, function: Function) -
 const REGISTRY: &[Builtin] = &[
     builtin("std/distance", "std/geometry2d", geometry2d::distance),
     builtin("std/collision-free", "std/geometry2d", geometry2d::collision_free),
+    builtin("std/leaves-free", "std/geometry2d", geometry2d::leaves_free),
     builtin("std/blocks-route", "std/geometry2d", geometry2d::blocks_route),
     builtin("std/count-between", "std/geometry2d", geometry2d::count_between),
     builtin("std/base-round-trip", "std/geometry2d", base_motion::base_round_trip),

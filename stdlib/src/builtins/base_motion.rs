@@ -42,8 +42,14 @@ fn base_space<'s>(
     let id = body_id(scene, robot)?;
     let body = scene.planar.body(id)?;
     let (min, max) = area_bounds(&scene.settings.area);
-    let space =
-        Se2Space::new(&scene.planar, &body.shape, min, max, scene.settings.resolution, obstacles.ignoring(id))?;
+    let space = Se2Space::new(
+        &scene.planar,
+        &body.shape,
+        min,
+        max,
+        scene.settings.resolution,
+        obstacles.ignoring(id),
+    )?;
     Ok((space, body.pose))
 }
 
@@ -64,7 +70,12 @@ fn seeded(options: &PlannerOptions, rng: &mut impl Rng) -> PlannerOptions {
 
 /// A collision-free path from `from` to `to`: the straight segment when it is free, else
 /// RRT-Connect's; `None` when the planner finds none within its budget.
-fn drive(space: &Se2Space<'_>, from: &[f64], to: &[f64], context: &mut Context<'_>) -> Result<Option<Vec<Conf>>, BuiltinError> {
+fn drive(
+    space: &Se2Space<'_>,
+    from: &[f64],
+    to: &[f64],
+    context: &mut Context<'_>,
+) -> Result<Option<Vec<Conf>>, BuiltinError> {
     Ok(drive_to_any(space, from, std::slice::from_ref(&to.to_vec()), context)?.map(|(path, _)| path))
 }
 
@@ -101,8 +112,10 @@ fn drive_to_any(
 
 /// Candidate poses for reaching `target`: just clear of its bounding circle, facing it. The
 /// first is where the robot stands when it is already beside the target; then the one facing
-/// the robot's side (the shortest drive); the rest are at random angles.
-fn approaches(scene: &Scene, robot: &str, target: &str, rng: &mut impl Rng) -> Result<Vec<Conf>, BuiltinError> {
+/// the robot's side (the shortest drive); then `attempts - 1` more, evenly spaced around the
+/// target and nearest that side first. They depend on the scene alone, so a drive and the
+/// obstruction query that explains its failure consider the same poses.
+fn approaches(scene: &Scene, robot: &str, target: &str) -> Result<Vec<Conf>, BuiltinError> {
     let target_body = scene.planar.body(body_id(scene, target)?)?;
     let robot_body = scene.planar.body(body_id(scene, robot)?)?;
     let (_, target_radius) = Planar::bounding_sphere(target_body.probe.collider(), &target_body.pose);
@@ -111,20 +124,46 @@ fn approaches(scene: &Scene, robot: &str, target: &str, rng: &mut impl Rng) -> R
     let standoff = target_radius + robot_radius + 2.0 * scene.settings.resolution;
     let towards_robot = robot_body.pose.translation.vector - centre;
     let first = towards_robot.y.atan2(towards_robot.x);
-    let mut angles = vec![first];
-    for _ in 1..scene.settings.attempts.max(1) {
-        angles.push(rng.random_range(-std::f64::consts::PI..std::f64::consts::PI));
-    }
+    let count = scene.settings.attempts.max(1);
+    let step = std::f64::consts::TAU / count as f64;
+    // 0, +1, -1, +2, -2, … steps from the robot's side.
+    let angles = (0..count).map(|k| {
+        let offset = k.div_ceil(2) as f64 * if k % 2 == 1 { 1.0 } else { -1.0 };
+        first + offset * step
+    });
     // A robot already beside the target need not move to reach it.
-    let here = (towards_robot.norm() <= standoff + scene.settings.resolution).then(|| conf_of(&robot_body.pose));
+    let here =
+        (towards_robot.norm() <= standoff + scene.settings.resolution).then(|| conf_of(&robot_body.pose));
     Ok(here
         .into_iter()
-        .chain(angles.into_iter().map(|angle| {
+        .chain(angles.map(|angle| {
             let at = centre + standoff * Vector2::new(angle.cos(), angle.sin());
-            let facing = (angle + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+            let facing =
+                (angle + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
             vec![at.x, at.y, facing]
         }))
         .collect())
+}
+
+/// The first candidate approach with straight drives to it from `start` and on to `then`.
+fn straight_visit(
+    space: &Se2Space<'_>,
+    start: &[f64],
+    approaches: &[Conf],
+    then: &[f64],
+) -> Result<Option<Vec<Conf>>, BuiltinError> {
+    if !space.is_valid(start)? || !space.is_valid(then)? {
+        return Ok(None);
+    }
+    for approach in approaches {
+        if space.is_valid(approach)?
+            && edge_is_valid(space, start, approach)?
+            && edge_is_valid(space, approach, then)?
+        {
+            return Ok(Some(vec![start.to_vec(), approach.clone(), then.to_vec()]));
+        }
+    }
+    Ok(None)
 }
 
 fn base_motion(path: Vec<Conf>) -> Value {
@@ -159,7 +198,7 @@ pub fn base_round_trip(
     let scene = context.scene;
     let (robot, target) = (object(NAME, arguments, 0)?, object(NAME, arguments, 1)?);
     let (space, start) = base_space(scene, robot, Obstacles::all())?;
-    let approaches = approaches(scene, robot, target, context.rng)?;
+    let approaches = approaches(scene, robot, target)?;
     Ok(match drive_to_any(&space, &conf_of(&start), &approaches, context)? {
         Some((mut path, _)) => {
             let back: Vec<Conf> = path.iter().rev().skip(1).cloned().collect();
@@ -182,8 +221,9 @@ pub fn base_to(
     let scene = context.scene;
     let (robot, target) = (object(NAME, arguments, 0)?, object(NAME, arguments, 1)?);
     let (space, start) = base_space(scene, robot, Obstacles::all())?;
-    let approaches = approaches(scene, robot, target, context.rng)?;
-    Ok(drive_to_any(&space, &conf_of(&start), &approaches, context)?.map_or(Value::Nothing, |(path, _)| base_motion(path)))
+    let approaches = approaches(scene, robot, target)?;
+    Ok(drive_to_any(&space, &conf_of(&start), &approaches, context)?
+        .map_or(Value::Nothing, |(path, _)| base_motion(path)))
 }
 
 /// `(std/base-visit ?robot ?target ?then)`: to a free pose facing `?target`, just clear of it,
@@ -199,11 +239,15 @@ pub fn base_visit(
     let (robot, target) = (object(NAME, arguments, 0)?, object(NAME, arguments, 1)?);
     let Value::Pose2(then) = &arguments[2] else { return Err(wrong(NAME, 2, "a `pose2`", &arguments[2])) };
     let (space, start) = base_space(scene, robot, Obstacles::all())?;
-    let approaches = approaches(scene, robot, target, context.rng)?;
-    let Some((mut path, index)) = drive_to_any(&space, &conf_of(&start), &approaches, context)? else {
+    let approaches = approaches(scene, robot, target)?;
+    let (start, then) = (conf_of(&start), conf_of(then));
+    if let Some(path) = straight_visit(&space, &start, &approaches, &then)? {
+        return Ok(base_motion(path));
+    }
+    let Some((mut path, index)) = drive_to_any(&space, &start, &approaches, context)? else {
         return Ok(Value::Nothing);
     };
-    Ok(match drive(&space, &approaches[index], &conf_of(then), context)? {
+    Ok(match drive(&space, &approaches[index], &then, context)? {
         Some(onward) => {
             path.extend(onward.into_iter().skip(1));
             base_motion(path)
@@ -241,8 +285,9 @@ pub fn obstructs_visit(
     Ok(Value::Bool(swept.contains(&obstacle)))
 }
 
-/// The movable bodies swept on the visit `obstructs-visit` asks about (none when even fixed
-/// bodies allow no route).
+/// The movable bodies swept on the visit `obstructs-visit` asks about: of the straight visits
+/// that fixed bodies allow, the one sweeping the fewest (then the shortest); else the visit
+/// RRT-Connect plans against fixed bodies; none when even fixed bodies allow no route.
 fn swept_on_visit(
     context: &mut Context<'_>,
     robot: &str,
@@ -251,17 +296,56 @@ fn swept_on_visit(
     then: &Pose2,
 ) -> Result<Vec<BodyId>, BuiltinError> {
     let scene = context.scene;
-    let (space, start) = base_space(scene, robot, Obstacles::fixed_only().ignoring(target_id))?;
-    let approaches = approaches(scene, robot, target, context.rng)?;
-    let Some((mut path, index)) = drive_to_any(&space, &conf_of(&start), &approaches, context)? else {
+    let (space, start) = base_space(scene, robot, Obstacles::fixed_only().including(target_id))?;
+    let (start, then) = (conf_of(&start), conf_of(then));
+    let approaches = approaches(scene, robot, target)?;
+    // Of the straight visits fixed bodies allow, the one crossing the fewest movable bodies
+    // (sampled along it), then the shortest; its blockers are then found exactly.
+    let mut best: Option<((usize, f64), &Conf)> = None;
+    for approach in &approaches {
+        if !space.is_valid(approach)?
+            || !edge_is_valid(&space, &start, approach)?
+            || !edge_is_valid(&space, approach, &then)?
+        {
+            continue;
+        }
+        let path = vec![start.clone(), approach.clone(), then.clone()];
+        let score = (swept_along(&space, &path)?.len(), travel(&path));
+        if best.is_none_or(|(b, _)| score < b) {
+            best = Some((score, approach));
+        }
+    }
+    if let Some((_, approach)) = best {
+        let mut swept = space.movable_on_edge(&start, approach)?;
+        for id in space.movable_on_edge(approach, &then)? {
+            if !swept.contains(&id) {
+                swept.push(id);
+            }
+        }
+        return Ok(swept);
+    }
+    let Some((mut path, index)) = drive_to_any(&space, &start, &approaches, context)? else {
         return Ok(Vec::new());
     };
-    let Some(onward) = drive(&space, &approaches[index], &conf_of(then), context)? else {
+    let Some(onward) = drive(&space, &approaches[index], &then, context)? else {
         return Ok(Vec::new());
     };
     path.extend(onward.into_iter().skip(1));
     let mut swept = Vec::new();
-    for q in discretise(&space, &path) {
+    for edge in path.windows(2) {
+        for id in space.movable_on_edge(&edge[0], &edge[1])? {
+            if !swept.contains(&id) {
+                swept.push(id);
+            }
+        }
+    }
+    Ok(swept)
+}
+
+/// The movable bodies the robot overlaps along a path, checked at the space's resolution.
+fn swept_along(space: &Se2Space<'_>, path: &[Conf]) -> Result<Vec<BodyId>, BuiltinError> {
+    let mut swept = Vec::new();
+    for q in discretise(space, path) {
         for id in space.movable_collisions(&q)? {
             if !swept.contains(&id) {
                 swept.push(id);
@@ -287,4 +371,3 @@ fn sweep_key(scene: &Scene, robot: &str, target: BodyId, then: &Pose2) -> u64 {
     }
     hasher.finish()
 }
-

@@ -38,9 +38,12 @@ pub fn collision_free(
     let scene = context.scene;
     let name = object(NAME, arguments, 0)?;
     let free = match (&arguments[1], scene.placement(name)?) {
-        (Value::Pose2(pose), Placement::Planar(id)) => {
-            scene.planar.is_free(&scene.planar.body(id)?.probe, pose, |other, _| other != id)?
-        }
+        // Bodies nearer than a motion check's contact distance count as touching: a robot set
+        // down that close to a block could not drive away from it.
+        (Value::Pose2(pose), Placement::Planar(id)) => scene
+            .planar
+            .within(&scene.planar.body(id)?.probe, pose, atamp_motion::se2::CONTACT, |other, _| other != id)?
+            .is_empty(),
         (Value::Pose3(pose), _) => {
             let id = scene.spatial.find(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))?;
             scene.spatial.is_free(&scene.spatial.body(id)?.probe, pose, |other, _| other != id)?
@@ -48,6 +51,35 @@ pub fn collision_free(
         (other, _) => return Err(wrong(NAME, 1, "a pose of the object's world", other)),
     };
     Ok(Value::Bool(free))
+}
+
+/// `(std/leaves-free ?o ?p ?r ?q)`: body `?o` placed at `?p` touches no other body, nor body
+/// `?r` were it at `?q`: a free spot that also keeps a pose clear for another body (a robot's
+/// home, where it must return).
+pub fn leaves_free(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    options: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/leaves-free";
+    arity(NAME, arguments, 4)?;
+    let Value::Bool(free) = collision_free(context, &arguments[..2], options)? else {
+        return Err(wrong(NAME, 1, "a planar pose", &arguments[1]));
+    };
+    let scene = context.scene;
+    let (Value::Pose2(p), Value::Pose2(q)) = (&arguments[1], &arguments[3]) else {
+        return Err(wrong(NAME, 3, "a `pose2`", &arguments[3]));
+    };
+    let body = scene.planar.body(scene.planar.find(object(NAME, arguments, 0)?).ok_or_else(|| {
+        BuiltinError::UnknownObject(object(NAME, arguments, 0).unwrap_or("?").to_string())
+    })?)?;
+    let other_name = object(NAME, arguments, 2)?;
+    let other = scene.planar.body(
+        scene.planar.find(other_name).ok_or_else(|| BuiltinError::UnknownObject(other_name.to_string()))?,
+    )?;
+    let apart =
+        Planar::distance(body.probe.collider(), p, other.probe.collider(), q)? >= atamp_motion::se2::CONTACT;
+    Ok(Value::Bool(free && apart))
 }
 
 /// The scene's one robot, for builtins whose signature names none.
