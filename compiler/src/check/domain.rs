@@ -518,7 +518,10 @@ fn check_action(action: &ast::Action, sampler_order: &[String], context: &mut Co
 }
 
 /// Checks a `:sample` binding against its sampler; returns the slots it binds and its inputs.
-fn check_sample(binding: &ast::SampleBinding, context: &mut Context<'_, '_>) -> (Vec<u32>, Vec<ir::Argument>) {
+fn check_sample(
+    binding: &ast::SampleBinding,
+    context: &mut Context<'_, '_>,
+) -> (Vec<u32>, Vec<ir::Argument>) {
     let key = binding.sampler.text.to_ascii_lowercase();
     let Some(signature) = context.symbols.samplers.get(&key) else {
         let candidates: Vec<&str> = context.symbols.samplers.keys().map(String::as_str).collect();
@@ -625,14 +628,19 @@ fn sampler_order(domain: &ast::Domain) -> Vec<String> {
 }
 
 /// A `(:shape …)` declaration: its target (a type, else a constant) and its shape.
-fn check_shape(shape: &ast::ShapeDecl, symbols: &DomainSymbols, reporter: &mut Reporter<'_>) -> Option<ir::ShapeDef> {
+fn check_shape(
+    shape: &ast::ShapeDecl,
+    symbols: &DomainSymbols,
+    reporter: &mut Reporter<'_>,
+) -> Option<ir::ShapeDef> {
     let key = shape.target.text.to_ascii_lowercase();
     let target = if let Some(type_) = symbols.types.lookup(&key) {
         ir::ShapeTarget::Type(type_)
     } else if let Some(&object) = symbols.constants.get(&key) {
         ir::ShapeTarget::Object(object)
     } else {
-        let candidates: Vec<&str> = symbols.types.names().chain(symbols.constants.keys().map(String::as_str)).collect();
+        let candidates: Vec<&str> =
+            symbols.types.names().chain(symbols.constants.keys().map(String::as_str)).collect();
         reporter.error(
             CompileErrorKind::Unknown {
                 kind: NameKind::Type,
