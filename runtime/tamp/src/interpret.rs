@@ -1,0 +1,253 @@
+//! The interpreter of the IR's continuous expressions: state variables, value constructors,
+//! regions, arithmetic and stdlib builtin calls, evaluated in a situation under a binding of
+//! an action's (or test's, or sampler's) variables.
+
+use atamp_compiler::ir::{Argument, Expression, FunctionId, ObjectId};
+use atamp_geometry::{pose2, yaw_of};
+use atamp_stdlib::{Context, Motion, Region, Value};
+use rand_chacha::ChaCha8Rng;
+
+use crate::error::TampError;
+use crate::model::Model;
+use crate::state::Situation;
+
+/// What a variable is bound to.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Bound {
+    /// An object.
+    Object(ObjectId),
+    /// A continuous value drawn by a sampler.
+    Value(Value),
+    /// Nothing yet.
+    Free,
+}
+
+/// Evaluates expressions of one model.
+pub struct Interpreter<'m> {
+    /// The model.
+    pub model: &'m Model,
+}
+
+impl<'m> Interpreter<'m> {
+    /// The interpreter of `model`.
+    pub fn new(model: &'m Model) -> Interpreter<'m> {
+        Interpreter { model }
+    }
+
+    /// The value of `expression` in `situation`; `motion` is the motion the action being
+    /// refined has planned (what `std/path-length` measures).
+    pub fn evaluate(
+        &self,
+        expression: &Expression,
+        binding: &[Bound],
+        situation: &Situation,
+        rng: &mut ChaCha8Rng,
+        motion: Option<&Motion>,
+    ) -> Result<Value, TampError> {
+        Ok(match expression {
+            Expression::Number(n) => Value::Real(*n),
+            Expression::Argument(argument) => self.argument(argument, binding)?,
+            Expression::Function(function, arguments) => {
+                let objects = self.objects(arguments, binding)?;
+                self.state_value(*function, &objects, situation)?
+            }
+            Expression::Add(parts)
+            | Expression::Multiply(parts)
+            | Expression::Subtract(parts)
+            | Expression::Divide(parts) => {
+                let mut numbers = Vec::with_capacity(parts.len());
+                for part in parts {
+                    numbers.push(self.number(part, binding, situation, rng, motion)?);
+                }
+                Value::Real(arithmetic(expression, &numbers))
+            }
+            Expression::Call(name, arguments) => {
+                self.call(name, arguments, binding, situation, rng, motion)?
+            }
+        })
+    }
+
+    /// The value of a numeric expression.
+    pub fn number(
+        &self,
+        expression: &Expression,
+        binding: &[Bound],
+        situation: &Situation,
+        rng: &mut ChaCha8Rng,
+        motion: Option<&Motion>,
+    ) -> Result<f64, TampError> {
+        match self.evaluate(expression, binding, situation, rng, motion)? {
+            Value::Real(x) => Ok(x),
+            other => Err(TampError::model(
+                format!("expected a number, the expression gave {}", other.kind_word()),
+                "costs and arithmetic take numbers: `(+ 200 (std/path-length))`",
+            )),
+        }
+    }
+
+    /// The truth of a boolean expression.
+    pub fn truth(
+        &self,
+        expression: &Expression,
+        binding: &[Bound],
+        situation: &Situation,
+        rng: &mut ChaCha8Rng,
+    ) -> Result<bool, TampError> {
+        match self.evaluate(expression, binding, situation, rng, None)? {
+            Value::Bool(b) => Ok(b),
+            Value::Nothing => Ok(false),
+            other => Err(TampError::model(
+                format!("expected a truth value, the expression gave {}", other.kind_word()),
+                "tests and `:certifies` take boolean builtins such as `std/collision-free`",
+            )),
+        }
+    }
+
+    /// Objects bound to arguments.
+    pub fn objects(&self, arguments: &[Argument], binding: &[Bound]) -> Result<Vec<ObjectId>, TampError> {
+        arguments
+            .iter()
+            .map(|a| match a {
+                Argument::Object(o) => Ok(*o),
+                Argument::Variable(slot) => match binding.get(*slot as usize) {
+                    Some(Bound::Object(o)) => Ok(*o),
+                    _ => Err(TampError::model(
+                        format!("variable slot {slot} is not bound to an object"),
+                        "state variables take objects as arguments",
+                    )),
+                },
+            })
+            .collect()
+    }
+
+    fn argument(&self, argument: &Argument, binding: &[Bound]) -> Result<Value, TampError> {
+        match argument {
+            Argument::Object(o) => Ok(Value::Object(self.model.name(*o).to_string())),
+            Argument::Variable(slot) => match binding.get(*slot as usize) {
+                Some(Bound::Object(o)) => Ok(Value::Object(self.model.name(*o).to_string())),
+                Some(Bound::Value(v)) => Ok(v.clone()),
+                _ => Err(TampError::model(
+                    format!("variable slot {slot} is used before a sampler binds it"),
+                    "bind every continuous parameter with `:sample (?p SAMPLER …)`",
+                )),
+            },
+        }
+    }
+
+    /// A state variable's value: a pose, or a number from the scene's `:init`.
+    fn state_value(
+        &self,
+        function: FunctionId,
+        objects: &[ObjectId],
+        situation: &Situation,
+    ) -> Result<Value, TampError> {
+        let declared = &self.model.domain.functions[function.0 as usize];
+        let name = || {
+            let arguments: Vec<&str> = objects.iter().map(|o| self.model.name(*o)).collect();
+            format!("({} {})", declared.name, arguments.join(" "))
+        };
+        if let Some(value) = situation.state.get(function, objects) {
+            return Ok(match declared.value {
+                atamp_compiler::ir::ValueType::Pose2 => Value::Pose2(pose2(
+                    value.first().copied().unwrap_or(0.0),
+                    value.get(1).copied().unwrap_or(0.0),
+                    value.get(2).copied().unwrap_or(0.0),
+                )),
+                atamp_compiler::ir::ValueType::Number => Value::Real(value.first().copied().unwrap_or(0.0)),
+                _ => Value::Vector(value.to_vec()),
+            });
+        }
+        for value in &self.model.scene.values {
+            if value.function == function && value.arguments == objects {
+                if let atamp_compiler::ir::Value::Number(n) = value.value {
+                    return Ok(Value::Real(n));
+                }
+            }
+        }
+        Err(TampError::model(
+            format!("{} has no value in scene `{}`", name(), self.model.scene.name),
+            format!("give it one in the scene's `:init`: `(= {} …)`, or a `(:place …)`", name()),
+        ))
+    }
+
+    fn call(
+        &self,
+        name: &str,
+        arguments: &[Expression],
+        binding: &[Bound],
+        situation: &Situation,
+        rng: &mut ChaCha8Rng,
+        motion: Option<&Motion>,
+    ) -> Result<Value, TampError> {
+        if let Some(region) = name.strip_prefix("region:") {
+            return self
+                .model
+                .regions
+                .get(region)
+                .map(|r| Value::Region(Region::Planar(r.clone())))
+                .ok_or_else(|| {
+                    TampError::model(
+                        format!("region `{region}` is not a planar rectangle refinement can use"),
+                        "declare it as `(:region NAME (rect X-MIN Y-MIN X-MAX Y-MAX))`",
+                    )
+                });
+        }
+        if let Some(type_) = name.strip_prefix("type:") {
+            return Ok(Value::Type(type_.to_string()));
+        }
+        if let Some(word) = name.strip_prefix("word:") {
+            return Ok(Value::Word(word.to_string()));
+        }
+        let mut values = Vec::with_capacity(arguments.len());
+        let mut options = Vec::new();
+        for argument in arguments {
+            if let Expression::Call(option, inner) = argument {
+                if let (Some(key), [value]) = (option.strip_prefix("option:"), inner.as_slice()) {
+                    options.push((key.to_string(), self.evaluate(value, binding, situation, rng, motion)?));
+                    continue;
+                }
+            }
+            values.push(self.evaluate(argument, binding, situation, rng, motion)?);
+        }
+        match name {
+            "pose2" => {
+                let c = |i: usize| match values.get(i) {
+                    Some(Value::Real(x)) => *x,
+                    _ => 0.0,
+                };
+                Ok(Value::Pose2(pose2(c(0), c(1), c(2))))
+            }
+            _ => {
+                let mut context = Context { scene: &situation.scene, rng, motion };
+                Ok(atamp_stdlib::call(name, &mut context, &values, &options)?)
+            }
+        }
+    }
+}
+
+/// The coordinates of a pose value, as state stores them.
+pub fn coordinates(value: &Value) -> Option<Vec<f64>> {
+    match value {
+        Value::Pose2(p) => Some(vec![p.translation.x, p.translation.y, yaw_of(p)]),
+        Value::Real(x) => Some(vec![*x]),
+        Value::Conf(q) | Value::Vector(q) => Some(q.clone()),
+        _ => None,
+    }
+}
+
+fn arithmetic(expression: &Expression, numbers: &[f64]) -> f64 {
+    match expression {
+        Expression::Add(_) => numbers.iter().sum(),
+        Expression::Multiply(_) => numbers.iter().product(),
+        Expression::Subtract(_) => match numbers {
+            [only] => -only,
+            [first, rest @ ..] => first - rest.iter().sum::<f64>(),
+            [] => 0.0,
+        },
+        Expression::Divide(_) => match numbers {
+            [first, rest @ ..] => rest.iter().fold(*first, |acc, x| acc / x),
+            [] => 0.0,
+        },
+        _ => 0.0,
+    }
+}

@@ -1,0 +1,29 @@
+//! `atamp-tamp`: refinement task and motion planning over compiled `.atamp` domains, in the
+//! style of Srivastava et al. (2014). The classical planner proposes a skeleton on the ground
+//! task with every geometric test optimistically false; refinement binds each step's continuous
+//! parameters with the domain's samplers, plans its motion on the current scene and computes its
+//! cost; when a step cannot be refined, the tests in its precondition that the scene makes true
+//! become facts and the planner replans from there. Nothing here knows a domain: NAMO lives in
+//! `.atamp` and the stdlib's builtins.
+
+pub mod action;
+pub mod decide;
+pub mod error;
+pub mod generate;
+pub mod interpret;
+pub mod load;
+pub mod model;
+pub mod plan;
+pub mod plan_file;
+pub mod refine;
+pub mod render;
+pub mod state;
+pub mod task;
+pub mod validate;
+
+pub use error::TampError;
+pub use model::Model;
+pub use plan::{MotionRecord, NoPlan, NoPlanReason, Solve, Step, TampPlan};
+pub use refine::{Options, Planner};
+pub use state::{ContinuousState, NamedValue, Situation};
+pub use task::TaskInstance;

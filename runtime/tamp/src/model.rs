@@ -1,0 +1,267 @@
+//! What refinement knows of a compiled domain and one of its scenes: which objects are bodies
+//! and with what shapes, which are robots, which the actions move, where the walls are, and the
+//! named regions. Built once per domain and scene; every solve shares it.
+
+use std::collections::BTreeMap;
+
+use atamp_compiler::ir::{self, Change, FunctionId, ObjectId, ShapeSpec, ShapeTarget, TypeId, ValueType};
+use atamp_geometry::{pose2, Region2, Shape2};
+use nalgebra::{Point2, Vector2};
+
+use crate::error::TampError;
+
+/// The name of the state variable that places bodies: `(pose ?b)`.
+pub const POSE_FUNCTION: &str = "pose";
+/// The type whose objects (and its subtypes') are robots.
+pub const ROBOT_TYPE: &str = "robot";
+/// How thick the walls around the workspace are (m).
+const WALL_THICKNESS: f64 = 0.2;
+
+/// A compiled domain and scene, read for refinement.
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// The domain.
+    pub domain: ir::Domain,
+    /// The scene: objects, explicit values and random placements.
+    pub scene: ir::Scene,
+    /// The task distribution of the domain, if the files hold one.
+    pub tasks: Option<ir::TaskDistribution>,
+    /// The `pose` state variable.
+    pub pose: FunctionId,
+    /// Each object's shape; `None` for objects that are not bodies.
+    pub shapes: Vec<Option<Shape2>>,
+    /// Whether an action's effect assigns each object's pose: such bodies are movable.
+    pub movable: Vec<bool>,
+    /// The robots, in object order.
+    pub robots: Vec<ObjectId>,
+    /// The workspace rectangle; walls enclose it.
+    pub workspace: (Point2<f64>, Point2<f64>),
+    /// Named regions.
+    pub regions: BTreeMap<String, Region2>,
+    /// Each type with its ancestors, nearest first (itself first).
+    pub lineage: Vec<Vec<TypeId>>,
+}
+
+impl Model {
+    /// Reads `scene` of `program` (its domain is the scene's), with the program's first task
+    /// distribution of that domain.
+    pub fn new(program: &ir::Program, scene: usize) -> Result<Model, TampError> {
+        let scene = program.scenes.get(scene).cloned().ok_or_else(|| {
+            TampError::model("the files define no scene", "add a `(define (scene NAME) (:domain D) …)`")
+        })?;
+        let domain = program.domains[scene.domain as usize].clone();
+        let tasks = program.task_distributions.iter().find(|t| t.domain == scene.domain).cloned();
+        let pose = domain
+            .functions
+            .iter()
+            .position(|f| f.name == POSE_FUNCTION && f.continuous && f.parameters.len() == 1)
+            .map(|i| FunctionId(i as u32))
+            .ok_or_else(|| {
+                TampError::model(
+                    format!("domain `{}` has no `(pose ?b)` state variable", domain.name),
+                    "declare `(:state (pose ?b - body) - pose2)`: refinement places bodies by it",
+                )
+            })?;
+        if domain.functions[pose.0 as usize].value != ValueType::Pose2 {
+            return Err(TampError::model(
+                "refinement plans in the plane: `pose` must be a `pose2`",
+                "declare `(:state (pose ?b - body) - pose2)`",
+            ));
+        }
+        let lineage = lineage(&domain);
+        let workspace = match &domain.workspace {
+            Some(ir::RegionSpec::Rect([x0, y0, x1, y1])) => (Point2::new(*x0, *y0), Point2::new(*x1, *y1)),
+            _ => {
+                return Err(TampError::model(
+                    format!("domain `{}` has no planar `(:workspace (rect …))`", domain.name),
+                    "add `(:workspace (rect X-MIN Y-MIN X-MAX Y-MAX))`: bodies and motions stay inside it",
+                ))
+            }
+        };
+        let mut regions = BTreeMap::new();
+        for region in &domain.regions {
+            if let ir::RegionSpec::Rect([x0, y0, x1, y1]) = region.body {
+                regions.insert(
+                    region.name.clone(),
+                    Region2::Rect { min: Point2::new(x0, y0), max: Point2::new(x1, y1) },
+                );
+            }
+        }
+        let mut model = Model {
+            shapes: Vec::new(),
+            movable: Vec::new(),
+            robots: Vec::new(),
+            domain,
+            scene,
+            tasks,
+            pose,
+            workspace,
+            regions,
+            lineage,
+        };
+        model.shapes = (0..model.scene.objects.len())
+            .map(|o| model.shape_of(ObjectId(o as u32)))
+            .collect::<Result<_, _>>()?;
+        model.movable = movable_objects(&model);
+        model.robots = (0..model.scene.objects.len() as u32)
+            .map(ObjectId)
+            .filter(|o| model.is_a(*o, ROBOT_TYPE))
+            .collect();
+        if model.robots.len() != 1 {
+            return Err(TampError::model(
+                format!(
+                    "refinement needs one robot, scene `{}` has {}",
+                    model.scene.name,
+                    model.robots.len()
+                ),
+                "declare one object of type `robot`, e.g. `(:constants robot - robot)`",
+            ));
+        }
+        Ok(model)
+    }
+
+    /// An object's name.
+    pub fn name(&self, object: ObjectId) -> &str {
+        self.scene.objects.get(object.0 as usize).map_or("?", |o| o.name.as_str())
+    }
+
+    /// The object called `name`.
+    pub fn object(&self, name: &str) -> Option<ObjectId> {
+        let name = name.to_ascii_lowercase();
+        self.scene.objects.iter().position(|o| o.name == name).map(|i| ObjectId(i as u32))
+    }
+
+    /// A type's name.
+    pub fn type_name(&self, type_: TypeId) -> &str {
+        self.domain.types.get(type_.0 as usize).map_or("object", |t| t.name.as_str())
+    }
+
+    /// Whether `object` is of the type named `type_` or one of its subtypes.
+    pub fn is_a(&self, object: ObjectId, type_: &str) -> bool {
+        let Some(o) = self.scene.objects.get(object.0 as usize) else { return false };
+        self.lineage[o.type_.0 as usize].iter().any(|t| self.type_name(*t) == type_)
+    }
+
+    /// Whether `object` lies in one of the types of `set`.
+    pub fn in_types(&self, object: ObjectId, set: &ir::TypeSet) -> bool {
+        let Some(o) = self.scene.objects.get(object.0 as usize) else { return false };
+        self.lineage[o.type_.0 as usize].iter().any(|t| set.0.contains(t))
+    }
+
+    /// The objects within a type set, in id order.
+    pub fn objects_in(&self, set: &ir::TypeSet) -> Vec<ObjectId> {
+        (0..self.scene.objects.len() as u32).map(ObjectId).filter(|o| self.in_types(*o, set)).collect()
+    }
+
+    /// The one robot.
+    pub fn robot(&self) -> ObjectId {
+        self.robots[0]
+    }
+
+    /// The walls around the workspace: name and pose of each of four boxes, and their shapes.
+    pub fn walls(&self) -> Vec<(String, Shape2, atamp_geometry::Pose2)> {
+        let (min, max) = self.workspace;
+        let (w, h, t) = (max.x - min.x, max.y - min.y, WALL_THICKNESS);
+        let centre = Vector2::new((min.x + max.x) / 2.0, (min.y + max.y) / 2.0);
+        vec![
+            ("wall-south".into(), Shape2::rectangle(w + 2.0 * t, t), pose2(centre.x, min.y - t / 2.0, 0.0)),
+            ("wall-north".into(), Shape2::rectangle(w + 2.0 * t, t), pose2(centre.x, max.y + t / 2.0, 0.0)),
+            ("wall-west".into(), Shape2::rectangle(t, h), pose2(min.x - t / 2.0, centre.y, 0.0)),
+            ("wall-east".into(), Shape2::rectangle(t, h), pose2(max.x + t / 2.0, centre.y, 0.0)),
+        ]
+    }
+
+    /// The shape declared for `object`: its own, else its nearest type's that has one.
+    fn shape_of(&self, object: ObjectId) -> Result<Option<Shape2>, TampError> {
+        let own = self.domain.shapes.iter().find(|s| s.target == ShapeTarget::Object(object));
+        let type_ = self.scene.objects[object.0 as usize].type_;
+        let inherited = || {
+            self.lineage[type_.0 as usize]
+                .iter()
+                .find_map(|t| self.domain.shapes.iter().find(|s| s.target == ShapeTarget::Type(*t)))
+        };
+        match own.or_else(inherited) {
+            Some(def) => planar_shape(&def.shape).map(Some),
+            None => Ok(None),
+        }
+    }
+}
+
+/// A shape of the IR as a planar solid.
+pub fn planar_shape(shape: &ShapeSpec) -> Result<Shape2, TampError> {
+    let unsupported = |what: &str| {
+        TampError::model(
+            format!("refinement plans in the plane and cannot use a {what} shape"),
+            "give planar bodies `(disk R)`, `(box W H)`, `(capsule R L)`, `(hull …)` or `(compound …)` shapes",
+        )
+    };
+    Ok(match shape {
+        ShapeSpec::Disk(radius) => Shape2::Disk { radius: *radius },
+        ShapeSpec::Box(sizes) if sizes.len() == 2 => Shape2::rectangle(sizes[0], sizes[1]),
+        ShapeSpec::Box(_) => return Err(unsupported("three-dimensional box")),
+        ShapeSpec::Capsule(radius, length) => Shape2::Capsule { half_length: length / 2.0, radius: *radius },
+        ShapeSpec::Hull(points) => Shape2::ConvexHull {
+            points: points
+                .iter()
+                .map(|p| Point2::new(p.first().copied().unwrap_or(0.0), p.get(1).copied().unwrap_or(0.0)))
+                .collect(),
+        },
+        ShapeSpec::Compound(parts) => Shape2::Compound {
+            parts: parts
+                .iter()
+                .map(|(at, part)| {
+                    let c = |i: usize| at.get(i).copied().unwrap_or(0.0);
+                    Ok((pose2(c(0), c(1), c(2)), planar_shape(part)?))
+                })
+                .collect::<Result<_, TampError>>()?,
+        },
+        ShapeSpec::Cylinder(..) => return Err(unsupported("cylinder")),
+        ShapeSpec::Link(..) => return Err(unsupported("robot link")),
+    })
+}
+
+/// Each type with its ancestors, breadth-first from itself.
+fn lineage(domain: &ir::Domain) -> Vec<Vec<TypeId>> {
+    (0..domain.types.len())
+        .map(|t| {
+            let mut out = vec![TypeId(t as u32)];
+            let mut next = 0;
+            while next < out.len() {
+                for parent in &domain.types[out[next].0 as usize].parents {
+                    if !out.contains(parent) {
+                        out.push(*parent);
+                    }
+                }
+                next += 1;
+            }
+            out
+        })
+        .collect()
+}
+
+/// Objects whose pose some action assigns: those the robot may move.
+fn movable_objects(model: &Model) -> Vec<bool> {
+    let mut movable = vec![false; model.scene.objects.len()];
+    for action in &model.domain.actions {
+        for effect in &action.effects {
+            let Change::Assign { function, arguments, .. } = &effect.change else { continue };
+            if *function != model.pose {
+                continue;
+            }
+            let objects = match arguments.first() {
+                Some(ir::Argument::Object(o)) => vec![*o],
+                Some(ir::Argument::Variable(slot)) => {
+                    match action.variables.get(*slot as usize).map(|v| &v.type_) {
+                        Some(ir::VariableType::Objects(set)) => model.objects_in(set),
+                        _ => Vec::new(),
+                    }
+                }
+                None => Vec::new(),
+            };
+            for o in objects {
+                movable[o.0 as usize] = true;
+            }
+        }
+    }
+    movable
+}

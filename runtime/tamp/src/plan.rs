@@ -1,0 +1,202 @@
+//! What a solve returns: a refined plan (steps with their continuous values, motions and costs,
+//! the test facts refinement asserted, the final continuous state), or the report of why there
+//! is none.
+
+use serde::{Deserialize, Serialize};
+
+use crate::state::ContinuousState;
+
+/// A planned motion of one body along configurations.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MotionRecord {
+    /// The body that moves (the robot).
+    pub body: String,
+    /// Its configurations, start first: x, y, yaw for a base.
+    pub path: Vec<Vec<f64>>,
+    /// The distance its base drives (m).
+    pub length: f64,
+}
+
+/// One refined step.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Step {
+    /// The ground action, `move-aside b4`.
+    pub action: String,
+    /// The continuous parameters a sampler bound: variable name and coordinates.
+    pub values: Vec<(String, Vec<f64>)>,
+    /// Its motion, if the action has one.
+    pub motion: Option<MotionRecord>,
+    /// Its cost.
+    pub cost: f64,
+    /// Test facts refinement found true just before this step, as `(in-way b4 b2)`.
+    pub asserted: Vec<String>,
+}
+
+/// A refined plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TampPlan {
+    /// The task, `(reach b3)`.
+    pub task: String,
+    /// The steps.
+    pub steps: Vec<Step>,
+    /// The sum of the steps' costs.
+    pub cost: f64,
+    /// Skeletons the classical planner proposed; one more than the replans.
+    pub skeletons: usize,
+    /// Where it started.
+    pub start: ContinuousState,
+    /// Where it ends.
+    pub end: ContinuousState,
+}
+
+impl TampPlan {
+    /// How often refinement replanned.
+    pub fn replans(&self) -> usize {
+        self.skeletons.saturating_sub(1)
+    }
+
+    /// How many bodies other than the robot end somewhere else than they started.
+    pub fn moved(&self, model: &crate::Model) -> usize {
+        let robot = model.robot();
+        self.start
+            .values
+            .iter()
+            .filter(|((function, arguments), value)| {
+                *function == model.pose
+                    && arguments.as_slice() != [robot]
+                    && self.end.values.get(&(*function, arguments.clone())) != Some(*value)
+            })
+            .count()
+    }
+
+    /// How many steps are of the action called `name`.
+    pub fn count(&self, name: &str) -> usize {
+        self.steps.iter().filter(|s| s.action.split_whitespace().next() == Some(name)).count()
+    }
+}
+
+/// Why one step could not be refined.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct StepFailure {
+    /// The ground action.
+    pub step: String,
+    /// Its position in the skeleton.
+    pub index: usize,
+    /// Refinement attempts made (each draws every sampler and plans the motion).
+    pub attempts: usize,
+    /// Attempts whose motion the planner found none for.
+    pub motion_failures: usize,
+    /// Attempts whose sampled values no longer certified once the motion moved the robot.
+    pub uncertified_after_motion: usize,
+    /// Samplers that drew no certified value within their budget.
+    pub exhausted_samplers: Vec<String>,
+    /// Tests of the precondition the scene makes true: they become facts.
+    pub true_tests: Vec<String>,
+    /// Tests of the precondition the scene makes false.
+    pub false_tests: Vec<String>,
+}
+
+/// One skeleton tried.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SkeletonAttempt {
+    /// Its actions, from the state it was planned in.
+    pub actions: Vec<String>,
+    /// The step that failed, if one did.
+    pub failure: Option<StepFailure>,
+}
+
+/// Why a solve found no plan.
+#[derive(Clone, Debug, PartialEq)]
+pub enum NoPlanReason {
+    /// With the facts refinement asserted, the classical planner proves the goal unreachable.
+    SymbolicallyUnsolvable,
+    /// A step failed and no test of its precondition explains why: replanning would propose
+    /// the same step.
+    Unexplained,
+    /// The skeleton limit ran out.
+    SkeletonLimit(usize),
+    /// The time limit ran out.
+    TimeLimit,
+}
+
+/// The report of a failed solve: what was tried and what failed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NoPlan {
+    /// The task.
+    pub task: String,
+    /// Why it ended.
+    pub reason: NoPlanReason,
+    /// The skeletons, in order.
+    pub skeletons: Vec<SkeletonAttempt>,
+    /// Every test fact asserted.
+    pub asserted: Vec<String>,
+}
+
+impl NoPlan {
+    /// The report as lines a user can act on.
+    pub fn explain(&self) -> Vec<String> {
+        let mut lines = vec![match &self.reason {
+            NoPlanReason::SymbolicallyUnsolvable => {
+                "no skeleton reaches the goal once the tests found true are facts".to_string()
+            }
+            NoPlanReason::Unexplained => {
+                "a step failed and no test in its precondition says why, so replanning cannot avoid it"
+                    .to_string()
+            }
+            NoPlanReason::SkeletonLimit(n) => format!("the limit of {n} skeletons ran out"),
+            NoPlanReason::TimeLimit => "the time limit ran out".to_string(),
+        }];
+        for (i, skeleton) in self.skeletons.iter().enumerate() {
+            lines.push(format!("skeleton {}: {}", i + 1, skeleton.actions.join("; ")));
+            if let Some(f) = &skeleton.failure {
+                lines.push(format!(
+                    "  step {} `{}` failed after {} attempts ({} without a motion, {} with samples the motion invalidated)",
+                    f.index + 1,
+                    f.step,
+                    f.attempts,
+                    f.motion_failures,
+                    f.uncertified_after_motion
+                ));
+                if !f.exhausted_samplers.is_empty() {
+                    lines.push(format!("  samplers exhausted: {}", f.exhausted_samplers.join(", ")));
+                }
+                if !f.true_tests.is_empty() {
+                    lines.push(format!("  tests found true: {}", f.true_tests.join(" ")));
+                }
+                if !f.false_tests.is_empty() {
+                    lines.push(format!("  tests false: {}", f.false_tests.join(" ")));
+                }
+            }
+        }
+        lines
+    }
+
+    /// A help line: what to change.
+    pub fn help(&self) -> String {
+        let exhausted = self
+            .skeletons
+            .iter()
+            .filter_map(|s| s.failure.as_ref())
+            .any(|f| !f.exhausted_samplers.is_empty());
+        match self.reason {
+            NoPlanReason::SkeletonLimit(_) => "raise the skeleton limit, or check that moved bodies have room to go".into(),
+            NoPlanReason::TimeLimit => "raise the time limit".into(),
+            _ if exhausted => "the samplers found no free value: give them a larger region or the scene fewer bodies".into(),
+            NoPlanReason::Unexplained => {
+                "the motion fails for a reason no test names: make the route possible (walls, room size) or add a test for what blocks it".into()
+            }
+            NoPlanReason::SymbolicallyUnsolvable => {
+                "every skeleton needs something the scene rules out: check the scene, or the domain's actions".into()
+            }
+        }
+    }
+}
+
+/// What a solve returns.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Solve {
+    /// A refined plan.
+    Plan(TampPlan),
+    /// No plan, and why.
+    NoPlan(NoPlan),
+}

@@ -1,0 +1,487 @@
+//! The refinement loop: skeletons from the classical planner, each step refined in the current
+//! situation (samplers bind continuous parameters, the motion is planned, the cost computed);
+//! a step that cannot be refined has its precondition's tests decided on the scene, the true
+//! ones become facts, and the planner replans from the state the refined prefix reached.
+
+use std::collections::HashMap;
+use std::time::{Duration, Instant};
+
+use atamp_compiler::ground::{FactId, GroundCondition, GroundTask, Operator};
+use atamp_compiler::ir::{Expression, PredicateKind};
+use atamp_search::{Limits, Outcome, SearchSpec, SearchTask, State};
+use atamp_stdlib::{Settings, Value};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::action::{apply_continuous_effects, certified, operator_binding, sampler_binding};
+use crate::error::TampError;
+use crate::interpret::{coordinates, Bound, Interpreter};
+use crate::model::Model;
+use crate::plan::{MotionRecord, NoPlan, NoPlanReason, SkeletonAttempt, Solve, Step, StepFailure, TampPlan};
+use crate::state::Situation;
+use crate::task::{ground_instance, TaskInstance};
+
+/// How hard refinement tries.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// The classical planner's search (a registry string).
+    pub search: String,
+    /// Skeletons per solve before giving up.
+    pub max_skeletons: usize,
+    /// Attempts per step: each draws every sampler afresh and plans the motion again.
+    pub samples_per_step: usize,
+    /// Draws a sampler makes per attempt before it counts as exhausted.
+    pub draws_per_sample: usize,
+    /// Wall-clock limit of one solve. Results do not depend on it unless it runs out.
+    pub time_limit: Duration,
+    /// The builtins' settings: motion resolution, planner budget, attempts.
+    pub settings: Settings,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        let mut settings = Settings::default();
+        // Refinement asks for many motions and learns from failures: a small iteration budget
+        // keeps a failing drive cheap, and only iterations (never time) end a search, so results
+        // are the same on any machine.
+        settings.planner.max_iterations = 300;
+        settings.planner.time_limit = Duration::from_secs(3600);
+        settings.planner.shortcut_iterations = 30;
+        settings.attempts = 16;
+        Options {
+            search: "lazy_gbfs(ff(), preferred=ff())".to_string(),
+            max_skeletons: 12,
+            samples_per_step: 4,
+            draws_per_sample: 100,
+            time_limit: Duration::from_secs(10),
+            settings,
+        }
+    }
+}
+
+/// Solves tasks of one model; keeps each task's ground task between solves.
+pub struct Planner<'m> {
+    model: &'m Model,
+    interpreter: Interpreter<'m>,
+    options: Options,
+    search: SearchSpec,
+    grounded: HashMap<TaskInstance, GroundTask>,
+}
+
+/// What refining one step gave.
+enum StepOutcome {
+    Refined(Step, Box<Situation>),
+    Failed(StepFailure, Vec<FactId>),
+}
+
+/// Tests decided on the scene: the true ones as facts, and both kinds as text.
+struct Decided {
+    learned: Vec<FactId>,
+    true_tests: Vec<String>,
+    false_tests: Vec<String>,
+}
+
+impl<'m> Planner<'m> {
+    /// A planner for `model`.
+    pub fn new(model: &'m Model, options: Options) -> Result<Planner<'m>, TampError> {
+        let search = atamp_search::parse_search(&options.search).map_err(|e| {
+            TampError::model(
+                format!("bad search `{}`: {}", options.search, e.message),
+                "see `atamp plan --help-search`",
+            )
+        })?;
+        Ok(Planner { model, interpreter: Interpreter::new(model), options, search, grounded: HashMap::new() })
+    }
+
+    /// The model.
+    pub fn model(&self) -> &'m Model {
+        self.model
+    }
+
+    /// The options.
+    pub fn options(&self) -> &Options {
+        &self.options
+    }
+
+    /// The ground task of an instance, grounded once.
+    pub fn ground(&mut self, instance: &TaskInstance) -> Result<&GroundTask, TampError> {
+        if !self.grounded.contains_key(instance) {
+            let task = ground_instance(self.model, instance)?;
+            self.grounded.insert(instance.clone(), task);
+        }
+        self.grounded
+            .get(instance)
+            .ok_or_else(|| TampError::model("a ground task went missing", "this is a bug in atamp"))
+    }
+
+    /// Solves `instance` from `start`; `seed` decides every random choice.
+    pub fn solve(
+        &mut self,
+        start: &Situation,
+        instance: &TaskInstance,
+        seed: u64,
+    ) -> Result<Solve, TampError> {
+        let began = Instant::now();
+        let ground = self.ground(instance)?.clone();
+        let task_name = instance.describe(self.model);
+        let search_task = SearchTask::new(&ground);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut symbolic = search_task.initial_state();
+        let mut situation = start.clone();
+        let mut steps: Vec<Step> = Vec::new();
+        let mut pending: Vec<String> = Vec::new();
+        let mut asserted: Vec<String> = Vec::new();
+        let mut skeletons: Vec<SkeletonAttempt> = Vec::new();
+        let mut redecisions = 0;
+        let no_plan = |reason, skeletons, asserted| {
+            Ok(Solve::NoPlan(NoPlan { task: task_name.clone(), reason, skeletons, asserted }))
+        };
+        while skeletons.len() < self.options.max_skeletons {
+            let remaining = self.options.time_limit.saturating_sub(began.elapsed());
+            if remaining.is_zero() {
+                return no_plan(NoPlanReason::TimeLimit, skeletons, asserted);
+            }
+            let operators = match self.skeleton(&ground, &search_task, &symbolic, remaining) {
+                Some(Ok(operators)) => operators,
+                Some(Err(())) => return no_plan(NoPlanReason::TimeLimit, skeletons, asserted),
+                None => {
+                    // Facts asserted earlier may no longer hold where the robot and the blocks
+                    // are now: decide them again, and replan if any is gone.
+                    redecisions += 1;
+                    if redecisions > self.options.max_skeletons
+                        || self.forget_stale(&ground, &mut symbolic, &situation, &mut rng)? == 0
+                    {
+                        return no_plan(NoPlanReason::SymbolicallyUnsolvable, skeletons, asserted);
+                    }
+                    search_task.derive(&mut symbolic);
+                    continue;
+                }
+            };
+            let actions = operators.iter().map(|o| ground.operators[*o as usize].name.clone()).collect();
+            skeletons.push(SkeletonAttempt { actions, failure: None });
+            let mut failed = false;
+            for (index, operator) in operators.iter().enumerate() {
+                let operator = &ground.operators[*operator as usize];
+                match self.refine_step(&ground, operator, index, &situation, &mut rng)? {
+                    StepOutcome::Refined(mut step, next) => {
+                        step.asserted = std::mem::take(&mut pending);
+                        symbolic = search_task.apply(operator, &symbolic);
+                        situation = *next;
+                        steps.push(step);
+                    }
+                    StepOutcome::Failed(failure, learned) => {
+                        let explained = !learned.is_empty();
+                        for fact in learned {
+                            symbolic.set(fact, true);
+                            let text = fact_text(self.model, &ground, fact);
+                            pending.push(text.clone());
+                            asserted.push(text);
+                        }
+                        search_task.derive(&mut symbolic);
+                        if let Some(last) = skeletons.last_mut() {
+                            last.failure = Some(failure);
+                        }
+                        if !explained {
+                            return no_plan(NoPlanReason::Unexplained, skeletons, asserted);
+                        }
+                        failed = true;
+                        break;
+                    }
+                }
+            }
+            if !failed && search_task.is_goal(&symbolic) {
+                let cost = steps.iter().map(|s| s.cost).sum();
+                return Ok(Solve::Plan(TampPlan {
+                    task: task_name,
+                    steps,
+                    cost,
+                    skeletons: skeletons.len(),
+                    start: start.state.clone(),
+                    end: situation.state,
+                }));
+            }
+        }
+        no_plan(NoPlanReason::SkeletonLimit(self.options.max_skeletons), skeletons, asserted)
+    }
+
+    /// A skeleton from `state`: `None` when the planner proves none exists, `Some(Err)` at the
+    /// time limit.
+    fn skeleton(
+        &self,
+        ground: &GroundTask,
+        search_task: &SearchTask<'_>,
+        state: &State,
+        remaining: Duration,
+    ) -> Option<Result<Vec<u32>, ()>> {
+        if search_task.is_goal(state) {
+            return Some(Ok(Vec::new()));
+        }
+        let mut from = ground.clone();
+        from.initial = state.facts().filter(|f| !search_task.derived[f.0 as usize]).collect();
+        let (outcome, _) = atamp_search::run(&from, &self.search, &Limits::time(remaining));
+        match outcome {
+            Outcome::Solved(plan) => Some(Ok(plan.operators)),
+            Outcome::Unsolvable => None,
+            Outcome::Limit(_) => Some(Err(())),
+        }
+    }
+
+    /// Refines one ground step in `situation`.
+    fn refine_step(
+        &self,
+        ground: &GroundTask,
+        operator: &Operator,
+        index: usize,
+        situation: &Situation,
+        rng: &mut ChaCha8Rng,
+    ) -> Result<StepOutcome, TampError> {
+        let model = self.model;
+        let action = &model.domain.actions[operator.action as usize];
+        let binding = operator_binding(action, operator);
+        let mut failure = StepFailure { step: operator.name.clone(), index, ..StepFailure::default() };
+        // A motion that uses no sampled value is planned first, so that values are drawn where
+        // the robot will stand (a block's new spot beside the robot that moved it).
+        let sampled: Vec<u32> = action.samples.iter().flat_map(|s| s.outputs.iter().copied()).collect();
+        let motion_first = action.motion.as_ref().is_some_and(|m| !mentions(m, &sampled));
+        for _ in 0..self.options.samples_per_step.max(1) {
+            failure.attempts += 1;
+            let mut attempt = binding.clone();
+            if !motion_first {
+                if let Some(sampler) = self.draw_samples(action, &mut attempt, situation, rng)? {
+                    if !failure.exhausted_samplers.contains(&sampler) {
+                        failure.exhausted_samplers.push(sampler);
+                    }
+                    continue;
+                }
+            }
+            let mut next = situation.clone();
+            let motion = match &action.motion {
+                Some(expression) => {
+                    match self.interpreter.evaluate(expression, &attempt, situation, rng, None)? {
+                        Value::Motion(motion) => {
+                            let body = self.moved_body(expression, &attempt)?;
+                            if let (Some(last), Some(robot)) = (motion.path.last(), model.object(&body)) {
+                                next.assign(model, model.pose, &[robot], last.clone())?;
+                            }
+                            Some((motion, body))
+                        }
+                        _ => {
+                            failure.motion_failures += 1;
+                            let Decided { learned, true_tests, false_tests } =
+                                self.decide_tests(ground, &operator.precondition, situation, rng)?;
+                            failure.true_tests = true_tests;
+                            failure.false_tests = false_tests;
+                            if !learned.is_empty() {
+                                return Ok(StepOutcome::Failed(failure, learned));
+                            }
+                            continue;
+                        }
+                    }
+                }
+                None => None,
+            };
+            if motion_first {
+                if let Some(sampler) = self.draw_samples(action, &mut attempt, &next, rng)? {
+                    if !failure.exhausted_samplers.contains(&sampler) {
+                        failure.exhausted_samplers.push(sampler);
+                    }
+                    continue;
+                }
+            } else if !certified(&self.interpreter, action, &attempt, &next, rng)? {
+                // The sampled values must still certify where the motion left the robot.
+                failure.uncertified_after_motion += 1;
+                continue;
+            }
+            let motion_value = motion.as_ref().map(|(m, _)| m);
+            apply_continuous_effects(&self.interpreter, action, &attempt, &mut next, rng, motion_value)?;
+            let cost = match &action.cost {
+                Some(cost) => self.interpreter.number(cost, &attempt, situation, rng, motion_value)?,
+                None => operator.cost,
+            };
+            let values = action
+                .variables
+                .iter()
+                .zip(&attempt)
+                .filter_map(|(v, b)| match b {
+                    Bound::Value(value) => coordinates(value).map(|c| (v.name.clone(), c)),
+                    _ => None,
+                })
+                .collect();
+            let motion = motion.map(|(m, body)| MotionRecord { body, path: m.path, length: m.length });
+            let step = Step { action: operator.name.clone(), values, motion, cost, asserted: Vec::new() };
+            return Ok(StepOutcome::Refined(step, Box::new(next)));
+        }
+        if failure.true_tests.is_empty() && failure.false_tests.is_empty() {
+            let Decided { true_tests, false_tests, .. } =
+                self.decide_tests(ground, &operator.precondition, situation, rng)?;
+            failure.true_tests = true_tests;
+            failure.false_tests = false_tests;
+        }
+        Ok(StepOutcome::Failed(failure, Vec::new()))
+    }
+
+    /// Draws every sampler of `action` into `binding`; the name of the first that found no
+    /// certified value, if one did not.
+    fn draw_samples(
+        &self,
+        action: &atamp_compiler::ir::Action,
+        binding: &mut [Bound],
+        situation: &Situation,
+        rng: &mut ChaCha8Rng,
+    ) -> Result<Option<String>, TampError> {
+        for (index, sample) in action.samples.iter().enumerate() {
+            let sampler = &self.model.domain.samplers[sample.sampler as usize];
+            let mut own = sampler_binding(&self.interpreter, action, index, binding);
+            let Some(draw) = &sampler.draw else {
+                return Err(TampError::model(
+                    format!("sampler `{}` has no `:draw`", sampler.name),
+                    "add `:draw (std/uniform-pose REGION)`",
+                ));
+            };
+            let mut found = false;
+            for _ in 0..self.options.draws_per_sample.max(1) {
+                let value = self.interpreter.evaluate(draw, &own, situation, rng, None)?;
+                for (k, output) in sample.outputs.iter().enumerate() {
+                    own[sampler.inputs as usize + k] = Bound::Value(value.clone());
+                    binding[*output as usize] = Bound::Value(value.clone());
+                }
+                let certified = match &sampler.certifies {
+                    Some(c) => self.interpreter.truth(c, &own, situation, rng)?,
+                    None => true,
+                };
+                if certified {
+                    found = true;
+                    break;
+                }
+            }
+            if !found {
+                return Ok(Some(sampler.name.clone()));
+            }
+        }
+        Ok(None)
+    }
+
+    /// The body a motion moves: the object its call names first.
+    fn moved_body(&self, motion: &Expression, binding: &[Bound]) -> Result<String, TampError> {
+        if let Expression::Call(_, arguments) = motion {
+            if let Some(Expression::Argument(argument)) = arguments.first() {
+                if let Ok(objects) = self.interpreter.objects(std::slice::from_ref(argument), binding) {
+                    return Ok(self.model.name(objects[0]).to_string());
+                }
+            }
+        }
+        Ok(self.model.name(self.model.robot()).to_string())
+    }
+
+    /// Sets false every test fact of `state` the scene no longer makes true; how many.
+    fn forget_stale(
+        &self,
+        ground: &GroundTask,
+        state: &mut State,
+        situation: &Situation,
+        rng: &mut ChaCha8Rng,
+    ) -> Result<usize, TampError> {
+        let held: Vec<FactId> = state.facts().collect();
+        let mut forgotten = 0;
+        for fact in held {
+            let predicate = ground.facts[fact.0 as usize].predicate;
+            if self.model.domain.predicates[predicate.0 as usize].kind != PredicateKind::Test {
+                continue;
+            }
+            if !self.test_holds(ground, fact, situation, rng)? {
+                state.set(fact, false);
+                forgotten += 1;
+            }
+        }
+        Ok(forgotten)
+    }
+
+    /// Whether a test fact holds in `situation`, by its test's body.
+    fn test_holds(
+        &self,
+        ground: &GroundTask,
+        fact: FactId,
+        situation: &Situation,
+        rng: &mut ChaCha8Rng,
+    ) -> Result<bool, TampError> {
+        let fact = &ground.facts[fact.0 as usize];
+        let Some(test) = self.model.domain.tests.iter().find(|t| t.predicate == fact.predicate) else {
+            return Ok(false);
+        };
+        let mut binding = vec![Bound::Free; test.variables.len()];
+        for (slot, o) in fact.arguments.iter().enumerate() {
+            binding[slot] = Bound::Object(*o);
+        }
+        self.interpreter.truth(&test.body, &binding, situation, rng)
+    }
+
+    /// Decides the tests `precondition` mentions on the scene: the true ones (as facts and as
+    /// text) and the false ones (as text).
+    fn decide_tests(
+        &self,
+        ground: &GroundTask,
+        precondition: &GroundCondition,
+        situation: &Situation,
+        rng: &mut ChaCha8Rng,
+    ) -> Result<Decided, TampError> {
+        let mut facts = Vec::new();
+        collect_facts(precondition, &mut facts);
+        let (mut learned, mut true_tests, mut false_tests) = (Vec::new(), Vec::new(), Vec::new());
+        for fact_id in facts {
+            let fact = &ground.facts[fact_id.0 as usize];
+            if self.model.domain.predicates[fact.predicate.0 as usize].kind != PredicateKind::Test {
+                continue;
+            }
+            if !self.model.domain.tests.iter().any(|t| t.predicate == fact.predicate) {
+                continue;
+            }
+            let text = fact_text(self.model, ground, fact_id);
+            if self.test_holds(ground, fact_id, situation, rng)? {
+                learned.push(fact_id);
+                true_tests.push(text);
+            } else {
+                false_tests.push(text);
+            }
+        }
+        Ok(Decided { learned, true_tests, false_tests })
+    }
+}
+
+/// Whether an expression reads any of the variable slots `slots`.
+fn mentions(expression: &Expression, slots: &[u32]) -> bool {
+    match expression {
+        Expression::Argument(atamp_compiler::ir::Argument::Variable(v)) => slots.contains(v),
+        Expression::Function(_, arguments) => arguments
+            .iter()
+            .any(|a| matches!(a, atamp_compiler::ir::Argument::Variable(v) if slots.contains(v))),
+        Expression::Add(parts)
+        | Expression::Subtract(parts)
+        | Expression::Multiply(parts)
+        | Expression::Divide(parts)
+        | Expression::Call(_, parts) => parts.iter().any(|p| mentions(p, slots)),
+        Expression::Number(_) | Expression::Argument(_) => false,
+    }
+}
+
+/// The facts a condition mentions, each once, in order.
+fn collect_facts(condition: &GroundCondition, out: &mut Vec<FactId>) {
+    match condition {
+        GroundCondition::Literal(fact, _) => {
+            if !out.contains(fact) {
+                out.push(*fact);
+            }
+        }
+        GroundCondition::And(parts) | GroundCondition::Or(parts) => {
+            parts.iter().for_each(|p| collect_facts(p, out));
+        }
+        GroundCondition::True | GroundCondition::False => {}
+    }
+}
+
+/// A fact as written: `(in-way b4 b2)`.
+pub fn fact_text(model: &Model, ground: &GroundTask, fact: FactId) -> String {
+    let fact = &ground.facts[fact.0 as usize];
+    let mut words = vec![model.domain.predicates[fact.predicate.0 as usize].name.clone()];
+    words.extend(fact.arguments.iter().map(|o| model.name(*o).to_string()));
+    format!("({})", words.join(" "))
+}

@@ -1,0 +1,171 @@
+//! A top view of planned tasks as SVG: the room and its walls, every body where it started
+//! (outlined) and where it ended (filled), the moved ones marked, and the robot's path.
+
+use std::fmt::Write;
+
+use atamp_compiler::ir::ObjectId;
+use atamp_geometry::Shape2;
+
+use crate::model::Model;
+use crate::plan::TampPlan;
+use crate::state::ContinuousState;
+
+/// Pixels per metre.
+const SCALE: f64 = 100.0;
+/// Pixels around the room.
+const MARGIN: f64 = 30.0;
+
+/// The SVG of `plans`, carried out one after the other from the first one's start.
+pub fn render(model: &Model, plans: &[TampPlan]) -> String {
+    let (min, max) = model.workspace;
+    let (width, height) =
+        ((max.x - min.x) * SCALE + 2.0 * MARGIN, (max.y - min.y) * SCALE + 2.0 * MARGIN + 24.0);
+    let x = |v: f64| MARGIN + (v - min.x) * SCALE;
+    let y = |v: f64| MARGIN + (max.y - v) * SCALE;
+    let mut svg = String::new();
+    let _ = writeln!(
+        svg,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}" font-family="sans-serif" font-size="11">"#
+    );
+    let _ = writeln!(svg, r##"<rect width="100%" height="100%" fill="#ffffff"/>"##);
+    let _ = writeln!(
+        svg,
+        r##"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="#f7f5ef" stroke="#333333" stroke-width="6"/>"##,
+        x(min.x),
+        y(max.y),
+        (max.x - min.x) * SCALE,
+        (max.y - min.y) * SCALE
+    );
+    let (Some(first), Some(last)) = (plans.first(), plans.last()) else {
+        svg.push_str("</svg>\n");
+        return svg;
+    };
+    let (before, after) = (&first.start, &last.end);
+    let robot = model.robot();
+    let pose_of = |state: &ContinuousState, o: ObjectId| state.get(model.pose, &[o]).map(|v| v.to_vec());
+    let bodies: Vec<ObjectId> = (0..model.scene.objects.len() as u32)
+        .map(ObjectId)
+        .filter(|o| *o != robot && model.shapes[o.0 as usize].is_some())
+        .collect();
+    for o in &bodies {
+        if let (Some(shape), Some(p)) = (&model.shapes[o.0 as usize], pose_of(before, *o)) {
+            let moved = pose_of(after, *o).is_some_and(|q| q != p);
+            if moved {
+                shape_svg(
+                    &mut svg,
+                    shape,
+                    &p,
+                    &x,
+                    &y,
+                    r##"fill="none" stroke="#e07b00" stroke-width="1.5" stroke-dasharray="4 3""##,
+                );
+            }
+        }
+    }
+    let mut path = String::new();
+    for plan in plans {
+        for step in &plan.steps {
+            for q in step.motion.iter().flat_map(|m| &m.path) {
+                let _ = write!(path, "{:.1},{:.1} ", x(q[0]), y(q[1]));
+            }
+        }
+    }
+    if !path.is_empty() {
+        let _ = writeln!(
+            svg,
+            r##"<polyline points="{}" fill="none" stroke="#1f5fbf" stroke-width="2" stroke-linejoin="round" opacity="0.8"/>"##,
+            path.trim_end()
+        );
+    }
+    for o in &bodies {
+        if let (Some(shape), Some(p)) = (&model.shapes[o.0 as usize], pose_of(after, *o)) {
+            let moved = pose_of(before, *o).is_some_and(|q| q != p);
+            let style = if moved {
+                r##"fill="#f0a040" stroke="#a05000" stroke-width="1.5""##
+            } else {
+                r##"fill="#9a9a9a" stroke="#555555" stroke-width="1""##
+            };
+            shape_svg(&mut svg, shape, &p, &x, &y, style);
+            let _ = writeln!(
+                svg,
+                r##"<text x="{:.1}" y="{:.1}" text-anchor="middle" dominant-baseline="central" fill="#111111">{}</text>"##,
+                x(p[0]),
+                y(p[1]),
+                model.name(*o)
+            );
+        }
+    }
+    if let (Some(shape), Some(p)) = (&model.shapes[robot.0 as usize], pose_of(before, robot)) {
+        shape_svg(
+            &mut svg,
+            shape,
+            &p,
+            &x,
+            &y,
+            r##"fill="#1f5fbf" fill-opacity="0.35" stroke="#1f5fbf" stroke-width="1.5""##,
+        );
+    }
+    let cost: f64 = plans.iter().map(|p| p.cost).sum();
+    let tasks: Vec<&str> = plans.iter().map(|p| p.task.as_str()).collect();
+    let caption = if plans.len() == 1 {
+        format!("{}: cost {:.2}", tasks.join(" "), cost)
+    } else {
+        format!("{} tasks: total cost {:.2}", plans.len(), cost)
+    };
+    let _ = writeln!(
+        svg,
+        r##"<text x="{MARGIN:.0}" y="{:.1}" fill="#111111">{caption} (orange: moved, dashed: where it was)</text>"##,
+        height - 8.0
+    );
+    svg.push_str("</svg>\n");
+    svg
+}
+
+/// A planar shape at a pose, as an SVG element.
+fn shape_svg(
+    svg: &mut String,
+    shape: &Shape2,
+    pose: &[f64],
+    x: &impl Fn(f64) -> f64,
+    y: &impl Fn(f64) -> f64,
+    style: &str,
+) {
+    let (px, py, yaw) = (pose[0], pose[1], pose.get(2).copied().unwrap_or(0.0));
+    match shape {
+        Shape2::Disk { radius } => {
+            let _ = writeln!(
+                svg,
+                r#"<circle cx="{:.1}" cy="{:.1}" r="{:.1}" {style}/>"#,
+                x(px),
+                y(py),
+                radius * SCALE
+            );
+        }
+        Shape2::Box { half_extents } => {
+            let (c, s) = (yaw.cos(), yaw.sin());
+            let corners: Vec<String> = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
+                .iter()
+                .map(|(i, j)| {
+                    let (dx, dy) = (i * half_extents.x, j * half_extents.y);
+                    format!("{:.1},{:.1}", x(px + c * dx - s * dy), y(py + s * dx + c * dy))
+                })
+                .collect();
+            let _ = writeln!(svg, r#"<polygon points="{}" {style}/>"#, corners.join(" "));
+        }
+        other => {
+            // Other shapes are drawn as their bounding circle.
+            let radius = match other {
+                Shape2::Capsule { half_length, radius } => half_length + radius,
+                Shape2::ConvexHull { points } => points.iter().map(|p| p.coords.norm()).fold(0.0, f64::max),
+                _ => 0.5,
+            };
+            let _ = writeln!(
+                svg,
+                r#"<circle cx="{:.1}" cy="{:.1}" r="{:.1}" {style}/>"#,
+                x(px),
+                y(py),
+                radius * SCALE
+            );
+        }
+    }
+}

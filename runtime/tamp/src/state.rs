@@ -1,0 +1,216 @@
+//! The continuous state (every state variable's value) and the situation refinement works in:
+//! that state with the planar world of bodies built from it, kept in step on every change.
+
+use std::collections::BTreeMap;
+
+use atamp_compiler::ir::{self, FunctionId, ObjectId};
+use atamp_geometry::{pose2, BodyId, Mobility, Region2};
+use atamp_stdlib::{Region, Scene, SceneRobot, Settings};
+use serde::{Deserialize, Serialize};
+
+use crate::error::TampError;
+use crate::model::Model;
+
+/// Every continuous state variable's value: `(function, arguments) → coordinates`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ContinuousState {
+    /// The values, in a fixed order.
+    pub values: BTreeMap<(FunctionId, Vec<ObjectId>), Vec<f64>>,
+}
+
+/// One value of a continuous state, by name: what plan and scene files hold.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct NamedValue {
+    /// The state variable, e.g. `pose`.
+    pub function: String,
+    /// Its arguments, e.g. `["b3"]`.
+    pub arguments: Vec<String>,
+    /// The coordinates (x, y, yaw for a pose2).
+    pub value: Vec<f64>,
+}
+
+impl ContinuousState {
+    /// The explicit values of a scene's `:init`.
+    pub fn from_scene(scene: &ir::Scene, domain: &ir::Domain) -> ContinuousState {
+        let mut values = BTreeMap::new();
+        for value in &scene.values {
+            let continuous = domain.functions.get(value.function.0 as usize).is_some_and(|f| f.continuous);
+            if let (true, ir::Value::Vector(v)) = (continuous, &value.value) {
+                values.insert((value.function, value.arguments.clone()), v.clone());
+            }
+        }
+        ContinuousState { values }
+    }
+
+    /// A value.
+    pub fn get(&self, function: FunctionId, arguments: &[ObjectId]) -> Option<&[f64]> {
+        self.values.get(&(function, arguments.to_vec())).map(Vec::as_slice)
+    }
+
+    /// The values by name, in order.
+    pub fn named(&self, model: &Model) -> Vec<NamedValue> {
+        self.values
+            .iter()
+            .map(|((function, arguments), value)| NamedValue {
+                function: model.domain.functions[function.0 as usize].name.clone(),
+                arguments: arguments.iter().map(|a| model.name(*a).to_string()).collect(),
+                value: value.clone(),
+            })
+            .collect()
+    }
+
+    /// The state named values describe.
+    pub fn from_named(model: &Model, named: &[NamedValue]) -> Result<ContinuousState, TampError> {
+        let mut values = BTreeMap::new();
+        for value in named {
+            let function = model
+                .domain
+                .functions
+                .iter()
+                .position(|f| f.name == value.function && f.continuous)
+                .ok_or_else(|| {
+                    TampError::model(
+                        format!("no state variable `{}` in domain `{}`", value.function, model.domain.name),
+                        "write values of the domain's `:state` variables only",
+                    )
+                })?;
+            let arguments = value
+                .arguments
+                .iter()
+                .map(|a| {
+                    model.object(a).ok_or_else(|| {
+                        TampError::model(
+                            format!("no object `{a}` in scene `{}`", model.scene.name),
+                            "use the scene's objects",
+                        )
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            values.insert((FunctionId(function as u32), arguments), value.value.clone());
+        }
+        Ok(ContinuousState { values })
+    }
+}
+
+/// A continuous state with its planar world: what builtins see.
+#[derive(Debug)]
+pub struct Situation {
+    /// The values.
+    pub state: ContinuousState,
+    /// The world, regions and settings builtins compute on.
+    pub scene: Scene,
+    /// Each object's body, once it has a pose.
+    bodies: Vec<Option<BodyId>>,
+}
+
+impl Clone for Situation {
+    fn clone(&self) -> Self {
+        Situation { state: self.state.clone(), scene: clone_scene(&self.scene), bodies: self.bodies.clone() }
+    }
+}
+
+fn clone_scene(scene: &Scene) -> Scene {
+    Scene {
+        planar: scene.planar.clone(),
+        spatial: scene.spatial.clone(),
+        robots: scene.robots.clone(),
+        classes: scene.classes.clone(),
+        supertypes: scene.supertypes.clone(),
+        regions: scene.regions.clone(),
+        settings: scene.settings.clone(),
+        sweeps: scene.sweeps.clone(),
+    }
+}
+
+impl Situation {
+    /// The situation of `state`: walls, then every body with a pose, in object order.
+    pub fn new(model: &Model, state: ContinuousState, settings: &Settings) -> Result<Situation, TampError> {
+        let mut scene = Scene::default();
+        for (name, shape, pose) in model.walls() {
+            scene.planar.add(&name, "wall", shape, pose, Mobility::Fixed)?;
+        }
+        scene.robots =
+            model.robots.iter().map(|r| SceneRobot { name: model.name(*r).to_string(), arm: None }).collect();
+        scene.classes = model.domain.types.iter().map(|t| t.name.clone()).collect();
+        for (t, lineage) in model.lineage.iter().enumerate() {
+            let ancestors = lineage.iter().skip(1).map(|a| model.type_name(*a).to_string()).collect();
+            scene.supertypes.insert(model.domain.types[t].name.clone(), ancestors);
+        }
+        for (name, region) in &model.regions {
+            scene.regions.insert(name.clone(), Region::Planar(region.clone()));
+        }
+        let (min, max) = model.workspace;
+        scene.settings = Settings { area: Region2::Rect { min, max }, ..settings.clone() };
+        let mut situation = Situation {
+            state: ContinuousState::default(),
+            scene,
+            bodies: vec![None; model.scene.objects.len()],
+        };
+        for ((function, arguments), value) in state.values {
+            situation.assign(model, function, &arguments, value)?;
+        }
+        Ok(situation)
+    }
+
+    /// Sets a state variable; a `pose` moves (or first places) its body.
+    pub fn assign(
+        &mut self,
+        model: &Model,
+        function: FunctionId,
+        arguments: &[ObjectId],
+        value: Vec<f64>,
+    ) -> Result<(), TampError> {
+        if function == model.pose {
+            if let [object] = arguments {
+                let at = pose2(coordinate(&value, 0), coordinate(&value, 1), coordinate(&value, 2));
+                match self.bodies.get(object.0 as usize).copied().flatten() {
+                    Some(id) => self.scene.planar.set_pose(id, at)?,
+                    None => {
+                        if let Some(Some(shape)) = model.shapes.get(object.0 as usize) {
+                            let mobility = if model.movable[object.0 as usize] {
+                                Mobility::Movable
+                            } else {
+                                Mobility::Fixed
+                            };
+                            let class = model.type_name(model.scene.objects[object.0 as usize].type_);
+                            let id = self.scene.planar.add(
+                                model.name(*object),
+                                class,
+                                shape.clone(),
+                                at,
+                                mobility,
+                            )?;
+                            self.bodies[object.0 as usize] = Some(id);
+                        }
+                    }
+                }
+            }
+        }
+        self.state.values.insert((function, arguments.to_vec()), value);
+        Ok(())
+    }
+
+    /// Pairs of bodies that overlap, by name: a scene written by hand may have some, and no
+    /// plan can start from it.
+    pub fn overlaps(&self) -> Result<Vec<(String, String)>, TampError> {
+        let world = &self.scene.planar;
+        let mut pairs = Vec::new();
+        for (id, body) in world.bodies() {
+            for other in world.collisions(&body.probe, &body.pose, |o, b| {
+                o > id && !(b.class == "wall" && body.class == "wall")
+            })? {
+                pairs.push((body.name.clone(), world.body(other)?.name.clone()));
+            }
+        }
+        Ok(pairs)
+    }
+
+    /// The body of an object, if it has one.
+    pub fn body(&self, object: ObjectId) -> Option<BodyId> {
+        self.bodies.get(object.0 as usize).copied().flatten()
+    }
+}
+
+fn coordinate(value: &[f64], index: usize) -> f64 {
+    value.get(index).copied().unwrap_or(0.0)
+}
