@@ -6,6 +6,7 @@ pub mod fmt;
 pub mod inputs;
 pub mod output;
 pub mod plan;
+pub mod run;
 pub mod search_error;
 pub mod sources;
 pub mod task;

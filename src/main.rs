@@ -31,15 +31,34 @@ enum Command {
     Plan(cli::plan::PlanArguments),
     /// Check a plan file against a domain and problem: exits 0 for a valid plan, 31 otherwise.
     Validate(cli::validate::ValidateArguments),
+    /// Plan tasks with refinement TAMP on a domain's scene: one `--task`, or a `--sequence`.
+    ///
+    /// Exits 0 with plans (each re-validated before it is printed), 10 when the tasks' skeletons
+    /// are ruled out, 12 when a step fails for a reason no test names, 20 or 22 when the time or
+    /// skeleton limit runs out, 30 on bad input.
+    Run(cli::run::RunArguments),
 }
 
 fn main() {
+    restore_broken_pipe_default();
     let arguments = Arguments::parse();
     let code = match arguments.command {
         Command::Check(check) => cli::check::run(&check),
         Command::Fmt(fmt) => cli::fmt::run(&fmt),
         Command::Plan(plan) => cli::plan::run(&plan),
         Command::Validate(validate) => cli::validate::run(&validate),
+        Command::Run(run) => cli::run::run(&run),
     };
     std::process::exit(code);
+}
+
+/// Lets a closed stdout (`atamp run … | head`) end the process quietly, as it does for other
+/// command-line tools, instead of failing the next print. Rust ignores SIGPIPE by default.
+fn restore_broken_pipe_default() {
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to its default before any thread starts has no
+    // memory-safety requirements.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
 }

@@ -10,10 +10,14 @@ pub const WOULD_REFORMAT: i32 = 1;
 pub const UNSOLVABLE: i32 = 10;
 /// The search expanded every reachable state without reaching the goal.
 pub const SEARCH_EXHAUSTED: i32 = 11;
+/// Refinement could not carry out a step and nothing it can observe says why (`atamp run`).
+pub const REFINEMENT_FAILED: i32 = 12;
 /// The time limit ran out.
 pub const TIME_LIMIT: i32 = 20;
 /// The memory limit ran out.
 pub const MEMORY_LIMIT: i32 = 21;
+/// Refinement used up its skeletons (`atamp run --skeletons`).
+pub const SKELETON_LIMIT: i32 = 22;
 /// At least one error-level diagnostic (a file that cannot be read counts as one).
 pub const BAD_INPUT: i32 = 30;
 /// A plan given to `atamp validate` is not valid (or not a plan file).

@@ -1,0 +1,335 @@
+//! `atamp run DOMAIN (--task T | --sequence N)`: refinement TAMP on a domain's scene. One task
+//! prints its plan and cost breakdown; a sequence runs tasks drawn from the domain's
+//! distribution in a persistent scene and prints each one's cost. Every plan is re-validated
+//! (symbolic replay, motions re-checked at 1 cm) before it is printed or written.
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use atamp_tamp::decide::{best_of, run_sequence, Decision};
+use atamp_tamp::generate::generate;
+use atamp_tamp::plan_file::{PlanFile, PlannedTask, PLAN_FILE_VERSION};
+use atamp_tamp::task::{ground_instance, parse};
+use atamp_tamp::validate::validate;
+use atamp_tamp::{
+    ContinuousState, Model, NoPlan, NoPlanReason, Options, Planner, Situation, TampError, TampPlan,
+};
+
+use super::exit;
+use super::output::{Format, Reporter};
+use super::sources::FileSources;
+
+/// Arguments of `atamp run`.
+#[derive(clap::Args)]
+#[command(group(clap::ArgGroup::new("what").required(true).args(["task", "sequence"])))]
+pub struct RunArguments {
+    /// The domain: a folder holding `FOLDER-NAME.atamp` (as `domains/namo`), or an `.atamp` file.
+    pub domain: PathBuf,
+    /// Solve this one task, written as `(reach b3)`.
+    #[arg(long)]
+    pub task: Option<String>,
+    /// Run this many tasks drawn from the domain's task distribution, each from where the last
+    /// one left the scene.
+    #[arg(long)]
+    pub sequence: Option<usize>,
+    /// An `.atamp` file with the scene to start from (its last scene of the domain), instead of
+    /// the domain's own.
+    #[arg(long, conflicts_with = "scene_seed")]
+    pub scene: Option<PathBuf>,
+    /// Seed of the random scene (only the scene's placements draw from it).
+    #[arg(long, default_value_t = 0)]
+    pub scene_seed: u64,
+    /// Seed of the planner (samplers, motion planner, task draws).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Sample this many plans per task and keep the cheapest.
+    #[arg(long, default_value_t = 1)]
+    pub candidates: usize,
+    /// Write the plans here, as versioned RON.
+    #[arg(long)]
+    pub plan_file: Option<PathBuf>,
+    /// Draw the scene before and after, and the robot's path, as SVG here.
+    #[arg(long)]
+    pub render: Option<PathBuf>,
+    /// Skeletons the classical planner may propose per solve.
+    #[arg(long, default_value_t = Options::default().max_skeletons)]
+    pub skeletons: usize,
+    /// Refinement attempts per step.
+    #[arg(long, default_value_t = Options::default().samples_per_step)]
+    pub samples_per_step: usize,
+    /// Seconds one solve may take.
+    #[arg(long, default_value_t = 10.0)]
+    pub time_limit: f64,
+}
+
+/// The folder's entry file, or the file itself.
+fn entry_file(domain: &Path) -> PathBuf {
+    if domain.is_dir() {
+        let name = domain.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+        domain.join(format!("{name}.atamp"))
+    } else {
+        domain.to_path_buf()
+    }
+}
+
+fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) {
+    eprintln!("error[atamp::run::{code}]: {message}");
+    eprintln!("  help: {help}");
+}
+
+fn model_error(error: &TampError) -> i32 {
+    fail("model", error, error.help().unwrap_or("check the domain and scene with `atamp check`"));
+    exit::BAD_INPUT
+}
+
+/// Runs `atamp run`, returning the exit code.
+pub fn run(arguments: &RunArguments) -> i32 {
+    let entry = entry_file(&arguments.domain);
+    let mut paths = vec![entry.clone()];
+    paths.extend(arguments.scene.iter().cloned());
+    let mut reporter = Reporter::new(Format::Human);
+    let mut sources = FileSources::default();
+    let (read, compiled) = sources.compile_unit(&paths, &mut reporter);
+    if read < paths.len() || reporter.errors > 0 {
+        if read < paths.len() && !entry.exists() {
+            eprintln!("  help: give a domain folder holding `NAME/NAME.atamp`, or the `.atamp` file itself");
+        }
+        return exit::BAD_INPUT;
+    }
+    let program = compiled.program;
+    let scene = match arguments.scene {
+        // The scene file's own scene is the last one compiled.
+        Some(_) => program.scenes.len().checked_sub(1),
+        None => {
+            program.scenes.iter().position(|s| !s.placements.is_empty()).or(program.scenes.first().map(|_| 0))
+        }
+    };
+    let Some(scene) = scene else {
+        fail(
+            "no_scene",
+            format!("{} defines no scene", entry.display()),
+            "add `(define (scene NAME) (:domain D) …)`",
+        );
+        return exit::BAD_INPUT;
+    };
+    let model = match Model::new(&program, scene) {
+        Ok(model) => model,
+        Err(error) => return model_error(&error),
+    };
+    let defaults = Options::default();
+    let options = Options {
+        max_skeletons: arguments.skeletons,
+        samples_per_step: arguments.samples_per_step,
+        time_limit: Duration::from_secs_f64(arguments.time_limit.max(0.0)),
+        ..defaults
+    };
+    let settings = options.settings.clone();
+    let mut planner = match Planner::new(&model, options) {
+        Ok(planner) => planner,
+        Err(error) => return model_error(&error),
+    };
+    let generated = !model.scene.placements.is_empty();
+    let start = if generated {
+        generate(&model, arguments.scene_seed, &settings)
+    } else {
+        Situation::new(&model, ContinuousState::from_scene(&model.scene, &model.domain), &settings)
+    };
+    let start = match start {
+        Ok(start) => start,
+        Err(error) => return model_error(&error),
+    };
+    match start.overlaps() {
+        Ok(pairs) if pairs.is_empty() => {}
+        Ok(pairs) => {
+            let list: Vec<String> = pairs.iter().map(|(a, b)| format!("`{a}` and `{b}`")).collect();
+            fail(
+                "overlap",
+                format!("scene `{}` starts with bodies overlapping: {}", model.scene.name, list.join(", ")),
+                "move them apart in the scene's `:init` (shapes are in the domain's `(:shape …)`)",
+            );
+            return exit::BAD_INPUT;
+        }
+        Err(error) => return model_error(&error),
+    }
+    let outcome = match (&arguments.task, arguments.sequence) {
+        (Some(task), _) => run_task(&mut planner, &start, task, arguments),
+        (None, Some(length)) => run_tasks(&mut planner, &start, length, arguments),
+        (None, None) => return exit::BAD_INPUT,
+    };
+    let plans = match outcome {
+        Ok(Ok(plans)) => plans,
+        Ok(Err(code)) => return code,
+        Err(error) => return model_error(&error),
+    };
+    let file = PlanFile {
+        version: PLAN_FILE_VERSION,
+        domain: model.domain.name.clone(),
+        scene: model.scene.name.clone(),
+        scene_seed: generated.then_some(arguments.scene_seed),
+        seed: arguments.seed,
+        candidates: arguments.candidates,
+        tasks: plans.iter().map(|p| PlannedTask::of(&model, p)).collect(),
+    };
+    if let Some(path) = &arguments.plan_file {
+        let written = file
+            .to_ron()
+            .and_then(|text| std::fs::write(path, text).map_err(|e| TampError::PlanFile(e.to_string())));
+        if let Err(error) = written {
+            fail(
+                "write",
+                format!("cannot write {}: {error}", path.display()),
+                "check the folder exists and is writable",
+            );
+            return exit::BAD_INPUT;
+        }
+    }
+    if let Some(path) = &arguments.render {
+        if let Err(error) = std::fs::write(path, atamp_tamp::render::render(&model, &plans)) {
+            fail(
+                "write",
+                format!("cannot write {}: {error}", path.display()),
+                "check the folder exists and is writable",
+            );
+            return exit::BAD_INPUT;
+        }
+    }
+    exit::SUCCESS
+}
+
+/// Validates a plan before it is shown: `Err` with the exit code when it fails.
+fn checked(planner: &mut Planner<'_>, decision: &Decision) -> Result<(), i32> {
+    let Some(plan) = &decision.best else { return Ok(()) };
+    let model = planner.model();
+    let Ok(instance) = parse(model, &plan.task) else { return Err(exit::INTERNAL_INVALID_PLAN) };
+    let ground = match ground_instance(model, &instance) {
+        Ok(ground) => ground,
+        Err(_) => return Err(exit::INTERNAL_INVALID_PLAN),
+    };
+    if let Err(problem) = validate(model, &ground, plan, &planner.options().settings) {
+        fail(
+            "invalid_plan",
+            format!("the plan for {} failed validation: {problem}", plan.task),
+            "this is a bug in atamp: please report it with the command line",
+        );
+        return Err(exit::INTERNAL_INVALID_PLAN);
+    }
+    Ok(())
+}
+
+fn run_task(
+    planner: &mut Planner<'_>,
+    start: &Situation,
+    task: &str,
+    arguments: &RunArguments,
+) -> Result<Result<Vec<TampPlan>, i32>, TampError> {
+    let instance = match parse(planner.model(), task) {
+        Ok(instance) => instance,
+        Err(error) => {
+            fail("task", &error, error.help().unwrap_or("write the task as `(NAME ARG…)`"));
+            return Ok(Err(exit::BAD_INPUT));
+        }
+    };
+    let decision = best_of(planner, start, &instance, arguments.seed, arguments.candidates)?;
+    if let Err(code) = checked(planner, &decision) {
+        return Ok(Err(code));
+    }
+    let Some(plan) = decision.best.clone() else {
+        let report = decision.failure.unwrap_or_else(|| NoPlan {
+            task: task.to_string(),
+            reason: NoPlanReason::Unexplained,
+            skeletons: Vec::new(),
+            asserted: Vec::new(),
+        });
+        return Ok(Err(report_no_plan(&report)));
+    };
+    print_plan(&plan, &decision);
+    Ok(Ok(vec![plan]))
+}
+
+fn run_tasks(
+    planner: &mut Planner<'_>,
+    start: &Situation,
+    length: usize,
+    arguments: &RunArguments,
+) -> Result<Result<Vec<TampPlan>, i32>, TampError> {
+    let model = planner.model();
+    println!("{:>4}  {:<16} {:>10}  {:>5}", "task", "", "cost", "moved");
+    let (tasks, _) = run_sequence(
+        planner,
+        start,
+        length,
+        arguments.seed,
+        arguments.candidates,
+        |index, done| match &done.decision.best {
+            Some(plan) => {
+                println!("{:>4}  {:<16} {:>10.2}  {:>5}", index + 1, plan.task, plan.cost, plan.moved(model))
+            }
+            None => println!("{:>4}  {:<16} {:>10}", index + 1, done.task.describe(model), "no plan"),
+        },
+    )?;
+    let mut plans = Vec::new();
+    for task in &tasks {
+        if let Err(code) = checked(planner, &task.decision) {
+            return Ok(Err(code));
+        }
+        plans.extend(task.decision.best.clone());
+    }
+    let total: f64 = plans.iter().map(|p| p.cost).sum();
+    let failed = tasks.len() - plans.len();
+    println!(
+        "average cost per task: {:.2} over {} tasks{}",
+        total / plans.len().max(1) as f64,
+        plans.len(),
+        if failed > 0 { format!(" ({failed} without a plan)") } else { String::new() }
+    );
+    Ok(Ok(plans))
+}
+
+/// Prints a plan: one line per step with its values, its cost and what refinement asserted.
+fn print_plan(plan: &TampPlan, decision: &Decision) {
+    let solved = decision.costs.iter().filter(|c| c.is_some()).count();
+    println!(
+        "{}: cost {:.2}, {} steps, {} replans; {} of {} candidates found a plan",
+        plan.task,
+        plan.cost,
+        plan.steps.len(),
+        plan.replans(),
+        solved,
+        decision.costs.len()
+    );
+    for (index, step) in plan.steps.iter().enumerate() {
+        for fact in &step.asserted {
+            println!("      refinement found {fact}");
+        }
+        let values: Vec<String> = step
+            .values
+            .iter()
+            .map(|(name, v)| {
+                let coordinates: Vec<String> = v.iter().map(|x| format!("{x:.3}")).collect();
+                format!("?{name} = ({})", coordinates.join(", "))
+            })
+            .collect();
+        let driven = step.motion.as_ref().map_or(String::new(), |m| format!("drives {:.2} m", m.length));
+        println!("{:>4}. {:<20} {:>9.2}  {} {}", index + 1, step.action, step.cost, driven, values.join(" "));
+    }
+}
+
+/// Prints why a task has no plan; returns the exit code.
+fn report_no_plan(report: &NoPlan) -> i32 {
+    let lines = report.explain();
+    eprintln!(
+        "error[atamp::run::no_plan]: no plan for {}: {}",
+        report.task,
+        lines.first().map_or("", String::as_str)
+    );
+    for line in lines.iter().skip(1) {
+        eprintln!("  {line}");
+    }
+    eprintln!("  help: {}", report.help());
+    match report.reason {
+        NoPlanReason::SymbolicallyUnsolvable => exit::UNSOLVABLE,
+        NoPlanReason::Unexplained => exit::REFINEMENT_FAILED,
+        NoPlanReason::SkeletonLimit(_) => exit::SKELETON_LIMIT,
+        NoPlanReason::TimeLimit => exit::TIME_LIMIT,
+    }
+}

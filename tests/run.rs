@@ -1,0 +1,120 @@
+//! `atamp run` end to end: NAMO tasks and sequences, plan files byte-identical per seed, the SVG,
+//! and the exit codes and reports of bad input and of tasks without a plan.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn scratch(test: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("run").join(test);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn atamp(arguments: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_atamp")).args(arguments).output().unwrap()
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+fn namo() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo").display().to_string()
+}
+
+fn scenes() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo/scenes.atamp").display().to_string()
+}
+
+#[test]
+fn a_task_prints_its_plan_and_writes_the_same_bytes_for_the_same_seeds() {
+    let dir = scratch("same_bytes");
+    let run = |name: &str, seed: &str| {
+        let plan = dir.join(name);
+        let svg = dir.join(format!("{name}.svg"));
+        let output = atamp(&[
+            "run",
+            &namo(),
+            "--task",
+            "(reach b10)",
+            "--scene",
+            &scenes(),
+            "--seed",
+            seed,
+            "--candidates",
+            "4",
+            "--plan-file",
+            plan.to_str().unwrap(),
+            "--render",
+            svg.to_str().unwrap(),
+        ]);
+        assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+        (text(&output.stdout), std::fs::read_to_string(plan).unwrap(), std::fs::read_to_string(svg).unwrap())
+    };
+    let (out, a, svg) = run("a.ron", "5");
+    let (_, b, _) = run("b.ron", "5");
+    let (_, c, _) = run("c.ron", "6");
+    assert_eq!(a, b);
+    assert_ne!(a, c);
+    assert!(out.starts_with("(reach b10): cost "), "{out}");
+    assert!(out.contains("refinement found (in-way "), "{out}");
+    assert!(out.contains("move-aside") && out.contains("4 of 4 candidates"), "{out}");
+    assert!(a.starts_with("(\n  version: 1,"), "{a}");
+    assert!(svg.starts_with("<svg") && svg.contains("polyline") && svg.contains(">b10<"), "{svg}");
+}
+
+#[test]
+fn a_sequence_prints_each_task_and_the_average() {
+    let output =
+        atamp(&["run", &namo(), "--sequence", "4", "--scene-seed", "2", "--seed", "1", "--candidates", "3"]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    let out = text(&output.stdout);
+    let tasks = out.lines().filter(|l| l.trim_start().starts_with(|c: char| c.is_ascii_digit())).count();
+    assert_eq!(tasks, 4, "{out}");
+    assert!(out.contains("average cost per task: "), "{out}");
+}
+
+#[test]
+fn bad_tasks_and_scenes_exit_thirty_with_a_help_line() {
+    for (task, expected) in
+        [("(reach b11)", "no object `b11`"), ("(fly b1)", "no task `fly`"), ("(reach)", "takes 1 arguments")]
+    {
+        let output = atamp(&["run", &namo(), "--task", task]);
+        assert_eq!(output.status.code(), Some(30), "{task}");
+        let err = text(&output.stderr);
+        assert!(
+            err.contains("error[atamp::run::task]") && err.contains(expected) && err.contains("help: "),
+            "{err}"
+        );
+    }
+    let dir = scratch("overlap");
+    let scene = dir.join("overlap.atamp");
+    std::fs::write(
+        &scene,
+        "(define (scene stacked) (:domain namo) (:objects b1 b2 - block)\n  (:init (= (pose robot) (pose2 0.5 0.5 0)) (= (home robot) (pose2 0.5 0.5 0))\n    (= (pose b1) (pose2 2 2 0)) (= (pose b2) (pose2 2.2 2 0))))\n",
+    )
+    .unwrap();
+    let output = atamp(&["run", &namo(), "--task", "(reach b1)", "--scene", scene.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(30));
+    let err = text(&output.stderr);
+    assert!(err.contains("error[atamp::run::overlap]") && err.contains("`b1` and `b2`"), "{err}");
+    let output = atamp(&["run", "no/such/domain", "--task", "(reach b1)"]);
+    assert_eq!(output.status.code(), Some(30));
+}
+
+#[test]
+fn a_task_without_a_plan_exits_twelve_with_the_report() {
+    let dir = scratch("no_plan");
+    let domain = std::fs::read_to_string(Path::new(&namo()).join("namo.atamp"))
+        .unwrap()
+        .replace("(:region floor (rect 0.4 0.4 4.6 4.6))", "(:region floor (rect 2.45 0.5 2.55 4.5))");
+    std::fs::create_dir_all(dir.join("namo")).unwrap();
+    std::fs::write(dir.join("namo/namo.atamp"), domain).unwrap();
+    let output =
+        atamp(&["run", dir.join("namo").to_str().unwrap(), "--task", "(reach b10)", "--scene", &scenes()]);
+    assert_eq!(output.status.code(), Some(12));
+    let err = text(&output.stderr);
+    assert!(err.contains("error[atamp::run::no_plan]: no plan for (reach b10)"), "{err}");
+    assert!(err.contains("samplers exhausted: clear-spot") && err.contains("help: the samplers"), "{err}");
+}
