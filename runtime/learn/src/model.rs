@@ -1,0 +1,221 @@
+//! The estimator: TransformerConv layers with leaky ReLU, mean-and-sum readout, one linear output.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use tch::{nn, Device, Kind, Tensor};
+
+use crate::batch::Batch;
+use crate::error::{LearnError, ModelFormatProblem};
+use crate::graph::Graph;
+use crate::signature::FeatureSignature;
+use crate::train::TrainingRecord;
+use crate::transformer_conv::{ConvConfig, TransformerConv};
+
+/// The architecture's hyperparameters, recorded in every model file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ModelConfig {
+    /// How many TransformerConv layers (the paper's estimator has 3).
+    pub layers: usize,
+    /// Each layer's options: the first reads the node features, the others the previous output.
+    pub conv: ConvConfig,
+}
+
+impl Default for ModelConfig {
+    /// Three layers of four concatenated heads 16 wide (64 columns), root weight, no gate.
+    fn default() -> ModelConfig {
+        ModelConfig {
+            layers: 3,
+            conv: ConvConfig { out_channels: 16, heads: 4, concat: true, beta: false, root_weight: true },
+        }
+    }
+}
+
+impl ModelConfig {
+    /// Checks that every width is positive.
+    pub fn validate(&self) -> Result<(), LearnError> {
+        let positive = |name, value: usize| match value {
+            0 => {
+                Err(LearnError::InvalidOption { name, value: "0".into(), requirement: "it must be positive" })
+            }
+            _ => Ok(()),
+        };
+        positive("layers", self.layers)?;
+        positive("heads", self.conv.heads)?;
+        positive("out_channels", self.conv.out_channels)
+    }
+}
+
+/// The slope of the leaky ReLU after each layer: PyTorch's default.
+pub const LEAKY_RELU_SLOPE: f64 = 0.01;
+
+/// A named parameter's values, row-major, with its shape.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NamedParameter {
+    /// The parameter's name in the `VarStore` (`layers.0.lin_query.weight`, `output.bias`, …).
+    pub name: String,
+    /// Its shape.
+    pub shape: Vec<i64>,
+    /// Its values, row-major.
+    pub values: Vec<f32>,
+}
+
+/// A graph-level regressor: a model, the signature it reads, and its parameters.
+#[derive(Debug)]
+pub struct Estimator {
+    config: ModelConfig,
+    signature: FeatureSignature,
+    var_store: nn::VarStore,
+    layers: Vec<TransformerConv>,
+    output: crate::linear::Linear,
+    training: Option<TrainingRecord>,
+}
+
+impl Estimator {
+    /// A freshly initialised estimator for graphs of `signature`, its parameters drawn from a
+    /// ChaCha8 generator seeded with `seed`.
+    pub fn new(config: ModelConfig, signature: FeatureSignature, seed: u64) -> Result<Estimator, LearnError> {
+        crate::init_threads();
+        config.validate()?;
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let var_store = nn::VarStore::new(Device::Cpu);
+        let root = var_store.root();
+        let mut layers = Vec::with_capacity(config.layers);
+        let mut in_width = signature.node_width();
+        for layer in 0..config.layers {
+            let path = &root / "layers" / layer;
+            layers.push(TransformerConv::new(
+                &path,
+                in_width,
+                signature.edge_width(),
+                config.conv,
+                &mut rng,
+            )?);
+            in_width = config.conv.output_width();
+        }
+        let output = crate::linear::Linear::new(&(&root / "output"), 2 * in_width, 1, true, &mut rng)?;
+        Ok(Estimator { config, signature, var_store, layers, output, training: None })
+    }
+
+    /// The architecture.
+    pub fn config(&self) -> &ModelConfig {
+        &self.config
+    }
+
+    /// The featurisation signature the estimator reads.
+    pub fn signature(&self) -> &FeatureSignature {
+        &self.signature
+    }
+
+    /// How the parameters were trained, where [`crate::train`] made them (or the file they were
+    /// loaded from says).
+    pub fn training(&self) -> Option<&TrainingRecord> {
+        self.training.as_ref()
+    }
+
+    /// Records how the parameters were trained, for the model file.
+    pub(crate) fn set_training_record(&mut self, training: TrainingRecord) {
+        self.training = Some(training);
+    }
+
+    /// The variables training updates, in a fixed order (sorted by name).
+    pub(crate) fn trainable(&self) -> Vec<Tensor> {
+        let mut variables: Vec<(String, Tensor)> = self.var_store.variables().into_iter().collect();
+        variables.sort_by(|a, b| a.0.cmp(&b.0));
+        variables.into_iter().map(|(_, tensor)| tensor).collect()
+    }
+
+    /// Predicts one graph's label.
+    pub fn predict(&self, graph: &Graph) -> Result<f64, LearnError> {
+        let predictions = self.predict_batch(std::slice::from_ref(graph))?;
+        Ok(predictions.first().copied().unwrap_or(f64::NAN))
+    }
+
+    /// Predicts the labels of many graphs in one forward pass.
+    pub fn predict_batch(&self, graphs: &[Graph]) -> Result<Vec<f64>, LearnError> {
+        let graphs: Vec<&Graph> = graphs.iter().collect();
+        self.predict_refs(&graphs)
+    }
+
+    pub(crate) fn predict_refs(&self, graphs: &[&Graph]) -> Result<Vec<f64>, LearnError> {
+        if graphs.is_empty() {
+            return Ok(Vec::new());
+        }
+        let batch = self.batch(graphs)?;
+        let predictions = tch::no_grad(|| self.forward(&batch))?;
+        Ok(Vec::<f32>::try_from(&predictions)?.into_iter().map(f64::from).collect())
+    }
+
+    /// Stacks graphs after checking their widths against the signature.
+    pub(crate) fn batch(&self, graphs: &[&Graph]) -> Result<Batch, LearnError> {
+        for (position, graph) in graphs.iter().enumerate() {
+            graph.check_widths(position, &self.signature)?;
+        }
+        Batch::new(graphs, self.signature.node_width(), self.signature.edge_width())
+    }
+
+    /// The predictions `[graphs]` for a batch, differentiable.
+    pub(crate) fn forward(&self, batch: &Batch) -> Result<Tensor, LearnError> {
+        let mut hidden = batch.nodes.shallow_clone();
+        for layer in &self.layers {
+            hidden = layer.forward(&hidden, &batch.edge_index, &batch.edge_features)?.f_leaky_relu()?;
+        }
+        let width = hidden.size().get(1).copied().unwrap_or(0);
+        let n_graphs = batch.n_graphs as i64;
+        let options = (hidden.kind(), hidden.device());
+        let sums = Tensor::f_zeros([n_graphs, width], options)?.f_index_add(0, &batch.node_graph, &hidden)?;
+        let counts = Tensor::f_zeros([n_graphs], options)?.f_index_add(
+            0,
+            &batch.node_graph,
+            &Tensor::f_ones([batch.node_graph.size().first().copied().unwrap_or(0)], options)?,
+        )?;
+        let means = sums.f_div(&counts.f_unsqueeze(1)?)?;
+        let readout = Tensor::f_cat(&[&means, &sums], 1)?;
+        Ok(self.output.forward(&readout)?.f_view([-1])?)
+    }
+
+    /// Every parameter's values, sorted by name.
+    pub fn parameters(&self) -> Result<Vec<NamedParameter>, LearnError> {
+        let mut variables: Vec<(String, Tensor)> = self.var_store.variables().into_iter().collect();
+        variables.sort_by(|a, b| a.0.cmp(&b.0));
+        variables
+            .into_iter()
+            .map(|(name, tensor)| {
+                let values = Vec::<f32>::try_from(&tensor.f_to_kind(Kind::Float)?.f_flatten(0, -1)?)?;
+                Ok(NamedParameter { name, shape: tensor.size(), values })
+            })
+            .collect()
+    }
+
+    /// Overwrites every parameter: `parameters` must name each exactly once, with its shape.
+    pub fn set_parameters(&mut self, parameters: &[NamedParameter]) -> Result<(), LearnError> {
+        let problem = LearnError::Parameters;
+        let mut variables = self.var_store.variables();
+        for parameter in parameters {
+            let Some(variable) = variables.get_mut(&parameter.name) else {
+                return Err(problem(ModelFormatProblem::UnknownParameter { name: parameter.name.clone() }));
+            };
+            let expected = variable.size();
+            if expected != parameter.shape
+                || parameter.values.len() as i64 != expected.iter().product::<i64>()
+            {
+                return Err(problem(ModelFormatProblem::ParameterShape {
+                    name: parameter.name.clone(),
+                    found: parameter.shape.iter().map(|&dim| dim.max(0) as usize).collect(),
+                    expected,
+                }));
+            }
+            let values = Tensor::f_from_slice(&parameter.values)?.f_view(parameter.shape.as_slice())?;
+            tch::no_grad(|| variable.f_copy_(&values))?;
+        }
+        let mut missing: Vec<&String> = variables
+            .keys()
+            .filter(|name| !parameters.iter().any(|parameter| &parameter.name == *name))
+            .collect();
+        missing.sort();
+        match missing.first() {
+            Some(name) => Err(problem(ModelFormatProblem::MissingParameter { name: (*name).clone() })),
+            None => Ok(()),
+        }
+    }
+}

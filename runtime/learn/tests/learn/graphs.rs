@@ -1,0 +1,46 @@
+//! Graphs are checked when built: shapes, edge ends, widths against the signature.
+
+use atamp_learn::tch::Tensor;
+use atamp_learn::{Dataset, Graph, LearnError};
+
+use crate::support::{signature, TestResult};
+
+#[test]
+fn malformed_graphs_are_rejected() {
+    let error = Graph::new(3, vec![], 1, [vec![], vec![]], vec![], 0.0);
+    assert!(matches!(error, Err(LearnError::EmptyGraph)));
+    let error = Graph::new(3, vec![0.0; 5], 1, [vec![], vec![]], vec![], 0.0);
+    assert!(matches!(error, Err(LearnError::FeatureShape { len: 5, width: 3, .. })));
+    let error = Graph::new(3, vec![0.0; 6], 1, [vec![0], vec![2]], vec![1.0], 0.0);
+    assert!(matches!(error, Err(LearnError::EdgeOutOfRange { edge: 0, node: 2, n_nodes: 2 })));
+    let error = Graph::new(3, vec![0.0; 6], 1, [vec![0, 1], vec![1]], vec![1.0], 0.0);
+    assert!(matches!(error, Err(LearnError::EdgeIndexShape { sources: 2, targets: 1 })));
+    let error = Graph::new(3, vec![0.0; 6], 2, [vec![0], vec![1]], vec![1.0], 0.0);
+    assert!(matches!(error, Err(LearnError::FeatureShape { rows: 1, width: 2, .. })));
+}
+
+#[test]
+fn a_dataset_checks_widths_and_labels() -> TestResult {
+    let wide = Graph::new(4, vec![0.0; 8], 1, [vec![0], vec![1]], vec![1.0], 1.0)?;
+    let error = Dataset::new(signature(), vec![wide]);
+    assert!(matches!(
+        error,
+        Err(LearnError::GraphWidth { graph: 0, node_width: 4, expected_node_width: 3, .. })
+    ));
+    let unlabelled = Graph::new(3, vec![0.0; 6], 1, [vec![0], vec![1]], vec![1.0], f64::NAN)?;
+    let error = Dataset::new(signature(), vec![unlabelled]);
+    assert!(matches!(error, Err(LearnError::NonFiniteLabel { graph: 0, .. })));
+    Ok(())
+}
+
+#[test]
+fn graphs_from_tensors_are_graphs_from_rows() -> TestResult {
+    let nodes = Tensor::f_from_slice(&[1.0_f32, 2.0, 3.0, 4.0, 5.0, 6.0])?.f_view([2, 3])?;
+    let edge_index = Tensor::f_from_slice(&[0_i64, 1, 1, 0])?.f_view([2, 2])?;
+    let edges = Tensor::f_from_slice(&[0.5_f32, 0.25])?.f_view([2, 1])?;
+    let graph = Graph::from_tensors(&nodes, &edge_index, &edges, 2.0)?;
+    let expected =
+        Graph::new(3, vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0], 1, [vec![0, 1], vec![1, 0]], vec![0.5, 0.25], 2.0)?;
+    assert_eq!(graph, expected);
+    Ok(())
+}

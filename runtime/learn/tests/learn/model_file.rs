@@ -1,0 +1,85 @@
+//! Model files: a round trip keeps every prediction, and loading checks the signature.
+
+use atamp_learn::{
+    read_header, train, Estimator, Feature, FeatureSide, FeatureSignature, LearnError, ModelFormatProblem,
+    SignatureMismatch, TrainOptions, MODEL_FORMAT_VERSION,
+};
+
+use crate::support::{signature, total_mass_dataset, TestResult};
+
+fn trained_model_file(name: &str) -> Result<(Estimator, std::path::PathBuf), Box<dyn std::error::Error>> {
+    let options = TrainOptions { epochs: 1, ..TrainOptions::default() };
+    let (estimator, _) = train(&total_mass_dataset(30, 5)?, &options, 11, |_| {})?;
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    estimator.save(&path)?;
+    Ok((estimator, path))
+}
+
+#[test]
+fn a_saved_model_predicts_the_same_after_loading() -> TestResult {
+    let (estimator, path) = trained_model_file("round-trip.safetensors")?;
+    let loaded = Estimator::load(&path, &signature())?;
+    let graphs = total_mass_dataset(20, 6)?;
+    let bits = |values: Vec<f64>| values.into_iter().map(f64::to_bits).collect::<Vec<u64>>();
+    assert_eq!(bits(estimator.predict_batch(graphs.graphs())?), bits(loaded.predict_batch(graphs.graphs())?));
+    assert_eq!(loaded.config(), estimator.config());
+    assert_eq!(loaded.training(), estimator.training());
+
+    let header = read_header(&path)?;
+    assert_eq!(header.format_version, MODEL_FORMAT_VERSION);
+    assert_eq!(header.signature, signature());
+    assert_eq!(header.model, *estimator.config());
+    assert_eq!(header.training.map(|training| training.options.epochs), Some(1));
+    Ok(())
+}
+
+#[test]
+fn loading_names_the_feature_that_differs() -> TestResult {
+    let (_, path) = trained_model_file("signature.safetensors")?;
+
+    let mut renamed = signature();
+    renamed.edge_features[0].name = "gap".into();
+    let error = Estimator::load(&path, &renamed).err().ok_or("loaded despite a renamed edge feature")?;
+    assert!(matches!(
+        &error,
+        LearnError::SignatureMismatch(SignatureMismatch::Differs { side: FeatureSide::Edge, index: 0, .. })
+    ));
+    assert_eq!(
+        error.to_string(),
+        "the model's edge feature 0 is `distance` of width 1, but `gap` of width 1 is expected"
+    );
+
+    let mut widened = signature();
+    widened.node_features[1].width = 3;
+    let error = Estimator::load(&path, &widened).err().ok_or("loaded despite a wider node feature")?;
+    assert_eq!(
+        error.to_string(),
+        "the model's node feature 1 is `position` of width 2, but `position` of width 3 is expected"
+    );
+
+    let mut extended = signature();
+    extended.node_features.push(Feature::new("colour", 4));
+    let error = Estimator::load(&path, &extended).err().ok_or("loaded despite an extra node feature")?;
+    assert_eq!(error.to_string(), "the model has no node feature `colour` (of width 4) at position 2");
+
+    let shortened = FeatureSignature::new(signature().node_features, Vec::new());
+    let error = Estimator::load(&path, &shortened).err().ok_or("loaded despite a missing edge feature")?;
+    assert_eq!(
+        error.to_string(),
+        "the model has the extra edge feature `distance` (of width 1) at position 0"
+    );
+    Ok(())
+}
+
+#[test]
+fn a_file_that_is_no_model_is_reported() -> TestResult {
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("not-a-model.safetensors");
+    std::fs::write(&path, b"plain text, not a model")?;
+    let error = Estimator::load(&path, &signature()).err().ok_or("loaded a text file")?;
+    assert!(matches!(error, LearnError::ModelFormat { problem: ModelFormatProblem::Container(_), .. }));
+
+    let missing = path.with_file_name("no-such-model.safetensors");
+    let error = Estimator::load(&missing, &signature()).err().ok_or("loaded a missing file")?;
+    assert!(matches!(error, LearnError::Io { action: "read", .. }));
+    Ok(())
+}
