@@ -97,15 +97,17 @@ impl TransformerConv {
         let sources = edge_index.f_get(0)?;
         let targets = edge_index.f_get(1)?;
 
-        let query = self.lin_query.forward(nodes)?.f_view([-1, heads, channels])?;
-        let key = self.lin_key.forward(nodes)?.f_view([-1, heads, channels])?;
-        let value = self.lin_value.forward(nodes)?.f_view([-1, heads, channels])?;
+        let query = self.lin_query.forward(nodes)?.f_view([n_nodes, heads, channels])?;
+        let key = self.lin_key.forward(nodes)?.f_view([n_nodes, heads, channels])?;
+        let value = self.lin_value.forward(nodes)?.f_view([n_nodes, heads, channels])?;
 
         let query_i = query.f_index_select(0, &targets)?;
         let mut key_j = key.f_index_select(0, &sources)?;
         let mut value_j = value.f_index_select(0, &sources)?;
         if let Some(lin_edge) = &self.lin_edge {
-            let edge = lin_edge.forward(edges)?.f_view([-1, heads, channels])?;
+            // The edge count, not -1: a view of no edges must still know its shape.
+            let n_edges = edges.size().first().copied().unwrap_or(0);
+            let edge = lin_edge.forward(edges)?.f_view([n_edges, heads, channels])?;
             key_j = key_j.f_add(&edge)?;
             value_j = value_j.f_add(&edge)?;
         }
@@ -118,7 +120,7 @@ impl TransformerConv {
         let aggregated = Tensor::f_zeros([n_nodes, heads, channels], (messages.kind(), messages.device()))?
             .f_index_add(0, &targets, &messages)?;
         let mut out = match self.config.concat {
-            true => aggregated.f_view([-1, heads * channels])?,
+            true => aggregated.f_view([n_nodes, heads * channels])?,
             false => aggregated.f_mean_dim([1_i64].as_slice(), false, None::<Kind>)?,
         };
         if self.config.root_weight {

@@ -1,7 +1,7 @@
 //! Graphs are checked when built: shapes, edge ends, widths against the signature.
 
 use atamp_learn::tch::Tensor;
-use atamp_learn::{Dataset, Graph, LearnError};
+use atamp_learn::{Dataset, Estimator, Graph, LearnError, ModelConfig};
 
 use crate::support::{signature, TestResult};
 
@@ -42,5 +42,20 @@ fn graphs_from_tensors_are_graphs_from_rows() -> TestResult {
     let expected =
         Graph::new(3, vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0], 1, [vec![0, 1], vec![1, 0]], vec![0.5, 0.25], 2.0)?;
     assert_eq!(graph, expected);
+    Ok(())
+}
+
+#[test]
+fn graphs_without_edges_are_predicted() -> TestResult {
+    let estimator = Estimator::new(ModelConfig::default(), signature(), 1)?;
+    let lone = Graph::new(3, vec![0.5, 0.1, 0.2], 1, [vec![], vec![]], vec![], 0.5)?;
+    let pair = Graph::new(3, vec![0.5, 0.1, 0.2, 0.3, 0.4, 0.5], 1, [vec![], vec![]], vec![], 0.8)?;
+    let linked = Graph::new(3, vec![0.5, 0.1, 0.2, 0.3, 0.4, 0.5], 1, [vec![0], vec![1]], vec![0.3], 0.8)?;
+    let alone = estimator.predict_batch(&[lone.clone(), pair.clone()])?;
+    assert!(alone.iter().all(|value| value.is_finite()));
+    // A graph without edges in a batch with edges predicts as it does on its own (up to the
+    // rounding of matrix products of other sizes).
+    let mixed = estimator.predict_batch(&[lone, linked, pair])?;
+    assert!((alone[0] - mixed[0]).abs() < 1e-6 && (alone[1] - mixed[2]).abs() < 1e-6);
     Ok(())
 }
