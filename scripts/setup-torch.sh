@@ -41,12 +41,16 @@ fi
 # torch-sys reads a libtorch folder from LIBTORCH (.cargo/config.toml points it here): lay one out of
 # links into the installed package, whose path names the Python version, and give it the
 # build-version file torch-sys checks against the version tch expects.
-torch_dir=$("$VENV/bin/python" -c \
-  "import os, torch; print(os.path.relpath(os.path.dirname(torch.__file__), '$VENV/libtorch'))")
+# (Found without importing torch, which is slow and warns without NumPy.)
+torch_dir=$("$VENV/bin/python" -c "import importlib.util, os
+spec = importlib.util.find_spec('torch')
+print(os.path.relpath(spec.submodule_search_locations[0], '$VENV/libtorch'))")
 mkdir -p "$VENV/libtorch"
 ln -sfn "$torch_dir/include" "$VENV/libtorch/include"
 ln -sfn "$torch_dir/lib" "$VENV/libtorch/lib"
-echo "$TORCH_VERSION" > "$VENV/libtorch/build-version"
+if [ "$(cat "$VENV/libtorch/build-version" 2>/dev/null)" != "$TORCH_VERSION" ]; then
+  echo "$TORCH_VERSION" > "$VENV/libtorch/build-version"
+fi
 
 if [ "$with_fixtures" = 1 ]; then
   if [ "$(installed_version torch-geometric)" = "$TORCH_GEOMETRIC_VERSION" ]; then
