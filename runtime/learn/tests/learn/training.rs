@@ -62,3 +62,19 @@ fn the_same_seed_gives_the_same_bits() -> TestResult {
     assert_ne!(bits(&first)?, bits(&train_small(4)?)?);
     Ok(())
 }
+
+#[test]
+fn trainings_on_several_threads_match_one_alone() -> TestResult {
+    let alone = train_small(5)?.parameters()?;
+    let together = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..3).map(|_| scope.spawn(|| train_small(5)?.parameters())).collect();
+        handles
+            .into_iter()
+            .map(|handle| handle.join().map_err(|_| "a training thread panicked"))
+            .collect::<Vec<_>>()
+    });
+    for parameters in together {
+        assert!(parameters?? == alone);
+    }
+    Ok(())
+}
