@@ -1,10 +1,12 @@
 //! The builtins, one file per stdlib module, and the argument readers they share.
 
 pub mod base_motion;
+mod drive;
 pub mod features;
 pub mod geometry2d;
 pub mod geometry3d;
 pub mod kinematics;
+pub mod obstruction;
 pub mod samplers;
 
 use nalgebra::Vector3;

@@ -2,7 +2,7 @@
 
 use rand_chacha::ChaCha8Rng;
 
-use crate::builtins::{base_motion, features, geometry2d, geometry3d, kinematics, samplers};
+use crate::builtins::{base_motion, features, geometry2d, geometry3d, kinematics, obstruction, samplers};
 use crate::error::BuiltinError;
 use crate::scene::Scene;
 use crate::value::{Motion, Value};
@@ -52,7 +52,8 @@ const REGISTRY: &[Builtin] = &[
     builtin("std/base-to", "std/geometry2d", base_motion::base_to),
     builtin("std/base-visit", "std/geometry2d", base_motion::base_visit),
     builtin("std/base-path", "std/geometry2d", base_motion::base_path),
-    builtin("std/obstructs-visit", "std/geometry2d", base_motion::obstructs_visit),
+    builtin("std/obstructs-visit", "std/geometry2d", obstruction::obstructs_visit),
+    builtin("std/obstructs-reach", "std/geometry2d", obstruction::obstructs_reach),
     builtin("std/path-length", "std/geometry2d", geometry2d::path_length),
     builtin("std/around", "std/geometry2d", geometry2d::around),
     builtin("std/room-floor", "std/geometry2d", geometry2d::room_floor),

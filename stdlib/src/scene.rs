@@ -9,7 +9,7 @@ use atamp_robot::{Chain, IkOptions, RobotModel};
 use nalgebra::Point2;
 
 use crate::error::BuiltinError;
-use crate::value::Region;
+use crate::value::{Region, Value};
 
 /// A robot's arm: its kinematics, where it is mounted, where it is, and its gripper.
 #[derive(Clone, Debug)]
@@ -88,40 +88,51 @@ pub struct Scene {
     pub regions: BTreeMap<String, Region>,
     /// The queries' settings.
     pub settings: Settings,
-    /// Answers of recent obstruction queries, for the tests that ask the same one per obstacle.
-    pub sweeps: SweepMemo,
+    /// Answers of the builtins that depend on nothing but their arguments and the world.
+    pub memo: Memo,
 }
 
-/// The movable bodies recent obstruction queries swept, keyed by a hash of the query and of
-/// every body's pose: an answer is reused only for the same question about the same world.
-#[derive(Debug, Default)]
-pub struct SweepMemo {
-    entries: std::cell::RefCell<Vec<(u64, Vec<BodyId>)>>,
+/// What a memoised builtin answered.
+#[derive(Clone, Debug)]
+pub enum Answer {
+    /// A builtin's value.
+    Value(Value),
+    /// The bodies an obstruction query found.
+    Bodies(Vec<BodyId>),
 }
 
-impl SweepMemo {
-    /// How many answers are kept.
-    const CAPACITY: usize = 8;
+/// Answers of the builtins that are pure functions of their arguments and of the world (drives,
+/// obstruction queries), keyed by a hash of the builtin, its arguments, every body's pose and the
+/// settings. Every copy of a scene shares them: the candidates of one decision ask the same
+/// questions of the same world, and a body that moves changes the key. Bounded: it forgets
+/// everything when full, which changes no answer, only how often it is computed.
+#[derive(Clone, Debug, Default)]
+pub struct Memo {
+    entries: std::sync::Arc<std::sync::Mutex<std::collections::HashMap<u64, Answer>>>,
+}
 
-    /// The answer for `key`, if kept.
-    pub fn get(&self, key: u64) -> Option<Vec<BodyId>> {
-        self.entries.borrow().iter().find(|(k, _)| *k == key).map(|(_, v)| v.clone())
+impl Memo {
+    /// How many answers are kept at most.
+    const CAPACITY: usize = 4096;
+
+    /// The answer kept for `key`.
+    pub fn get(&self, key: u64) -> Option<Answer> {
+        self.entries.lock().ok()?.get(&key).cloned()
     }
 
-    /// Keeps an answer, forgetting the oldest beyond the capacity.
-    pub fn put(&self, key: u64, swept: Vec<BodyId>) {
-        let mut entries = self.entries.borrow_mut();
-        if entries.len() >= Self::CAPACITY {
-            entries.remove(0);
+    /// Keeps an answer.
+    pub fn put(&self, key: u64, answer: Answer) {
+        if let Ok(mut entries) = self.entries.lock() {
+            if entries.len() >= Self::CAPACITY {
+                entries.clear();
+            }
+            entries.insert(key, answer);
         }
-        entries.push((key, swept));
     }
-}
 
-impl Clone for SweepMemo {
-    /// A fresh memo: a cloned scene is about to change.
-    fn clone(&self) -> Self {
-        SweepMemo::default()
+    /// A memo of its own, shared with nothing.
+    pub fn fresh() -> Memo {
+        Memo::default()
     }
 }
 

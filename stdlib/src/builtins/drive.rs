@@ -1,0 +1,222 @@
+//! Driving a robot's base, for the base-motion builtins and the obstruction query: the robot's
+//! SE(2) space, candidate poses beside a target, straight drives first and one RRT-Connect plan
+//! otherwise, and the memo keys that make these answers shared by every copy of a scene.
+//!
+//! A drive is a pure function of its arguments and the world: the planner's seed is derived
+//! from the question, not drawn from the caller's stream. So the candidates of one decision,
+//! which ask the same questions of the same world, share one answer (the memo), and results do
+//! not depend on which candidate asks first.
+
+use std::hash::{Hash, Hasher};
+
+use atamp_geometry::{pose2, yaw_of, BodyId, Dimension, Planar, Pose2, Region2};
+use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
+use atamp_motion::{plan, Obstacles, Outcome, PlannerOptions, Se2Space};
+use nalgebra::{Point2, Vector2};
+
+use crate::error::BuiltinError;
+use crate::registry::Context;
+use crate::scene::{Answer, Scene};
+use crate::value::{Motion, MotionKind, Value};
+
+/// A configuration: x, y, yaw.
+pub(crate) type Conf = Vec<f64>;
+
+/// The planar bounds of the scene's motion area.
+fn area_bounds(area: &Region2) -> (Point2<f64>, Point2<f64>) {
+    match area {
+        Region2::Rect { min, max } => (*min, *max),
+        Region2::Disk { center, radius } => {
+            (center - Vector2::new(*radius, *radius), center + Vector2::new(*radius, *radius))
+        }
+    }
+}
+
+/// The planar body called `name`.
+pub(crate) fn body_id(scene: &Scene, name: &str) -> Result<BodyId, BuiltinError> {
+    scene.planar.find(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))
+}
+
+/// The robot's SE(2) space among the bodies `obstacles` counts (never the robot itself), and
+/// the robot's pose.
+pub(crate) fn base_space<'s>(
+    scene: &'s Scene,
+    robot: &str,
+    obstacles: Obstacles,
+) -> Result<(Se2Space<'s>, Pose2), BuiltinError> {
+    let id = body_id(scene, robot)?;
+    let body = scene.planar.body(id)?;
+    let (min, max) = area_bounds(&scene.settings.area);
+    let space = Se2Space::new(
+        &scene.planar,
+        &body.shape,
+        min,
+        max,
+        scene.settings.resolution,
+        obstacles.ignoring(id),
+    )?;
+    Ok((space, body.pose))
+}
+
+/// The metres a base path travels: the planner's SE(2) metric also counts turning, but a base
+/// motion's cost (`std/path-length`) is the distance driven.
+pub(crate) fn travel(path: &[Conf]) -> f64 {
+    path.windows(2).map(|w| Vector2::new(w[1][0] - w[0][0], w[1][1] - w[0][1]).norm()).sum()
+}
+
+/// A planar pose as a configuration.
+pub(crate) fn conf_of(pose: &Pose2) -> Conf {
+    vec![pose.translation.x, pose.translation.y, yaw_of(pose)]
+}
+
+/// A base motion along `path`.
+pub(crate) fn base_motion(path: Vec<Conf>) -> Value {
+    let length = travel(&path);
+    Value::Motion(Motion { kind: MotionKind::Base, path, length })
+}
+
+/// The scene's planner settings with their seed set to `seed`.
+pub(crate) fn planner(scene: &Scene, seed: u64) -> PlannerOptions {
+    PlannerOptions { seed, ..scene.settings.planner.clone() }
+}
+
+/// A collision-free path from `from` to `to`: the straight segment when it is free, else
+/// RRT-Connect's; `None` when the planner finds none within its budget.
+pub(crate) fn drive(
+    space: &Se2Space<'_>,
+    from: &[f64],
+    to: &[f64],
+    options: &PlannerOptions,
+) -> Result<Option<Vec<Conf>>, BuiltinError> {
+    Ok(drive_to_any(space, from, std::slice::from_ref(&to.to_vec()), options)?.map(|(path, _)| path))
+}
+
+/// A collision-free path from `from` to one of `goals`, and which: the straight segment to the
+/// first goal it reaches freely, else RRT-Connect's to the first valid goal. The planner runs
+/// once at most: when it fails within its budget, so would it for the other goals, and a
+/// failing plan is a drive's whole cost.
+pub(crate) fn drive_to_any(
+    space: &Se2Space<'_>,
+    from: &[f64],
+    goals: &[Conf],
+    options: &PlannerOptions,
+) -> Result<Option<(Vec<Conf>, usize)>, BuiltinError> {
+    if !space.is_valid(from)? {
+        return Ok(None);
+    }
+    let mut first_valid = None;
+    for (index, goal) in goals.iter().enumerate() {
+        if !space.is_valid(goal)? {
+            continue;
+        }
+        first_valid.get_or_insert(index);
+        if edge_is_valid(space, from, goal)? {
+            return Ok(Some((vec![from.to_vec(), goal.clone()], index)));
+        }
+    }
+    let Some(index) = first_valid else { return Ok(None) };
+    Ok(match plan(space, from, &goals[index], options)? {
+        Outcome::Solved(solution) => Some((solution.path, index)),
+        Outcome::Failed(..) => None,
+    })
+}
+
+/// Candidate poses for reaching `target`: just clear of its bounding circle, facing it. The
+/// first is where the robot stands when it is already beside the target; then the one facing
+/// the robot's side (the shortest drive); then `attempts - 1` more, evenly spaced around the
+/// target and nearest that side first. They depend on the scene alone, so a drive and the
+/// obstruction query that explains its failure consider the same poses.
+pub(crate) fn approaches(scene: &Scene, robot: &str, target: &str) -> Result<Vec<Conf>, BuiltinError> {
+    let target_body = scene.planar.body(body_id(scene, target)?)?;
+    let robot_body = scene.planar.body(body_id(scene, robot)?)?;
+    let (_, target_radius) = Planar::bounding_sphere(target_body.probe.collider(), &target_body.pose);
+    let (_, robot_radius) = Planar::bounding_sphere(robot_body.probe.collider(), &pose2(0.0, 0.0, 0.0));
+    let centre = target_body.pose.translation.vector;
+    let standoff = target_radius + robot_radius + 2.0 * scene.settings.resolution;
+    let towards_robot = robot_body.pose.translation.vector - centre;
+    let first = towards_robot.y.atan2(towards_robot.x);
+    let count = scene.settings.attempts.max(1);
+    let step = std::f64::consts::TAU / count as f64;
+    // 0, +1, -1, +2, -2, … steps from the robot's side.
+    let angles = (0..count).map(|k| {
+        let offset = k.div_ceil(2) as f64 * if k % 2 == 1 { 1.0 } else { -1.0 };
+        first + offset * step
+    });
+    // A robot already beside the target need not move to reach it.
+    let here =
+        (towards_robot.norm() <= standoff + scene.settings.resolution).then(|| conf_of(&robot_body.pose));
+    Ok(here
+        .into_iter()
+        .chain(angles.map(|angle| {
+            let at = centre + standoff * Vector2::new(angle.cos(), angle.sin());
+            let facing =
+                (angle + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+            vec![at.x, at.y, facing]
+        }))
+        .collect())
+}
+
+/// The first candidate approach with straight drives to it from `start` and on to `then`.
+pub(crate) fn straight_visit(
+    space: &Se2Space<'_>,
+    start: &[f64],
+    approaches: &[Conf],
+    then: &[f64],
+) -> Result<Option<Vec<Conf>>, BuiltinError> {
+    if !space.is_valid(start)? || !space.is_valid(then)? {
+        return Ok(None);
+    }
+    for approach in approaches {
+        if space.is_valid(approach)?
+            && edge_is_valid(space, start, approach)?
+            && edge_is_valid(space, approach, then)?
+        {
+            return Ok(Some(vec![start.to_vec(), approach.clone(), then.to_vec()]));
+        }
+    }
+    Ok(None)
+}
+
+/// The hash of a builtin call in a world: its name, its arguments, every body's pose and the
+/// settings that shape its answer.
+pub(crate) fn call_key(scene: &Scene, name: &str, arguments: &[Value]) -> u64 {
+    let mut hasher = std::collections::hash_map::DefaultHasher::new();
+    name.hash(&mut hasher);
+    for argument in arguments {
+        match argument {
+            Value::Object(o) => o.hash(&mut hasher),
+            Value::Pose2(p) => conf_of(p).iter().for_each(|x| x.to_bits().hash(&mut hasher)),
+            Value::Real(x) => x.to_bits().hash(&mut hasher),
+            other => format!("{other:?}").hash(&mut hasher),
+        }
+    }
+    for (_, body) in scene.planar.bodies() {
+        body.name.hash(&mut hasher);
+        conf_of(&body.pose).iter().for_each(|x| x.to_bits().hash(&mut hasher));
+    }
+    let settings = &scene.settings;
+    settings.resolution.to_bits().hash(&mut hasher);
+    settings.attempts.hash(&mut hasher);
+    settings.planner.max_iterations.hash(&mut hasher);
+    settings.planner.step_size.to_bits().hash(&mut hasher);
+    settings.planner.goal_bias.to_bits().hash(&mut hasher);
+    settings.planner.shortcut_iterations.hash(&mut hasher);
+    hasher.finish()
+}
+
+/// The answer of a pure builtin: kept in the scene's memo, computed once per question and world
+/// with the question's hash as its seed.
+pub(crate) fn memoized(
+    context: &mut Context<'_>,
+    name: &str,
+    arguments: &[Value],
+    compute: impl FnOnce(&mut Context<'_>, u64) -> Result<Value, BuiltinError>,
+) -> Result<Value, BuiltinError> {
+    let key = call_key(context.scene, name, arguments);
+    if let Some(Answer::Value(value)) = context.scene.memo.get(key) {
+        return Ok(value);
+    }
+    let value = compute(context, key)?;
+    context.scene.memo.put(key, Answer::Value(value.clone()));
+    Ok(value)
+}
