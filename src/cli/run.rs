@@ -298,6 +298,9 @@ fn print_plan(plan: &TampPlan, decision: &Decision) {
         decision.costs.len()
     );
     for (index, step) in plan.steps.iter().enumerate() {
+        for fact in &step.retracted {
+            println!("      refinement found no longer {fact}");
+        }
         for fact in &step.asserted {
             println!("      refinement found {fact}");
         }

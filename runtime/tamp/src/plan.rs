@@ -30,6 +30,8 @@ pub struct Step {
     pub cost: f64,
     /// Test facts refinement found true just before this step, as `(in-way b4 b2)`.
     pub asserted: Vec<String>,
+    /// Test facts asserted earlier that refinement found false again just before this step.
+    pub retracted: Vec<String>,
 }
 
 /// A refined plan.

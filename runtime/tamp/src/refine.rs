@@ -130,6 +130,7 @@ impl<'m> Planner<'m> {
         let mut situation = start.clone();
         let mut steps: Vec<Step> = Vec::new();
         let mut pending: Vec<String> = Vec::new();
+        let mut retracted: Vec<String> = Vec::new();
         let mut asserted: Vec<String> = Vec::new();
         let mut skeletons: Vec<SkeletonAttempt> = Vec::new();
         let mut redecisions = 0;
@@ -148,10 +149,23 @@ impl<'m> Planner<'m> {
                     // Facts asserted earlier may no longer hold where the robot and the blocks
                     // are now: decide them again, and replan if any is gone.
                     redecisions += 1;
-                    if redecisions > self.options.max_skeletons
-                        || self.forget_stale(&ground, &mut symbolic, &situation, &mut rng)? == 0
-                    {
+                    let forgotten = if redecisions > self.options.max_skeletons {
+                        Vec::new()
+                    } else {
+                        self.forget_stale(&ground, &mut symbolic, &situation, &mut rng)?
+                    };
+                    if forgotten.is_empty() {
                         return no_plan(NoPlanReason::SymbolicallyUnsolvable, skeletons, asserted);
+                    }
+                    for fact in forgotten {
+                        let text = fact_text(self.model, &ground, fact);
+                        // A fact asserted and retracted before any step was refined cancels out.
+                        match pending.iter().position(|p| *p == text) {
+                            Some(i) => {
+                                pending.remove(i);
+                            }
+                            None => retracted.push(text),
+                        }
                     }
                     search_task.derive(&mut symbolic);
                     continue;
@@ -165,6 +179,7 @@ impl<'m> Planner<'m> {
                 match self.refine_step(&ground, operator, index, &situation, &mut rng)? {
                     StepOutcome::Refined(mut step, next) => {
                         step.asserted = std::mem::take(&mut pending);
+                        step.retracted = std::mem::take(&mut retracted);
                         symbolic = search_task.apply(operator, &symbolic);
                         situation = *next;
                         steps.push(step);
@@ -308,7 +323,14 @@ impl<'m> Planner<'m> {
                 })
                 .collect();
             let motion = motion.map(|(m, body)| MotionRecord { body, path: m.path, length: m.length });
-            let step = Step { action: operator.name.clone(), values, motion, cost, asserted: Vec::new() };
+            let step = Step {
+                action: operator.name.clone(),
+                values,
+                motion,
+                cost,
+                asserted: Vec::new(),
+                retracted: Vec::new(),
+            };
             return Ok(StepOutcome::Refined(step, Box::new(next)));
         }
         if failure.true_tests.is_empty() && failure.false_tests.is_empty() {
@@ -373,16 +395,16 @@ impl<'m> Planner<'m> {
         Ok(self.model.name(self.model.robot()).to_string())
     }
 
-    /// Sets false every test fact of `state` the scene no longer makes true; how many.
+    /// Sets false every test fact of `state` the scene no longer makes true; which.
     fn forget_stale(
         &self,
         ground: &GroundTask,
         state: &mut State,
         situation: &Situation,
         rng: &mut ChaCha8Rng,
-    ) -> Result<usize, TampError> {
+    ) -> Result<Vec<FactId>, TampError> {
         let held: Vec<FactId> = state.facts().collect();
-        let mut forgotten = 0;
+        let mut forgotten = Vec::new();
         for fact in held {
             let predicate = ground.facts[fact.0 as usize].predicate;
             if self.model.domain.predicates[predicate.0 as usize].kind != PredicateKind::Test {
@@ -390,7 +412,7 @@ impl<'m> Planner<'m> {
             }
             if !self.test_holds(ground, fact, situation, rng)? {
                 state.set(fact, false);
-                forgotten += 1;
+                forgotten.push(fact);
             }
         }
         Ok(forgotten)

@@ -118,7 +118,7 @@ fn clone_scene(scene: &Scene) -> Scene {
         supertypes: scene.supertypes.clone(),
         regions: scene.regions.clone(),
         settings: scene.settings.clone(),
-        sweeps: scene.sweeps.clone(),
+        memo: scene.memo.clone(),
     }
 }
 

@@ -71,13 +71,15 @@ fn check(
     let mut total = 0.0;
     for (index, step) in plan.steps.iter().enumerate() {
         let at = |what: String| format!("step {} `{}`: {what}", index + 1, step.action);
-        for asserted in &step.asserted {
-            let fact = (0..ground.facts.len() as u32)
-                .map(atamp_compiler::ground::FactId)
-                .find(|f| fact_text(model, ground, *f) == *asserted);
-            match fact {
-                Some(fact) => symbolic.set(fact, true),
-                None => return invalid(at(format!("asserts `{asserted}`, which is no fact of the task"))),
+        for (facts, value) in [(&step.retracted, false), (&step.asserted, true)] {
+            for text in facts {
+                let fact = (0..ground.facts.len() as u32)
+                    .map(atamp_compiler::ground::FactId)
+                    .find(|f| fact_text(model, ground, *f) == *text);
+                match fact {
+                    Some(fact) => symbolic.set(fact, value),
+                    None => return invalid(at(format!("names `{text}`, which is no fact of the task"))),
+                }
             }
         }
         search.derive(&mut symbolic);
