@@ -151,6 +151,86 @@ fn base_motions_and_their_length() -> Result {
 }
 
 #[test]
+fn drives_beside_a_target_and_on() -> Result {
+    let mut scene = room()?;
+    // A failing plan runs out its budget: keep it small.
+    scene.settings.planner.max_iterations = 1500;
+    let end = |motion: &Value| match motion {
+        Value::Motion(m) => m.path.last().cloned().ok_or("an empty path"),
+        _ => Err("no motion"),
+    };
+    // To just clear of `aside` at (3, 3), facing it: the robot's side first.
+    let to = run(&scene, 0, "std/base-to", &[object("robot"), object("aside")])?;
+    let q = end(&to)?;
+    let clearance = ((q[0] - 3.0).powi(2) + (q[1] - 3.0).powi(2)).sqrt();
+    assert!(clearance > 0.3 && clearance < 1.0 && q[0] < 3.0, "{q:?}");
+    // On to a pose: the visit ends there.
+    let visit = run(
+        &scene,
+        0,
+        "std/base-visit",
+        &[object("robot"), object("aside"), Value::Pose2(pose2(1.0, 1.0, 0.0))],
+    )?;
+    let q = end(&visit)?;
+    assert!((q[0] - 1.0).abs() < 1e-9 && (q[1] - 1.0).abs() < 1e-9);
+    // Drives are functions of the world: any seed, the same answer.
+    assert_eq!(run(&scene, 9, "std/base-to", &[object("robot"), object("aside")])?, to);
+    // Beyond the plugged doorway the goal cannot be reached.
+    assert_eq!(run(&scene, 0, "std/base-to", &[object("robot"), object("goal")])?, Value::Nothing);
+    Ok(())
+}
+
+#[test]
+fn obstructions_name_the_bodies_in_the_way() -> Result {
+    let scene = room()?;
+    let home = Value::Pose2(pose2(1.0, 3.0, 0.0));
+    let visit = |obstacle: &str| {
+        run(
+            &scene,
+            0,
+            "std/obstructs-visit",
+            &[object("robot"), object("goal"), home.clone(), object(obstacle)],
+        )
+    };
+    // Every straight visit through the doorway crosses the plug and the box before it.
+    assert_eq!(visit("plug")?, Value::Bool(true));
+    assert_eq!(visit("aside")?, Value::Bool(true));
+    assert_eq!(visit("goal")?, Value::Bool(false), "the target is not in its own way");
+    let reach = |target: &str, obstacle: &str| {
+        run(&scene, 0, "std/obstructs-reach", &[object("robot"), object(target), object(obstacle)])
+    };
+    assert_eq!(reach("goal", "plug")?, Value::Bool(true));
+    assert_eq!(reach("aside", "plug")?, Value::Bool(false));
+    Ok(())
+}
+
+#[test]
+fn a_free_spot_can_keep_another_pose_free() -> Result {
+    let scene = room()?;
+    let spot = Value::Pose2(pose2(2.0, 1.0, 0.0));
+    let leaves = |other: (f64, f64)| {
+        run(
+            &scene,
+            0,
+            "std/leaves-free",
+            &[object("aside"), spot.clone(), object("robot"), Value::Pose2(pose2(other.0, other.1, 0.0))],
+        )
+    };
+    assert_eq!(leaves((2.0, 2.5))?, Value::Bool(true));
+    assert_eq!(leaves((2.0, 1.5))?, Value::Bool(false), "the robot at (2, 1.5) would overlap the box");
+    // Not free at all: on the wall.
+    let on_wall = Value::Pose2(pose2(5.0, 1.0, 0.0));
+    let free = run(
+        &scene,
+        0,
+        "std/leaves-free",
+        &[object("aside"), on_wall, object("robot"), Value::Pose2(pose2(1.0, 1.0, 0.0))],
+    )?;
+    assert_eq!(free, Value::Bool(false));
+    Ok(())
+}
+
+#[test]
 fn regions_samplers_and_containment() -> Result {
     let scene = room()?;
     let Value::Region(around) = run(&scene, 0, "std/around", &[object("goal"), Value::Real(1.5)])? else {

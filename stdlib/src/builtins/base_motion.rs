@@ -31,6 +31,21 @@ pub fn base_path(
     })
 }
 
+/// The drive from the robot's pose to just clear of `target` (the first candidate pose reached
+/// straight, else one RRT-Connect plan), as `(robot, target)` builtins share it.
+fn drive_beside(
+    context: &mut Context<'_>,
+    name: &'static str,
+    arguments: &[Value],
+    seed: u64,
+) -> Result<Option<Vec<Conf>>, BuiltinError> {
+    let (robot, target) = (object(name, arguments, 0)?, object(name, arguments, 1)?);
+    let scene = context.scene;
+    let (space, start) = base_space(scene, robot, Obstacles::all())?;
+    let approaches = approaches(scene, robot, target)?;
+    Ok(drive_to_any(&space, &conf_of(&start), &approaches, &planner(scene, seed))?.map(|(path, _)| path))
+}
+
 /// `(std/base-round-trip ?robot ?target)`: to a free pose facing `?target`, just clear of it,
 /// and back along the same path.
 pub fn base_round_trip(
@@ -40,13 +55,9 @@ pub fn base_round_trip(
 ) -> Result<Value, BuiltinError> {
     const NAME: &str = "std/base-round-trip";
     arity(NAME, arguments, 2)?;
-    let (robot, target) = (object(NAME, arguments, 0)?, object(NAME, arguments, 1)?);
     memoized(context, NAME, arguments, |context, seed| {
-        let scene = context.scene;
-        let (space, start) = base_space(scene, robot, Obstacles::all())?;
-        let approaches = approaches(scene, robot, target)?;
-        Ok(match drive_to_any(&space, &conf_of(&start), &approaches, &planner(scene, seed))? {
-            Some((mut path, _)) => {
+        Ok(match drive_beside(context, NAME, arguments, seed)? {
+            Some(mut path) => {
                 let back: Vec<Conf> = path.iter().rev().skip(1).cloned().collect();
                 path.extend(back);
                 base_motion(path)
@@ -65,13 +76,8 @@ pub fn base_to(
 ) -> Result<Value, BuiltinError> {
     const NAME: &str = "std/base-to";
     arity(NAME, arguments, 2)?;
-    let (robot, target) = (object(NAME, arguments, 0)?, object(NAME, arguments, 1)?);
     memoized(context, NAME, arguments, |context, seed| {
-        let scene = context.scene;
-        let (space, start) = base_space(scene, robot, Obstacles::all())?;
-        let approaches = approaches(scene, robot, target)?;
-        let path = drive_to_any(&space, &conf_of(&start), &approaches, &planner(scene, seed))?;
-        Ok(path.map_or(Value::Nothing, |(path, _)| base_motion(path)))
+        Ok(drive_beside(context, NAME, arguments, seed)?.map_or(Value::Nothing, base_motion))
     })
 }
 
