@@ -1,7 +1,9 @@
 //! Labelled states for learning the anticipatory cost: the file format `atamp datagen` writes and
 //! `atamp train` reads. A dataset is a folder of parts, `part-00000.ron` …, each a versioned RON
 //! document of consecutive records, written whole (to a temporary name, then renamed), so a part
-//! that exists is complete and a killed run resumes at the first missing one.
+//! that exists is complete and a killed run resumes at the first missing one. Beside the parts,
+//! `dataset.ron` records what the dataset is (domain, scene, states, part size, seed, candidates,
+//! penalty), so that a resumed run can refuse to mix parts of different datasets.
 
 use std::path::{Path, PathBuf};
 
@@ -54,6 +56,87 @@ pub struct TaskCost {
     pub cost: Option<f64>,
 }
 
+/// What a dataset folder holds: written once, before any part, and compared on every resume.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Manifest {
+    /// [`DATASET_VERSION`] when written.
+    pub version: u32,
+    /// The domain's name.
+    pub domain: String,
+    /// The scene generator's name.
+    pub scene: String,
+    /// How many states the whole dataset has (all shards together).
+    pub states: u64,
+    /// States per part.
+    pub part_size: u64,
+    /// The dataset's seed.
+    pub seed: u64,
+    /// Candidate plans per task.
+    pub candidates: usize,
+    /// The cost of a task without a plan.
+    pub penalty: f64,
+}
+
+/// The manifest's file name in a dataset folder.
+pub const MANIFEST_FILE: &str = "dataset.ron";
+
+impl Manifest {
+    /// Writes the manifest whole: to a temporary file named after this process, then renamed.
+    pub fn write(&self, folder: &Path) -> Result<PathBuf, TampError> {
+        let path = folder.join(MANIFEST_FILE);
+        let temporary = folder.join(format!(".{MANIFEST_FILE}.{}.tmp", std::process::id()));
+        write_whole(&to_ron(self)?, &temporary, &path)?;
+        Ok(path)
+    }
+
+    /// The manifest of `folder`, if it has one.
+    pub fn read(folder: &Path) -> Result<Option<Manifest>, TampError> {
+        let path = folder.join(MANIFEST_FILE);
+        let text = match std::fs::read_to_string(&path) {
+            Ok(text) => text,
+            Err(error) if error.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+            Err(error) => return Err(TampError::PlanFile(format!("{}: {error}", path.display()))),
+        };
+        let manifest: Manifest =
+            ron::from_str(&text).map_err(|e| TampError::PlanFile(format!("{}: {e}", path.display())))?;
+        Ok(Some(manifest))
+    }
+
+    /// Each field in which `other` differs from `self`, as `field: ours ≠ theirs`.
+    pub fn differences(&self, other: &Manifest) -> Vec<String> {
+        let mut out = Vec::new();
+        let mut compare = |field: &str, ours: String, theirs: String| {
+            if ours != theirs {
+                out.push(format!("{field}: {ours} ≠ {theirs}"));
+            }
+        };
+        compare("version", self.version.to_string(), other.version.to_string());
+        compare("domain", self.domain.clone(), other.domain.clone());
+        compare("scene", self.scene.clone(), other.scene.clone());
+        compare("states", self.states.to_string(), other.states.to_string());
+        compare("part size", self.part_size.to_string(), other.part_size.to_string());
+        compare("seed", self.seed.to_string(), other.seed.to_string());
+        compare("candidates", self.candidates.to_string(), other.candidates.to_string());
+        compare("penalty", format!("{:?}", self.penalty), format!("{:?}", other.penalty));
+        out
+    }
+}
+
+fn to_ron<T: Serialize>(value: &T) -> Result<String, TampError> {
+    let config = ron::ser::PrettyConfig::new().indentor("  ".to_string()).compact_arrays(true);
+    let mut text =
+        ron::ser::to_string_pretty(value, config).map_err(|e| TampError::PlanFile(e.to_string()))?;
+    text.push('\n');
+    Ok(text)
+}
+
+/// Writes `text` to `temporary`, then renames it to `path`: a reader sees all of it or nothing.
+fn write_whole(text: &str, temporary: &Path, path: &Path) -> Result<(), TampError> {
+    std::fs::write(temporary, text)
+        .map_err(|e| TampError::PlanFile(format!("{}: {e}", temporary.display())))?;
+    std::fs::rename(temporary, path).map_err(|e| TampError::PlanFile(format!("{}: {e}", path.display())))
+}
+
 /// The file of part `index` in `folder`.
 pub fn part_path(folder: &Path, index: u64) -> PathBuf {
     folder.join(format!("part-{index:05}.ron"))
@@ -62,16 +145,9 @@ pub fn part_path(folder: &Path, index: u64) -> PathBuf {
 impl DatasetPart {
     /// Writes the part whole: to a temporary file beside it, then renamed into place.
     pub fn write(&self, folder: &Path) -> Result<PathBuf, TampError> {
-        let config = ron::ser::PrettyConfig::new().indentor("  ".to_string()).compact_arrays(true);
-        let mut text =
-            ron::ser::to_string_pretty(self, config).map_err(|e| TampError::PlanFile(e.to_string()))?;
-        text.push('\n');
         let path = part_path(folder, self.index);
         let temporary = folder.join(format!(".part-{:05}.ron.tmp", self.index));
-        std::fs::write(&temporary, text)
-            .map_err(|e| TampError::PlanFile(format!("{}: {e}", temporary.display())))?;
-        std::fs::rename(&temporary, &path)
-            .map_err(|e| TampError::PlanFile(format!("{}: {e}", path.display())))?;
+        write_whole(&to_ron(self)?, &temporary, &path)?;
         Ok(path)
     }
 
