@@ -7,6 +7,7 @@
 //! `.atamp` and the stdlib's builtins.
 
 pub mod action;
+pub mod anticipate;
 pub mod dataset;
 pub mod decide;
 pub mod error;
