@@ -4,6 +4,17 @@
 
 use std::path::{Path, PathBuf};
 
+/// A domain's entry file: `FOLDER/FOLDER-NAME.atamp` for a folder (as `domains/namo`), or the
+/// file itself.
+pub fn entry_file(domain: &Path) -> PathBuf {
+    if domain.is_dir() {
+        let name = domain.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+        domain.join(format!("{name}.atamp"))
+    } else {
+        domain.to_path_buf()
+    }
+}
+
 /// Whether `path` names a file atamp reads.
 pub fn is_source(path: &Path) -> bool {
     path.extension().is_some_and(|e| e == "atamp" || e == "pddl")

@@ -3,7 +3,7 @@
 //! distribution in a persistent scene and prints each one's cost. Every plan is re-validated
 //! (symbolic replay, motions re-checked at 1 cm) before it is printed or written.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Duration;
 
 use atamp_tamp::decide::{best_of, run_sequence, Decision};
@@ -16,6 +16,7 @@ use atamp_tamp::{
 };
 
 use super::exit;
+use super::inputs::entry_file;
 use super::output::{Format, Reporter};
 use super::sources::FileSources;
 
@@ -60,16 +61,6 @@ pub struct RunArguments {
     /// Seconds one solve may take.
     #[arg(long, default_value_t = 10.0)]
     pub time_limit: f64,
-}
-
-/// The folder's entry file, or the file itself.
-fn entry_file(domain: &Path) -> PathBuf {
-    if domain.is_dir() {
-        let name = domain.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
-        domain.join(format!("{name}.atamp"))
-    } else {
-        domain.to_path_buf()
-    }
 }
 
 fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) {
