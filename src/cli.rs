@@ -1,6 +1,7 @@
 //! The subcommands and what they share: finding input files and showing diagnostics.
 
 pub mod check;
+pub mod datagen;
 pub mod exit;
 pub mod fmt;
 pub mod inputs;

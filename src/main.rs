@@ -37,6 +37,11 @@ enum Command {
     /// are ruled out, 12 when a step fails for a reason no test names, 20 or 22 when the time or
     /// skeleton limit runs out, 30 on bad input.
     Run(cli::run::RunArguments),
+    /// Label random states of a domain's scene with their exact anticipatory cost, in parts.
+    ///
+    /// Resumable: parts already in `--out` are skipped. Exits 0 when every part of the shard is
+    /// there, 30 on bad input or a folder holding another dataset.
+    Datagen(cli::datagen::DatagenArguments),
 }
 
 fn main() {
@@ -48,6 +53,7 @@ fn main() {
         Command::Plan(plan) => cli::plan::run(&plan),
         Command::Validate(validate) => cli::validate::run(&validate),
         Command::Run(run) => cli::run::run(&run),
+        Command::Datagen(datagen) => cli::datagen::run(&datagen),
     };
     std::process::exit(code);
 }
