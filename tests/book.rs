@@ -78,9 +78,13 @@ fn every_diagnostic_code_is_documented() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let page = std::fs::read_to_string(root.join("book/src/reference/diagnostics.md")).unwrap();
     let mut codes = Vec::new();
-    for source in
-        ["lang/src/diagnostic.rs", "compiler/src/diagnostic.rs", "src/cli/output.rs", "src/cli/fmt.rs"]
-    {
+    for source in [
+        "lang/src/diagnostic.rs",
+        "compiler/src/diagnostic.rs",
+        "src/cli/output.rs",
+        "src/cli/fmt.rs",
+        "src/cli/datagen.rs",
+    ] {
         let text = std::fs::read_to_string(root.join(source)).unwrap();
         for piece in text.split("atamp::").skip(1) {
             let code: String =
