@@ -13,7 +13,7 @@ pub use formula::*;
 use serde::{Deserialize, Serialize};
 
 /// The IR's version; bump it on any change a reader would notice.
-pub const IR_VERSION: u32 = 2;
+pub const IR_VERSION: u32 = 3;
 
 /// Everything compiled from a set of files.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -113,8 +113,16 @@ pub struct Featurisation {
     pub name: String,
     /// The index of its domain in [`Program::domains`].
     pub domain: u32,
+    /// The variables of `:nodes`, numbered into slots from 0: the objects of the first one's
+    /// types are nodes, and node features refer to the node as slot 0.
+    pub node_variables: Vec<Variable>,
+    /// The objects that are nodes whatever their type (`:include`), in the order written.
+    pub node_include: Vec<ObjectId>,
     /// The node features, in column order.
     pub node_features: Vec<Feature>,
+    /// The variables of `:edges`, numbered into slots from 0: an edge joins a node of the first
+    /// one's types (slot 0, the source) to another of the second one's (slot 1, the target).
+    pub edge_variables: Vec<Variable>,
     /// The edge features, in column order.
     pub edge_features: Vec<Feature>,
     /// Columns of the node tensor: the sum of the node features' widths.

@@ -490,16 +490,26 @@ fn check_features(
     let mut usage = Usage::default();
     let mut node_features = Vec::new();
     let mut edge_features = Vec::new();
+    // Every section numbers its variables from slot 0; the IR keeps the first section's, which
+    // is the one a featurisation has.
+    let mut node_variables = None;
+    let mut node_include = Vec::new();
+    let mut edge_variables = None;
     for nodes in &features.nodes {
         let mut c = context(table, domain, &table.constants, &object_types, &mut usage, reporter, None);
         c.scope.declare(&nodes.variables, &table.types, c.reporter);
         for name in &nodes.include {
             let term = ast::Term::Name(name.clone());
-            c.argument(&term, &TypeSet(vec![TypeId(0)]), ":include");
+            if let ir::Argument::Object(object) = c.argument(&term, &TypeSet(vec![TypeId(0)]), ":include") {
+                if !node_include.contains(&object) {
+                    node_include.push(object);
+                }
+            }
         }
         for feature in &nodes.features {
             node_features.extend(check_feature(feature, domain, &mut c));
         }
+        node_variables.get_or_insert_with(|| c.scope.variables.clone());
     }
     for edges in &features.edges {
         let mut c = context(table, domain, &table.constants, &object_types, &mut usage, reporter, None);
@@ -507,6 +517,7 @@ fn check_features(
         for feature in &edges.features {
             edge_features.extend(check_feature(feature, domain, &mut c));
         }
+        edge_variables.get_or_insert_with(|| c.scope.variables.clone());
     }
     let width = |list: &[ir::Feature]| list.iter().map(|f| f.width).sum();
     ir::Featurisation {
@@ -514,7 +525,10 @@ fn check_features(
         domain: domain_index,
         node_width: width(&node_features),
         edge_width: width(&edge_features),
+        node_variables: node_variables.unwrap_or_default(),
+        node_include,
         node_features,
+        edge_variables: edge_variables.unwrap_or_default(),
         edge_features,
     }
 }
