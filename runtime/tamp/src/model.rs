@@ -12,6 +12,8 @@ use crate::error::TampError;
 
 /// The name of the state variable that places bodies: `(pose ?b)`.
 pub const POSE_FUNCTION: &str = "pose";
+/// The root type, `types[0]` of every domain.
+pub const ROOT_TYPE: &str = "object";
 /// The type whose objects (and its subtypes') are robots.
 pub const ROBOT_TYPE: &str = "robot";
 /// How thick the walls around the workspace are (m).

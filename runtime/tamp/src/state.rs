@@ -131,7 +131,12 @@ impl Situation {
         }
         scene.robots =
             model.robots.iter().map(|r| SceneRobot { name: model.name(*r).to_string(), arm: None }).collect();
-        scene.classes = model.domain.types.iter().map(|t| t.name.clone()).collect();
+        // One-hot columns are the domain's types but the root `object`, as the compiler counts
+        // `:width classes`; a domain with no declared types has the root's one column.
+        scene.classes = match model.domain.types.len() {
+            0 | 1 => vec![crate::model::ROOT_TYPE.to_string()],
+            _ => model.domain.types.iter().skip(1).map(|t| t.name.clone()).collect(),
+        };
         for (t, lineage) in model.lineage.iter().enumerate() {
             let ancestors = lineage.iter().skip(1).map(|a| model.type_name(*a).to_string()).collect();
             scene.supertypes.insert(model.domain.types[t].name.clone(), ancestors);
