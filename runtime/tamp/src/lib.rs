@@ -10,6 +10,7 @@ pub mod action;
 pub mod dataset;
 pub mod decide;
 pub mod error;
+pub mod featurise;
 pub mod generate;
 pub mod interpret;
 pub mod load;
