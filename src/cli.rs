@@ -10,4 +10,5 @@ pub mod run;
 pub mod search_error;
 pub mod sources;
 pub mod task;
+pub mod train;
 pub mod validate;

@@ -37,6 +37,12 @@ enum Command {
     /// are ruled out, 12 when a step fails for a reason no test names, 20 or 22 when the time or
     /// skeleton limit runs out, 30 on bad input.
     Run(cli::run::RunArguments),
+    /// Train the cost estimator on a dataset of labelled states and write a model file.
+    ///
+    /// Featurises every record with the domain's `(define (features …))`, prints each epoch's
+    /// train and held-out mean absolute error, and exits 0 with the model written, 30 on bad
+    /// input (a missing or unreadable dataset, a scene or featurisation the domain lacks).
+    Train(cli::train::TrainArguments),
 }
 
 fn main() {
@@ -48,6 +54,7 @@ fn main() {
         Command::Plan(plan) => cli::plan::run(&plan),
         Command::Validate(validate) => cli::validate::run(&validate),
         Command::Run(run) => cli::run::run(&run),
+        Command::Train(train) => cli::train::run(&train),
     };
     std::process::exit(code);
 }

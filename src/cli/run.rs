@@ -63,7 +63,7 @@ pub struct RunArguments {
 }
 
 /// The folder's entry file, or the file itself.
-fn entry_file(domain: &Path) -> PathBuf {
+pub fn entry_file(domain: &Path) -> PathBuf {
     if domain.is_dir() {
         let name = domain.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
         domain.join(format!("{name}.atamp"))

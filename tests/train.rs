@@ -1,0 +1,191 @@
+//! `atamp train` end to end: a small NAMO dataset labelled by the planner, per-epoch errors, a
+//! model file whose signature is the featurisation's and whose bytes the seed decides, and the
+//! exit codes of a dataset that is missing or corrupt. The one test binary of the CLI that
+//! links libtorch (through `atamp-learn`).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::OnceLock;
+
+use atamp_tamp::dataset::{DatasetPart, Record, TaskCost, DATASET_VERSION};
+use atamp_tamp::decide::best_of;
+use atamp_tamp::featurise;
+use atamp_tamp::generate::generate;
+use atamp_tamp::load::compile_text;
+use atamp_tamp::task::parse;
+use atamp_tamp::{Model, Options, Planner};
+
+const NAMO: &str = include_str!("../domains/namo/namo.atamp");
+/// Records in the dataset, in parts of this many.
+const RECORDS: u64 = 24;
+const PART_SIZE: u64 = 8;
+/// The label of a state where `(reach b1)` found no plan.
+const PENALTY: f64 = 1000.0;
+
+fn scratch(test: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("train").join(test);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn atamp(arguments: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_atamp")).args(arguments).output().unwrap()
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+fn namo() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo").display().to_string()
+}
+
+/// Random NAMO scenes (scene seeds 0…23), each labelled with the cost of `(reach b1)` from one
+/// candidate: a real, cheap quantity of the planner's. Written once per test process.
+fn dataset() -> &'static Path {
+    static FOLDER: OnceLock<PathBuf> = OnceLock::new();
+    FOLDER.get_or_init(|| {
+        let folder = scratch("dataset");
+        let program = compile_text(&[("namo.atamp", NAMO)]).unwrap();
+        let model = Model::new(&program, 0).unwrap();
+        let options = Options::default();
+        let settings = options.settings.clone();
+        let mut planner = Planner::new(&model, options).unwrap();
+        let task = parse(&model, "(reach b1)").unwrap();
+        let mut records = Vec::new();
+        for state in 0..RECORDS {
+            let start = generate(&model, state, &settings).unwrap();
+            let decision = best_of(&mut planner, &start, &task, state, 1).unwrap();
+            let cost = decision.best.map(|plan| plan.cost);
+            records.push(Record {
+                state,
+                scene_seed: state,
+                values: start.state.named(&model),
+                v_ap: cost.unwrap_or(PENALTY),
+                tasks: vec![TaskCost { task: "(reach b1)".into(), probability: 1.0, cost }],
+            });
+        }
+        for (index, chunk) in records.chunks(PART_SIZE as usize).enumerate() {
+            let part = DatasetPart {
+                version: DATASET_VERSION,
+                domain: "namo".into(),
+                scene: "namo-random".into(),
+                index: index as u64,
+                records: chunk.to_vec(),
+            };
+            part.write(&folder).unwrap();
+        }
+        folder
+    })
+}
+
+fn train(out: &Path, seed: &str, extra: &[&str]) -> Output {
+    let (data, domain) = (dataset().display().to_string(), namo());
+    let mut arguments = vec![
+        "train",
+        &data,
+        "--domain",
+        &domain,
+        "--out",
+        out.to_str().unwrap(),
+        "--epochs",
+        "3",
+        "--seed",
+        seed,
+    ];
+    arguments.extend_from_slice(extra);
+    atamp(&arguments)
+}
+
+#[test]
+fn training_prints_every_epoch_and_writes_the_featurisations_signature() {
+    let dir = scratch("signature");
+    let model = dir.join("namo.safetensors");
+    let output = train(&model, "1", &[]);
+    let stdout = text(&output.stdout);
+    assert_eq!(output.status.code(), Some(0), "{}\n{stdout}", text(&output.stderr));
+    assert!(stdout.starts_with("24 graphs of 11 nodes, 110 edges; node width 8, edge width 2\n"), "{stdout}");
+    for epoch in 0..=3 {
+        let line = format!("epoch {epoch:>3}: train MAE ");
+        assert!(stdout.contains(&line), "no `{line}` in\n{stdout}");
+    }
+    assert!(stdout.contains(", held-out MAE "), "{stdout}");
+    assert!(stdout.contains("22 graphs trained on, 2 held out, 3 epochs"), "{stdout}");
+
+    let header = atamp_learn::read_header(&model).unwrap();
+    let program = compile_text(&[("namo.atamp", NAMO)]).unwrap();
+    let expected = featurise::signature(&program.domains[0], &program.featurisations[0]);
+    let names = |features: &[atamp_learn::Feature]| -> Vec<(String, usize)> {
+        features.iter().map(|f| (f.name.clone(), f.width)).collect()
+    };
+    let columns = |columns: &[featurise::Column]| -> Vec<(String, usize)> {
+        columns.iter().map(|c| (c.name.clone(), c.width)).collect()
+    };
+    assert_eq!(names(&header.signature.node_features), columns(&expected.node_features));
+    assert_eq!(names(&header.signature.edge_features), columns(&expected.edge_features));
+    assert_eq!(header.signature.node_features[2].name, "(std/distance ?x robot)");
+    let training = header.training.unwrap();
+    assert_eq!((training.report.seed, training.report.epochs.len()), (1, 4));
+    assert_eq!(training.options.epochs, 3);
+}
+
+#[test]
+fn the_same_seed_writes_the_same_bytes() {
+    let dir = scratch("same_bytes");
+    let run = |name: &str, seed: &str| {
+        let model = dir.join(name);
+        let output = train(&model, seed, &["--batch-size", "4"]);
+        assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+        (text(&output.stdout), std::fs::read(model).unwrap())
+    };
+    let (first_out, first) = run("a.safetensors", "5");
+    let (again_out, again) = run("b.safetensors", "5");
+    let (_, other) = run("c.safetensors", "6");
+    assert_eq!(first, again);
+    assert_ne!(first, other);
+    let epochs =
+        |out: &str| out.lines().filter(|l| l.starts_with("epoch")).map(String::from).collect::<Vec<_>>();
+    assert_eq!(epochs(&first_out), epochs(&again_out));
+}
+
+#[test]
+fn a_missing_or_corrupt_dataset_exits_30_with_a_help_line() {
+    let dir = scratch("bad_data");
+    let model = dir.join("model.safetensors");
+    let check = |data: &Path, needle: &str| {
+        let output =
+            atamp(&["train", data.to_str().unwrap(), "--domain", &namo(), "--out", model.to_str().unwrap()]);
+        let stderr = text(&output.stderr);
+        assert_eq!(output.status.code(), Some(30), "{stderr}");
+        assert!(stderr.starts_with("error[atamp::train::dataset]: "), "{stderr}");
+        assert!(stderr.contains(needle), "no `{needle}` in {stderr}");
+        assert!(stderr.contains("\n  help: "), "{stderr}");
+        assert!(!model.exists());
+    };
+    check(&dir.join("nowhere"), "no dataset folder");
+    let empty = dir.join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    check(&empty, "holds no records");
+    let corrupt = dir.join("corrupt");
+    std::fs::create_dir_all(&corrupt).unwrap();
+    std::fs::write(corrupt.join("part-00000.ron"), "(version: 1, domain: \"namo\", scene: ").unwrap();
+    check(&corrupt, "part-00000.ron");
+}
+
+#[test]
+fn a_featurisation_the_domain_lacks_exits_30() {
+    let dir = scratch("features");
+    let output = train(&dir.join("model.safetensors"), "0", &["--features", "namo-mesh"]);
+    let stderr = text(&output.stderr);
+    assert_eq!(output.status.code(), Some(30), "{stderr}");
+    assert!(
+        stderr.starts_with("error[atamp::train::features]: domain `namo` has no featurisation `namo-mesh`"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("  help: its featurisations are `namo-graph`"), "{stderr}");
+    let output = train(&dir.join("model.safetensors"), "0", &["--held-out", "1.5"]);
+    let stderr = text(&output.stderr);
+    assert_eq!(output.status.code(), Some(30), "{stderr}");
+    assert!(stderr.starts_with("error[atamp::train::options]: "), "{stderr}");
+}
