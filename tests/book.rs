@@ -90,6 +90,24 @@ fn every_diagnostic_code_is_documented() {
             }
         }
     }
+    // `atamp run` and `atamp train` name their codes by the last part: `fail("no_scene", …)`.
+    for (source, command) in [("src/cli/run.rs", "run"), ("src/cli/train.rs", "train")] {
+        let text = std::fs::read_to_string(root.join(source)).unwrap();
+        for piece in text.split("atamp::").skip(1) {
+            let code: String =
+                piece.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == ':').collect();
+            if code.contains("::") && !code.ends_with(":") {
+                codes.push(format!("atamp::{code}"));
+            }
+        }
+        for piece in text.split("fail(").skip(1) {
+            if let Some(rest) = piece.trim_start().strip_prefix('"') {
+                let code: String = rest.chars().take_while(|c| *c != '"').collect();
+                codes.push(format!("atamp::{command}::{code}"));
+            }
+        }
+    }
+    assert!(codes.iter().any(|code| code == "atamp::train::features"), "found only {codes:?}");
     assert!(codes.len() >= 20, "found only {codes:?}");
     let missing: Vec<_> = codes.iter().filter(|code| !page.contains(&format!("`{code}`"))).collect();
     assert!(missing.is_empty(), "undocumented codes: {missing:?}");
