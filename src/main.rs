@@ -42,6 +42,12 @@ enum Command {
     /// Resumable: parts already in `--out` are skipped. Exits 0 when every part of the shard is
     /// there, 30 on bad input or a folder holding another dataset.
     Datagen(cli::datagen::DatagenArguments),
+    /// Train the cost estimator on a dataset of labelled states and write a model file.
+    ///
+    /// Featurises every record with the domain's `(define (features …))`, prints each epoch's
+    /// train and held-out mean absolute error, and exits 0 with the model written, 30 on bad
+    /// input (a missing or unreadable dataset, a scene or featurisation the domain lacks).
+    Train(cli::train::TrainArguments),
 }
 
 fn main() {
@@ -54,6 +60,7 @@ fn main() {
         Command::Validate(validate) => cli::validate::run(&validate),
         Command::Run(run) => cli::run::run(&run),
         Command::Datagen(datagen) => cli::datagen::run(&datagen),
+        Command::Train(train) => cli::train::run(&train),
     };
     std::process::exit(code);
 }

@@ -11,6 +11,7 @@ pub mod anticipate;
 pub mod dataset;
 pub mod decide;
 pub mod error;
+pub mod featurise;
 pub mod generate;
 pub mod interpret;
 pub mod load;
