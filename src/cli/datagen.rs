@@ -16,9 +16,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
 use super::exit;
-use super::inputs::entry_file;
-use super::output::{Format, Reporter};
-use super::sources::FileSources;
+use super::inputs::{compile_domain, entry_file};
 
 /// Arguments of `atamp datagen`.
 #[derive(clap::Args)]
@@ -146,17 +144,7 @@ fn checked_arguments(arguments: &DatagenArguments) -> Result<(DatasetSpec, Shard
 /// Compiles the domain and reads its first generated scene: `Err` with the exit code.
 fn load(domain: &Path) -> Result<Model, i32> {
     let entry = entry_file(domain);
-    let paths = vec![entry.clone()];
-    let mut reporter = Reporter::new(Format::Human);
-    let mut sources = FileSources::default();
-    let (read, compiled) = sources.compile_unit(&paths, &mut reporter);
-    if read < paths.len() || reporter.errors > 0 {
-        if read < paths.len() && !entry.exists() {
-            eprintln!("  help: give a domain folder holding `NAME/NAME.atamp`, or the `.atamp` file itself");
-        }
-        return Err(exit::BAD_INPUT);
-    }
-    let program = compiled.program;
+    let program = compile_domain(domain, &[])?;
     let Some(scene) = program.scenes.iter().position(|s| !s.placements.is_empty()) else {
         fail(
             "atamp::datagen::no_scene",

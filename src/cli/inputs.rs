@@ -15,6 +15,24 @@ pub fn entry_file(domain: &Path) -> PathBuf {
     }
 }
 
+/// Compiles a domain (its entry file, then `more` files such as a scene) as one unit, showing
+/// every diagnostic; the IR, or the exit code when a file cannot be read or has errors.
+pub fn compile_domain(domain: &Path, more: &[PathBuf]) -> Result<atamp_compiler::ir::Program, i32> {
+    let entry = entry_file(domain);
+    let mut paths = vec![entry.clone()];
+    paths.extend(more.iter().cloned());
+    let mut reporter = super::output::Reporter::new(super::output::Format::Human);
+    let mut sources = super::sources::FileSources::default();
+    let (read, compiled) = sources.compile_unit(&paths, &mut reporter);
+    if read < paths.len() || reporter.errors > 0 {
+        if read < paths.len() && !entry.exists() {
+            eprintln!("  help: give a domain folder holding `NAME/NAME.atamp`, or the `.atamp` file itself");
+        }
+        return Err(super::exit::BAD_INPUT);
+    }
+    Ok(compiled.program)
+}
+
 /// Whether `path` names a file atamp reads.
 pub fn is_source(path: &Path) -> bool {
     path.extension().is_some_and(|e| e == "atamp" || e == "pddl")

@@ -16,9 +16,7 @@ use atamp_tamp::{
 };
 
 use super::exit;
-use super::inputs::entry_file;
-use super::output::{Format, Reporter};
-use super::sources::FileSources;
+use super::inputs::{compile_domain, entry_file};
 
 /// Arguments of `atamp run`.
 #[derive(clap::Args)]
@@ -76,18 +74,11 @@ fn model_error(error: &TampError) -> i32 {
 /// Runs `atamp run`, returning the exit code.
 pub fn run(arguments: &RunArguments) -> i32 {
     let entry = entry_file(&arguments.domain);
-    let mut paths = vec![entry.clone()];
-    paths.extend(arguments.scene.iter().cloned());
-    let mut reporter = Reporter::new(Format::Human);
-    let mut sources = FileSources::default();
-    let (read, compiled) = sources.compile_unit(&paths, &mut reporter);
-    if read < paths.len() || reporter.errors > 0 {
-        if read < paths.len() && !entry.exists() {
-            eprintln!("  help: give a domain folder holding `NAME/NAME.atamp`, or the `.atamp` file itself");
-        }
-        return exit::BAD_INPUT;
-    }
-    let program = compiled.program;
+    let more: Vec<PathBuf> = arguments.scene.iter().cloned().collect();
+    let program = match compile_domain(&arguments.domain, &more) {
+        Ok(program) => program,
+        Err(code) => return code,
+    };
     let scene = match arguments.scene {
         // The scene file's own scene is the last one compiled.
         Some(_) => program.scenes.len().checked_sub(1),

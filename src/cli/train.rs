@@ -16,9 +16,7 @@ use atamp_tamp::{ContinuousState, Model, Options, Situation};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::exit;
-use super::output::{Format, Reporter};
-use super::inputs::entry_file;
-use super::sources::FileSources;
+use super::inputs::compile_domain;
 
 /// Arguments of `atamp train`.
 #[derive(clap::Args)]
@@ -61,17 +59,10 @@ fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Displa
 /// Runs `atamp train`, returning the exit code.
 pub fn run(arguments: &TrainArguments) -> i32 {
     atamp_learn::init_threads();
-    let entry = entry_file(&arguments.domain);
-    let mut reporter = Reporter::new(Format::Human);
-    let mut sources = FileSources::default();
-    let (read, compiled) = sources.compile_unit(std::slice::from_ref(&entry), &mut reporter);
-    if read < 1 || reporter.errors > 0 {
-        if read < 1 {
-            eprintln!("  help: give a domain folder holding `NAME/NAME.atamp`, or the `.atamp` file itself");
-        }
-        return exit::BAD_INPUT;
-    }
-    let program = compiled.program;
+    let program = match compile_domain(&arguments.domain, &[]) {
+        Ok(program) => program,
+        Err(code) => return code,
+    };
     let parts = match read_parts(&arguments.data) {
         Ok(parts) => parts,
         Err(code) => return code,
