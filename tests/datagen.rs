@@ -3,19 +3,16 @@
 //! is refused; bad arguments exit 30 with a code and a help line.
 
 use std::collections::BTreeMap;
+mod support;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-fn scratch(test: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("datagen").join(test);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use support::cli::{namo, text};
 
-fn namo() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo").display().to_string()
+fn scratch(test: &str) -> PathBuf {
+    support::cli::scratch("datagen", test)
 }
 
 /// `atamp datagen domains/namo --out OUT` with small defaults and `more` arguments after them.
@@ -28,10 +25,6 @@ fn datagen_command(out: &Path, more: &[&str]) -> Command {
 
 fn datagen(out: &Path, more: &[&str]) -> Output {
     datagen_command(out, more).output().unwrap()
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
 }
 
 fn succeeded(output: &Output) {

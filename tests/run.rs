@@ -1,30 +1,14 @@
 //! `atamp run` end to end: NAMO tasks and sequences, plan files byte-identical per seed, the SVG,
 //! and the exit codes and reports of bad input and of tasks without a plan.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod support;
 
-fn scratch(test: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("run").join(test);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use std::path::Path;
 
-fn atamp(arguments: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_atamp")).args(arguments).output().unwrap()
-}
+use support::cli::{atamp, namo, namo_scenes as scenes, text};
 
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-fn namo() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo").display().to_string()
-}
-
-fn scenes() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo/scenes.atamp").display().to_string()
+fn scratch(test: &str) -> std::path::PathBuf {
+    support::cli::scratch("run", test)
 }
 
 #[test]

@@ -3,9 +3,13 @@
 //! exit codes of a dataset that is missing or corrupt. The one test binary of the CLI that
 //! links libtorch (through `atamp-learn`).
 
+mod support;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
+
 use std::sync::OnceLock;
+use support::cli::{atamp, namo, text};
 
 use atamp_tamp::dataset::{DatasetPart, Record, TaskCost, DATASET_VERSION};
 use atamp_tamp::decide::best_of;
@@ -23,22 +27,7 @@ const PART_SIZE: u64 = 8;
 const PENALTY: f64 = 1000.0;
 
 fn scratch(test: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("train").join(test);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn atamp(arguments: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_atamp")).args(arguments).output().unwrap()
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-fn namo() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo").display().to_string()
+    support::cli::scratch("train", test)
 }
 
 /// Random NAMO scenes (scene seeds 0…23), each labelled with the cost of `(reach b1)` from one

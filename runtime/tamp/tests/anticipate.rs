@@ -3,29 +3,13 @@
 //! walled one's, and a state's label depends on its seeds only, so parts computed by any planner
 //! in any order agree.
 
+mod support;
+
+use support::{fixed_start, model, Result, NAMO, OPEN, RANDOM, WALL};
+
 use atamp_tamp::anticipate::{exact_vap, label_part, label_state, state_seeds, DatasetSpec, Label};
 use atamp_tamp::dataset::{read_dataset, DatasetPart, Manifest, DATASET_VERSION};
-use atamp_tamp::load::compile_text;
-use atamp_tamp::{ContinuousState, Model, Options, Planner, Situation};
-
-type Result<T = ()> = std::result::Result<T, Box<dyn std::error::Error>>;
-
-const NAMO: &str = include_str!("../../../domains/namo/namo.atamp");
-const SCENES: &str = include_str!("../../../domains/namo/scenes.atamp");
-/// Scene indices in the compiled program: the domain's generator, then `scenes.atamp`'s.
-const RANDOM: usize = 0;
-const OPEN: usize = 1;
-const WALL: usize = 2;
-
-fn model(domain: &str, scene: usize) -> Result<Model> {
-    let program = compile_text(&[("namo.atamp", domain), ("scenes.atamp", SCENES)])?;
-    Ok(Model::new(&program, scene)?)
-}
-
-fn fixed_start(model: &Model) -> Result<Situation> {
-    let state = ContinuousState::from_scene(&model.scene, &model.domain);
-    Ok(Situation::new(model, state, &Options::default().settings)?)
-}
+use atamp_tamp::{Model, Options, Planner};
 
 fn label(model: &Model, candidates: usize, seed: u64, penalty: f64) -> Result<Label> {
     let start = fixed_start(model)?;

@@ -2,34 +2,18 @@
 //! way, every plan valid under the independent check, seeds deciding everything, and a report
 //! that says why when there is no plan.
 
+mod support;
+
+use support::{fixed_start, model, Result, NAMO, OPEN, RANDOM, WALL};
+
 use std::collections::BTreeSet;
 
 use atamp_tamp::decide::{best_of, candidate_seed, run_sequence};
 use atamp_tamp::generate::generate;
-use atamp_tamp::load::compile_text;
 use atamp_tamp::plan_file::{PlanFile, PlannedTask, PLAN_FILE_VERSION};
 use atamp_tamp::task::{ground_instance, instances, parse};
 use atamp_tamp::validate::validate;
 use atamp_tamp::{Model, NoPlan, NoPlanReason, Options, Planner, Situation, Solve, TampPlan};
-
-type Result<T = ()> = std::result::Result<T, Box<dyn std::error::Error>>;
-
-const NAMO: &str = include_str!("../../../domains/namo/namo.atamp");
-const SCENES: &str = include_str!("../../../domains/namo/scenes.atamp");
-/// Scene indices in the compiled program: the domain's generator, then `scenes.atamp`'s.
-const RANDOM: usize = 0;
-const OPEN: usize = 1;
-const WALL: usize = 2;
-
-fn model(domain: &str, scene: usize) -> Result<Model> {
-    let program = compile_text(&[("namo.atamp", domain), ("scenes.atamp", SCENES)])?;
-    Ok(Model::new(&program, scene)?)
-}
-
-fn fixed_start(model: &Model) -> Result<Situation> {
-    let state = atamp_tamp::ContinuousState::from_scene(&model.scene, &model.domain);
-    Ok(Situation::new(model, state, &Options::default().settings)?)
-}
 
 fn solve(model: &Model, start: &Situation, task: &str, seed: u64) -> Result<Solve> {
     let mut planner = Planner::new(model, Options::default())?;

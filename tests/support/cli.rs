@@ -1,0 +1,35 @@
+//! Running the `atamp` binary from end-to-end tests: scratch folders, the shipped NAMO domain,
+//! and outputs as text.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// A scratch folder unique to one test of `group`, emptied first.
+pub fn scratch(group: &str, test: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(group).join(test);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The binary run with `arguments`, to completion.
+pub fn atamp(arguments: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_atamp")).args(arguments).output().unwrap()
+}
+
+/// Bytes of an output as text.
+pub fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+/// The shipped NAMO domain folder.
+pub fn namo() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo").display().to_string()
+}
+
+/// NAMO's fixed scenes.
+pub fn namo_scenes() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo/scenes.atamp").display().to_string()
+}
