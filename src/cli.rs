@@ -2,6 +2,7 @@
 
 pub mod check;
 pub mod datagen;
+pub mod estimator;
 pub mod exit;
 pub mod fmt;
 pub mod inputs;

@@ -178,3 +178,72 @@ fn a_featurisation_the_domain_lacks_exits_30() {
     assert_eq!(output.status.code(), Some(30), "{stderr}");
     assert!(stderr.starts_with("error[atamp::train::options]: "), "{stderr}");
 }
+
+#[test]
+fn anticipatory_run_chooses_by_cost_plus_the_models_estimate() {
+    let dir = scratch("anticipatory");
+    let model = dir.join("namo.safetensors");
+    let output = train(&model, "2", &[]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    let run = atamp(&[
+        "run",
+        &namo(),
+        "--task",
+        "(reach b10)",
+        "--scene",
+        &support::cli::namo_scenes(),
+        "--candidates",
+        "4",
+        "--seed",
+        "3",
+        "--anticipatory",
+        model.to_str().unwrap(),
+    ]);
+    let stdout = text(&run.stdout);
+    assert_eq!(run.status.code(), Some(0), "{}\n{stdout}", text(&run.stderr));
+    assert!(
+        stdout.contains("estimated future cost ") && stdout.contains("chosen for cost + estimate "),
+        "{stdout}"
+    );
+    // A sequence decides every task the same way.
+    let sequence = atamp(&[
+        "run",
+        &namo(),
+        "--sequence",
+        "3",
+        "--candidates",
+        "3",
+        "--anticipatory",
+        model.to_str().unwrap(),
+    ]);
+    assert_eq!(sequence.status.code(), Some(0), "{}", text(&sequence.stderr));
+    assert!(text(&sequence.stdout).contains("average cost per task: "));
+}
+
+#[test]
+fn a_model_of_another_featurisation_is_refused_with_the_feature_named() {
+    let dir = scratch("mismatch");
+    // The domain with one node feature fewer, trained on the same records.
+    let edited = NAMO.replace("\n    (std/distance ?x robot))", ")");
+    assert_ne!(edited, NAMO);
+    std::fs::create_dir_all(dir.join("namo")).unwrap();
+    std::fs::write(dir.join("namo/namo.atamp"), &edited).unwrap();
+    let model = dir.join("narrow.safetensors");
+    let data = dataset().display().to_string();
+    let output = atamp(&[
+        "train",
+        &data,
+        "--domain",
+        dir.join("namo").to_str().unwrap(),
+        "--out",
+        model.to_str().unwrap(),
+        "--epochs",
+        "1",
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    let run = atamp(&["run", &namo(), "--task", "(reach b1)", "--anticipatory", model.to_str().unwrap()]);
+    assert_eq!(run.status.code(), Some(30));
+    let err = text(&run.stderr);
+    assert!(err.contains("error[atamp::run::model_file]") && err.contains("help: "), "{err}");
+    assert!(err.contains("distance"), "the differing feature is named: {err}");
+}

@@ -6,7 +6,7 @@
 use std::path::PathBuf;
 use std::time::Duration;
 
-use atamp_tamp::decide::{best_of, run_sequence, Decision};
+use atamp_tamp::decide::{decide, myopic, run_sequence, Decision, Estimator};
 use atamp_tamp::generate::generate;
 use atamp_tamp::plan_file::{PlanFile, PlannedTask, PLAN_FILE_VERSION};
 use atamp_tamp::task::{ground_instance, parse};
@@ -15,6 +15,7 @@ use atamp_tamp::{
     ContinuousState, Model, NoPlan, NoPlanReason, Options, Planner, Situation, TampError, TampPlan,
 };
 
+use super::estimator::Anticipation;
 use super::exit;
 use super::inputs::{compile_domain, entry_file};
 
@@ -59,6 +60,13 @@ pub struct RunArguments {
     /// Seconds one solve may take.
     #[arg(long, default_value_t = 10.0)]
     pub time_limit: f64,
+    /// Choose among the candidates by cost plus the future cost this model file (from `atamp
+    /// train`) estimates from each plan's final state: Algorithm 1. Without it, the cheapest.
+    #[arg(long)]
+    pub anticipatory: Option<PathBuf>,
+    /// The featurisation the model was trained with, when the domain has several.
+    #[arg(long, requires = "anticipatory")]
+    pub features: Option<String>,
 }
 
 fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) {
@@ -133,9 +141,23 @@ pub fn run(arguments: &RunArguments) -> i32 {
         }
         Err(error) => return model_error(&error),
     }
+    let anticipation = match &arguments.anticipatory {
+        Some(path) => match Anticipation::load(&program, &model, path, arguments.features.as_deref()) {
+            Ok(anticipation) => Some(anticipation),
+            Err(error) => {
+                fail("model_file", &error, error.help().unwrap_or("give a model file `atamp train` wrote"));
+                return exit::BAD_INPUT;
+            }
+        },
+        None => None,
+    };
+    let mut estimate = |plans: &[TampPlan]| match &anticipation {
+        Some(anticipation) => anticipation.estimate(&model, plans),
+        None => myopic(plans),
+    };
     let outcome = match (&arguments.task, arguments.sequence) {
-        (Some(task), _) => run_task(&mut planner, &start, task, arguments),
-        (None, Some(length)) => run_tasks(&mut planner, &start, length, arguments),
+        (Some(task), _) => run_task(&mut planner, &start, task, arguments, &mut estimate),
+        (None, Some(length)) => run_tasks(&mut planner, &start, length, arguments, &mut estimate),
         (None, None) => return exit::BAD_INPUT,
     };
     let plans = match outcome {
@@ -203,6 +225,7 @@ fn run_task(
     start: &Situation,
     task: &str,
     arguments: &RunArguments,
+    estimate: &mut Estimator<'_>,
 ) -> Result<Result<Vec<TampPlan>, i32>, TampError> {
     let instance = match parse(planner.model(), task) {
         Ok(instance) => instance,
@@ -211,7 +234,7 @@ fn run_task(
             return Ok(Err(exit::BAD_INPUT));
         }
     };
-    let decision = best_of(planner, start, &instance, arguments.seed, arguments.candidates)?;
+    let decision = decide(planner, start, &instance, arguments.seed, arguments.candidates, estimate)?;
     if let Err(code) = checked(planner, &decision) {
         return Ok(Err(code));
     }
@@ -233,6 +256,7 @@ fn run_tasks(
     start: &Situation,
     length: usize,
     arguments: &RunArguments,
+    estimate: &mut Estimator<'_>,
 ) -> Result<Result<Vec<TampPlan>, i32>, TampError> {
     let model = planner.model();
     println!("{:>4}  {:<16} {:>10}  {:>5}", "task", "", "cost", "moved");
@@ -242,7 +266,8 @@ fn run_tasks(
         length,
         arguments.seed,
         arguments.candidates,
-        |index, done| match &done.decision.best {
+        estimate,
+        |index, done: &atamp_tamp::decide::SequenceTask| match &done.decision.best {
             Some(plan) => {
                 println!("{:>4}  {:<16} {:>10.2}  {:>5}", index + 1, plan.task, plan.cost, plan.moved(model))
             }
@@ -279,6 +304,14 @@ fn print_plan(plan: &TampPlan, decision: &Decision) {
         solved,
         decision.costs.len()
     );
+    if let Some(Some(future)) = decision.chosen.and_then(|k| decision.estimates.get(k)) {
+        if *future != 0.0 {
+            println!(
+                "      estimated future cost {future:.2}: chosen for cost + estimate {:.2}",
+                plan.cost + future
+            );
+        }
+    }
     for (index, step) in plan.steps.iter().enumerate() {
         for fact in &step.retracted {
             println!("      refinement found no longer {fact}");

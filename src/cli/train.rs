@@ -9,12 +9,13 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use atamp_compiler::ir::{self, Program};
-use atamp_learn::{Dataset, EpochReport, FeatureSignature, Graph, LearnError, TrainOptions};
+use atamp_learn::{Dataset, EpochReport, Graph, LearnError, TrainOptions};
 use atamp_tamp::dataset::{part_path, read_dataset, DatasetPart};
-use atamp_tamp::featurise::{self, FeatureGraph, Signature};
+use atamp_tamp::featurise::{self, Signature};
 use atamp_tamp::{ContinuousState, Model, Options, Situation};
 use indicatif::{ProgressBar, ProgressStyle};
 
+use super::estimator::{learn_graph, learn_signature};
 use super::exit;
 use super::inputs::compile_domain;
 
@@ -264,26 +265,6 @@ fn scene_model(program: &Program, part: &DatasetPart, file: &str) -> Result<Mode
         ));
     }
     Ok(model)
-}
-
-/// A featurised situation as `atamp-learn` takes it.
-fn learn_graph(graph: FeatureGraph, label: f64) -> Result<Graph, LearnError> {
-    Graph::new(
-        graph.node_width,
-        graph.node_features,
-        graph.edge_width,
-        [graph.sources, graph.targets],
-        graph.edge_features,
-        label,
-    )
-}
-
-/// A featurisation's signature as model files record it.
-fn learn_signature(signature: &Signature) -> FeatureSignature {
-    let features = |columns: &[featurise::Column]| {
-        columns.iter().map(|c| atamp_learn::Feature::new(c.name.clone(), c.width)).collect()
-    };
-    FeatureSignature::new(features(&signature.node_features), features(&signature.edge_features))
 }
 
 /// A bar over `length` steps on stderr, hidden when stderr is not a terminal.

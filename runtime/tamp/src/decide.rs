@@ -1,7 +1,7 @@
 //! Choosing among sampled plans and running tasks in sequence: `--candidates K` solves a task K
-//! times with independent seeds and keeps the cheapest (the paper's Myopic planner: Algorithm 1
-//! with a zero estimator); a sequence draws tasks from the distribution and carries each plan's
-//! final state into the next task.
+//! times with independent seeds and keeps the plan of least cost plus estimated future cost
+//! (Algorithm 1; with no estimator, the cheapest: the paper's Myopic planner); a sequence draws
+//! tasks from the distribution and carries each plan's final state into the next task.
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -24,12 +24,25 @@ pub fn candidate_seed(seed: u64, index: u64) -> u64 {
 /// The outcome of one decision.
 #[derive(Clone, Debug)]
 pub struct Decision {
-    /// The cheapest plan (the earliest candidate among equals), if any candidate found one.
+    /// The chosen plan: least cost plus estimate (the earliest candidate among equals), if any
+    /// candidate found one.
     pub best: Option<TampPlan>,
     /// Each candidate's cost, `None` where it found no plan.
     pub costs: Vec<Option<f64>>,
+    /// Each candidate's estimated future cost from its final state (0 without an estimator).
+    pub estimates: Vec<Option<f64>>,
+    /// Which candidate is `best`.
+    pub chosen: Option<usize>,
     /// The first candidate's report, when no candidate found a plan.
     pub failure: Option<NoPlan>,
+}
+
+/// What estimates the future cost of the final states of plans, all at once (one batch).
+pub type Estimator<'e> = dyn FnMut(&[TampPlan]) -> Result<Vec<f64>, TampError> + 'e;
+
+/// No estimate: every future costs 0, so the cheapest plan is chosen.
+pub fn myopic(plans: &[TampPlan]) -> Result<Vec<f64>, TampError> {
+    Ok(vec![0.0; plans.len()])
 }
 
 /// Solves `instance` from `start` with `candidates` seeds derived from `seed`; keeps the
@@ -41,14 +54,28 @@ pub fn best_of(
     seed: u64,
     candidates: usize,
 ) -> Result<Decision, TampError> {
-    let mut decision = Decision { best: None, costs: Vec::new(), failure: None };
+    decide(planner, start, instance, seed, candidates, &mut myopic)
+}
+
+/// Algorithm 1: solves `instance` from `start` with `candidates` seeds derived from `seed`, asks
+/// `estimate` for the future cost of every plan's final state in one call, and keeps the plan
+/// minimising cost plus estimate.
+pub fn decide(
+    planner: &mut Planner<'_>,
+    start: &Situation,
+    instance: &TaskInstance,
+    seed: u64,
+    candidates: usize,
+    estimate: &mut Estimator<'_>,
+) -> Result<Decision, TampError> {
+    let mut plans = Vec::new();
+    let mut decision =
+        Decision { best: None, costs: Vec::new(), estimates: Vec::new(), chosen: None, failure: None };
     for index in 0..candidates.max(1) as u64 {
         match planner.solve(start, instance, candidate_seed(seed, index))? {
             Solve::Plan(plan) => {
                 decision.costs.push(Some(plan.cost));
-                if decision.best.as_ref().is_none_or(|b| plan.cost < b.cost) {
-                    decision.best = Some(plan);
-                }
+                plans.push((decision.costs.len() - 1, plan));
             }
             Solve::NoPlan(report) => {
                 decision.costs.push(None);
@@ -56,9 +83,32 @@ pub fn best_of(
             }
         }
     }
-    if decision.best.is_some() {
-        decision.failure = None;
+    decision.estimates = vec![None; decision.costs.len()];
+    if plans.is_empty() {
+        return Ok(decision);
     }
+    let found: Vec<TampPlan> = plans.iter().map(|(_, p)| p.clone()).collect();
+    let estimates = estimate(&found)?;
+    if estimates.len() != found.len() {
+        return Err(TampError::model(
+            format!("the estimator gave {} estimates for {} plans", estimates.len(), found.len()),
+            "this is a bug in atamp",
+        ));
+    }
+    let mut chosen: Option<(f64, usize)> = None;
+    for (k, ((index, plan), future)) in plans.iter().zip(&estimates).enumerate() {
+        decision.estimates[*index] = Some(*future);
+        let total = plan.cost + future;
+        if chosen.is_none_or(|(best, _)| total < best) {
+            chosen = Some((total, k));
+        }
+    }
+    if let Some((_, k)) = chosen {
+        let (index, plan) = plans.swap_remove(k);
+        decision.chosen = Some(index);
+        decision.best = Some(plan);
+    }
+    decision.failure = None;
     Ok(decision)
 }
 
@@ -72,14 +122,15 @@ pub struct SequenceTask {
 }
 
 /// Runs `length` tasks drawn from the distribution (stream `seed`), each decided among
-/// `candidates` plans from the state the previous task left; a task without a plan leaves the
-/// state as it was.
+/// `candidates` plans (by `estimate`, as [`decide`]) from the state the previous task left; a
+/// task without a plan leaves the state as it was.
 pub fn run_sequence(
     planner: &mut Planner<'_>,
     start: &Situation,
     length: usize,
     seed: u64,
     candidates: usize,
+    estimate: &mut Estimator<'_>,
     mut on_task: impl FnMut(usize, &SequenceTask),
 ) -> Result<(Vec<SequenceTask>, Situation), TampError> {
     let model = planner.model();
@@ -91,7 +142,7 @@ pub fn run_sequence(
         let task = draw(&tasks, &mut rng).ok_or_else(|| {
             TampError::model("the task distribution has no instances", "give its tasks objects to range over")
         })?;
-        let decision = best_of(planner, &situation, &task, rng.random(), candidates)?;
+        let decision = decide(planner, &situation, &task, rng.random(), candidates, estimate)?;
         if let Some(plan) = &decision.best {
             situation = Situation::new(model, plan.end.clone(), &planner.options().settings)?;
         }

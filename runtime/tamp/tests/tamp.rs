@@ -241,7 +241,8 @@ fn a_sequence_carries_each_end_state_into_the_next_task() -> Result {
     let settings = Options::default().settings;
     let start = generate(&model, 3, &settings)?;
     let mut planner = Planner::new(&model, Options::default())?;
-    let (tasks, end) = run_sequence(&mut planner, &start, 5, 11, 2, |_, _| {})?;
+    let (tasks, end) =
+        run_sequence(&mut planner, &start, 5, 11, 2, &mut atamp_tamp::decide::myopic, |_, _| {})?;
     assert_eq!(tasks.len(), 5);
     let plans: Vec<&TampPlan> = tasks.iter().filter_map(|t| t.decision.best.as_ref()).collect();
     assert_eq!(plans.len(), 5);
@@ -253,5 +254,41 @@ fn a_sequence_carries_each_end_state_into_the_next_task() -> Result {
     for plan in plans {
         assert_valid(&model, plan)?;
     }
+    Ok(())
+}
+
+#[test]
+fn a_decision_minimises_cost_plus_the_estimate_asked_once_for_all_plans() -> Result {
+    let model = model(NAMO, WALL)?;
+    let start = fixed_start(&model)?;
+    let mut planner = Planner::new(&model, Options::default())?;
+    let task = parse(&model, "(reach b10)")?;
+    // A real function of each final state: 10 per metre b2 ends from where it started.
+    let b2 = model.object("b2").ok_or("no b2")?;
+    let was = start.state.get(model.pose, &[b2]).ok_or("no pose")?.to_vec();
+    let mut calls = Vec::new();
+    let mut estimate = |plans: &[TampPlan]| -> std::result::Result<Vec<f64>, atamp_tamp::TampError> {
+        calls.push(plans.len());
+        Ok(plans
+            .iter()
+            .map(|p| {
+                p.end.get(model.pose, &[b2]).map_or(0.0, |q| 10.0 * (q[0] - was[0]).hypot(q[1] - was[1]))
+            })
+            .collect())
+    };
+    let decision = atamp_tamp::decide::decide(&mut planner, &start, &task, 4, 6, &mut estimate)?;
+    let solved = decision.costs.iter().filter(|c| c.is_some()).count();
+    assert_eq!(calls, [solved], "one batch of every plan found");
+    let totals: Vec<f64> =
+        decision.costs.iter().zip(&decision.estimates).filter_map(|(c, e)| Some((*c)? + (*e)?)).collect();
+    let best = totals.iter().copied().fold(f64::INFINITY, f64::min);
+    let chosen = decision.chosen.ok_or("nothing chosen")?;
+    let plan = decision.best.as_ref().ok_or("no plan")?;
+    assert_eq!(decision.costs[chosen], Some(plan.cost));
+    assert!((plan.cost + decision.estimates[chosen].ok_or("no estimate")? - best).abs() < 1e-9);
+    // Without an estimate the same candidates give the cheapest.
+    let myopic = best_of(&mut planner, &start, &task, 4, 6)?;
+    let cheapest = decision.costs.iter().flatten().copied().fold(f64::INFINITY, f64::min);
+    assert_eq!(myopic.best.map(|p| p.cost), Some(cheapest));
     Ok(())
 }

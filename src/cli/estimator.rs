@@ -1,0 +1,77 @@
+//! The learned estimator seen from the CLI, the only place `atamp-tamp`'s featurised graphs meet
+//! `atamp-learn`: converting graphs and signatures, and Algorithm 1's batched estimate of the
+//! future cost of candidate plans' final states.
+
+use std::path::Path;
+
+use atamp_compiler::ir::{self, Program};
+use atamp_learn::{Estimator, FeatureSignature, Graph, LearnError};
+use atamp_tamp::featurise::{self, FeatureGraph, Signature};
+use atamp_tamp::{Model, Options, Situation, TampError, TampPlan};
+
+/// A featurised situation as `atamp-learn` takes it.
+pub fn learn_graph(graph: FeatureGraph, label: f64) -> Result<Graph, LearnError> {
+    Graph::new(
+        graph.node_width,
+        graph.node_features,
+        graph.edge_width,
+        [graph.sources, graph.targets],
+        graph.edge_features,
+        label,
+    )
+}
+
+/// A featurisation's signature as model files record it.
+pub fn learn_signature(signature: &Signature) -> FeatureSignature {
+    let features = |columns: &[featurise::Column]| {
+        columns.iter().map(|c| atamp_learn::Feature::new(c.name.clone(), c.width)).collect()
+    };
+    FeatureSignature::new(features(&signature.node_features), features(&signature.edge_features))
+}
+
+/// A model file loaded for a domain's featurisation: what `--anticipatory` estimates with.
+pub struct Anticipation<'p> {
+    estimator: Estimator,
+    featurisation: &'p ir::Featurisation,
+}
+
+impl<'p> Anticipation<'p> {
+    /// Loads `path`, checking its signature against the domain's featurisation (the first of
+    /// the domain, or `name`): a mismatch names the differing feature.
+    pub fn load(
+        program: &'p Program,
+        model: &Model,
+        path: &Path,
+        name: Option<&str>,
+    ) -> Result<Anticipation<'p>, TampError> {
+        let domain = program.domains.iter().position(|d| d.name == model.domain.name).unwrap_or(0) as u32;
+        let featurisation = featurise::find(program, domain, name)?;
+        let expected = learn_signature(&featurise::signature(&model.domain, featurisation));
+        let estimator = Estimator::load(path, &expected).map_err(|error| {
+            TampError::model(
+                format!("model file {}: {error}", path.display()),
+                "train a model on this domain's featurisation: `atamp train DATA --domain DOMAIN --out MODEL`",
+            )
+        })?;
+        Ok(Anticipation { estimator, featurisation })
+    }
+
+    /// The estimated future cost of each plan's final state, in one forward pass.
+    pub fn estimate(&self, model: &Model, plans: &[TampPlan]) -> Result<Vec<f64>, TampError> {
+        let settings = Options::default().settings;
+        let mut graphs = Vec::with_capacity(plans.len());
+        for plan in plans {
+            let situation = Situation::new(model, plan.end.clone(), &settings)?;
+            let graph = featurise::featurise(model, self.featurisation, &situation)?;
+            graphs.push(learn_graph(graph, 0.0).map_err(learn_error)?);
+        }
+        self.estimator.predict_batch(&graphs).map_err(learn_error)
+    }
+}
+
+fn learn_error(error: LearnError) -> TampError {
+    TampError::model(
+        format!("the estimator failed: {error}"),
+        "check the model file with `atamp train` again",
+    )
+}
