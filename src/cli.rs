@@ -8,6 +8,7 @@ pub mod fmt;
 pub mod inputs;
 pub mod output;
 pub mod plan;
+pub mod prepare;
 pub mod run;
 pub mod search_error;
 pub mod sources;

@@ -48,6 +48,11 @@ enum Command {
     /// train and held-out mean absolute error, and exits 0 with the model written, 30 on bad
     /// input (a missing or unreadable dataset, a scene or featurisation the domain lacks).
     Train(cli::train::TrainArguments),
+    /// Prepare a scene before any task arrives: anneal its movable bodies towards a state of low
+    /// estimated anticipatory cost (Algorithm 2), and write it as a scene file.
+    ///
+    /// Exits 0 with the prepared state, 30 on bad input (a model of another featurisation).
+    Prepare(cli::prepare::PrepareArguments),
 }
 
 fn main() {
@@ -61,6 +66,7 @@ fn main() {
         Command::Run(run) => cli::run::run(&run),
         Command::Datagen(datagen) => cli::datagen::run(&datagen),
         Command::Train(train) => cli::train::run(&train),
+        Command::Prepare(prepare) => cli::prepare::run(&prepare),
     };
     std::process::exit(code);
 }

@@ -95,7 +95,9 @@ fn every_diagnostic_code_is_documented() {
         }
     }
     // `atamp run` and `atamp train` name their codes by the last part: `fail("no_scene", …)`.
-    for (source, command) in [("src/cli/run.rs", "run"), ("src/cli/train.rs", "train")] {
+    for (source, command) in
+        [("src/cli/run.rs", "run"), ("src/cli/train.rs", "train"), ("src/cli/prepare.rs", "prepare")]
+    {
         let text = std::fs::read_to_string(root.join(source)).unwrap();
         for piece in text.split("atamp::").skip(1) {
             let code: String =

@@ -247,3 +247,54 @@ fn a_model_of_another_featurisation_is_refused_with_the_feature_named() {
     assert!(err.contains("error[atamp::run::model_file]") && err.contains("help: "), "{err}");
     assert!(err.contains("distance"), "the differing feature is named: {err}");
 }
+
+#[test]
+fn prepare_writes_a_scene_that_run_starts_from() {
+    let dir = scratch("prepare");
+    let model = dir.join("namo.safetensors");
+    assert_eq!(train(&model, "3", &[]).status.code(), Some(0));
+    let (scene, svg) = (dir.join("prepared.atamp"), dir.join("prepared.svg"));
+    let output = atamp(&[
+        "prepare",
+        &namo(),
+        "--model",
+        model.to_str().unwrap(),
+        "--iterations",
+        "200",
+        "--scene-seed",
+        "4",
+        "--out",
+        scene.to_str().unwrap(),
+        "--render",
+        svg.to_str().unwrap(),
+    ]);
+    let stdout = text(&output.stdout);
+    assert_eq!(output.status.code(), Some(0), "{}\n{stdout}", text(&output.stderr));
+    assert!(stdout.starts_with("prepared scene `namo-random`: estimated V_AP "), "{stdout}");
+    let written = std::fs::read_to_string(&scene).unwrap();
+    assert!(written.contains("(define (scene namo-random-prepared)"), "{written}");
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+    // The file is formatted, checks, and is a start for `atamp run`.
+    assert_eq!(atamp(&["fmt", "--check", scene.to_str().unwrap()]).status.code(), Some(0));
+    let run = atamp(&["run", &namo(), "--scene", scene.to_str().unwrap(), "--task", "(reach b1)"]);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run.stderr));
+    // Same seeds, same file.
+    let again = dir.join("again.atamp");
+    let output = atamp(&[
+        "prepare",
+        &namo(),
+        "--model",
+        model.to_str().unwrap(),
+        "--iterations",
+        "200",
+        "--scene-seed",
+        "4",
+        "--out",
+        again.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0));
+    assert_eq!(std::fs::read_to_string(&again).unwrap(), written);
+    let bad = atamp(&["prepare", &namo(), "--model", model.to_str().unwrap(), "--cooling", "2"]);
+    assert_eq!(bad.status.code(), Some(30));
+    assert!(text(&bad.stderr).contains("error[atamp::prepare::options]"));
+}

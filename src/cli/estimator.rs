@@ -59,10 +59,22 @@ impl<'p> Anticipation<'p> {
     /// The estimated future cost of each plan's final state, in one forward pass.
     pub fn estimate(&self, model: &Model, plans: &[TampPlan]) -> Result<Vec<f64>, TampError> {
         let settings = Options::default().settings;
-        let mut graphs = Vec::with_capacity(plans.len());
-        for plan in plans {
-            let situation = Situation::new(model, plan.end.clone(), &settings)?;
-            let graph = featurise::featurise(model, self.featurisation, &situation)?;
+        let situations = plans
+            .iter()
+            .map(|plan| Situation::new(model, plan.end.clone(), &settings))
+            .collect::<Result<Vec<_>, _>>()?;
+        self.estimate_situations(model, &situations)
+    }
+
+    /// The estimated anticipatory cost of each situation, in one forward pass.
+    pub fn estimate_situations(
+        &self,
+        model: &Model,
+        situations: &[Situation],
+    ) -> Result<Vec<f64>, TampError> {
+        let mut graphs = Vec::with_capacity(situations.len());
+        for situation in situations {
+            let graph = featurise::featurise(model, self.featurisation, situation)?;
             graphs.push(learn_graph(graph, 0.0).map_err(learn_error)?);
         }
         self.estimator.predict_batch(&graphs).map_err(learn_error)

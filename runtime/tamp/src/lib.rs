@@ -18,6 +18,7 @@ pub mod load;
 pub mod model;
 pub mod plan;
 pub mod plan_file;
+pub mod prepare;
 pub mod refine;
 pub mod render;
 pub mod state;

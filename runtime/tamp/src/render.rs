@@ -17,6 +17,34 @@ const MARGIN: f64 = 30.0;
 
 /// The SVG of `plans`, carried out one after the other from the first one's start.
 pub fn render(model: &Model, plans: &[TampPlan]) -> String {
+    let (Some(first), Some(last)) = (plans.first(), plans.last()) else {
+        let nothing = ContinuousState::default();
+        return render_states(model, &nothing, &nothing, &[], "no plans");
+    };
+    let paths: Vec<&[Vec<f64>]> = plans
+        .iter()
+        .flat_map(|p| &p.steps)
+        .filter_map(|s| s.motion.as_ref().map(|m| m.path.as_slice()))
+        .collect();
+    let cost: f64 = plans.iter().map(|p| p.cost).sum();
+    let tasks: Vec<&str> = plans.iter().map(|p| p.task.as_str()).collect();
+    let caption = if plans.len() == 1 {
+        format!("{}: cost {:.2}", tasks.join(" "), cost)
+    } else {
+        format!("{} tasks: total cost {:.2}", plans.len(), cost)
+    };
+    render_states(model, &first.start, &last.end, &paths, &caption)
+}
+
+/// The SVG of a change of state: bodies where they ended, the moved ones marked with where they
+/// were, the robot where it started, and the `paths` it drove.
+pub fn render_states(
+    model: &Model,
+    before: &ContinuousState,
+    after: &ContinuousState,
+    paths: &[&[Vec<f64>]],
+    caption: &str,
+) -> String {
     let (min, max) = model.workspace;
     let (width, height) =
         ((max.x - min.x) * SCALE + 2.0 * MARGIN, (max.y - min.y) * SCALE + 2.0 * MARGIN + 24.0);
@@ -36,11 +64,6 @@ pub fn render(model: &Model, plans: &[TampPlan]) -> String {
         (max.x - min.x) * SCALE,
         (max.y - min.y) * SCALE
     );
-    let (Some(first), Some(last)) = (plans.first(), plans.last()) else {
-        svg.push_str("</svg>\n");
-        return svg;
-    };
-    let (before, after) = (&first.start, &last.end);
     let robot = model.robot();
     let pose_of = |state: &ContinuousState, o: ObjectId| state.get(model.pose, &[o]).map(|v| v.to_vec());
     let bodies: Vec<ObjectId> = (0..model.scene.objects.len() as u32)
@@ -63,12 +86,8 @@ pub fn render(model: &Model, plans: &[TampPlan]) -> String {
         }
     }
     let mut path = String::new();
-    for plan in plans {
-        for step in &plan.steps {
-            for q in step.motion.iter().flat_map(|m| &m.path) {
-                let _ = write!(path, "{:.1},{:.1} ", x(q[0]), y(q[1]));
-            }
-        }
+    for q in paths.iter().flat_map(|p| p.iter()) {
+        let _ = write!(path, "{:.1},{:.1} ", x(q[0]), y(q[1]));
     }
     if !path.is_empty() {
         let _ = writeln!(
@@ -105,13 +124,6 @@ pub fn render(model: &Model, plans: &[TampPlan]) -> String {
             r##"fill="#1f5fbf" fill-opacity="0.35" stroke="#1f5fbf" stroke-width="1.5""##,
         );
     }
-    let cost: f64 = plans.iter().map(|p| p.cost).sum();
-    let tasks: Vec<&str> = plans.iter().map(|p| p.task.as_str()).collect();
-    let caption = if plans.len() == 1 {
-        format!("{}: cost {:.2}", tasks.join(" "), cost)
-    } else {
-        format!("{} tasks: total cost {:.2}", plans.len(), cost)
-    };
     let _ = writeln!(
         svg,
         r##"<text x="{MARGIN:.0}" y="{:.1}" fill="#111111">{caption} (orange: moved, dashed: where it was)</text>"##,

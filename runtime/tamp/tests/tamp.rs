@@ -292,3 +292,37 @@ fn a_decision_minimises_cost_plus_the_estimate_asked_once_for_all_plans() -> Res
     assert_eq!(myopic.best.map(|p| p.cost), Some(cheapest));
     Ok(())
 }
+
+#[test]
+fn preparation_anneals_to_a_better_state_without_overlaps_and_leaves_the_robot() -> Result {
+    use atamp_tamp::prepare::{prepare, scene_text, AnnealOptions};
+    let model = model(NAMO, RANDOM)?;
+    let settings = Options::default().settings;
+    let start = generate(&model, 5, &settings)?;
+    // A real function of the state: the blocks' summed distance to the far corner (5, 5).
+    let objective = |situation: &Situation| -> std::result::Result<f64, atamp_tamp::TampError> {
+        Ok((1..=10)
+            .filter_map(|b| model.object(&format!("b{b}")))
+            .filter_map(|o| situation.state.get(model.pose, &[o]).map(|p| (5.0 - p[0]).hypot(5.0 - p[1])))
+            .sum())
+    };
+    let options = AnnealOptions { iterations: 300, ..AnnealOptions::default() };
+    let run = |seed| prepare(&model, &start, &options, seed, &mut |s: &Situation| objective(s));
+    let prepared = run(1)?;
+    assert!(prepared.value < prepared.start_value - 1.0, "{} → {}", prepared.start_value, prepared.value);
+    assert!(prepared.best_trace.windows(2).all(|w| w[1] <= w[0]));
+    assert_eq!(prepared.best_trace.len(), 300);
+    let robot = model.robot();
+    assert_eq!(prepared.state.get(model.pose, &[robot]), start.state.get(model.pose, &[robot]));
+    let situation = Situation::new(&model, prepared.state.clone(), &settings)?;
+    assert!(situation.overlaps()?.is_empty());
+    assert_eq!(run(1)?.state, prepared.state, "the seed decides the result");
+    assert_ne!(run(2)?.state, prepared.state);
+    // The prepared state as a scene file reads back into the same state.
+    let text = scene_text(&model, &prepared.state, "namo-prepared", &["a test".into()]);
+    let program = atamp_tamp::load::compile_text(&[("namo.atamp", NAMO), ("prepared.atamp", &text)])?;
+    let reread = Model::new(&program, program.scenes.len() - 1)?;
+    let state = atamp_tamp::ContinuousState::from_scene(&reread.scene, &reread.domain);
+    assert_eq!(state.named(&reread), prepared.state.named(&model));
+    Ok(())
+}

@@ -1,0 +1,175 @@
+//! `atamp prepare DOMAIN --model M`: the paper's Algorithm 2. Anneals the domain's scene (random
+//! from `--scene-seed`, or a `--scene` file) towards a state of low estimated anticipatory cost,
+//! then writes it as a scene file that `atamp run --scene` starts from, and draws it.
+
+use std::path::PathBuf;
+
+use atamp_tamp::generate::generate;
+use atamp_tamp::prepare::{prepare, scene_text, AnnealOptions};
+use atamp_tamp::render::render_states;
+use atamp_tamp::{ContinuousState, Model, Options, Situation, TampError};
+
+use super::estimator::Anticipation;
+use super::exit;
+use super::inputs::compile_domain;
+
+/// Arguments of `atamp prepare`.
+#[derive(clap::Args)]
+pub struct PrepareArguments {
+    /// The domain: a folder holding `FOLDER-NAME.atamp`, or an `.atamp` file.
+    pub domain: PathBuf,
+    /// The model file (`atamp train`) whose estimate is minimised.
+    #[arg(long)]
+    pub model: PathBuf,
+    /// Annealing iterations.
+    #[arg(long, default_value_t = AnnealOptions::default().iterations)]
+    pub iterations: usize,
+    /// An `.atamp` file with the scene to prepare (its last scene of the domain).
+    #[arg(long, conflicts_with = "scene_seed")]
+    pub scene: Option<PathBuf>,
+    /// Seed of the random scene to prepare.
+    #[arg(long, default_value_t = 0)]
+    pub scene_seed: u64,
+    /// Seed of the annealing.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// The first iteration's temperature.
+    #[arg(long, default_value_t = AnnealOptions::default().initial_temperature)]
+    pub temperature: f64,
+    /// The temperature's factor per iteration.
+    #[arg(long, default_value_t = AnnealOptions::default().cooling)]
+    pub cooling: f64,
+    /// The largest move of a body per proposal, along each axis (m).
+    #[arg(long, default_value_t = AnnealOptions::default().step)]
+    pub step: f64,
+    /// Write the prepared state here, as a scene file.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Draw the scene before and after as SVG here.
+    #[arg(long)]
+    pub render: Option<PathBuf>,
+    /// The featurisation the model was trained with, when the domain has several.
+    #[arg(long)]
+    pub features: Option<String>,
+}
+
+fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> i32 {
+    eprintln!("error[atamp::prepare::{code}]: {message}");
+    eprintln!("  help: {help}");
+    exit::BAD_INPUT
+}
+
+fn model_error(error: &TampError) -> i32 {
+    fail("model", error, error.help().unwrap_or("check the domain and scene with `atamp check`"))
+}
+
+/// Runs `atamp prepare`, returning the exit code.
+pub fn run(arguments: &PrepareArguments) -> i32 {
+    atamp_learn::init_threads();
+    let numbers_ok = arguments.temperature.is_finite()
+        && arguments.temperature >= 0.0
+        && arguments.cooling > 0.0
+        && arguments.cooling <= 1.0
+        && arguments.step > 0.0
+        && arguments.step.is_finite();
+    if !numbers_ok {
+        return fail(
+            "options",
+            "`--temperature` must be ≥ 0, `--cooling` in (0, 1] and `--step` > 0",
+            "the defaults are --temperature 1000 --cooling 0.95 --step 0.5",
+        );
+    }
+    let more: Vec<PathBuf> = arguments.scene.iter().cloned().collect();
+    let program = match compile_domain(&arguments.domain, &more) {
+        Ok(program) => program,
+        Err(code) => return code,
+    };
+    let scene = match arguments.scene {
+        Some(_) => program.scenes.len().checked_sub(1),
+        None => program.scenes.iter().position(|s| !s.placements.is_empty()),
+    };
+    let Some(scene) = scene else {
+        return fail(
+            "no_scene",
+            "the files define no scene to prepare",
+            "add a scene with `(:place …)` or give `--scene FILE`",
+        );
+    };
+    let model = match Model::new(&program, scene) {
+        Ok(model) => model,
+        Err(error) => return model_error(&error),
+    };
+    let settings = Options::default().settings;
+    let generated = arguments.scene.is_none();
+    let start = if generated {
+        generate(&model, arguments.scene_seed, &settings)
+    } else {
+        Situation::new(&model, ContinuousState::from_scene(&model.scene, &model.domain), &settings)
+    };
+    let start = match start {
+        Ok(start) => start,
+        Err(error) => return model_error(&error),
+    };
+    let anticipation =
+        match Anticipation::load(&program, &model, &arguments.model, arguments.features.as_deref()) {
+            Ok(anticipation) => anticipation,
+            Err(error) => {
+                return fail(
+                    "model_file",
+                    &error,
+                    error.help().unwrap_or("give a model file `atamp train` wrote"),
+                )
+            }
+        };
+    let options = AnnealOptions {
+        iterations: arguments.iterations,
+        initial_temperature: arguments.temperature,
+        cooling: arguments.cooling,
+        step: arguments.step,
+        ..AnnealOptions::default()
+    };
+    let mut estimate = |situation: &Situation| -> Result<f64, TampError> {
+        let values = anticipation.estimate_situations(&model, std::slice::from_ref(situation))?;
+        Ok(values.first().copied().unwrap_or(f64::INFINITY))
+    };
+    let prepared = match prepare(&model, &start, &options, arguments.seed, &mut estimate) {
+        Ok(prepared) => prepared,
+        Err(error) => return model_error(&error),
+    };
+    println!(
+        "prepared scene `{}`: estimated V_AP {:.2} → {:.2} in {} iterations ({} moves accepted)",
+        model.scene.name, prepared.start_value, prepared.value, options.iterations, prepared.accepted
+    );
+    let origin = if generated { format!(" (scene seed {})", arguments.scene_seed) } else { String::new() };
+    let comment = vec![
+        format!(
+            "Prepared by atamp prepare from scene `{}`{origin}, seed {}, {} iterations:",
+            model.scene.name, arguments.seed, options.iterations
+        ),
+        format!("estimated V_AP {:.2} -> {:.2}.", prepared.start_value, prepared.value),
+    ];
+    if let Some(path) = &arguments.out {
+        let text = scene_text(&model, &prepared.state, &format!("{}-prepared", model.scene.name), &comment);
+        let text = atamp_lang::fmt::format(&text).unwrap_or(text);
+        if let Err(error) = std::fs::write(path, text) {
+            return fail(
+                "write",
+                format!("cannot write {}: {error}", path.display()),
+                "check the folder exists and is writable",
+            );
+        }
+    }
+    if let Some(path) = &arguments.render {
+        let caption =
+            format!("prepared: estimated V_AP {:.2} -> {:.2}", prepared.start_value, prepared.value);
+        let svg = render_states(&model, &start.state, &prepared.state, &[], &caption);
+        if let Err(error) = std::fs::write(path, svg) {
+            return fail(
+                "write",
+                format!("cannot write {}: {error}", path.display()),
+                "check the folder exists and is writable",
+            );
+        }
+    }
+    exit::SUCCESS
+}
