@@ -73,6 +73,19 @@ fn every_atamp_snippet_parses_as_marked() {
     assert!(checked >= 30, "only {checked} snippets found");
 }
 
+/// The diagnostic codes written out in full in a source file: `atamp::group::name`.
+fn written_codes(text: &str) -> Vec<String> {
+    let mut codes = Vec::new();
+    for piece in text.split("atamp::").skip(1) {
+        let code: String =
+            piece.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == ':').collect();
+        if code.contains("::") && !code.ends_with(":") {
+            codes.push(format!("atamp::{code}"));
+        }
+    }
+    codes
+}
+
 #[test]
 fn every_diagnostic_code_is_documented() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -86,26 +99,14 @@ fn every_diagnostic_code_is_documented() {
         "src/cli/datagen.rs",
     ] {
         let text = std::fs::read_to_string(root.join(source)).unwrap();
-        for piece in text.split("atamp::").skip(1) {
-            let code: String =
-                piece.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == ':').collect();
-            if code.contains("::") && !code.ends_with(":") {
-                codes.push(format!("atamp::{code}"));
-            }
-        }
+        codes.extend(written_codes(&text));
     }
     // `atamp run` and `atamp train` name their codes by the last part: `fail("no_scene", …)`.
     for (source, command) in
         [("src/cli/run.rs", "run"), ("src/cli/train.rs", "train"), ("src/cli/prepare.rs", "prepare")]
     {
         let text = std::fs::read_to_string(root.join(source)).unwrap();
-        for piece in text.split("atamp::").skip(1) {
-            let code: String =
-                piece.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == ':').collect();
-            if code.contains("::") && !code.ends_with(":") {
-                codes.push(format!("atamp::{code}"));
-            }
-        }
+        codes.extend(written_codes(&text));
         for piece in text.split("fail(").skip(1) {
             if let Some(rest) = piece.trim_start().strip_prefix('"') {
                 let code: String = rest.chars().take_while(|c| *c != '"').collect();
