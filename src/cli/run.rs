@@ -9,7 +9,7 @@ use std::time::Duration;
 use atamp_tamp::decide::{decide, myopic, run_sequence, Decision, Estimator};
 use atamp_tamp::generate::generate;
 use atamp_tamp::plan_file::{PlanFile, PlannedTask, PLAN_FILE_VERSION};
-use atamp_tamp::task::{ground_instance, parse};
+use atamp_tamp::task::parse;
 use atamp_tamp::validate::validate;
 use atamp_tamp::{
     ContinuousState, Model, NoPlan, NoPlanReason, Options, Planner, Situation, TampError, TampPlan,
@@ -205,7 +205,8 @@ fn checked(planner: &mut Planner<'_>, decision: &Decision) -> Result<(), i32> {
     let Some(plan) = &decision.best else { return Ok(()) };
     let model = planner.model();
     let Ok(instance) = parse(model, &plan.task) else { return Err(exit::INTERNAL_INVALID_PLAN) };
-    let ground = match ground_instance(model, &instance) {
+    // The planner grounded this task to plan it; the validator replays on the same task.
+    let ground = match planner.ground(&instance) {
         Ok(ground) => ground,
         Err(_) => return Err(exit::INTERNAL_INVALID_PLAN),
     };

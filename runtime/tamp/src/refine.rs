@@ -4,6 +4,7 @@
 //! ones become facts, and the planner replans from the state the refined prefix reached.
 
 use std::collections::HashMap;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use atamp_compiler::ground::{FactId, GroundCondition, GroundTask, Operator};
@@ -66,7 +67,7 @@ pub struct Planner<'m> {
     interpreter: Interpreter<'m>,
     options: Options,
     search: SearchSpec,
-    grounded: HashMap<TaskInstance, GroundTask>,
+    grounded: HashMap<TaskInstance, Arc<GroundTask>>,
 }
 
 /// What refining one step gave.
@@ -104,15 +105,14 @@ impl<'m> Planner<'m> {
         &self.options
     }
 
-    /// The ground task of an instance, grounded once.
-    pub fn ground(&mut self, instance: &TaskInstance) -> Result<&GroundTask, TampError> {
-        if !self.grounded.contains_key(instance) {
-            let task = ground_instance(self.model, instance)?;
-            self.grounded.insert(instance.clone(), task);
+    /// The ground task of an instance, grounded once and shared by every solve.
+    pub fn ground(&mut self, instance: &TaskInstance) -> Result<Arc<GroundTask>, TampError> {
+        if let Some(task) = self.grounded.get(instance) {
+            return Ok(Arc::clone(task));
         }
-        self.grounded
-            .get(instance)
-            .ok_or_else(|| TampError::model("a ground task went missing", "this is a bug in atamp"))
+        let task = Arc::new(ground_instance(self.model, instance)?);
+        self.grounded.insert(instance.clone(), Arc::clone(&task));
+        Ok(task)
     }
 
     /// Solves `instance` from `start`; `seed` decides every random choice.
@@ -123,7 +123,7 @@ impl<'m> Planner<'m> {
         seed: u64,
     ) -> Result<Solve, TampError> {
         let began = Instant::now();
-        let ground = self.ground(instance)?.clone();
+        let ground = self.ground(instance)?;
         let task_name = instance.describe(self.model);
         let search_task = SearchTask::new(&ground);
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
