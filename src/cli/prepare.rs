@@ -4,10 +4,10 @@
 
 use std::path::PathBuf;
 
-use atamp_tamp::generate::generate;
+use atamp_tamp::generate::start;
 use atamp_tamp::prepare::{prepare, scene_text, AnnealOptions};
 use atamp_tamp::render::render_states;
-use atamp_tamp::{ContinuousState, Model, Options, Situation, TampError};
+use atamp_tamp::{Model, Options, Situation, TampError};
 
 use super::estimator::Anticipation;
 use super::exit;
@@ -101,12 +101,7 @@ pub fn run(arguments: &PrepareArguments) -> i32 {
     };
     let settings = Options::default().settings;
     let generated = arguments.scene.is_none();
-    let start = if generated {
-        generate(&model, arguments.scene_seed, &settings)
-    } else {
-        Situation::new(&model, ContinuousState::from_scene(&model.scene, &model.domain), &settings)
-    };
-    let start = match start {
+    let start = match start(&model, arguments.scene_seed, &settings) {
         Ok(start) => start,
         Err(error) => return model_error(&error),
     };

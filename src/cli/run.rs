@@ -7,13 +7,11 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use atamp_tamp::decide::{decide, myopic, run_sequence, Decision, Estimator};
-use atamp_tamp::generate::generate;
+use atamp_tamp::generate::start;
 use atamp_tamp::plan_file::{PlanFile, PlannedTask, PLAN_FILE_VERSION};
 use atamp_tamp::task::parse;
 use atamp_tamp::validate::validate;
-use atamp_tamp::{
-    ContinuousState, Model, NoPlan, NoPlanReason, Options, Planner, Situation, TampError, TampPlan,
-};
+use atamp_tamp::{Model, NoPlan, NoPlanReason, Options, Planner, Situation, TampError, TampPlan};
 
 use super::estimator::Anticipation;
 use super::exit;
@@ -119,12 +117,7 @@ pub fn run(arguments: &RunArguments) -> i32 {
         Err(error) => return model_error(&error),
     };
     let generated = !model.scene.placements.is_empty();
-    let start = if generated {
-        generate(&model, arguments.scene_seed, &settings)
-    } else {
-        Situation::new(&model, ContinuousState::from_scene(&model.scene, &model.domain), &settings)
-    };
-    let start = match start {
+    let start = match start(&model, arguments.scene_seed, &settings) {
         Ok(start) => start,
         Err(error) => return model_error(&error),
     };

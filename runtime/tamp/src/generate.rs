@@ -12,6 +12,16 @@ use crate::interpret::{coordinates, Bound, Interpreter};
 use crate::model::Model;
 use crate::state::{ContinuousState, Situation};
 
+/// Where a scene starts: drawn from `seed` when it places bodies at random (a generator), else
+/// its explicit values alone.
+pub fn start(model: &Model, seed: u64, settings: &Settings) -> Result<Situation, TampError> {
+    if model.scene.placements.is_empty() {
+        Situation::new(model, ContinuousState::from_scene(&model.scene, &model.domain), settings)
+    } else {
+        generate(model, seed, settings)
+    }
+}
+
 /// The scene's explicit values, with every placement drawn from `seed`.
 pub fn generate(model: &Model, seed: u64, settings: &Settings) -> Result<Situation, TampError> {
     let mut situation =
