@@ -248,26 +248,22 @@ fn a_model_of_another_featurisation_is_refused_with_the_feature_named() {
     assert!(err.contains("distance"), "the differing feature is named: {err}");
 }
 
+/// `atamp prepare` of NAMO's random scene 4, 200 iterations, written to `out`.
+fn prepare(model: &Path, out: &Path, extra: &[&str]) -> Output {
+    let (domain, model, out) = (namo(), model.to_str().unwrap(), out.to_str().unwrap());
+    let mut arguments =
+        vec!["prepare", &domain, "--model", model, "--iterations", "200", "--scene-seed", "4", "--out", out];
+    arguments.extend_from_slice(extra);
+    atamp(&arguments)
+}
+
 #[test]
 fn prepare_writes_a_scene_that_run_starts_from() {
     let dir = scratch("prepare");
     let model = dir.join("namo.safetensors");
     assert_eq!(train(&model, "3", &[]).status.code(), Some(0));
     let (scene, svg) = (dir.join("prepared.atamp"), dir.join("prepared.svg"));
-    let output = atamp(&[
-        "prepare",
-        &namo(),
-        "--model",
-        model.to_str().unwrap(),
-        "--iterations",
-        "200",
-        "--scene-seed",
-        "4",
-        "--out",
-        scene.to_str().unwrap(),
-        "--render",
-        svg.to_str().unwrap(),
-    ]);
+    let output = prepare(&model, &scene, &["--render", svg.to_str().unwrap()]);
     let stdout = text(&output.stdout);
     assert_eq!(output.status.code(), Some(0), "{}\n{stdout}", text(&output.stderr));
     assert!(stdout.starts_with("prepared scene `namo-random`: estimated V_AP "), "{stdout}");
@@ -280,18 +276,7 @@ fn prepare_writes_a_scene_that_run_starts_from() {
     assert_eq!(run.status.code(), Some(0), "{}", text(&run.stderr));
     // Same seeds, same file.
     let again = dir.join("again.atamp");
-    let output = atamp(&[
-        "prepare",
-        &namo(),
-        "--model",
-        model.to_str().unwrap(),
-        "--iterations",
-        "200",
-        "--scene-seed",
-        "4",
-        "--out",
-        again.to_str().unwrap(),
-    ]);
+    let output = prepare(&model, &again, &[]);
     assert_eq!(output.status.code(), Some(0));
     assert_eq!(std::fs::read_to_string(&again).unwrap(), written);
     let bad = atamp(&["prepare", &namo(), "--model", model.to_str().unwrap(), "--cooling", "2"]);
