@@ -31,7 +31,7 @@ fn signatures_carry_kinds_widths_and_options() {
     assert_eq!(count.parameters, [vec![Kind::Object], vec![Kind::Object], vec![Kind::Type]]);
     assert_eq!(count.result, Kind::Real);
     assert_eq!(count.width, Some(Width::Fixed(1)));
-    assert_eq!(count.options, ["ignore"]);
+    assert_eq!(count.options, ["ignore", "clearance"]);
     assert_eq!(stdlib().builtins["std/one-hot-type"].width, Some(Width::Classes));
     assert_eq!(stdlib().builtins["std/uniform-pose"].result, Kind::Pose);
 }

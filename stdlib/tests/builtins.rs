@@ -99,6 +99,12 @@ fn counts_between_select_by_type_and_class() -> Result {
     assert_eq!(count("block", &[])?, Value::Real(2.0));
     assert_eq!(count("movable", &[])?, Value::Real(2.0));
     assert_eq!(count("target", &[])?, Value::Real(0.0));
+    // A clearance widens the segment to the corridor a disk robot sweeps: never fewer bodies,
+    // and a negative one is refused.
+    let wide = [("clearance".to_string(), Value::Real(50.0))];
+    let Value::Real(widened) = count("block", &wide)? else { return Err("not a number".into()) };
+    assert!(widened >= 2.0, "{widened}");
+    assert!(count("block", &[("clearance".to_string(), Value::Real(-1.0))]).is_err());
     let ignore = [("ignore".to_string(), Value::Word("same-class".to_string()))];
     let mut rng = ChaCha8Rng::seed_from_u64(0);
     let arguments = [object("aside"), object("goal"), Value::Type("block".to_string())];

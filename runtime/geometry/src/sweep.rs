@@ -25,18 +25,23 @@ pub fn swept_collisions<D: Dimension>(
     Ok(hits)
 }
 
-/// The movable bodies other than `a` and `b` that `keep` accepts and that the segment between the
-/// two bodies' reference points touches.
+/// The movable bodies other than `a` and `b` that `keep` accepts and that come closer than
+/// `clearance` to the segment between the two bodies' reference points (with `clearance` 0,
+/// those the segment touches). A clearance of the robot's radius counts the bodies a disk robot
+/// would sweep driving straight from one to the other.
 pub fn count_between<D: Dimension>(
     world: &World<D>,
     a: BodyId,
     b: BodyId,
+    clearance: f64,
     keep: impl Fn(BodyId, &Body<D>) -> bool,
 ) -> Result<usize, GeometryError> {
     let from = D::translation(&world.body(a)?.pose);
     let to = D::translation(&world.body(b)?.pose);
-    let between = world.bodies_on_segment(&from, &to, |id, body| {
-        id != a && id != b && body.is_movable() && keep(id, body)
-    })?;
+    let wanted = |id: BodyId, body: &Body<D>| id != a && id != b && body.is_movable() && keep(id, body);
+    let between = match clearance > 0.0 {
+        true => world.within(&Probe::segment(&from, &to), &D::identity(), clearance, wanted)?,
+        false => world.bodies_on_segment(&from, &to, wanted)?,
+    };
     Ok(between.len())
 }

@@ -24,6 +24,11 @@ pub struct Probe<D: Dimension> {
 }
 
 impl<D: Dimension> Probe<D> {
+    /// The segment from `a` to `b`, in world coordinates (placed at the identity).
+    pub fn segment(a: &D::Vector, b: &D::Vector) -> Probe<D> {
+        Probe { collider: D::segment(a, b) }
+    }
+
     /// Compiles `shape`.
     pub fn new(shape: &D::Shape) -> Result<Probe<D>, GeometryError> {
         Ok(Probe { collider: D::collider(shape)? })
@@ -337,8 +342,7 @@ impl<D: Dimension> World<D> {
         b: &D::Vector,
         keep: impl Fn(BodyId, &Body<D>) -> bool,
     ) -> Result<Vec<BodyId>, GeometryError> {
-        let segment = Probe { collider: D::segment(a, b) };
-        self.collisions(&segment, &D::identity(), keep)
+        self.collisions(&Probe::segment(a, b), &D::identity(), keep)
     }
 }
 

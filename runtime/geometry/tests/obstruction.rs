@@ -42,8 +42,23 @@ fn count_between_counts_movable_bodies_on_the_segment() -> Result<(), Box<dyn st
     let start = world.find("start").ok_or("start")?;
     let goal = world.find("goal").ok_or("goal")?;
     // The left box and the plug lie on y = 3; the walls are fixed and the ends are excluded.
-    assert_eq!(count_between(&world, start, goal, |_, _| true)?, 2);
-    assert_eq!(count_between(&world, start, goal, |_, body| body.name != "plug")?, 1);
+    assert_eq!(count_between(&world, start, goal, 0.0, |_, _| true)?, 2);
+    assert_eq!(count_between(&world, start, goal, 0.0, |_, body| body.name != "plug")?, 1);
+    // From the start to a point above the boxes' line, the segment passes the plug's nearest
+    // corner (4.7, 3.3) at 0.42 m: a clearance of 0.4 misses the plug and 0.6 counts it.
+    let mut world = world;
+    let above = world.add(
+        "above",
+        "target",
+        Shape2::Disk { radius: 0.1 },
+        pose2(9.5, 4.55, 0.0),
+        Mobility::Movable,
+    )?;
+    let counted =
+        |world: &World2, clearance| count_between(world, start, above, clearance, |_, b| b.name == "plug");
+    assert_eq!(counted(&world, 0.0)?, 0);
+    assert_eq!(counted(&world, 0.4)?, 0);
+    assert_eq!(counted(&world, 0.6)?, 1);
     Ok(())
 }
 

@@ -65,7 +65,7 @@ fn namo_open_has_a_row_per_body_and_an_edge_per_ordered_pair() -> Result {
     );
     assert_eq!(
         names(&signature.edge_features),
-        [("(std/distance ?x ?y)", 1), ("(std/count-between ?x ?y movable)", 1)]
+        [("(std/distance ?x ?y)", 1), ("(std/count-between ?x ?y movable :clearance 0.35)", 1)]
     );
 
     let column_of = |type_: &str| model.domain.types.iter().skip(1).position(|t| t.name == type_);
@@ -117,7 +117,7 @@ fn editing_the_definition_changes_the_widths_and_the_signature() -> Result {
         [
             ("(std/distance ?x ?y)", 1),
             ("(std/distance ?x ?y) #2", 1),
-            ("(std/count-between ?x ?y movable)", 1)
+            ("(std/count-between ?x ?y movable :clearance 0.35)", 1)
         ]
     );
     let row = graph.edge_row(0);

@@ -151,18 +151,31 @@ pub fn count_between(
     let same_class = options.iter().any(|(key, value)| {
         key == "ignore" && matches!(value, Value::Word(w) | Value::Type(w) if w == "same-class")
     });
+    let clearance = match options.iter().find(|(key, _)| key == "clearance") {
+        None => 0.0,
+        Some((_, Value::Real(r))) if r.is_finite() && *r >= 0.0 => *r,
+        Some((_, other)) => {
+            return Err(BuiltinError::BadArguments {
+                builtin: NAME,
+                problem: format!(
+                    "`:clearance` must be a distance of at least 0 (m), not {}",
+                    other.kind_word()
+                ),
+            })
+        }
+    };
     let (a, b) =
         (scene.placement(object(NAME, arguments, 0)?)?, scene.placement(object(NAME, arguments, 1)?)?);
     let count = match (a, b) {
         (Placement::Planar(a), Placement::Planar(b)) => {
             let skipped = [scene.planar.body(a)?.class.clone(), scene.planar.body(b)?.class.clone()];
-            count_bodies_between(&scene.planar, a, b, |_, body| {
+            count_bodies_between(&scene.planar, a, b, clearance, |_, body| {
                 scene.is_a(&body.class, kind) && !(same_class && skipped.contains(&body.class))
             })?
         }
         (Placement::Spatial(a), Placement::Spatial(b)) => {
             let skipped = [scene.spatial.body(a)?.class.clone(), scene.spatial.body(b)?.class.clone()];
-            count_bodies_between(&scene.spatial, a, b, |_, body| {
+            count_bodies_between(&scene.spatial, a, b, clearance, |_, body| {
                 scene.is_a(&body.class, kind) && !(same_class && skipped.contains(&body.class))
             })?
         }
