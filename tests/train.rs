@@ -117,6 +117,10 @@ fn training_prints_every_epoch_and_writes_the_featurisations_signature() {
     let training = header.training.unwrap();
     assert_eq!((training.report.seed, training.report.epochs.len()), (1, 4));
     assert_eq!(training.options.epochs, 3);
+    // The file names what it was trained for, and the scale of the labels it learned.
+    assert_eq!(header.origin.domain.as_deref(), Some("namo"));
+    assert_eq!(header.origin.featurisation.as_deref(), Some("namo-graph"));
+    assert!(training.options.normalise_labels && header.labels.scale > 1.0, "{:?}", header.labels);
 }
 
 #[test]

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use atamp_compiler::ir::{self, Program};
-use atamp_learn::{Estimator, FeatureSignature, Graph, LearnError};
+use atamp_learn::{CompiledEstimator, Estimator, FeatureSignature, Graph, LearnError};
 use atamp_tamp::featurise::{self, FeatureGraph, Signature};
 use atamp_tamp::{Model, Options, Situation, TampError, TampPlan};
 
@@ -32,6 +32,8 @@ pub fn learn_signature(signature: &Signature) -> FeatureSignature {
 /// A model file loaded for a domain's featurisation: what `--anticipatory` estimates with.
 pub struct Anticipation<'p> {
     estimator: Estimator,
+    /// The same function in plain Rust, for preparation's one graph at a time.
+    compiled: CompiledEstimator,
     featurisation: &'p ir::Featurisation,
 }
 
@@ -53,7 +55,18 @@ impl<'p> Anticipation<'p> {
                 "train a model on this domain's featurisation: `atamp train DATA --domain DOMAIN --out MODEL`",
             )
         })?;
-        Ok(Anticipation { estimator, featurisation })
+        if let Some(trained) = estimator.origin().domain.as_deref().filter(|d| *d != model.domain.name) {
+            return Err(TampError::model(
+                format!(
+                    "model file {} was trained for domain `{trained}`, not `{}`",
+                    path.display(),
+                    model.domain.name
+                ),
+                "train a model on this domain: `atamp train DATA --domain DOMAIN --out MODEL`",
+            ));
+        }
+        let compiled = estimator.compile().map_err(learn_error)?;
+        Ok(Anticipation { estimator, compiled, featurisation })
     }
 
     /// The estimated future cost of each plan's final state, in one forward pass.
@@ -78,6 +91,13 @@ impl<'p> Anticipation<'p> {
             graphs.push(learn_graph(graph, 0.0).map_err(learn_error)?);
         }
         self.estimator.predict_batch(&graphs).map_err(learn_error)
+    }
+
+    /// The estimated anticipatory cost of one situation (by the plain-Rust forward pass, which
+    /// skips libtorch's per-operator overhead: preparation asks thousands of times in a row).
+    pub fn estimate_one(&self, model: &Model, situation: &Situation) -> Result<f64, TampError> {
+        let graph = featurise::featurise(model, self.featurisation, situation)?;
+        self.compiled.predict(&learn_graph(graph, 0.0).map_err(learn_error)?).map_err(learn_error)
     }
 }
 

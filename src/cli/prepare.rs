@@ -123,10 +123,8 @@ pub fn run(arguments: &PrepareArguments) -> i32 {
         step: arguments.step,
         ..AnnealOptions::default()
     };
-    let mut estimate = |situation: &Situation| -> Result<f64, TampError> {
-        let values = anticipation.estimate_situations(&model, std::slice::from_ref(situation))?;
-        Ok(values.first().copied().unwrap_or(f64::INFINITY))
-    };
+    let mut estimate =
+        |situation: &Situation| -> Result<f64, TampError> { anticipation.estimate_one(&model, situation) };
     let prepared = match prepare(&model, &start, &options, arguments.seed, &mut estimate) {
         Ok(prepared) => prepared,
         Err(error) => return model_error(&error),

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use atamp_compiler::ir::{self, Program};
-use atamp_learn::{Dataset, EpochReport, Graph, LearnError, TrainOptions};
+use atamp_learn::{Dataset, EpochReport, Graph, LearnError, Origin, TrainOptions};
 use atamp_tamp::dataset::{part_path, read_dataset, DatasetPart};
 use atamp_tamp::featurise::{self, Signature};
 use atamp_tamp::{ContinuousState, Model, Options, Situation};
@@ -49,6 +49,10 @@ pub struct TrainArguments {
     /// The featurisation to use, by name; by default the domain's first.
     #[arg(long)]
     pub features: Option<String>,
+    /// Learn the labels as they are, not standardised by the training labels' mean and
+    /// standard deviation.
+    #[arg(long)]
+    pub raw_labels: bool,
 }
 
 fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> i32 {
@@ -73,6 +77,7 @@ pub fn run(arguments: &TrainArguments) -> i32 {
         batch_size: arguments.batch_size,
         learning_rate: arguments.learning_rate,
         held_out_fraction: arguments.held_out,
+        normalise_labels: !arguments.raw_labels,
         ..TrainOptions::default()
     };
     if let Err(error) = options.validate() {
@@ -80,7 +85,7 @@ pub fn run(arguments: &TrainArguments) -> i32 {
     }
     let n_records: usize = parts.iter().map(|p| p.records.len()).sum();
     let bar = progress_bar(n_records as u64, "featurising");
-    let (signature, graphs) = match featurise_parts(&program, &parts, arguments, &bar) {
+    let (signature, graphs, origin) = match featurise_parts(&program, &parts, arguments, &bar) {
         Ok(featurised) => featurised,
         Err(code) => {
             bar.finish_and_clear();
@@ -111,7 +116,7 @@ pub fn run(arguments: &TrainArguments) -> i32 {
     };
     let trained = atamp_learn::train(&dataset, &options, arguments.seed, show);
     bar.finish_and_clear();
-    let (estimator, report) = match trained {
+    let (mut estimator, report) = match trained {
         Ok(trained) => trained,
         Err(error @ (LearnError::DatasetTooSmall { .. } | LearnError::InvalidOption { .. })) => {
             return fail("options", error, "give a dataset of more records, or check the options' ranges")
@@ -122,7 +127,16 @@ pub fn run(arguments: &TrainArguments) -> i32 {
             return exit::INTERNAL;
         }
     };
-    if let Err(error) = estimator.save(&arguments.out) {
+    estimator.set_origin(origin);
+    // Written under a temporary name, then renamed: a model file that exists is whole.
+    let temporary = arguments.out.with_extension("partial");
+    if let Err(error) = estimator.save(&temporary).and_then(|_| {
+        std::fs::rename(&temporary, &arguments.out).map_err(|source| LearnError::Io {
+            action: "write",
+            path: arguments.out.clone(),
+            source,
+        })
+    }) {
         return fail("write", error, "check the folder exists and is writable");
     }
     println!(
@@ -169,13 +183,14 @@ fn file_name(folder: &Path, index: u64) -> String {
     part_path(folder, index).file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
 }
 
-/// Every record featurised and labelled with its anticipatory cost, with the signature.
+/// Every record featurised and labelled with its anticipatory cost, with the signature and the
+/// names of the domain and featurisation.
 fn featurise_parts(
     program: &Program,
     parts: &[DatasetPart],
     arguments: &TrainArguments,
     bar: &ProgressBar,
-) -> Result<(Signature, Vec<Graph>), i32> {
+) -> Result<(Signature, Vec<Graph>, Origin), i32> {
     let settings = Options::default().settings;
     // One model per scene the parts name, built once.
     let mut models: Vec<(String, Model)> = Vec::new();
@@ -225,11 +240,14 @@ fn featurise_parts(
             bar.inc(1);
         }
     }
-    let signature = match (featurisation, models.first()) {
-        (Some(chosen), Some((_, model))) => featurise::signature(&model.domain, chosen),
-        _ => Signature::default(),
+    let (signature, origin) = match (featurisation, models.first()) {
+        (Some(chosen), Some((_, model))) => (
+            featurise::signature(&model.domain, chosen),
+            Origin { domain: Some(model.domain.name.clone()), featurisation: Some(chosen.name.clone()) },
+        ),
+        _ => (Signature::default(), Origin::default()),
     };
-    Ok((signature, graphs))
+    Ok((signature, graphs, origin))
 }
 
 /// The model of the scene a part was generated from, checked against the part's domain.

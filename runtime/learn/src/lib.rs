@@ -11,6 +11,7 @@
 mod batch;
 mod error;
 mod graph;
+mod inference;
 mod linear;
 mod model;
 mod model_file;
@@ -21,7 +22,8 @@ mod transformer_conv;
 
 pub use error::{LearnError, ModelFormatProblem};
 pub use graph::{Dataset, Graph};
-pub use model::{Estimator, ModelConfig, NamedParameter, LEAKY_RELU_SLOPE};
+pub use inference::CompiledEstimator;
+pub use model::{Estimator, LabelScale, ModelConfig, NamedParameter, Origin, LEAKY_RELU_SLOPE};
 pub use model_file::{read_header, ModelHeader, HEADER_KEY, MODEL_FORMAT_VERSION};
 pub use optimiser::Optimiser;
 pub use signature::{Feature, FeatureSide, FeatureSignature, SignatureMismatch};

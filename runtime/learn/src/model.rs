@@ -68,7 +68,44 @@ pub struct Estimator {
     var_store: nn::VarStore,
     layers: Vec<TransformerConv>,
     output: crate::linear::Linear,
+    labels: LabelScale,
+    origin: Origin,
     training: Option<TrainingRecord>,
+}
+
+/// The affine map from the network's output to a label: `label = offset + scale × output`.
+///
+/// Training sets it to the training labels' mean and standard deviation, so that the network
+/// learns numbers of order one whatever the units of the costs (NAMO's run to hundreds); an
+/// untrained estimator has the identity.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LabelScale {
+    /// Added to the scaled output.
+    pub offset: f64,
+    /// The output's factor.
+    pub scale: f64,
+}
+
+impl Default for LabelScale {
+    fn default() -> LabelScale {
+        LabelScale { offset: 0.0, scale: 1.0 }
+    }
+}
+
+impl LabelScale {
+    /// A label from the network's output.
+    pub fn label(&self, output: f64) -> f64 {
+        self.offset + self.scale * output
+    }
+}
+
+/// What the estimator was trained for, by name, as the model file records it.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Origin {
+    /// The domain whose states it estimates.
+    pub domain: Option<String>,
+    /// The featurisation it reads.
+    pub featurisation: Option<String>,
 }
 
 impl Estimator {
@@ -94,7 +131,16 @@ impl Estimator {
             in_width = config.conv.output_width();
         }
         let output = crate::linear::Linear::new(&(&root / "output"), 2 * in_width, 1, true, &mut rng)?;
-        Ok(Estimator { config, signature, var_store, layers, output, training: None })
+        Ok(Estimator {
+            config,
+            signature,
+            var_store,
+            layers,
+            output,
+            labels: LabelScale::default(),
+            origin: Origin::default(),
+            training: None,
+        })
     }
 
     /// The architecture.
@@ -111,6 +157,26 @@ impl Estimator {
     /// loaded from says).
     pub fn training(&self) -> Option<&TrainingRecord> {
         self.training.as_ref()
+    }
+
+    /// The map from the network's output to labels.
+    pub fn label_scale(&self) -> LabelScale {
+        self.labels
+    }
+
+    /// Sets the map from the network's output to labels.
+    pub fn set_label_scale(&mut self, labels: LabelScale) {
+        self.labels = labels;
+    }
+
+    /// The domain and featurisation the estimator was trained for, where recorded.
+    pub fn origin(&self) -> &Origin {
+        &self.origin
+    }
+
+    /// Records the domain and featurisation the estimator is trained for, for the model file.
+    pub fn set_origin(&mut self, origin: Origin) {
+        self.origin = origin;
     }
 
     /// Records how the parameters were trained, for the model file.
@@ -143,7 +209,7 @@ impl Estimator {
         }
         let batch = self.batch(graphs)?;
         let predictions = tch::no_grad(|| self.forward(&batch))?;
-        Ok(Vec::<f32>::try_from(&predictions)?.into_iter().map(f64::from).collect())
+        Ok(Vec::<f32>::try_from(&predictions)?.into_iter().map(|x| self.labels.label(f64::from(x))).collect())
     }
 
     /// Stacks graphs after checking their widths against the signature.
@@ -154,7 +220,7 @@ impl Estimator {
         Batch::new(graphs, self.signature.node_width(), self.signature.edge_width())
     }
 
-    /// The predictions `[graphs]` for a batch, differentiable.
+    /// The network's outputs `[graphs]` for a batch (labels before [`LabelScale`]), differentiable.
     pub(crate) fn forward(&self, batch: &Batch) -> Result<Tensor, LearnError> {
         let mut hidden = batch.nodes.shallow_clone();
         for layer in &self.layers {

@@ -12,7 +12,7 @@ use safetensors::tensor::{Dtype, SafeTensors, TensorView};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{LearnError, ModelFormatProblem};
-use crate::model::{Estimator, ModelConfig, NamedParameter, LEAKY_RELU_SLOPE};
+use crate::model::{Estimator, LabelScale, ModelConfig, NamedParameter, Origin, LEAKY_RELU_SLOPE};
 use crate::signature::FeatureSignature;
 use crate::train::TrainingRecord;
 
@@ -37,6 +37,12 @@ pub struct ModelHeader {
     pub readout: String,
     /// The featurisation the parameters were trained for.
     pub signature: FeatureSignature,
+    /// The map from the network's output to labels (files without one have the identity).
+    #[serde(default)]
+    pub labels: LabelScale,
+    /// The domain and featurisation trained for, by name (absent from older files).
+    #[serde(default)]
+    pub origin: Origin,
     /// How the parameters were trained, where they were.
     pub training: Option<TrainingRecord>,
 }
@@ -53,6 +59,8 @@ impl Estimator {
             leaky_relu_slope: LEAKY_RELU_SLOPE,
             readout: READOUT.to_owned(),
             signature: self.signature().clone(),
+            labels: self.label_scale(),
+            origin: self.origin().clone(),
             training: self.training().cloned(),
         };
         let header_json = serde_json::to_string(&header)
@@ -106,6 +114,8 @@ impl Estimator {
             LearnError::Parameters(problem) => format_error(path, problem),
             other => other,
         })?;
+        estimator.set_label_scale(header.labels);
+        estimator.set_origin(header.origin);
         if let Some(training) = header.training {
             estimator.set_training_record(training);
         }

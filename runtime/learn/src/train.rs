@@ -8,7 +8,7 @@ use tch::Reduction;
 
 use crate::error::LearnError;
 use crate::graph::{Dataset, Graph};
-use crate::model::{Estimator, ModelConfig};
+use crate::model::{Estimator, LabelScale, ModelConfig};
 use crate::optimiser::{Optimiser, OptimiserState};
 
 /// The loss minimised in training.
@@ -38,10 +38,15 @@ pub struct TrainOptions {
     pub epochs: usize,
     /// The share of graphs held out from training to measure it, in `[0, 1)`.
     pub held_out_fraction: f64,
+    /// Whether the network learns labels standardised by the training labels' mean and
+    /// standard deviation ([`crate::LabelScale`]); records of older files, without it, did not.
+    #[serde(default)]
+    pub normalise_labels: bool,
 }
 
 impl Default for TrainOptions {
-    /// The paper's settings: MAE, AdaGrad at 0.05, batches of 8, 10 epochs; 10% held out.
+    /// The paper's settings: MAE, AdaGrad at 0.05, batches of 8, 10 epochs; 10% held out, and
+    /// standardised labels.
     fn default() -> TrainOptions {
         TrainOptions {
             model: ModelConfig::default(),
@@ -51,6 +56,7 @@ impl Default for TrainOptions {
             batch_size: 8,
             epochs: 10,
             held_out_fraction: 0.1,
+            normalise_labels: true,
         }
     }
 }
@@ -148,6 +154,12 @@ pub fn train(
         report.epochs.push(epoch_report);
         Ok(())
     };
+    // Epoch 0 is the untrained network, already mapped to the labels' scale.
+    let labels = match options.normalise_labels {
+        true => standardising(&train_graphs),
+        false => LabelScale::default(),
+    };
+    estimator.set_label_scale(labels);
     record(&estimator, 0, &train_graphs)?;
 
     let mut optimiser = OptimiserState::new(options.optimiser, options.learning_rate, estimator.trainable())?;
@@ -155,10 +167,11 @@ pub fn train(
         train_graphs.shuffle(&mut rng);
         for chunk in train_graphs.chunks(options.batch_size) {
             let batch = estimator.batch(chunk)?;
-            let predictions = estimator.forward(&batch)?;
+            let outputs = estimator.forward(&batch)?;
+            let targets = batch.labels.f_sub_scalar(labels.offset)?.f_div_scalar(labels.scale)?;
             let loss = match options.loss {
-                Loss::Mae => predictions.f_l1_loss(&batch.labels, Reduction::Mean)?,
-                Loss::Mse => predictions.f_mse_loss(&batch.labels, Reduction::Mean)?,
+                Loss::Mae => outputs.f_l1_loss(&targets, Reduction::Mean)?,
+                Loss::Mse => outputs.f_mse_loss(&targets, Reduction::Mean)?,
             };
             optimiser.zero_grad()?;
             loss.f_backward()?;
@@ -168,6 +181,16 @@ pub fn train(
     }
     estimator.set_training_record(TrainingRecord { options: *options, report: report.clone() });
     Ok((estimator, report))
+}
+
+/// The scale that standardises the labels of `graphs`: their mean, and their standard
+/// deviation (1 where they are all equal).
+fn standardising(graphs: &[&Graph]) -> LabelScale {
+    let n = graphs.len().max(1) as f64;
+    let mean = graphs.iter().map(|g| g.label()).sum::<f64>() / n;
+    let variance = graphs.iter().map(|g| (g.label() - mean).powi(2)).sum::<f64>() / n;
+    let deviation = variance.sqrt();
+    LabelScale { offset: mean, scale: if deviation > 1e-9 { deviation } else { 1.0 } }
 }
 
 /// Shuffles the graphs and holds out `fraction` of them (at least one, and never all, where the

@@ -1,8 +1,8 @@
 //! Model files: a round trip keeps every prediction, and loading checks the signature.
 
 use atamp_learn::{
-    read_header, train, Estimator, Feature, FeatureSide, FeatureSignature, LearnError, ModelFormatProblem,
-    SignatureMismatch, TrainOptions, MODEL_FORMAT_VERSION,
+    read_header, train, Estimator, Feature, FeatureSide, FeatureSignature, LabelScale, LearnError,
+    ModelFormatProblem, Origin, SignatureMismatch, TrainOptions, MODEL_FORMAT_VERSION,
 };
 
 use crate::support::{signature, total_mass_dataset, TestResult};
@@ -30,6 +30,16 @@ fn a_saved_model_predicts_the_same_after_loading() -> TestResult {
     assert_eq!(header.signature, signature());
     assert_eq!(header.model, *estimator.config());
     assert_eq!(header.training.map(|training| training.options.epochs), Some(1));
+    // Training standardised the labels; the scale and the names travel with the file.
+    assert!(header.labels.scale > 0.0 && header.labels != LabelScale::default(), "{:?}", header.labels);
+    assert_eq!(loaded.label_scale(), estimator.label_scale());
+    let mut named = loaded;
+    let origin = Origin { domain: Some("namo".into()), featurisation: Some("namo-graph".into()) };
+    named.set_origin(origin.clone());
+    let renamed = path.with_file_name("named.safetensors");
+    named.save(&renamed)?;
+    assert_eq!(read_header(&renamed)?.origin, origin);
+    assert_eq!(Estimator::load(&renamed, &signature())?.origin(), &origin);
     Ok(())
 }
 

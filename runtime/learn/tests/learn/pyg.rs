@@ -143,9 +143,37 @@ fn estimator_matches_pyg() -> TestResult {
     let batched = to_f32(estimator.predict_batch(&graphs)?);
     let single =
         to_f32(graphs.iter().map(|graph| estimator.predict(graph)).collect::<Result<Vec<f64>, _>>()?);
+    let compiled = estimator.compile()?;
+    let plain = to_f32(graphs.iter().map(|graph| compiled.predict(graph)).collect::<Result<Vec<f64>, _>>()?);
     let batched_error = max_error(&batched, &floats(&case["batched"])?);
     let single_error = max_error(&single, &floats(&case["single"])?);
-    println!("estimator: max relative error {batched_error:e} batched, {single_error:e} one by one");
-    assert!(batched_error < TOLERANCE && single_error < TOLERANCE);
+    let plain_error = max_error(&plain, &floats(&case["single"])?);
+    println!(
+        "estimator: max relative error {batched_error:e} batched, {single_error:e} one by one, {plain_error:e} in plain Rust"
+    );
+    assert!(batched_error < TOLERANCE && single_error < TOLERANCE && plain_error < TOLERANCE);
+    Ok(())
+}
+
+/// The plain-Rust forward pass computes what libtorch's does, for every option of the layers.
+#[test]
+fn compiled_estimators_predict_as_libtorch() -> TestResult {
+    let dataset = crate::support::total_mass_dataset(24, 5)?;
+    for (concat, beta, root_weight) in
+        [(true, false, true), (false, false, true), (true, true, true), (true, false, false)]
+    {
+        let config = ModelConfig {
+            layers: 2,
+            conv: ConvConfig { out_channels: 5, heads: 3, concat, beta, root_weight },
+        };
+        let estimator = Estimator::new(config, dataset.signature().clone(), 11)?;
+        let compiled = estimator.compile()?;
+        let expected = estimator.predict_batch(dataset.graphs())?;
+        for (graph, expected) in dataset.graphs().iter().zip(expected) {
+            let found = compiled.predict(graph)?;
+            let error = (found - expected).abs() / expected.abs().max(1.0);
+            assert!(error < 1e-5, "{config:?}: {found} ≠ {expected}");
+        }
+    }
     Ok(())
 }

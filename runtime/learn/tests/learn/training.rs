@@ -21,10 +21,16 @@ fn training_lowers_the_held_out_error() -> TestResult {
     assert_eq!((report.n_train, report.n_held_out), (180, 20));
     let held_out = |index: usize| report.epochs[index].held_out_mae.ok_or("no held-out error");
     let (before, after) = (held_out(0)?, held_out(10)?);
-    // Labels lie between 0 and 8 (a mean near 2.5). MAE under AdaGrad at 0.05 is noisy from
-    // epoch to epoch, so the margins are wide: the trained model must be several times better
-    // than the untrained one (4.1 → 0.32 today), and within one unit of mass.
-    assert!(after < 0.25 * before && after < 1.0, "held-out MAE went from {before} to {after}");
+    // Labels lie between 0 and 8 (a mean near 2.5). The untrained network, mapped to the
+    // labels' mean and spread, predicts about the mean (2.2 today); MAE under AdaGrad at 0.05 is
+    // noisy from epoch to epoch, so the margins are wide: the trained model must halve that and
+    // be within one unit of mass (0.95 today).
+    assert!(after < 0.5 * before && after < 1.0, "held-out MAE went from {before} to {after}");
+    // Without standardised labels the same run learns too (4.1 → 0.32 today).
+    let raw = TrainOptions { normalise_labels: false, ..TrainOptions::default() };
+    let (_, report) = train(&dataset, &raw, 7, |_| {})?;
+    let errors: Vec<f64> = report.epochs.iter().filter_map(|e| e.held_out_mae).collect();
+    assert!(errors[10] < 0.25 * errors[0] && errors[10] < 1.0, "raw labels: {errors:?}");
     Ok(())
 }
 

@@ -1,0 +1,250 @@
+//! The estimator's forward pass in plain Rust, for predicting one small graph at a time.
+//!
+//! Preparation (the paper's Algorithm 2) asks for one estimate per annealing step, thousands in
+//! a row, each of a graph of a dozen nodes; libtorch spends far longer dispatching its dozens of
+//! operators than computing them. [`CompiledEstimator`] copies the parameters out once and
+//! computes the same function — TransformerConv layers as [`crate::TransformerConv`] computes
+//! them, leaky ReLU, mean‖sum readout, linear output, label scale — in single precision, equal to libtorch's
+//! up to the order of floating-point sums (a test holds them within 1e-4 relative). Training and
+//! batched prediction stay on libtorch.
+
+use crate::error::{LearnError, ModelFormatProblem};
+use crate::graph::Graph;
+use crate::model::{Estimator, LabelScale, NamedParameter, LEAKY_RELU_SLOPE};
+use crate::signature::FeatureSignature;
+use crate::transformer_conv::ConvConfig;
+
+/// `y = W x + b` over rows, `W` row-major `[out, in]`.
+#[derive(Clone, Debug)]
+struct Dense {
+    weight: Vec<f32>,
+    bias: Option<Vec<f32>>,
+    in_width: usize,
+    out_width: usize,
+}
+
+impl Dense {
+    /// Applies the layer to `rows` (row-major, `in_width` wide).
+    fn apply(&self, rows: &[f32]) -> Vec<f32> {
+        let n = rows.len() / self.in_width.max(1);
+        let mut out = Vec::with_capacity(n * self.out_width);
+        for row in rows.chunks_exact(self.in_width.max(1)).take(n) {
+            for o in 0..self.out_width {
+                let mut sum = dot(&self.weight[o * self.in_width..(o + 1) * self.in_width], row);
+                if let Some(bias) = &self.bias {
+                    sum += bias[o];
+                }
+                out.push(sum);
+            }
+        }
+        out
+    }
+}
+
+/// `a · b` over eight running sums, which the compiler turns into vector instructions (a single
+/// running sum would fix the order of additions and keep it scalar).
+fn dot(a: &[f32], b: &[f32]) -> f32 {
+    let mut lanes = [0.0_f32; 8];
+    let (a_chunks, b_chunks) = (a.chunks_exact(8), b.chunks_exact(8));
+    let tail: f32 = a_chunks.remainder().iter().zip(b_chunks.remainder()).map(|(x, y)| x * y).sum();
+    for (x, y) in a_chunks.zip(b_chunks) {
+        for lane in 0..8 {
+            lanes[lane] += x[lane] * y[lane];
+        }
+    }
+    lanes.iter().sum::<f32>() + tail
+}
+
+#[derive(Clone, Debug)]
+struct Layer {
+    config: ConvConfig,
+    query: Dense,
+    key: Dense,
+    value: Dense,
+    edge: Option<Dense>,
+    skip: Dense,
+    beta: Option<Dense>,
+}
+
+/// An estimator's parameters, copied out of libtorch for [`CompiledEstimator::predict`].
+#[derive(Clone, Debug)]
+pub struct CompiledEstimator {
+    layers: Vec<Layer>,
+    output: Dense,
+    labels: LabelScale,
+    signature: FeatureSignature,
+}
+
+impl Estimator {
+    /// The estimator's forward pass in plain Rust (for one graph at a time; see
+    /// [`CompiledEstimator`]).
+    pub fn compile(&self) -> Result<CompiledEstimator, LearnError> {
+        let parameters = self.parameters()?;
+        let find = |name: String| -> Result<&NamedParameter, LearnError> {
+            parameters
+                .iter()
+                .find(|p| p.name == name)
+                .ok_or(LearnError::Parameters(ModelFormatProblem::MissingParameter { name }))
+        };
+        let dense = |prefix: &str, bias: bool| -> Result<Dense, LearnError> {
+            let weight = find(format!("{prefix}.weight"))?;
+            let (out_width, in_width) = match weight.shape.as_slice() {
+                [o, i] => (*o as usize, *i as usize),
+                _ => {
+                    return Err(LearnError::Parameters(ModelFormatProblem::ParameterShape {
+                        name: weight.name.clone(),
+                        found: weight.shape.iter().map(|&d| d.max(0) as usize).collect(),
+                        expected: vec![0, 0],
+                    }))
+                }
+            };
+            let bias = match bias {
+                true => Some(find(format!("{prefix}.bias"))?.values.clone()),
+                false => None,
+            };
+            Ok(Dense { weight: weight.values.clone(), bias, in_width, out_width })
+        };
+        let config = self.config();
+        let mut layers = Vec::with_capacity(config.layers);
+        for l in 0..config.layers {
+            let prefix = format!("layers.{l}");
+            let conv = config.conv;
+            layers.push(Layer {
+                config: conv,
+                query: dense(&format!("{prefix}.lin_query"), true)?,
+                key: dense(&format!("{prefix}.lin_key"), true)?,
+                value: dense(&format!("{prefix}.lin_value"), true)?,
+                edge: match self.signature().edge_width() {
+                    0 => None,
+                    _ => Some(dense(&format!("{prefix}.lin_edge"), false)?),
+                },
+                skip: dense(&format!("{prefix}.lin_skip"), true)?,
+                beta: match conv.beta && conv.root_weight {
+                    true => Some(dense(&format!("{prefix}.lin_beta"), false)?),
+                    false => None,
+                },
+            });
+        }
+        Ok(CompiledEstimator {
+            layers,
+            output: dense("output", true)?,
+            labels: self.label_scale(),
+            signature: self.signature().clone(),
+        })
+    }
+}
+
+impl CompiledEstimator {
+    /// Predicts one graph's label.
+    pub fn predict(&self, graph: &Graph) -> Result<f64, LearnError> {
+        graph.check_widths(0, &self.signature)?;
+        let (sources, targets, edges) = (graph.sources(), graph.targets(), graph.edge_features());
+        let n = graph.n_nodes();
+        let mut hidden = graph.nodes().to_vec();
+        for layer in &self.layers {
+            hidden = layer.forward(&hidden, n, sources, targets, edges);
+            for x in &mut hidden {
+                if *x < 0.0 {
+                    *x *= LEAKY_RELU_SLOPE as f32;
+                }
+            }
+        }
+        let width = hidden.len() / n;
+        let mut readout = vec![0.0_f32; 2 * width];
+        for row in hidden.chunks_exact(width) {
+            for (c, x) in row.iter().enumerate() {
+                readout[width + c] += x;
+            }
+        }
+        for c in 0..width {
+            readout[c] = readout[width + c] / n as f32;
+        }
+        Ok(self.labels.label(f64::from(self.output.apply(&readout)[0])))
+    }
+}
+
+impl Layer {
+    fn forward(&self, nodes: &[f32], n: usize, sources: &[i64], targets: &[i64], edges: &[f32]) -> Vec<f32> {
+        let (heads, channels) = (self.config.heads, self.config.out_channels);
+        let inner = heads * channels;
+        let (query, key, value) = (self.query.apply(nodes), self.key.apply(nodes), self.value.apply(nodes));
+        let edge = self.edge.as_ref().map(|d| d.apply(edges));
+        let scale = (channels as f32).sqrt();
+        let n_edges = sources.len();
+        // Each edge's keys and values with the edge term added, and its score per head.
+        let mut keyed = vec![0.0_f32; n_edges * inner];
+        let mut valued = vec![0.0_f32; n_edges * inner];
+        let mut scores = vec![0.0_f32; n_edges * heads];
+        for k in 0..n_edges {
+            let (s, t) = (sources[k] as usize, targets[k] as usize);
+            for i in 0..inner {
+                let e = edge.as_ref().map_or(0.0, |e| e[k * inner + i]);
+                keyed[k * inner + i] = key[s * inner + i] + e;
+                valued[k * inner + i] = value[s * inner + i] + e;
+            }
+            for h in 0..heads {
+                let range = h * channels..(h + 1) * channels;
+                scores[k * heads + h] =
+                    dot(&query[t * inner..][range.clone()], &keyed[k * inner..][range]) / scale;
+            }
+        }
+        // The softmax over each target's incoming edges, shifted by their maximum.
+        let mut maxima = vec![f32::NEG_INFINITY; n * heads];
+        for k in 0..n_edges {
+            let t = targets[k] as usize;
+            for h in 0..heads {
+                maxima[t * heads + h] = maxima[t * heads + h].max(scores[k * heads + h]);
+            }
+        }
+        let mut sums = vec![0.0_f32; n * heads];
+        for k in 0..n_edges {
+            let t = targets[k] as usize;
+            for h in 0..heads {
+                let e = (scores[k * heads + h] - maxima[t * heads + h]).exp();
+                scores[k * heads + h] = e;
+                sums[t * heads + h] += e;
+            }
+        }
+        let mut aggregated = vec![0.0_f32; n * inner];
+        for k in 0..n_edges {
+            let t = targets[k] as usize;
+            for h in 0..heads {
+                let alpha = scores[k * heads + h] / (sums[t * heads + h] + 1e-16);
+                for c in 0..channels {
+                    aggregated[t * inner + h * channels + c] += alpha * valued[k * inner + h * channels + c];
+                }
+            }
+        }
+        let mut out = match self.config.concat {
+            true => aggregated,
+            false => aggregated
+                .chunks_exact(inner)
+                .flat_map(|row| {
+                    (0..channels)
+                        .map(move |c| (0..heads).map(|h| row[h * channels + c]).sum::<f32>() / heads as f32)
+                })
+                .collect(),
+        };
+        if self.config.root_weight {
+            let root = self.skip.apply(nodes);
+            match &self.beta {
+                Some(beta) => {
+                    let width = out.len() / n;
+                    for i in 0..n {
+                        let (o, r) =
+                            (out[i * width..(i + 1) * width].to_vec(), &root[i * width..(i + 1) * width]);
+                        let input: Vec<f32> =
+                            o.iter().chain(r).copied().chain(o.iter().zip(r).map(|(a, b)| a - b)).collect();
+                        // β·root + (1 − β)·message, as the libtorch layer writes it.
+                        let gate = 1.0 / (1.0 + (-beta.apply(&input)[0]).exp());
+                        for c in 0..width {
+                            out[i * width + c] = gate * r[c] + (1.0 - gate) * o[c];
+                        }
+                    }
+                }
+                None => out.iter_mut().zip(&root).for_each(|(o, r)| *o += r),
+            }
+        }
+        out
+    }
+}
