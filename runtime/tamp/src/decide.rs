@@ -58,8 +58,8 @@ pub fn best_of(
 }
 
 /// Algorithm 1: solves `instance` from `start` with `candidates` seeds derived from `seed`, asks
-/// `estimate` for the future cost of every plan's final state in one call, and keeps the plan
-/// minimising cost plus estimate.
+/// `estimate` for the future cost of every distinct final state of the plans in one call, and
+/// keeps the plan minimising cost plus estimate.
 pub fn decide(
     planner: &mut Planner<'_>,
     start: &Situation,
@@ -87,16 +87,29 @@ pub fn decide(
     if plans.is_empty() {
         return Ok(decision);
     }
-    let found: Vec<TampPlan> = plans.iter().map(|(_, p)| p.clone()).collect();
-    let estimates = estimate(&found)?;
-    if estimates.len() != found.len() {
+    // Candidates that end in the same state share one estimate: plans that move nothing often
+    // end alike, and the estimator then sees each distinct final state once.
+    let mut distinct: Vec<TampPlan> = Vec::new();
+    let mut estimate_of: Vec<usize> = Vec::with_capacity(plans.len());
+    for (_, plan) in &plans {
+        match distinct.iter().position(|d| d.end == plan.end) {
+            Some(at) => estimate_of.push(at),
+            None => {
+                estimate_of.push(distinct.len());
+                distinct.push(plan.clone());
+            }
+        }
+    }
+    let estimates = estimate(&distinct)?;
+    if estimates.len() != distinct.len() {
         return Err(TampError::model(
-            format!("the estimator gave {} estimates for {} plans", estimates.len(), found.len()),
+            format!("the estimator gave {} estimates for {} plans", estimates.len(), distinct.len()),
             "this is a bug in atamp",
         ));
     }
     let mut chosen: Option<(f64, usize)> = None;
-    for (k, ((index, plan), future)) in plans.iter().zip(&estimates).enumerate() {
+    for (k, ((index, plan), at)) in plans.iter().zip(&estimate_of).enumerate() {
+        let future = &estimates[*at];
         decision.estimates[*index] = Some(*future);
         let total = plan.cost + future;
         if chosen.is_none_or(|(best, _)| total < best) {

@@ -278,7 +278,8 @@ fn a_decision_minimises_cost_plus_the_estimate_asked_once_for_all_plans() -> Res
     };
     let decision = atamp_tamp::decide::decide(&mut planner, &start, &task, 4, 6, &mut estimate)?;
     let solved = decision.costs.iter().filter(|c| c.is_some()).count();
-    assert_eq!(calls, [solved], "one batch of every plan found");
+    assert_eq!(calls.len(), 1, "one batch for every plan found");
+    assert!(calls[0] >= 1 && calls[0] <= solved, "{calls:?} of {solved}");
     let totals: Vec<f64> =
         decision.costs.iter().zip(&decision.estimates).filter_map(|(c, e)| Some((*c)? + (*e)?)).collect();
     let best = totals.iter().copied().fold(f64::INFINITY, f64::min);
