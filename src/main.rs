@@ -53,6 +53,12 @@ enum Command {
     ///
     /// Exits 0 with the prepared state, 30 on bad input (a model of another featurisation).
     Prepare(cli::prepare::PrepareArguments),
+    /// Run an experiment file: datagen, train, then the four planners of the paper on the same
+    /// random scenes and task sequences; prints the table and writes results, plot and report.
+    ///
+    /// Resumable: a killed run keeps its finished trials. Exits 0 with the report written, 1
+    /// when `--report-only --check` finds a stale file, 30 on bad input.
+    Eval(cli::eval::EvalArguments),
 }
 
 fn main() {
@@ -67,6 +73,7 @@ fn main() {
         Command::Datagen(datagen) => cli::datagen::run(&datagen),
         Command::Train(train) => cli::train::run(&train),
         Command::Prepare(prepare) => cli::prepare::run(&prepare),
+        Command::Eval(eval) => cli::eval::run(&eval),
     };
     std::process::exit(code);
 }

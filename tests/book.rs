@@ -102,9 +102,12 @@ fn every_diagnostic_code_is_documented() {
         codes.extend(written_codes(&text));
     }
     // `atamp run` and `atamp train` name their codes by the last part: `fail("no_scene", …)`.
-    for (source, command) in
-        [("src/cli/run.rs", "run"), ("src/cli/train.rs", "train"), ("src/cli/prepare.rs", "prepare")]
-    {
+    for (source, command) in [
+        ("src/cli/run.rs", "run"),
+        ("src/cli/train.rs", "train"),
+        ("src/cli/prepare.rs", "prepare"),
+        ("src/cli/eval.rs", "eval"),
+    ] {
         let text = std::fs::read_to_string(root.join(source)).unwrap();
         codes.extend(written_codes(&text));
         for piece in text.split("fail(").skip(1) {

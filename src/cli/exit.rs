@@ -1,10 +1,11 @@
 //! Exit codes, in documented blocks (the book's CLI reference lists them): 0 success,
-//! 1 `fmt --check` found a file to reformat, 10–19 proven unsolvable, 20–29 resource limits,
-//! 30–39 bad input, 40+ internal errors.
+//! 1 `fmt --check` (or `eval --report-only --check`) found a file to rewrite, 10–19 proven
+//! unsolvable, 20–29 resource limits, 30–39 bad input, 40+ internal errors.
 
 /// Success.
 pub const SUCCESS: i32 = 0;
-/// `atamp fmt --check` found at least one file that would change.
+/// `atamp fmt --check` found at least one file that would change (and `atamp eval --report-only
+/// --check` a results file or report that the trials would change).
 pub const WOULD_REFORMAT: i32 = 1;
 /// The goal cannot be reached even ignoring deletes: unsolvable before search.
 pub const UNSOLVABLE: i32 = 10;

@@ -1,0 +1,149 @@
+//! One trial of the paper's evaluation: the four planners (Myopic, AntTAMP, Prep+Myopic,
+//! Prep+AntTAMP) on the same random scene and the same task sequence. Both Prep planners start
+//! from one prepared state, annealed once per trial; every chosen plan is validated. A trial's
+//! record depends on its seeds only, so trials can run on any thread, in any order, and be
+//! resumed one at a time.
+
+use serde::{Deserialize, Serialize};
+
+use crate::decide::{myopic, run_sequence, Estimator};
+use crate::error::TampError;
+use crate::prepare::{prepare, AnnealOptions};
+use crate::refine::Planner;
+use crate::state::Situation;
+use crate::task::parse;
+use crate::validate::validate;
+
+/// The planners of a trial, in the order records list them.
+pub const PLANNERS: [&str; 4] = ["Myopic", "AntTAMP", "Prep+Myopic", "Prep+AntTAMP"];
+
+/// Whether planner `name` starts from the prepared state.
+pub fn is_prepared(name: &str) -> bool {
+    name.starts_with("Prep+")
+}
+
+/// What one trial runs.
+#[derive(Clone, Debug)]
+pub struct TrialSpec {
+    /// The trial's index.
+    pub trial: u64,
+    /// The seed of its random scene.
+    pub scene_seed: u64,
+    /// The seed of its task sequence and of every decision in it (the same for every planner).
+    pub sequence_seed: u64,
+    /// The seed of its preparation.
+    pub prepare_seed: u64,
+    /// Tasks per sequence.
+    pub tasks: usize,
+    /// Candidate plans per task.
+    pub candidates: usize,
+    /// How preparation anneals.
+    pub anneal: AnnealOptions,
+}
+
+/// What a trial found: the tasks drawn and each planner's costs on them.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrialRecord {
+    /// The trial's index.
+    pub trial: u64,
+    /// The seed of its random scene.
+    pub scene_seed: u64,
+    /// The seed of its task sequence.
+    pub sequence_seed: u64,
+    /// The seed of its preparation.
+    pub prepare_seed: u64,
+    /// The tasks, in sequence order (`(reach b3)`).
+    pub tasks: Vec<String>,
+    /// The estimate of the random scene and of the prepared state.
+    pub prepared: PreparedRecord,
+    /// One record per planner, in [`PLANNERS`] order.
+    pub planners: Vec<PlannerRecord>,
+}
+
+/// What preparation did in a trial.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PreparedRecord {
+    /// The random scene's estimated anticipatory cost.
+    pub start_estimate: f64,
+    /// The prepared state's.
+    pub estimate: f64,
+    /// Annealing proposals accepted.
+    pub accepted: usize,
+}
+
+/// One planner's run of a trial's sequence.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlannerRecord {
+    /// The planner's name, one of [`PLANNERS`].
+    pub planner: String,
+    /// Each task's plan cost; `None` where no candidate found a plan.
+    pub costs: Vec<Option<f64>>,
+    /// Each task's number of bodies the chosen plan moved.
+    pub moved: Vec<usize>,
+}
+
+/// Runs the four planners of one trial from `start` (the trial's random scene): AntTAMP decides
+/// with `estimate_plans` (the future cost of candidate plans' final states, one batch a
+/// decision), preparation minimises `estimate_situation`.
+pub fn run_trial(
+    planner: &mut Planner<'_>,
+    start: &Situation,
+    spec: &TrialSpec,
+    estimate_plans: &mut Estimator<'_>,
+    estimate_situation: &mut dyn FnMut(&Situation) -> Result<f64, TampError>,
+) -> Result<TrialRecord, TampError> {
+    let model = planner.model();
+    let prepared = prepare(model, start, &spec.anneal, spec.prepare_seed, estimate_situation)?;
+    let prepared_start = Situation::new(model, prepared.state.clone(), &planner.options().settings)?;
+    let mut record = TrialRecord {
+        trial: spec.trial,
+        scene_seed: spec.scene_seed,
+        sequence_seed: spec.sequence_seed,
+        prepare_seed: spec.prepare_seed,
+        tasks: Vec::new(),
+        prepared: PreparedRecord {
+            start_estimate: prepared.start_value,
+            estimate: prepared.value,
+            accepted: prepared.accepted,
+        },
+        planners: Vec::with_capacity(PLANNERS.len()),
+    };
+    for name in PLANNERS {
+        let from = if is_prepared(name) { &prepared_start } else { start };
+        let anticipatory = name.ends_with("AntTAMP");
+        let mut cheapest = myopic;
+        let estimate: &mut Estimator<'_> = if anticipatory { &mut *estimate_plans } else { &mut cheapest };
+        let (tasks, _) = run_sequence(
+            planner,
+            from,
+            spec.tasks,
+            spec.sequence_seed,
+            spec.candidates,
+            estimate,
+            |_, _| {},
+        )?;
+        let mut run = PlannerRecord { planner: name.to_string(), costs: Vec::new(), moved: Vec::new() };
+        for task in &tasks {
+            if let Some(plan) = &task.decision.best {
+                let instance = parse(model, &plan.task)?;
+                let ground = planner.ground(&instance)?;
+                validate(model, &ground, plan, &planner.options().settings).map_err(|problem| {
+                    TampError::model(
+                        format!(
+                            "trial {}: {name}'s plan for {} failed validation: {problem}",
+                            spec.trial, plan.task
+                        ),
+                        "this is a bug in atamp: please report it with the experiment file",
+                    )
+                })?;
+            }
+            run.costs.push(task.decision.best.as_ref().map(|plan| plan.cost));
+            run.moved.push(task.decision.best.as_ref().map_or(0, |plan| plan.moved(model)));
+        }
+        if record.tasks.is_empty() {
+            record.tasks = tasks.iter().map(|task| task.task.describe(model)).collect();
+        }
+        record.planners.push(run);
+    }
+    Ok(record)
+}

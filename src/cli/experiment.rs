@@ -1,0 +1,145 @@
+//! Experiment files (`experiment.ron`): what `atamp eval` runs. One file names the domain and
+//! the paper's figures, and two sizes of the same pipeline (datagen → train → eval): the full one
+//! and the `--quick` one that tests and the README run. Paths inside are relative to the file.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+/// An experiment file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Experiment {
+    /// A title for the report.
+    pub title: String,
+    /// The domain: a folder holding `FOLDER-NAME.atamp`, or an `.atamp` file.
+    pub domain: String,
+    /// The published average cost per task of each planner, for the report's third column.
+    #[serde(default)]
+    pub paper: Vec<(String, f64)>,
+    /// The full-size pipeline.
+    pub full: Pipeline,
+    /// The small pipeline `--quick` runs.
+    pub quick: Pipeline,
+}
+
+/// One size of the pipeline, and where it writes.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Pipeline {
+    /// The folder every output goes to (data, model, results).
+    pub out: String,
+    /// The Markdown report `atamp eval` writes.
+    pub report: String,
+    /// Training data.
+    pub datagen: DatagenStage,
+    /// The estimator.
+    pub train: TrainStage,
+    /// The trials.
+    pub eval: EvalStage,
+}
+
+/// `atamp datagen`'s share: random states labelled with their exact anticipatory cost.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DatagenStage {
+    /// States to label.
+    pub states: u64,
+    /// Candidate plans per task in a label.
+    pub candidates: usize,
+    /// The dataset's seed.
+    pub seed: u64,
+}
+
+/// `atamp train`'s share.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrainStage {
+    /// Passes over the training graphs.
+    pub epochs: usize,
+    /// The seed of the split, the shuffles and the initial parameters.
+    pub seed: u64,
+}
+
+/// The trials.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EvalStage {
+    /// Trials: random scenes, each with its own task sequence.
+    pub trials: u64,
+    /// Tasks per sequence.
+    pub tasks: usize,
+    /// Candidate plans per task.
+    pub candidates: usize,
+    /// Annealing iterations of each trial's preparation.
+    pub iterations: usize,
+    /// Trial `t`'s scene is generated from seed `scene_seed + t`.
+    pub scene_seed: u64,
+    /// The seed of the task sequences, decisions and preparations.
+    pub seed: u64,
+}
+
+/// Where one pipeline's files are: the output folder holds `data/` (the dataset),
+/// `model.safetensors`, and the results (`trials.ron`, `results.ron`, `results.csv`,
+/// `cost-per-task.svg`, `stages.ron`).
+#[derive(Clone, Debug)]
+pub struct Paths {
+    /// The domain.
+    pub domain: PathBuf,
+    /// The output folder.
+    pub out: PathBuf,
+    /// The report.
+    pub report: PathBuf,
+}
+
+impl Paths {
+    /// The dataset folder.
+    pub fn data(&self) -> PathBuf {
+        self.out.join("data")
+    }
+
+    /// The model file.
+    pub fn model(&self) -> PathBuf {
+        self.out.join("model.safetensors")
+    }
+}
+
+impl Experiment {
+    /// Reads an experiment file; the error is a message for a diagnostic.
+    pub fn read(path: &Path) -> Result<Experiment, String> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|error| format!("cannot read {}: {error}", path.display()))?;
+        ron::from_str(&text).map_err(|error| format!("{}:{error}", path.display()))
+    }
+
+    /// The pipeline asked for.
+    pub fn pipeline(&self, quick: bool) -> &Pipeline {
+        if quick {
+            &self.quick
+        } else {
+            &self.full
+        }
+    }
+
+    /// The paths of `pipeline`, resolved against the experiment file `file`; `out` replaces the
+    /// pipeline's output folder, and then the report goes inside it.
+    pub fn paths(&self, file: &Path, pipeline: &Pipeline, out: Option<&Path>) -> Paths {
+        let folder = file.parent().unwrap_or(Path::new("."));
+        let resolve = |relative: &str| match relative {
+            "." | "" => folder.to_path_buf(),
+            _ => folder.join(relative),
+        };
+        match out {
+            Some(out) => Paths {
+                domain: resolve(&self.domain),
+                out: out.to_path_buf(),
+                report: out.join(Path::new(&pipeline.report).file_name().unwrap_or("RESULTS.md".as_ref())),
+            },
+            None => Paths {
+                domain: resolve(&self.domain),
+                out: resolve(&pipeline.out),
+                report: resolve(&pipeline.report),
+            },
+        }
+    }
+}

@@ -1,0 +1,207 @@
+//! What `atamp eval` writes from its trials: the table it prints, `results.ron` (the summary),
+//! `results.csv` (every trial's average cost per planner), the plot, and the Markdown report
+//! whose first table is one row per planner: name, atamp's average cost per task, the paper's.
+//! Everything here is a function of the trials, the stage times and the experiment file, so the
+//! committed report can be regenerated and compared (`atamp eval --report-only`).
+
+use std::fmt::Write;
+use std::path::Path;
+
+use atamp_tamp::evaluate::{is_prepared, TrialRecord};
+use atamp_tamp::summary::{interval, Summary};
+use serde::Serialize;
+
+use super::experiment::{Experiment, Paths, Pipeline};
+use super::trials::StageTimes;
+
+/// `results.ron`: the summary and what it was computed from.
+#[derive(Serialize)]
+pub struct Results<'a> {
+    /// The experiment's title.
+    pub title: &'a str,
+    /// The pipeline's settings.
+    pub pipeline: &'a Pipeline,
+    /// Each planner over the trials.
+    pub summary: &'a Summary,
+    /// The wall time of each stage.
+    pub stages: &'a StageTimes,
+}
+
+/// The table printed at the end of a run.
+pub fn table(summary: &Summary, experiment: &Experiment) -> String {
+    let mut text = format!(
+        "{:<14} {:>9}  {:>17}  {:>9}  {:>8}  {:>6}\n",
+        "planner", "cost/task", "95% interval", "vs Myopic", "no move", "paper"
+    );
+    for planner in &summary.planners {
+        let reduction = summary
+            .reduction(&planner.planner, "Myopic")
+            .filter(|_| planner.planner != "Myopic")
+            .map_or("-".to_string(), |r| format!("{:+.1}%", -100.0 * r));
+        let _ = writeln!(
+            text,
+            "{:<14} {:>9.2}  {:>17}  {:>9}  {:>7.1}%  {:>6}",
+            planner.planner,
+            planner.cost.mean,
+            format!("[{:.2}, {:.2}]", planner.cost.low, planner.cost.high),
+            reduction,
+            100.0 * planner.no_move_fraction,
+            paper_value(experiment, &planner.planner)
+        );
+    }
+    text
+}
+
+fn paper_value(experiment: &Experiment, planner: &str) -> String {
+    experiment.paper.iter().find(|(name, _)| name == planner).map_or("-".to_string(), |(_, v)| format!("{v}"))
+}
+
+/// `results.csv`: one row per trial and planner.
+pub fn csv(trials: &[&TrialRecord]) -> String {
+    let mut text = String::from("trial,scene_seed,planner,average_cost,solved,tasks,moved_none\n");
+    for trial in trials {
+        for run in &trial.planners {
+            let solved: Vec<f64> = run.costs.iter().flatten().copied().collect();
+            let average = interval(&solved).mean;
+            let none_moved =
+                run.costs.iter().zip(&run.moved).filter(|(c, m)| c.is_some() && **m == 0).count();
+            let _ = writeln!(
+                text,
+                "{},{},{},{:.4},{},{},{}",
+                trial.trial,
+                trial.scene_seed,
+                run.planner,
+                average,
+                solved.len(),
+                run.costs.len(),
+                none_moved
+            );
+        }
+    }
+    text
+}
+
+/// The Markdown report of experiment `file`, with the plot linked at `plot` (relative to the
+/// report).
+pub fn markdown(
+    experiment: &Experiment,
+    file: &Path,
+    quick: bool,
+    paths: &Paths,
+    summary: &Summary,
+    stages: &StageTimes,
+    plot: &str,
+) -> String {
+    let pipeline = experiment.pipeline(quick);
+    let mut text = format!("# {}\n\n", experiment.title);
+    text.push_str("<!-- Written by `atamp eval`; regenerate with `atamp eval … --report-only`. -->\n\n");
+    text.push_str("| planner | atamp | paper |\n|---|---|---|\n");
+    for planner in &summary.planners {
+        let _ = writeln!(
+            text,
+            "| {} | {:.2} | {} |",
+            planner.planner,
+            planner.cost.mean,
+            paper_value(experiment, &planner.planner)
+        );
+    }
+    let _ = write!(
+        text,
+        "\nAverage cost per task over {} trials of {} tasks, each task the choice among {} candidate plans; \
+         Prep planners start from a state prepared by {} iterations of annealing, one per trial and shared by both.\n\n",
+        summary.trials, pipeline.eval.tasks, pipeline.eval.candidates, pipeline.eval.iterations
+    );
+    text.push_str("| planner | average cost per task | 95% interval | below Myopic | tasks with no block moved | tasks without a plan |\n|---|---|---|---|---|---|\n");
+    for planner in &summary.planners {
+        let reduction = summary
+            .reduction(&planner.planner, "Myopic")
+            .filter(|_| planner.planner != "Myopic")
+            .map_or("—".to_string(), |r| format!("{:.1}%", 100.0 * r));
+        let _ = writeln!(
+            text,
+            "| {} | {:.2} | {:.2} – {:.2} | {} | {:.1}% | {} of {} |",
+            planner.planner,
+            planner.cost.mean,
+            planner.cost.low,
+            planner.cost.high,
+            reduction,
+            100.0 * planner.no_move_fraction,
+            planner.unsolved,
+            planner.tasks
+        );
+    }
+    let prepared: Vec<_> = summary.planners.iter().filter(|p| is_prepared(&p.planner)).collect();
+    let solved_prepared: f64 =
+        prepared.iter().map(|p| (p.tasks - p.unsolved) as f64 * p.no_move_fraction).sum();
+    let all_prepared: usize = prepared.iter().map(|p| p.tasks - p.unsolved).sum();
+    if all_prepared > 0 {
+        let _ = writeln!(
+            text,
+            "\nFrom prepared states, {:.1}% of tasks were solved without moving a block (both Prep planners' tasks).",
+            100.0 * solved_prepared / all_prepared as f64
+        );
+    }
+    let _ = writeln!(text, "\n![Average cost of each task of the sequence, with 95% intervals]({plot})\n");
+    text.push_str("## Wall time\n\n| stage | seconds |\n|---|---|\n");
+    for (stage, seconds) in
+        [("datagen", stages.datagen_s), ("train", stages.train_s), ("eval", stages.eval_s)]
+    {
+        let _ = writeln!(text, "| {stage} | {seconds:.0} |");
+    }
+    let machine = match stages.cores {
+        0 => String::new(),
+        cores => format!(" of a {cores}-core machine"),
+    };
+    let _ = writeln!(
+        text,
+        "| all | {:.0} |\n\nOn {} worker threads{machine}.\n",
+        stages.datagen_s + stages.train_s + stages.eval_s,
+        stages.threads
+    );
+    text.push_str("## Commands\n\n```sh\n");
+    let _ = writeln!(text, "atamp eval {}{}", display(file), if quick { " --quick" } else { "" });
+    text.push_str("```\n\nruns, resumably, the same as:\n\n```sh\n");
+    let (d, t, e) = (&pipeline.datagen, &pipeline.train, &pipeline.eval);
+    let domain = display(&paths.domain);
+    let _ = writeln!(
+        text,
+        "atamp datagen {domain} --states {} --candidates {} --seed {} --out {}",
+        d.states,
+        d.candidates,
+        d.seed,
+        display(&paths.data())
+    );
+    let _ = writeln!(
+        text,
+        "atamp train {} --domain {domain} --epochs {} --seed {} --out {}",
+        display(&paths.data()),
+        t.epochs,
+        t.seed,
+        display(&paths.model())
+    );
+    let _ = writeln!(
+        text,
+        "# then, for each trial t < {}, from the scene of seed {} + t, the four planners on one task sequence:\n\
+         atamp prepare {domain} --model {} --iterations {} --scene-seed {}+t --out prepared.atamp\n\
+         atamp run {domain} --sequence {} --candidates {} --scene-seed {}+t [--anticipatory {}]\n\
+         atamp run {domain} --sequence {} --candidates {} --scene prepared.atamp [--anticipatory {}]",
+        e.trials,
+        e.scene_seed,
+        display(&paths.model()),
+        e.iterations,
+        e.scene_seed,
+        e.tasks,
+        e.candidates,
+        e.scene_seed,
+        display(&paths.model()),
+        e.tasks,
+        e.candidates,
+        display(&paths.model())
+    );
+    text.push_str("```\n\n(`atamp eval` derives each trial's sequence, decision and preparation seeds from the experiment's seed and the trial's index.)\n");
+    text
+}
+
+fn display(path: &Path) -> String {
+    path.display().to_string()
+}

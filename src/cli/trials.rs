@@ -1,0 +1,213 @@
+//! An evaluation's files, so that a killed `atamp eval` loses only the trials in flight. Each
+//! finished trial is written whole to `trials/trial-NNNNN.ron` (a temporary name, then renamed);
+//! when every trial is done they are gathered, in trial order, into `trials.ron` and the folder
+//! is removed. `eval.ron` records what the trials were run with, so that a resumed run refuses to
+//! mix trials of other settings or of another model; `stages.ron` adds up each stage's wall time.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use atamp_tamp::evaluate::TrialRecord;
+use serde::{Deserialize, Serialize};
+
+/// The version of these files' format.
+pub const TRIALS_VERSION: u32 = 1;
+
+/// What the trials of a results folder were run with (everything but how many).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EvalManifest {
+    /// [`TRIALS_VERSION`] when written.
+    pub version: u32,
+    /// The domain's name.
+    pub domain: String,
+    /// The FNV-1a digest of the model file's bytes.
+    pub model_digest: String,
+    /// Tasks per sequence.
+    pub tasks: usize,
+    /// Candidate plans per task.
+    pub candidates: usize,
+    /// Annealing iterations per preparation.
+    pub iterations: usize,
+    /// The first trial's scene seed.
+    pub scene_seed: u64,
+    /// The seed of sequences, decisions and preparations.
+    pub seed: u64,
+}
+
+/// Every finished trial, in order.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrialsFile {
+    /// [`TRIALS_VERSION`] when written.
+    pub version: u32,
+    /// The trials.
+    pub trials: Vec<TrialRecord>,
+}
+
+/// Wall-clock seconds spent in each stage, added up over every run that worked on it.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StageTimes {
+    /// Labelling the dataset.
+    pub datagen_s: f64,
+    /// Training the estimator.
+    pub train_s: f64,
+    /// Running the trials.
+    pub eval_s: f64,
+    /// Worker threads of the last run.
+    pub threads: usize,
+    /// The cores of the machine of the last run (0: not recorded).
+    #[serde(default)]
+    pub cores: usize,
+}
+
+/// The results folder.
+pub struct Store {
+    folder: PathBuf,
+}
+
+impl Store {
+    /// The store in `folder`.
+    pub fn new(folder: &Path) -> Store {
+        Store { folder: folder.to_path_buf() }
+    }
+
+    fn pending(&self) -> PathBuf {
+        self.folder.join("trials")
+    }
+
+    fn trial_path(&self, trial: u64) -> PathBuf {
+        self.pending().join(format!("trial-{trial:05}.ron"))
+    }
+
+    /// Every finished trial, gathered or not, by index.
+    pub fn read(&self) -> Result<BTreeMap<u64, TrialRecord>, String> {
+        let mut trials = BTreeMap::new();
+        let gathered = self.folder.join("trials.ron");
+        if gathered.exists() {
+            let file: TrialsFile = read_ron(&gathered)?;
+            check_version(&gathered, file.version)?;
+            trials.extend(file.trials.into_iter().map(|t| (t.trial, t)));
+        }
+        if let Ok(entries) = std::fs::read_dir(self.pending()) {
+            let mut paths: Vec<PathBuf> = entries
+                .flatten()
+                .map(|e| e.path())
+                .filter(|p| p.extension().is_some_and(|e| e == "ron"))
+                .collect();
+            paths.sort();
+            for path in paths {
+                let record: TrialRecord = read_ron(&path)?;
+                trials.insert(record.trial, record);
+            }
+        }
+        Ok(trials)
+    }
+
+    /// Writes one finished trial, whole.
+    pub fn write_trial(&self, record: &TrialRecord) -> Result<(), String> {
+        std::fs::create_dir_all(self.pending())
+            .map_err(|e| format!("cannot create {}: {e}", self.pending().display()))?;
+        write_atomically(&self.trial_path(record.trial), &to_ron(record)?)
+    }
+
+    /// Gathers every trial into `trials.ron` and removes the single files.
+    pub fn gather(&self, trials: &BTreeMap<u64, TrialRecord>) -> Result<(), String> {
+        let file = TrialsFile { version: TRIALS_VERSION, trials: trials.values().cloned().collect() };
+        write_atomically(&self.folder.join("trials.ron"), &to_ron(&file)?)?;
+        match std::fs::remove_dir_all(self.pending()) {
+            Err(error) if error.kind() != std::io::ErrorKind::NotFound => {
+                Err(format!("cannot remove {}: {error}", self.pending().display()))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// The manifest, if the folder has one.
+    pub fn manifest(&self) -> Result<Option<EvalManifest>, String> {
+        let path = self.folder.join("eval.ron");
+        match path.exists() {
+            true => read_ron(&path).map(Some),
+            false => Ok(None),
+        }
+    }
+
+    /// Writes the manifest.
+    pub fn write_manifest(&self, manifest: &EvalManifest) -> Result<(), String> {
+        write_atomically(&self.folder.join("eval.ron"), &to_ron(manifest)?)
+    }
+
+    /// The stage times so far (zero where none were recorded).
+    pub fn stage_times(&self) -> Result<StageTimes, String> {
+        let path = self.folder.join("stages.ron");
+        match path.exists() {
+            true => read_ron(&path),
+            false => Ok(StageTimes::default()),
+        }
+    }
+
+    /// Writes the stage times.
+    pub fn write_stage_times(&self, times: &StageTimes) -> Result<(), String> {
+        write_atomically(&self.folder.join("stages.ron"), &to_ron(times)?)
+    }
+}
+
+/// What differs between the manifest found and the one wanted, field by field.
+pub fn differences(found: &EvalManifest, wanted: &EvalManifest) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut compare = |name: &str, a: String, b: String| {
+        if a != b {
+            out.push(format!("{name} {a} ≠ {b}"));
+        }
+    };
+    compare("version", found.version.to_string(), wanted.version.to_string());
+    compare("domain", found.domain.clone(), wanted.domain.clone());
+    compare("model", found.model_digest.clone(), wanted.model_digest.clone());
+    compare("tasks", found.tasks.to_string(), wanted.tasks.to_string());
+    compare("candidates", found.candidates.to_string(), wanted.candidates.to_string());
+    compare("iterations", found.iterations.to_string(), wanted.iterations.to_string());
+    compare("scene_seed", found.scene_seed.to_string(), wanted.scene_seed.to_string());
+    compare("seed", found.seed.to_string(), wanted.seed.to_string());
+    out
+}
+
+/// The FNV-1a digest of a file's bytes, in hex.
+pub fn digest(path: &Path) -> Result<String, String> {
+    let bytes = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let hash = bytes
+        .iter()
+        .fold(0xcbf2_9ce4_8422_2325_u64, |h, b| (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3));
+    Ok(format!("{hash:016x}"))
+}
+
+/// `value` as the pretty RON these files hold (arrays on one line).
+pub fn to_ron<T: Serialize>(value: &T) -> Result<String, String> {
+    let config = ron::ser::PrettyConfig::new().indentor("  ".to_string()).compact_arrays(true);
+    ron::ser::to_string_pretty(value, config)
+        .map(|mut text| {
+            text.push('\n');
+            text
+        })
+        .map_err(|e| e.to_string())
+}
+
+fn read_ron<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    ron::from_str(&text).map_err(|e| format!("{}:{e}", path.display()))
+}
+
+fn check_version(path: &Path, version: u32) -> Result<(), String> {
+    match version == TRIALS_VERSION {
+        true => Ok(()),
+        false => Err(format!(
+            "{} is of format version {version}; this atamp reads {TRIALS_VERSION}",
+            path.display()
+        )),
+    }
+}
+
+/// Writes `text` to a temporary file beside `path`, then renames it: `path` is whole or absent.
+pub fn write_atomically(path: &Path, text: &str) -> Result<(), String> {
+    let temporary = path.with_extension("partial");
+    std::fs::write(&temporary, text)
+        .and_then(|_| std::fs::rename(&temporary, path))
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+}

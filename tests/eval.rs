@@ -1,0 +1,227 @@
+//! `atamp eval` end to end: the shipped NAMO experiment's `--quick` pipeline (datagen, train,
+//! trials, results, plot, report), results that do not depend on the thread count, a killed
+//! evaluation resumed to the same bytes, refusals of mixed settings and bad files, and the
+//! committed NAMO report regenerated from the committed results.
+
+mod support;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+
+use support::cli::{atamp, text};
+
+fn scratch(test: &str) -> PathBuf {
+    support::cli::scratch("eval", test)
+}
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn experiment() -> String {
+    root().join("domains/namo/experiment.ron").display().to_string()
+}
+
+/// The shipped experiment's quick pipeline, run once per test process into a scratch folder.
+fn quick() -> &'static Path {
+    static OUT: OnceLock<PathBuf> = OnceLock::new();
+    OUT.get_or_init(|| {
+        let out = scratch("quick");
+        let output = atamp(&["eval", &experiment(), "--quick", "--out", out.to_str().unwrap()]);
+        assert_eq!(output.status.code(), Some(0), "{}\n{}", text(&output.stdout), text(&output.stderr));
+        out
+    })
+}
+
+/// An experiment file in `dir` for small evaluations, its trials from the quick pipeline's model.
+fn small_experiment(dir: &Path, trials: u64, seed: u64) -> PathBuf {
+    std::fs::copy(quick().join("model.safetensors"), dir.join("model.safetensors")).unwrap();
+    let text = format!(
+        r#"(
+    title: "small",
+    domain: "{}",
+    paper: [("Myopic", 56.1)],
+    full: (out: ".", report: "RESULTS.md",
+        datagen: (states: 10, candidates: 1, seed: 0), train: (epochs: 5, seed: 0),
+        eval: (trials: {trials}, tasks: 3, candidates: 3, iterations: 30, scene_seed: 500, seed: {seed})),
+    quick: (out: ".", report: "RESULTS.md",
+        datagen: (states: 10, candidates: 1, seed: 0), train: (epochs: 1, seed: 0),
+        eval: (trials: 1, tasks: 1, candidates: 1, iterations: 1, scene_seed: 500, seed: 0)),
+)"#,
+        root().join("domains/namo").display()
+    );
+    let path = dir.join("experiment.ron");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn eval(experiment: &Path, extra: &[&str]) -> std::process::Output {
+    let mut arguments = vec!["eval", experiment.to_str().unwrap()];
+    arguments.extend_from_slice(extra);
+    atamp(&arguments)
+}
+
+#[test]
+fn the_quick_pipeline_writes_results_plot_and_report() {
+    let out = quick();
+    // Datagen and training ran: the dataset and the model are there.
+    assert!(out.join("data/dataset.ron").exists());
+    assert!(out.join("model.safetensors").exists());
+    // The trials are gathered in order and the single files are gone.
+    let trials = std::fs::read_to_string(out.join("trials.ron")).unwrap();
+    assert!(!out.join("trials").exists());
+    let report = std::fs::read_to_string(out.join("RESULTS.md")).unwrap();
+    let rows: Vec<&str> =
+        report.lines().filter(|l| l.starts_with("| ") && l.matches('|').count() == 4).collect();
+    let planners: Vec<&str> = rows.iter().skip(1).map(|r| r.split('|').nth(1).unwrap().trim()).collect();
+    assert_eq!(planners, ["Myopic", "AntTAMP", "Prep+Myopic", "Prep+AntTAMP"], "{report}");
+    for (row, paper) in rows.iter().skip(1).zip(["56.1", "37.8", "9.5", "9.5"]) {
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        let cost: f64 = cells[2].parse().unwrap();
+        assert!(cost >= 0.0 && cells[2].split('.').nth(1).map(str::len) == Some(2), "{row}");
+        assert_eq!(cells[3], paper);
+    }
+    assert!(report.contains("![Average cost of each task"), "{report}");
+    assert!(report.contains("| datagen |") && report.contains("atamp datagen "), "{report}");
+    let svg = std::fs::read_to_string(out.join("cost-per-task.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 4, "{svg}");
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let n_trials = trials.matches("trial: ").count();
+    assert!(n_trials >= 2, "{trials}");
+    assert_eq!(csv.lines().count(), 1 + 4 * n_trials, "{csv}");
+    let results = std::fs::read_to_string(out.join("results.ron")).unwrap();
+    assert!(results.contains("no_move_fraction") && results.contains("Prep+AntTAMP"), "{results}");
+}
+
+#[test]
+fn results_are_the_same_for_one_thread_or_two() {
+    let (one, two) = (scratch("one-thread"), scratch("two-threads"));
+    for (dir, threads) in [(&one, "1"), (&two, "2")] {
+        let file = small_experiment(dir, 3, 0);
+        let output = eval(&file, &["--threads", threads]);
+        assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+        let stdout = text(&output.stdout);
+        assert!(stdout.contains("datagen and train skipped") && stdout.contains("Prep+AntTAMP"), "{stdout}");
+    }
+    let read = |dir: &Path| std::fs::read(dir.join("trials.ron")).unwrap();
+    assert_eq!(read(&one), read(&two));
+    // Other settings in the same folder are refused, naming what differs.
+    let file = small_experiment(&one, 3, 9);
+    let output = eval(&file, &[]);
+    assert_eq!(output.status.code(), Some(30));
+    let stderr = text(&output.stderr);
+    assert!(stderr.contains("error[atamp::eval::results]") && stderr.contains("seed 0 ≠ 9"), "{stderr}");
+    assert!(stderr.contains("help: "), "{stderr}");
+}
+
+#[test]
+fn a_killed_evaluation_resumes_to_the_same_trials() {
+    let (whole, killed) = (scratch("uninterrupted"), scratch("killed"));
+    let file = small_experiment(&whole, 4, 1);
+    assert_eq!(eval(&file, &["--threads", "1"]).status.code(), Some(0));
+    let file = small_experiment(&killed, 4, 1);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_atamp"))
+        .args(["eval", file.to_str().unwrap(), "--threads", "1"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    // Killed as soon as its first trial is written.
+    let started = Instant::now();
+    while !killed.join("trials/trial-00000.ron").exists() && started.elapsed() < Duration::from_secs(120) {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(!killed.join("trials.ron").exists(), "the run finished before it was killed");
+    let output = eval(&file, &["--threads", "1"]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    let stdout = text(&output.stdout);
+    assert!(!stdout.contains("(0 finished"), "{stdout}");
+    assert_eq!(
+        std::fs::read(killed.join("trials.ron")).unwrap(),
+        std::fs::read(whole.join("trials.ron")).unwrap()
+    );
+}
+
+#[test]
+fn a_bad_experiment_file_exits_30_with_its_position() {
+    let dir = scratch("bad-file");
+    let path = dir.join("experiment.ron");
+    std::fs::write(&path, "(title: \"x\", domain: \".\", ful: ())").unwrap();
+    let output = eval(&path, &[]);
+    assert_eq!(output.status.code(), Some(30));
+    let stderr = text(&output.stderr);
+    assert!(
+        stderr.contains("error[atamp::eval::experiment]") && stderr.contains("experiment.ron:1:"),
+        "{stderr}"
+    );
+    let output = eval(&dir.join("missing.ron"), &[]);
+    assert_eq!(output.status.code(), Some(30));
+    // A model trained otherwise than the experiment says is refused.
+    let file = small_experiment(&dir, 1, 0);
+    std::fs::write(&file, std::fs::read_to_string(&file).unwrap().replacen("epochs: 5", "epochs: 7", 1))
+        .unwrap();
+    let output = eval(&file, &[]);
+    assert_eq!(output.status.code(), Some(30));
+    let stderr = text(&output.stderr);
+    assert!(
+        stderr.contains("error[atamp::eval::model_file]") && stderr.contains("trained for 5 epochs"),
+        "{stderr}"
+    );
+    // A report of no trials is refused, not written empty.
+    let file = small_experiment(&dir, 1, 0);
+    let output = eval(&file, &["--report-only"]);
+    assert_eq!(output.status.code(), Some(30));
+    assert!(text(&output.stderr).contains("holds no finished trial"));
+}
+
+#[test]
+fn the_committed_namo_report_is_what_its_trials_give() {
+    // From the repository root, as the report's commands are written.
+    let output = Command::new(env!("CARGO_BIN_EXE_atamp"))
+        .current_dir(root())
+        .args(["eval", "domains/namo/experiment.ron", "--report-only", "--check"])
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(0), "{}\n{}", text(&output.stdout), text(&output.stderr));
+    // A report edited by hand is found stale, and rewritten.
+    let dir = scratch("stale");
+    std::fs::create_dir_all(dir.join("results")).unwrap();
+    std::fs::copy(root().join("domains/namo/experiment.ron"), dir.join("experiment.ron")).unwrap();
+    for file in ["trials.ron", "stages.ron", "eval.ron"] {
+        std::fs::copy(root().join("domains/namo/results").join(file), dir.join("results").join(file))
+            .unwrap();
+    }
+    let file = dir.join("experiment.ron");
+    assert_eq!(eval(&file, &["--report-only"]).status.code(), Some(0));
+    let report = dir.join("RESULTS.md");
+    std::fs::write(
+        &report,
+        std::fs::read_to_string(&report).unwrap().replace("| Myopic |", "| Myopic (edited) |"),
+    )
+    .unwrap();
+    let output = eval(&file, &["--report-only", "--check"]);
+    assert_eq!(output.status.code(), Some(1));
+    assert!(text(&output.stderr).contains("error[atamp::eval::stale]"));
+    assert_eq!(eval(&file, &["--report-only"]).status.code(), Some(0));
+    assert_eq!(eval(&file, &["--report-only", "--check"]).status.code(), Some(0));
+}
+
+#[test]
+fn the_books_experiment_file_is_one() {
+    let page = std::fs::read_to_string(root().join("book/src/reference/eval.md")).unwrap();
+    let block = page.split("```ron\n").nth(1).and_then(|rest| rest.split("```").next()).unwrap();
+    let dir = scratch("book");
+    let path = dir.join("experiment.ron");
+    std::fs::write(&path, block).unwrap();
+    // It parses: what stops `--report-only` is that no trial has run yet.
+    let output = eval(&path, &["--report-only"]);
+    let stderr = text(&output.stderr);
+    assert!(
+        stderr.contains("error[atamp::eval::results]") && stderr.contains("holds no finished trial"),
+        "{stderr}"
+    );
+}
