@@ -12,13 +12,14 @@ ATAMP := target/release/atamp
 ## Build atamp, check every shipped domain, plan a classical sample with lama-first, then run
 ## refinement TAMP on NAMO: one blocked task (drawn as namo-wall.svg) and a 20-task sequence in
 ## a random room, each task the best of 100 candidate plans (the paper's Myopic planner); then
-## the paper's evaluation in small (datagen, train, the four planners): domains/namo/quick/.
+## the paper's evaluation in small (datagen, train, the four planners), afresh: domains/namo/quick/.
 demo: build
 	$(ATAMP) check domains stdlib tests/fixtures
 	$(ATAMP) plan tests/fixtures/pddl/delivery/domain.pddl tests/fixtures/pddl/delivery/p01.pddl
 	$(ATAMP) run domains/namo --task "(reach b10)" --scene domains/namo/scenes.atamp --seed 5 \
 	  --candidates 100 --render namo-wall.svg
 	$(ATAMP) run domains/namo --sequence 20 --candidates 100 --scene-seed 1 --seed 2
+	rm -rf domains/namo/quick
 	$(ATAMP) eval domains/namo/experiment.ron --quick
 
 build: torch
