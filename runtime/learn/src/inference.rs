@@ -14,27 +14,41 @@ use crate::model::{Estimator, LabelScale, NamedParameter, LEAKY_RELU_SLOPE};
 use crate::signature::FeatureSignature;
 use crate::transformer_conv::ConvConfig;
 
-/// `y = W x + b` over rows, `W` row-major `[out, in]`.
+/// `y = W x + b` over rows. The weight is kept transposed, `[in, out]` row-major, so that each
+/// input adds a scaled weight row to the whole output row: loops over the outputs, which the
+/// compiler vectorises whatever the input width (NAMO's edge rows are 2 wide).
 #[derive(Clone, Debug)]
 struct Dense {
-    weight: Vec<f32>,
+    transposed: Vec<f32>,
     bias: Option<Vec<f32>>,
     in_width: usize,
     out_width: usize,
 }
 
 impl Dense {
+    /// The layer of a `[out, in]` row-major weight.
+    fn new(weight: &[f32], bias: Option<Vec<f32>>, in_width: usize, out_width: usize) -> Dense {
+        let mut transposed = vec![0.0_f32; weight.len()];
+        for o in 0..out_width {
+            for i in 0..in_width {
+                transposed[i * out_width + o] = weight[o * in_width + i];
+            }
+        }
+        Dense { transposed, bias, in_width, out_width }
+    }
+
     /// Applies the layer to `rows` (row-major, `in_width` wide).
     fn apply(&self, rows: &[f32]) -> Vec<f32> {
-        let n = rows.len() / self.in_width.max(1);
-        let mut out = Vec::with_capacity(n * self.out_width);
-        for row in rows.chunks_exact(self.in_width.max(1)).take(n) {
-            for o in 0..self.out_width {
-                let mut sum = dot(&self.weight[o * self.in_width..(o + 1) * self.in_width], row);
-                if let Some(bias) = &self.bias {
-                    sum += bias[o];
+        let (width, n) = (self.out_width, rows.len() / self.in_width.max(1));
+        let mut out = vec![0.0_f32; n * width];
+        for (row, y) in rows.chunks_exact(self.in_width.max(1)).zip(out.chunks_exact_mut(width.max(1))) {
+            if let Some(bias) = &self.bias {
+                y.copy_from_slice(bias);
+            }
+            for (x, weights) in row.iter().zip(self.transposed.chunks_exact(width.max(1))) {
+                for (y, w) in y.iter_mut().zip(weights) {
+                    *y += x * w;
                 }
-                out.push(sum);
             }
         }
         out
@@ -102,7 +116,7 @@ impl Estimator {
                 true => Some(find(format!("{prefix}.bias"))?.values.clone()),
                 false => None,
             };
-            Ok(Dense { weight: weight.values.clone(), bias, in_width, out_width })
+            Ok(Dense::new(&weight.values, bias, in_width, out_width))
         };
         let config = self.config();
         let mut layers = Vec::with_capacity(config.layers);
