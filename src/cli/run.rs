@@ -10,7 +10,7 @@ use atamp_tamp::decide::{decide, myopic, run_sequence, Decision, Estimator};
 use atamp_tamp::generate::start;
 use atamp_tamp::plan_file::{PlanFile, PlannedTask, PLAN_FILE_VERSION};
 use atamp_tamp::task::parse;
-use atamp_tamp::validate::validate;
+use atamp_tamp::validate::validate_solved;
 use atamp_tamp::{Model, NoPlan, NoPlanReason, Options, Planner, Situation, TampError, TampPlan};
 
 use super::estimator::Anticipation;
@@ -196,14 +196,7 @@ pub fn run(arguments: &RunArguments) -> i32 {
 /// Validates a plan before it is shown: `Err` with the exit code when it fails.
 fn checked(planner: &mut Planner<'_>, decision: &Decision) -> Result<(), i32> {
     let Some(plan) = &decision.best else { return Ok(()) };
-    let model = planner.model();
-    let Ok(instance) = parse(model, &plan.task) else { return Err(exit::INTERNAL_INVALID_PLAN) };
-    // The planner grounded this task to plan it; the validator replays on the same task.
-    let ground = match planner.ground(&instance) {
-        Ok(ground) => ground,
-        Err(_) => return Err(exit::INTERNAL_INVALID_PLAN),
-    };
-    if let Err(problem) = validate(model, &ground, plan, &planner.options().settings) {
+    if let Err(problem) = validate_solved(planner, plan) {
         fail(
             "invalid_plan",
             format!("the plan for {} failed validation: {problem}", plan.task),

@@ -11,8 +11,7 @@ use crate::error::TampError;
 use crate::prepare::{prepare, AnnealOptions};
 use crate::refine::Planner;
 use crate::state::Situation;
-use crate::task::parse;
-use crate::validate::validate;
+use crate::validate::validate_solved;
 
 /// The planners of a trial, in the order records list them.
 pub const PLANNERS: [&str; 4] = ["Myopic", "AntTAMP", "Prep+Myopic", "Prep+AntTAMP"];
@@ -125,9 +124,7 @@ pub fn run_trial(
         let mut run = PlannerRecord { planner: name.to_string(), costs: Vec::new(), moved: Vec::new() };
         for task in &tasks {
             if let Some(plan) = &task.decision.best {
-                let instance = parse(model, &plan.task)?;
-                let ground = planner.ground(&instance)?;
-                validate(model, &ground, plan, &planner.options().settings).map_err(|problem| {
+                validate_solved(planner, plan).map_err(|problem| {
                     TampError::model(
                         format!(
                             "trial {}: {name}'s plan for {} failed validation: {problem}",

@@ -18,8 +18,9 @@ use crate::error::TampError;
 use crate::interpret::{Bound, Interpreter};
 use crate::model::Model;
 use crate::plan::TampPlan;
-use crate::refine::fact_text;
+use crate::refine::{fact_text, Planner};
 use crate::state::Situation;
+use crate::task::parse;
 
 /// How finely motions are re-checked: no robot point moves more than this between checks (m).
 pub const FINE_RESOLUTION: f64 = 0.01;
@@ -38,6 +39,15 @@ pub fn validate(
         Check::Invalid(message) => message,
         Check::Error(error) => format!("the check itself failed: {error}"),
     })
+}
+
+/// Checks `plan`, which `planner` found, on the ground task the planner solved (its cached
+/// grounding of the plan's task, so the replay sees the same facts and operators).
+pub fn validate_solved(planner: &mut Planner<'_>, plan: &TampPlan) -> Result<(), String> {
+    let model = planner.model();
+    let instance = parse(model, &plan.task).map_err(|e| format!("its task does not parse: {e}"))?;
+    let ground = planner.ground(&instance).map_err(|e| format!("its task does not ground: {e}"))?;
+    validate(model, &ground, plan, &planner.options().settings)
 }
 
 enum Check {
