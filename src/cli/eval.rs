@@ -322,8 +322,7 @@ fn write_outputs(arguments: &EvalArguments, experiment: &Experiment, paths: &Pat
             "run `atamp eval` without `--report-only`",
         );
     }
-    let records: Vec<TrialRecord> = ordered.iter().map(|t| (*t).clone()).collect();
-    let summary = summarise(&records);
+    let summary = summarise(&ordered);
     let pipeline = experiment.pipeline(arguments.quick);
     print!("{}", report::table(&summary, experiment));
     let plot_path = paths.out.join("cost-per-task.svg");

@@ -8,7 +8,7 @@ use std::fmt::Write;
 use std::path::Path;
 
 use atamp_tamp::evaluate::{is_prepared, TrialRecord};
-use atamp_tamp::summary::{interval, Summary};
+use atamp_tamp::summary::{solved_average, Summary};
 use serde::Serialize;
 
 use super::experiment::{Experiment, Paths, Pipeline};
@@ -61,8 +61,8 @@ pub fn csv(trials: &[&TrialRecord]) -> String {
     let mut text = String::from("trial,scene_seed,planner,average_cost,solved,tasks,moved_none\n");
     for trial in trials {
         for run in &trial.planners {
-            let solved: Vec<f64> = run.costs.iter().flatten().copied().collect();
-            let average = interval(&solved).mean;
+            let solved = run.costs.iter().flatten().count();
+            let average = solved_average(run);
             let none_moved =
                 run.costs.iter().zip(&run.moved).filter(|(c, m)| c.is_some() && **m == 0).count();
             let _ = writeln!(
@@ -72,7 +72,7 @@ pub fn csv(trials: &[&TrialRecord]) -> String {
                 trial.scene_seed,
                 run.planner,
                 average,
-                solved.len(),
+                solved,
                 run.costs.len(),
                 none_moved
             );

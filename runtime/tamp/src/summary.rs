@@ -6,7 +6,7 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::evaluate::{TrialRecord, PLANNERS};
+use crate::evaluate::{PlannerRecord, TrialRecord, PLANNERS};
 
 /// A mean with its 95% confidence interval.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -59,20 +59,26 @@ impl Summary {
     }
 }
 
+/// The average cost of a run's solved tasks (NaN when none was solved).
+pub fn solved_average(run: &PlannerRecord) -> f64 {
+    let solved: Vec<f64> = run.costs.iter().flatten().copied().collect();
+    mean_of(&solved)
+}
+
+/// The mean of `values` (NaN for none).
+fn mean_of(values: &[f64]) -> f64 {
+    values.iter().sum::<f64>() / values.len() as f64
+}
+
 /// Summarises `trials` (any order).
-pub fn summarise(trials: &[TrialRecord]) -> Summary {
+pub fn summarise(trials: &[&TrialRecord]) -> Summary {
     let planners = PLANNERS
         .iter()
         .map(|name| {
             let runs: Vec<_> =
                 trials.iter().filter_map(|t| t.planners.iter().find(|p| p.planner == *name)).collect();
-            let averages: Vec<f64> = runs
-                .iter()
-                .filter_map(|run| {
-                    let solved: Vec<f64> = run.costs.iter().flatten().copied().collect();
-                    (!solved.is_empty()).then(|| solved.iter().sum::<f64>() / solved.len() as f64)
-                })
-                .collect();
+            let averages: Vec<f64> =
+                runs.iter().map(|run| solved_average(run)).filter(|a| !a.is_nan()).collect();
             let length = runs.iter().map(|run| run.costs.len()).max().unwrap_or(0);
             let by_position = (0..length)
                 .map(|at| {
@@ -117,7 +123,7 @@ pub fn interval(values: &[f64]) -> Interval {
     if n == 0 {
         return Interval { mean: f64::NAN, low: f64::NAN, high: f64::NAN };
     }
-    let mean = values.iter().sum::<f64>() / n as f64;
+    let mean = mean_of(values);
     let mut rng = ChaCha8Rng::seed_from_u64(0);
     let mut means: Vec<f64> = (0..RESAMPLES)
         .map(|_| (0..n).map(|_| values[rng.random_range(0..n)]).sum::<f64>() / n as f64)
