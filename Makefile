@@ -16,7 +16,7 @@ ATAMP := target/release/atamp
 demo: build
 	$(ATAMP) check domains stdlib tests/fixtures
 	$(ATAMP) plan tests/fixtures/pddl/delivery/domain.pddl tests/fixtures/pddl/delivery/p01.pddl
-	$(ATAMP) run domains/namo --task "(reach b10)" --scene domains/namo/scenes.atamp --seed 5 \
+	$(ATAMP) run domains/namo --task "(reach b10)" --scene domains/namo/wall.atamp --seed 5 \
 	  --candidates 100 --render namo-wall.svg
 	$(ATAMP) run domains/namo --sequence 20 --candidates 100 --scene-seed 1 --seed 2
 	rm -rf domains/namo/quick

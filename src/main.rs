@@ -1,8 +1,10 @@
-//! The `atamp` command line: parses arguments, runs one subcommand, and exits with its code.
-//! Everything that reads files, prints or chooses an exit code lives here and in `cli/`.
+//! The `atamp` command line: parses arguments, runs one subcommand, and exits with its code,
+//! rendering the subcommand's error if it failed. Everything that reads files, prints or chooses
+//! an exit code lives here and in the library's `cli/`.
 
-mod cli;
+use std::process::ExitCode;
 
+use atamp::cli;
 use clap::{Parser, Subcommand};
 
 /// atamp: a compiler and planner for anticipatory task and motion planning.
@@ -44,9 +46,9 @@ enum Command {
     Datagen(cli::datagen::DatagenArguments),
     /// Train the cost estimator on a dataset of labelled states and write a model file.
     ///
-    /// Featurises every record with the domain's `(define (features …))`, prints each epoch's
-    /// train and held-out mean absolute error, and exits 0 with the model written, 30 on bad
-    /// input (a missing or unreadable dataset, a scene or featurisation the domain lacks).
+    /// Runs the `atamp-train` executable beside `atamp` (the only one that loads libtorch) with
+    /// these arguments: `atamp train DATA --domain DOMAIN --out MODEL`; `atamp train --help`
+    /// lists its options. Exits 0 with the model written, 30 on bad input.
     Train(cli::train::TrainArguments),
     /// Prepare a scene before any task arrives: anneal its movable bodies towards a state of low
     /// estimated anticipatory cost (Algorithm 2), and write it as a scene file.
@@ -61,10 +63,10 @@ enum Command {
     Eval(cli::eval::EvalArguments),
 }
 
-fn main() {
+fn main() -> ExitCode {
     restore_broken_pipe_default();
     let arguments = Arguments::parse();
-    let code = match arguments.command {
+    let outcome = match arguments.command {
         Command::Check(check) => cli::check::run(&check),
         Command::Fmt(fmt) => cli::fmt::run(&fmt),
         Command::Plan(plan) => cli::plan::run(&plan),
@@ -75,7 +77,11 @@ fn main() {
         Command::Prepare(prepare) => cli::prepare::run(&prepare),
         Command::Eval(eval) => cli::eval::run(&eval),
     };
-    std::process::exit(code);
+    let code = outcome.unwrap_or_else(|error| {
+        eprint!("{}", error.render());
+        error.exit
+    });
+    ExitCode::from(u8::try_from(code).unwrap_or(u8::MAX))
 }
 
 /// Lets a closed stdout (`atamp run … | head`) end the process quietly, as it does for other

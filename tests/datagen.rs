@@ -82,7 +82,7 @@ fn a_killed_run_resumed_writes_the_bytes_of_an_uninterrupted_one() {
     for (name, bytes) in &survived {
         assert_eq!(resumed.get(name), Some(bytes), "{name}");
     }
-    let records = atamp_tamp::dataset::read_dataset(&killed).unwrap();
+    let records = atamp_experiment::dataset::read_dataset(&killed).unwrap();
     let states: Vec<u64> = records.iter().flat_map(|p| p.records.iter().map(|r| r.state)).collect();
     assert_eq!(states, (0..40).collect::<Vec<_>>());
 }
@@ -108,7 +108,7 @@ fn threads_and_shards_change_no_byte() {
     assert!(files(&two) == reference, "--threads 2 wrote other bytes than --threads 1");
     assert!(files(&sharded) == reference, "two shards wrote other bytes than one run");
     // The last part holds what remains.
-    let parts = atamp_tamp::dataset::read_dataset(&one).unwrap();
+    let parts = atamp_experiment::dataset::read_dataset(&one).unwrap();
     assert_eq!(parts[4].records.len(), 1);
     for record in parts.iter().flat_map(|p| &p.records) {
         let sum: f64 = record.tasks.iter().map(|t| t.probability * t.cost.unwrap_or(1000.0)).sum();

@@ -5,7 +5,7 @@ mod support;
 
 use std::path::Path;
 
-use support::cli::{atamp, namo, namo_scenes as scenes, text};
+use support::cli::{atamp, namo, namo_wall, text};
 
 fn scratch(test: &str) -> std::path::PathBuf {
     support::cli::scratch("run", test)
@@ -23,7 +23,7 @@ fn a_task_prints_its_plan_and_writes_the_same_bytes_for_the_same_seeds() {
             "--task",
             "(reach b10)",
             "--scene",
-            &scenes(),
+            &namo_wall(),
             "--seed",
             seed,
             "--candidates",
@@ -96,7 +96,7 @@ fn a_task_without_a_plan_exits_twelve_with_the_report() {
     std::fs::create_dir_all(dir.join("namo")).unwrap();
     std::fs::write(dir.join("namo/namo.atamp"), domain).unwrap();
     let output =
-        atamp(&["run", dir.join("namo").to_str().unwrap(), "--task", "(reach b10)", "--scene", &scenes()]);
+        atamp(&["run", dir.join("namo").to_str().unwrap(), "--task", "(reach b10)", "--scene", &namo_wall()]);
     assert_eq!(output.status.code(), Some(12));
     let err = text(&output.stderr);
     assert!(err.contains("error[atamp::run::no_plan]: no plan for (reach b10)"), "{err}");

@@ -11,7 +11,8 @@ use std::process::Output;
 use std::sync::OnceLock;
 use support::cli::{atamp, namo, text};
 
-use atamp_tamp::dataset::{DatasetPart, Record, TaskCost, DATASET_VERSION};
+use atamp_experiment::dataset::{DatasetPart, Record, DATASET_VERSION};
+use atamp_tamp::anticipate::TaskCost;
 use atamp_tamp::decide::best_of;
 use atamp_tamp::featurise;
 use atamp_tamp::generate::generate;
@@ -195,7 +196,7 @@ fn anticipatory_run_chooses_by_cost_plus_the_models_estimate() {
         "--task",
         "(reach b10)",
         "--scene",
-        &support::cli::namo_scenes(),
+        &support::cli::namo_wall(),
         "--candidates",
         "4",
         "--seed",

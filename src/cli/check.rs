@@ -2,6 +2,7 @@
 
 use std::path::PathBuf;
 
+use super::error::CommandError;
 use super::exit;
 use super::inputs;
 use super::output::{Format, Reporter};
@@ -32,7 +33,7 @@ pub enum Emit {
 }
 
 /// Runs `atamp check`, returning the exit code.
-pub fn run(arguments: &CheckArguments) -> i32 {
+pub fn run(arguments: &CheckArguments) -> Result<i32, CommandError> {
     let mut reporter = Reporter::new(arguments.format);
     let mut sources = FileSources::default();
     let mut files = 0usize;
@@ -49,8 +50,8 @@ pub fn run(arguments: &CheckArguments) -> i32 {
                 match ron::ser::to_string_pretty(program, config) {
                     Ok(text) => println!("{text}"),
                     Err(error) => {
-                        eprintln!("error[atamp::io::emit]: cannot write the IR: {error}");
-                        return exit::INTERNAL;
+                        let message = format!("cannot write the IR: {error}");
+                        return Err(CommandError::new("atamp::io::emit", message, "", exit::INTERNAL).without_help());
                     }
                 }
             }
@@ -60,11 +61,7 @@ pub fn run(arguments: &CheckArguments) -> i32 {
         }
     }
     reporter.finish(files);
-    if reporter.errors > 0 {
-        exit::BAD_INPUT
-    } else {
-        exit::SUCCESS
-    }
+    Ok(if reporter.errors > 0 { exit::BAD_INPUT } else { exit::SUCCESS })
 }
 
 /// Grounds every problem and prints one line of figures for each.

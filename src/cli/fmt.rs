@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use atamp_lang::fmt::{format, FormatError};
 use atamp_lang::report::SourceFile;
 
+use super::error::CommandError;
 use super::exit;
 use super::inputs;
 use super::output::{Format, Reporter};
@@ -21,7 +22,7 @@ pub struct FmtArguments {
 }
 
 /// Runs `atamp fmt`, returning the exit code.
-pub fn run(arguments: &FmtArguments) -> i32 {
+pub fn run(arguments: &FmtArguments) -> Result<i32, CommandError> {
     let files = inputs::expand(&arguments.paths);
     let mut reporter = Reporter::new(Format::Human);
     let mut would_change = 0usize;
@@ -71,7 +72,7 @@ pub fn run(arguments: &FmtArguments) -> i32 {
             }
         }
     }
-    if internal {
+    Ok(if internal {
         exit::INTERNAL
     } else if reporter.errors > 0 {
         exit::BAD_INPUT
@@ -79,7 +80,7 @@ pub fn run(arguments: &FmtArguments) -> i32 {
         exit::WOULD_REFORMAT
     } else {
         exit::SUCCESS
-    }
+    })
 }
 
 /// Writes `text` to `path` through a temporary file in the same folder and a rename, so that an

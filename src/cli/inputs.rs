@@ -4,6 +4,8 @@
 
 use std::path::{Path, PathBuf};
 
+use super::error::CommandError;
+
 /// A domain's entry file: `FOLDER/FOLDER-NAME.atamp` for a folder (as `domains/namo`), or the
 /// file itself.
 pub fn entry_file(domain: &Path) -> PathBuf {
@@ -16,8 +18,8 @@ pub fn entry_file(domain: &Path) -> PathBuf {
 }
 
 /// Compiles a domain (its entry file, then `more` files such as a scene) as one unit, showing
-/// every diagnostic; the IR, or the exit code when a file cannot be read or has errors.
-pub fn compile_domain(domain: &Path, more: &[PathBuf]) -> Result<atamp_compiler::ir::Program, i32> {
+/// every diagnostic; the IR, or an error (already shown) when a file cannot be read or has errors.
+pub fn compile_domain(domain: &Path, more: &[PathBuf]) -> Result<atamp_compiler::ir::Program, CommandError> {
     let entry = entry_file(domain);
     let mut paths = vec![entry.clone()];
     paths.extend(more.iter().cloned());
@@ -28,7 +30,7 @@ pub fn compile_domain(domain: &Path, more: &[PathBuf]) -> Result<atamp_compiler:
         if read < paths.len() && !entry.exists() {
             eprintln!("  help: give a domain folder holding `NAME/NAME.atamp`, or the `.atamp` file itself");
         }
-        return Err(super::exit::BAD_INPUT);
+        return Err(CommandError::already_shown(super::exit::BAD_INPUT));
     }
     Ok(compiled.program)
 }

@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 use atamp_search::{Exceeded, Limits, Outcome, Plan, SearchSpec, Statistics};
 
 use super::exit;
-use super::search_error::report_spec_error;
+use super::error::{CommandError, Snippet};
 use super::task::{load_task, LoadedTask};
 
 /// The search when `--search` is not given.
@@ -67,27 +67,17 @@ struct Report<'a> {
 }
 
 /// Runs `atamp plan`, returning the exit code.
-pub fn run(arguments: &PlanArguments) -> i32 {
+pub fn run(arguments: &PlanArguments) -> Result<i32, CommandError> {
     if arguments.help_search {
         print!("{}", atamp_search::describe_components());
-        return exit::SUCCESS;
+        return Ok(exit::SUCCESS);
     }
     let (Some(domain), Some(problem)) = (&arguments.domain, &arguments.problem) else {
-        return exit::BAD_INPUT;
+        return Ok(exit::BAD_INPUT);
     };
-    let spec = match atamp_search::parse_search(&arguments.search) {
-        Ok(spec) => spec,
-        Err(error) => {
-            report_spec_error(&arguments.search, &error);
-            return exit::BAD_INPUT;
-        }
-    };
+    let spec = atamp_search::parse_search(&arguments.search).map_err(|e| search_error(&arguments.search, &e))?;
     let start = Instant::now();
-    let LoadedTask { task, domain: lifted_domain, problem: lifted_problem } = match load_task(domain, problem)
-    {
-        Ok(loaded) => loaded,
-        Err(code) => return code,
-    };
+    let LoadedTask { task, domain: lifted_domain, problem: lifted_problem } = load_task(domain, problem)?;
     let grounded = start.elapsed();
     let mut report = Report {
         status: "unsolvable",
@@ -101,7 +91,7 @@ pub fn run(arguments: &PlanArguments) -> i32 {
         plan: None,
     };
     if !task.goal_relaxed_reachable {
-        return finish(arguments, &report, "unsolvable: the goal cannot be reached even ignoring deletes");
+        return Ok(finish(arguments, &report, "unsolvable: the goal cannot be reached even ignoring deletes"));
     }
     // The limit covers the whole run: grounding has already used part of it.
     let time = Duration::from_secs_f64(arguments.time_limit.max(0.0)).saturating_sub(start.elapsed());
@@ -116,29 +106,34 @@ pub fn run(arguments: &PlanArguments) -> i32 {
         Outcome::Solved(plan) => plan,
         Outcome::Unsolvable => {
             report.code = exit::SEARCH_EXHAUSTED;
-            return finish(arguments, &report, "unsolvable: every reachable state was expanded");
+            return Ok(finish(arguments, &report, "unsolvable: every reachable state was expanded"));
         }
         Outcome::Limit(Exceeded::Time) => {
             (report.status, report.code) = ("time-limit", exit::TIME_LIMIT);
             let message = format!("time limit of {} s reached", arguments.time_limit);
-            return finish(arguments, &report, &message);
+            return Ok(finish(arguments, &report, &message));
         }
         Outcome::Limit(Exceeded::Memory) => {
             (report.status, report.code) = ("memory-limit", exit::MEMORY_LIMIT);
             let message = format!("memory limit of {} MB reached", arguments.memory_limit.unwrap_or(0));
-            return finish(arguments, &report, &message);
+            return Ok(finish(arguments, &report, &message));
         }
     };
     let text = plan.ipc_text(&task);
     // Every plan is validated, by code independent of the search, before it is printed.
     if let Err(problem) = validate_own_plan(&task, (&lifted_domain, &lifted_problem), &text, &plan) {
-        eprintln!("error[atamp::plan::invalid]: internal: the plan found does not validate: {problem}");
-        return exit::INTERNAL_INVALID_PLAN;
+        return Err(CommandError::new(
+            "atamp::plan::invalid",
+            format!("internal: the plan found does not validate: {problem}"),
+            "",
+            exit::INTERNAL_INVALID_PLAN,
+        )
+        .without_help());
     }
     if let Some(path) = &arguments.plan_file {
         if let Err(error) = std::fs::write(path, &text) {
-            eprintln!("error[atamp::io::unwritable]: cannot write {}: {error}", path.display());
-            return exit::INTERNAL;
+            let message = format!("cannot write {}: {error}", path.display());
+            return Err(CommandError::new("atamp::io::unwritable", message, "", exit::INTERNAL).without_help());
         }
     } else if arguments.format == PlanFormat::Human {
         print!("{text}");
@@ -146,7 +141,16 @@ pub fn run(arguments: &PlanArguments) -> i32 {
     let names = plan.operators.iter().map(|o| task.operators[*o as usize].name.clone()).collect();
     (report.status, report.code, report.plan) = ("solved", exit::SUCCESS, Some((&plan, names)));
     let message = format!("solved: {} steps, cost {}", plan.operators.len(), plan.cost);
-    finish(arguments, &report, &message)
+    Ok(finish(arguments, &report, &message))
+}
+
+/// A bad `--search` string, shown with the offending span underlined.
+pub fn search_error(text: &str, error: &atamp_search::SpecError) -> CommandError {
+    CommandError::bad_input(error.code, &error.message, &error.help).about(Snippet {
+        origin: "--search".into(),
+        text: text.to_owned(),
+        span: error.span.clone(),
+    })
 }
 
 /// Replays the plan's text on the ground task and on the lifted domain, and compares the costs.

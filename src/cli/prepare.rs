@@ -9,9 +9,11 @@ use atamp_tamp::prepare::{prepare, scene_text, AnnealOptions};
 use atamp_tamp::render::render_states;
 use atamp_tamp::{Model, Options, Situation, TampError};
 
-use super::estimator::Anticipation;
+use atamp_experiment::estimator::Anticipation;
+
+use super::error::CommandError;
 use super::exit;
-use super::inputs::compile_domain;
+use super::scene::SceneArguments;
 
 /// Arguments of `atamp prepare`.
 #[derive(clap::Args)]
@@ -24,12 +26,9 @@ pub struct PrepareArguments {
     /// Annealing iterations.
     #[arg(long, default_value_t = AnnealOptions::default().iterations)]
     pub iterations: usize,
-    /// An `.atamp` file with the scene to prepare (its last scene of the domain).
-    #[arg(long, conflicts_with = "scene_seed")]
-    pub scene: Option<PathBuf>,
-    /// Seed of the random scene to prepare.
-    #[arg(long, default_value_t = 0)]
-    pub scene_seed: u64,
+    /// Which scene to prepare.
+    #[command(flatten)]
+    pub scene: SceneArguments,
     /// Seed of the annealing.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -53,19 +52,16 @@ pub struct PrepareArguments {
     pub features: Option<String>,
 }
 
-fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> i32 {
-    eprintln!("error[atamp::prepare::{code}]: {message}");
-    eprintln!("  help: {help}");
-    exit::BAD_INPUT
+fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> CommandError {
+    CommandError::bad_input(&format!("atamp::prepare::{code}"), message, help)
 }
 
-fn model_error(error: &TampError) -> i32 {
-    fail("model", error, error.help().unwrap_or("check the domain and scene with `atamp check`"))
+fn model_error(error: TampError) -> CommandError {
+    fail("model", &error, error.help().unwrap_or("check the domain and scene with `atamp check`"))
 }
 
 /// Runs `atamp prepare`, returning the exit code.
-pub fn run(arguments: &PrepareArguments) -> i32 {
-    atamp_learn::init_threads();
+pub fn run(arguments: &PrepareArguments) -> Result<i32, CommandError> {
     let numbers_ok = arguments.temperature.is_finite()
         && arguments.temperature >= 0.0
         && arguments.cooling > 0.0
@@ -73,49 +69,21 @@ pub fn run(arguments: &PrepareArguments) -> i32 {
         && arguments.step > 0.0
         && arguments.step.is_finite();
     if !numbers_ok {
-        return fail(
+        return Err(fail(
             "options",
             "`--temperature` must be ≥ 0, `--cooling` in (0, 1] and `--step` > 0",
             "the defaults are --temperature 1000 --cooling 0.95 --step 0.5",
-        );
+        ));
     }
-    let more: Vec<PathBuf> = arguments.scene.iter().cloned().collect();
-    let program = match compile_domain(&arguments.domain, &more) {
-        Ok(program) => program,
-        Err(code) => return code,
-    };
-    let scene = match arguments.scene {
-        Some(_) => program.scenes.len().checked_sub(1),
-        None => program.scenes.iter().position(|s| !s.placements.is_empty()),
-    };
-    let Some(scene) = scene else {
-        return fail(
-            "no_scene",
-            "the files define no scene to prepare",
-            "add a scene with `(:place …)` or give `--scene FILE`",
-        );
-    };
-    let model = match Model::new(&program, scene) {
-        Ok(model) => model,
-        Err(error) => return model_error(&error),
-    };
+    let (program, scene) = arguments.scene.compile(&arguments.domain, "atamp::prepare::no_scene")?;
+    let model = Model::new(&program, scene).map_err(model_error)?;
     let settings = Options::default().settings;
-    let generated = arguments.scene.is_none();
-    let start = match start(&model, arguments.scene_seed, &settings) {
-        Ok(start) => start,
-        Err(error) => return model_error(&error),
-    };
-    let anticipation =
-        match Anticipation::load(&program, &model, &arguments.model, arguments.features.as_deref()) {
-            Ok(anticipation) => anticipation,
-            Err(error) => {
-                return fail(
-                    "model_file",
-                    &error,
-                    error.help().unwrap_or("give a model file `atamp train` wrote"),
-                )
-            }
-        };
+    let generated = !model.scene.placements.is_empty();
+    let start = start(&model, arguments.scene.scene_seed, &settings).map_err(model_error)?;
+    let anticipation = Anticipation::load(&program, &model, &arguments.model, arguments.features.as_deref())
+        .map_err(|error| {
+            fail("model_file", &error, error.help().unwrap_or("give a model file `atamp train` wrote"))
+        })?;
     let options = AnnealOptions {
         iterations: arguments.iterations,
         initial_temperature: arguments.temperature,
@@ -125,15 +93,12 @@ pub fn run(arguments: &PrepareArguments) -> i32 {
     };
     let mut estimate =
         |situation: &Situation| -> Result<f64, TampError> { anticipation.estimate_one(&model, situation) };
-    let prepared = match prepare(&model, &start, &options, arguments.seed, &mut estimate) {
-        Ok(prepared) => prepared,
-        Err(error) => return model_error(&error),
-    };
+    let prepared = prepare(&model, &start, &options, arguments.seed, &mut estimate).map_err(model_error)?;
     println!(
         "prepared scene `{}`: estimated V_AP {:.2} → {:.2} in {} iterations ({} moves accepted)",
         model.scene.name, prepared.start_value, prepared.value, options.iterations, prepared.accepted
     );
-    let origin = if generated { format!(" (scene seed {})", arguments.scene_seed) } else { String::new() };
+    let origin = if generated { format!(" (scene seed {})", arguments.scene.scene_seed) } else { String::new() };
     let comment = vec![
         format!(
             "Prepared by atamp prepare from scene `{}`{origin}, seed {}, {} iterations:",
@@ -144,25 +109,19 @@ pub fn run(arguments: &PrepareArguments) -> i32 {
     if let Some(path) = &arguments.out {
         let text = scene_text(&model, &prepared.state, &format!("{}-prepared", model.scene.name), &comment);
         let text = atamp_lang::fmt::format(&text).unwrap_or(text);
-        if let Err(error) = std::fs::write(path, text) {
-            return fail(
-                "write",
-                format!("cannot write {}: {error}", path.display()),
-                "check the folder exists and is writable",
-            );
-        }
+        write(path, &text)?;
     }
     if let Some(path) = &arguments.render {
         let caption =
             format!("prepared: estimated V_AP {:.2} -> {:.2}", prepared.start_value, prepared.value);
         let svg = render_states(&model, &start.state, &prepared.state, &[], &caption);
-        if let Err(error) = std::fs::write(path, svg) {
-            return fail(
-                "write",
-                format!("cannot write {}: {error}", path.display()),
-                "check the folder exists and is writable",
-            );
-        }
+        write(path, &svg)?;
     }
-    exit::SUCCESS
+    Ok(exit::SUCCESS)
+}
+
+fn write(path: &std::path::Path, text: &str) -> Result<(), CommandError> {
+    std::fs::write(path, text).map_err(|error| {
+        fail("write", format!("cannot write {}: {error}", path.display()), "check the folder exists and is writable")
+    })
 }

@@ -13,9 +13,11 @@ use atamp_tamp::task::parse;
 use atamp_tamp::validate::validate_solved;
 use atamp_tamp::{Model, NoPlan, NoPlanReason, Options, Planner, Situation, TampError, TampPlan};
 
-use super::estimator::Anticipation;
+use atamp_experiment::estimator::Anticipation;
+
+use super::error::CommandError;
 use super::exit;
-use super::inputs::{compile_domain, entry_file};
+use super::scene::SceneArguments;
 
 /// Arguments of `atamp run`.
 #[derive(clap::Args)]
@@ -30,13 +32,9 @@ pub struct RunArguments {
     /// one left the scene.
     #[arg(long)]
     pub sequence: Option<usize>,
-    /// An `.atamp` file with the scene to start from (its last scene of the domain), instead of
-    /// the domain's own.
-    #[arg(long, conflicts_with = "scene_seed")]
-    pub scene: Option<PathBuf>,
-    /// Seed of the random scene (only the scene's placements draw from it).
-    #[arg(long, default_value_t = 0)]
-    pub scene_seed: u64,
+    /// Which scene to start from.
+    #[command(flatten)]
+    pub scene: SceneArguments,
     /// Seed of the planner (samplers, motion planner, task draws).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -67,43 +65,18 @@ pub struct RunArguments {
     pub features: Option<String>,
 }
 
-fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) {
-    eprintln!("error[atamp::run::{code}]: {message}");
-    eprintln!("  help: {help}");
+fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> CommandError {
+    CommandError::bad_input(&format!("atamp::run::{code}"), message, help)
 }
 
-fn model_error(error: &TampError) -> i32 {
-    fail("model", error, error.help().unwrap_or("check the domain and scene with `atamp check`"));
-    exit::BAD_INPUT
+fn model_error(error: TampError) -> CommandError {
+    fail("model", &error, error.help().unwrap_or("check the domain and scene with `atamp check`"))
 }
 
 /// Runs `atamp run`, returning the exit code.
-pub fn run(arguments: &RunArguments) -> i32 {
-    let entry = entry_file(&arguments.domain);
-    let more: Vec<PathBuf> = arguments.scene.iter().cloned().collect();
-    let program = match compile_domain(&arguments.domain, &more) {
-        Ok(program) => program,
-        Err(code) => return code,
-    };
-    let scene = match arguments.scene {
-        // The scene file's own scene is the last one compiled.
-        Some(_) => program.scenes.len().checked_sub(1),
-        None => {
-            program.scenes.iter().position(|s| !s.placements.is_empty()).or(program.scenes.first().map(|_| 0))
-        }
-    };
-    let Some(scene) = scene else {
-        fail(
-            "no_scene",
-            format!("{} defines no scene", entry.display()),
-            "add `(define (scene NAME) (:domain D) …)`",
-        );
-        return exit::BAD_INPUT;
-    };
-    let model = match Model::new(&program, scene) {
-        Ok(model) => model,
-        Err(error) => return model_error(&error),
-    };
+pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
+    let (program, scene) = arguments.scene.compile(&arguments.domain, "atamp::run::no_scene")?;
+    let model = Model::new(&program, scene).map_err(model_error)?;
     let defaults = Options::default();
     let options = Options {
         max_skeletons: arguments.skeletons,
@@ -112,57 +85,38 @@ pub fn run(arguments: &RunArguments) -> i32 {
         ..defaults
     };
     let settings = options.settings.clone();
-    let mut planner = match Planner::new(&model, options) {
-        Ok(planner) => planner,
-        Err(error) => return model_error(&error),
-    };
+    let mut planner = Planner::new(&model, options).map_err(model_error)?;
     let generated = !model.scene.placements.is_empty();
-    let start = match start(&model, arguments.scene_seed, &settings) {
-        Ok(start) => start,
-        Err(error) => return model_error(&error),
-    };
-    match start.overlaps() {
-        Ok(pairs) if pairs.is_empty() => {}
-        Ok(pairs) => {
-            let list: Vec<String> = pairs.iter().map(|(a, b)| format!("`{a}` and `{b}`")).collect();
-            fail(
-                "overlap",
-                format!("scene `{}` starts with bodies overlapping: {}", model.scene.name, list.join(", ")),
-                "move them apart in the scene's `:init` (shapes are in the domain's `(:shape …)`)",
-            );
-            return exit::BAD_INPUT;
-        }
-        Err(error) => return model_error(&error),
+    let start = start(&model, arguments.scene.scene_seed, &settings).map_err(model_error)?;
+    let pairs = start.overlaps().map_err(model_error)?;
+    if !pairs.is_empty() {
+        let list: Vec<String> = pairs.iter().map(|(a, b)| format!("`{a}` and `{b}`")).collect();
+        return Err(fail(
+            "overlap",
+            format!("scene `{}` starts with bodies overlapping: {}", model.scene.name, list.join(", ")),
+            "move them apart in the scene's `:init` (shapes are in the domain's `(:shape …)`)",
+        ));
     }
     let anticipation = match &arguments.anticipatory {
-        Some(path) => match Anticipation::load(&program, &model, path, arguments.features.as_deref()) {
-            Ok(anticipation) => Some(anticipation),
-            Err(error) => {
-                fail("model_file", &error, error.help().unwrap_or("give a model file `atamp train` wrote"));
-                return exit::BAD_INPUT;
-            }
-        },
+        Some(path) => Some(Anticipation::load(&program, &model, path, arguments.features.as_deref()).map_err(
+            |error| fail("model_file", &error, error.help().unwrap_or("give a model file `atamp train` wrote")),
+        )?),
         None => None,
     };
     let mut estimate = |plans: &[TampPlan]| match &anticipation {
         Some(anticipation) => anticipation.estimate(&model, plans),
         None => myopic(plans),
     };
-    let outcome = match (&arguments.task, arguments.sequence) {
-        (Some(task), _) => run_task(&mut planner, &start, task, arguments, &mut estimate),
-        (None, Some(length)) => run_tasks(&mut planner, &start, length, arguments, &mut estimate),
-        (None, None) => return exit::BAD_INPUT,
-    };
-    let plans = match outcome {
-        Ok(Ok(plans)) => plans,
-        Ok(Err(code)) => return code,
-        Err(error) => return model_error(&error),
+    let plans = match (&arguments.task, arguments.sequence) {
+        (Some(task), _) => run_task(&mut planner, &start, task, arguments, &mut estimate)?,
+        (None, Some(length)) => run_tasks(&mut planner, &start, length, arguments, &mut estimate)?,
+        (None, None) => return Ok(exit::BAD_INPUT),
     };
     let file = PlanFile {
         version: PLAN_FILE_VERSION,
         domain: model.domain.name.clone(),
         scene: model.scene.name.clone(),
-        scene_seed: generated.then_some(arguments.scene_seed),
+        scene_seed: generated.then_some(arguments.scene.scene_seed),
         seed: arguments.seed,
         candidates: arguments.candidates,
         tasks: plans.iter().map(|p| PlannedTask::of(&model, p)).collect(),
@@ -171,40 +125,29 @@ pub fn run(arguments: &RunArguments) -> i32 {
         let written = file
             .to_ron()
             .and_then(|text| std::fs::write(path, text).map_err(|e| TampError::PlanFile(e.to_string())));
-        if let Err(error) = written {
-            fail(
-                "write",
-                format!("cannot write {}: {error}", path.display()),
-                "check the folder exists and is writable",
-            );
-            return exit::BAD_INPUT;
-        }
+        written.map_err(|error| write_error(path, error))?;
     }
     if let Some(path) = &arguments.render {
-        if let Err(error) = std::fs::write(path, atamp_tamp::render::render(&model, &plans)) {
-            fail(
-                "write",
-                format!("cannot write {}: {error}", path.display()),
-                "check the folder exists and is writable",
-            );
-            return exit::BAD_INPUT;
-        }
+        std::fs::write(path, atamp_tamp::render::render(&model, &plans)).map_err(|error| write_error(path, error))?;
     }
-    exit::SUCCESS
+    Ok(exit::SUCCESS)
 }
 
-/// Validates a plan before it is shown: `Err` with the exit code when it fails.
-fn checked(planner: &mut Planner<'_>, decision: &Decision) -> Result<(), i32> {
+fn write_error(path: &std::path::Path, error: impl std::fmt::Display) -> CommandError {
+    fail("write", format!("cannot write {}: {error}", path.display()), "check the folder exists and is writable")
+}
+
+/// Validates a plan before it is shown.
+fn checked(planner: &mut Planner<'_>, decision: &Decision) -> Result<(), CommandError> {
     let Some(plan) = &decision.best else { return Ok(()) };
-    if let Err(problem) = validate_solved(planner, plan) {
-        fail(
-            "invalid_plan",
+    validate_solved(planner, plan).map_err(|problem| {
+        CommandError::new(
+            "atamp::run::invalid_plan",
             format!("the plan for {} failed validation: {problem}", plan.task),
             "this is a bug in atamp: please report it with the command line",
-        );
-        return Err(exit::INTERNAL_INVALID_PLAN);
-    }
-    Ok(())
+            exit::INTERNAL_INVALID_PLAN,
+        )
+    })
 }
 
 fn run_task(
@@ -213,18 +156,12 @@ fn run_task(
     task: &str,
     arguments: &RunArguments,
     estimate: &mut Estimator<'_>,
-) -> Result<Result<Vec<TampPlan>, i32>, TampError> {
-    let instance = match parse(planner.model(), task) {
-        Ok(instance) => instance,
-        Err(error) => {
-            fail("task", &error, error.help().unwrap_or("write the task as `(NAME ARG…)`"));
-            return Ok(Err(exit::BAD_INPUT));
-        }
-    };
-    let decision = decide(planner, start, &instance, arguments.seed, arguments.candidates, estimate)?;
-    if let Err(code) = checked(planner, &decision) {
-        return Ok(Err(code));
-    }
+) -> Result<Vec<TampPlan>, CommandError> {
+    let instance = parse(planner.model(), task)
+        .map_err(|error| fail("task", &error, error.help().unwrap_or("write the task as `(NAME ARG…)`")))?;
+    let decision =
+        decide(planner, start, &instance, arguments.seed, arguments.candidates, estimate).map_err(model_error)?;
+    checked(planner, &decision)?;
     let Some(plan) = decision.best.clone() else {
         let report = decision.failure.unwrap_or_else(|| NoPlan {
             task: task.to_string(),
@@ -232,10 +169,10 @@ fn run_task(
             skeletons: Vec::new(),
             asserted: Vec::new(),
         });
-        return Ok(Err(report_no_plan(&report)));
+        return Err(no_plan(&report));
     };
     print_plan(&plan, &decision);
-    Ok(Ok(vec![plan]))
+    Ok(vec![plan])
 }
 
 fn run_tasks(
@@ -244,7 +181,7 @@ fn run_tasks(
     length: usize,
     arguments: &RunArguments,
     estimate: &mut Estimator<'_>,
-) -> Result<Result<Vec<TampPlan>, i32>, TampError> {
+) -> Result<Vec<TampPlan>, CommandError> {
     let model = planner.model();
     println!("{:>4}  {:<16} {:>10}  {:>5}", "task", "", "cost", "moved");
     let (tasks, _) = run_sequence(
@@ -260,12 +197,11 @@ fn run_tasks(
             }
             None => println!("{:>4}  {:<16} {:>10}", index + 1, done.task.describe(model), "no plan"),
         },
-    )?;
+    )
+    .map_err(model_error)?;
     let mut plans = Vec::new();
     for task in &tasks {
-        if let Err(code) = checked(planner, &task.decision) {
-            return Ok(Err(code));
-        }
+        checked(planner, &task.decision)?;
         plans.extend(task.decision.best.clone());
     }
     let total: f64 = plans.iter().map(|p| p.cost).sum();
@@ -276,7 +212,7 @@ fn run_tasks(
         plans.len(),
         if failed > 0 { format!(" ({failed} without a plan)") } else { String::new() }
     );
-    Ok(Ok(plans))
+    Ok(plans)
 }
 
 /// Prints a plan: one line per step with its values, its cost and what refinement asserted.
@@ -319,22 +255,16 @@ fn print_plan(plan: &TampPlan, decision: &Decision) {
     }
 }
 
-/// Prints why a task has no plan; returns the exit code.
-fn report_no_plan(report: &NoPlan) -> i32 {
+/// Why a task has no plan, with the exit code its reason has.
+fn no_plan(report: &NoPlan) -> CommandError {
     let lines = report.explain();
-    eprintln!(
-        "error[atamp::run::no_plan]: no plan for {}: {}",
-        report.task,
-        lines.first().map_or("", String::as_str)
-    );
-    for line in lines.iter().skip(1) {
-        eprintln!("  {line}");
-    }
-    eprintln!("  help: {}", report.help());
-    match report.reason {
+    let exit = match report.reason {
         NoPlanReason::SymbolicallyUnsolvable => exit::UNSOLVABLE,
         NoPlanReason::Unexplained => exit::REFINEMENT_FAILED,
         NoPlanReason::SkeletonLimit(_) => exit::SKELETON_LIMIT,
         NoPlanReason::TimeLimit => exit::TIME_LIMIT,
-    }
+    };
+    let message = format!("no plan for {}: {}", report.task, lines.first().map_or("", String::as_str));
+    CommandError::new("atamp::run::no_plan", message, report.help(), exit)
+        .with_notes(lines.iter().skip(1).cloned().collect())
 }

@@ -5,6 +5,7 @@ use std::path::Path;
 
 use atamp_compiler::ground::GroundTask;
 
+use super::error::CommandError;
 use super::exit;
 use super::output::{Format, Reporter};
 use super::sources::FileSources;
@@ -19,24 +20,23 @@ pub struct LoadedTask {
     pub problem: atamp_compiler::ir::Problem,
 }
 
-/// Compiles `domain` and `problem` and grounds the problem; on bad input, reports it and returns
-/// the exit code.
-pub fn load_task(domain: &Path, problem: &Path) -> Result<LoadedTask, i32> {
+/// Compiles `domain` and `problem` and grounds the problem; bad input is an error (the files'
+/// diagnostics already shown).
+pub fn load_task(domain: &Path, problem: &Path) -> Result<LoadedTask, CommandError> {
     let mut reporter = Reporter::new(Format::Human);
     let mut sources = FileSources::default();
     let paths = [domain.to_path_buf(), problem.to_path_buf()];
     let (read, compiled) = sources.compile_unit(&paths, &mut reporter);
     if read < 2 || reporter.errors > 0 {
-        return Err(exit::BAD_INPUT);
+        return Err(CommandError::already_shown(exit::BAD_INPUT));
     }
     let program = &compiled.program;
     let (Some(problem), true) = (program.problems.first(), program.problems.len() == 1) else {
-        eprintln!(
-            "error[atamp::plan::no_problem]: expected one problem in the two files, found {}",
-            program.problems.len()
-        );
-        eprintln!("  help: give the domain file, then one problem file of that domain");
-        return Err(exit::BAD_INPUT);
+        return Err(CommandError::bad_input(
+            "atamp::plan::no_problem",
+            format!("expected one problem in the two files, found {}", program.problems.len()),
+            "give the domain file, then one problem file of that domain",
+        ));
     };
     let domain = &program.domains[problem.domain as usize];
     let task = atamp_compiler::ground::ground(domain, problem);

@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+use super::error::CommandError;
 use super::exit;
 use super::task::{load_task, LoadedTask};
 
@@ -18,17 +19,14 @@ pub struct ValidateArguments {
 }
 
 /// Runs `atamp validate`, returning the exit code.
-pub fn run(arguments: &ValidateArguments) -> i32 {
-    let LoadedTask { task, domain, problem } = match load_task(&arguments.domain, &arguments.problem) {
-        Ok(loaded) => loaded,
-        Err(code) => return code,
-    };
+pub fn run(arguments: &ValidateArguments) -> Result<i32, CommandError> {
+    let LoadedTask { task, domain, problem } = load_task(&arguments.domain, &arguments.problem)?;
     let name = arguments.plan.display().to_string();
     let text = match std::fs::read_to_string(&arguments.plan) {
         Ok(text) => text,
         Err(error) => {
             eprintln!("{name}:1:1: error[atamp::io::unreadable]: cannot read `{name}`: {error}");
-            return exit::BAD_INPUT;
+            return Ok(exit::BAD_INPUT);
         }
     };
     let steps = match atamp_validate::parse_plan(&text) {
@@ -39,7 +37,7 @@ pub fn run(arguments: &ValidateArguments) -> i32 {
                 error.line, error.text
             );
             eprintln!("  help: a plan file has one `(action arg …)` a line, and `;` comments");
-            return exit::INVALID_PLAN;
+            return Ok(exit::INVALID_PLAN);
         }
     };
     let ground = atamp_validate::validate(&task, &steps);
@@ -50,13 +48,14 @@ pub fn run(arguments: &ValidateArguments) -> i32 {
         _ => false,
     };
     if !agree {
-        eprintln!(
-            "error[atamp::plan::disagree]: internal: the ground replay says {ground:?}, the lifted one {lifted:?}"
-        );
-        eprintln!("  help: this is a bug in the grounder or a validator; please report it with the files");
-        return exit::INTERNAL;
+        return Err(CommandError::new(
+            "atamp::plan::disagree",
+            format!("internal: the ground replay says {ground:?}, the lifted one {lifted:?}"),
+            "this is a bug in the grounder or a validator; please report it with the files",
+            exit::INTERNAL,
+        ));
     }
-    match ground {
+    Ok(match ground {
         Ok(valid) => {
             println!("plan valid: {} steps, cost {}", valid.steps, valid.cost);
             exit::SUCCESS
@@ -92,5 +91,5 @@ pub fn run(arguments: &ValidateArguments) -> i32 {
             eprintln!("{name}:{line}:1: error[atamp::plan::invalid]: {message}");
             exit::INVALID_PLAN
         }
-    }
+    })
 }

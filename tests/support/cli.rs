@@ -29,7 +29,7 @@ pub fn namo() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo").display().to_string()
 }
 
-/// NAMO's fixed scenes.
-pub fn namo_scenes() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo/scenes.atamp").display().to_string()
+/// NAMO's fixed walled scene, `namo-wall`.
+pub fn namo_wall() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo/wall.atamp").display().to_string()
 }

@@ -4,12 +4,10 @@
 //! candidate plans counts at a penalty. Every random choice flows from seeds, so a state's label
 //! depends on its seeds only, never on which thread or run computes it.
 
-use std::ops::Range;
+use serde::{Deserialize, Serialize};
 
-use crate::dataset::{DatasetPart, Record, TaskCost, DATASET_VERSION};
 use crate::decide::{best_of, candidate_seed};
 use crate::error::TampError;
-use crate::generate::generate;
 use crate::refine::Planner;
 use crate::state::Situation;
 use crate::task::instances;
@@ -18,6 +16,17 @@ use crate::task::instances;
 pub const DEFAULT_CANDIDATES: usize = 10;
 /// What a task without a plan costs when no penalty is asked for.
 pub const DEFAULT_PENALTY: f64 = 1000.0;
+
+/// One task's part of a label.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TaskCost {
+    /// The task, `(reach b3)`.
+    pub task: String,
+    /// Its probability under the distribution.
+    pub probability: f64,
+    /// The cheapest plan's cost among the candidates, if any found one.
+    pub cost: Option<f64>,
+}
 
 /// A state's label: the anticipatory cost and the task costs it sums.
 #[derive(Clone, Debug, PartialEq)]
@@ -59,87 +68,4 @@ pub fn exact_vap(
         label.tasks.push(TaskCost { task: instance.describe(model), probability, cost });
     }
     Ok(label)
-}
-
-/// The seeds of one state of a dataset.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct StateSeeds {
-    /// The random scene's seed.
-    pub scene: u64,
-    /// The seed [`exact_vap`] labels it with.
-    pub planner: u64,
-}
-
-/// State `state` of a dataset seeded `seed` draws its scene with `candidate_seed(seed, 2·state)`
-/// and is labelled with `candidate_seed(seed, 2·state + 1)`: two independent streams per state,
-/// whatever order states are computed in.
-pub fn state_seeds(seed: u64, state: u64) -> StateSeeds {
-    let even = state.wrapping_mul(2);
-    StateSeeds { scene: candidate_seed(seed, even), planner: candidate_seed(seed, even.wrapping_add(1)) }
-}
-
-/// What a dataset is: how many states, how they are cut into parts, and how they are labelled.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DatasetSpec {
-    /// States `0..states`.
-    pub states: u64,
-    /// States per part; the last part holds what remains.
-    pub part_size: u64,
-    /// The dataset's seed, from which every state's seeds derive.
-    pub seed: u64,
-    /// Candidate plans per task.
-    pub candidates: usize,
-    /// The cost of a task without a plan.
-    pub penalty: f64,
-}
-
-impl DatasetSpec {
-    /// How many parts the states fill.
-    pub fn parts(&self) -> u64 {
-        self.states.div_ceil(self.part_size.max(1))
-    }
-
-    /// The states of part `index`.
-    pub fn part_states(&self, index: u64) -> Range<u64> {
-        let size = self.part_size.max(1);
-        let start = index.saturating_mul(size).min(self.states);
-        start..start.saturating_add(size).min(self.states)
-    }
-}
-
-/// Labels state `state` of `spec`: its random scene, its values and its exact anticipatory cost.
-pub fn label_state(planner: &mut Planner<'_>, spec: &DatasetSpec, state: u64) -> Result<Record, TampError> {
-    let model = planner.model();
-    let seeds = state_seeds(spec.seed, state);
-    let situation = generate(model, seeds.scene, &planner.options().settings)?;
-    let label = exact_vap(planner, &situation, spec.candidates, seeds.planner, spec.penalty)?;
-    Ok(Record {
-        state,
-        scene_seed: seeds.scene,
-        values: situation.state.named(model),
-        v_ap: label.v_ap,
-        tasks: label.tasks,
-    })
-}
-
-/// Labels every state of part `index`, in order, calling `on_state` after each one.
-pub fn label_part(
-    planner: &mut Planner<'_>,
-    spec: &DatasetSpec,
-    index: u64,
-    mut on_state: impl FnMut(),
-) -> Result<DatasetPart, TampError> {
-    let model = planner.model();
-    let mut records = Vec::new();
-    for state in spec.part_states(index) {
-        records.push(label_state(planner, spec, state)?);
-        on_state();
-    }
-    Ok(DatasetPart {
-        version: DATASET_VERSION,
-        domain: model.domain.name.clone(),
-        scene: model.scene.name.clone(),
-        index,
-        records,
-    })
 }

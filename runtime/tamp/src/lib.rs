@@ -8,10 +8,8 @@
 
 pub mod action;
 pub mod anticipate;
-pub mod dataset;
 pub mod decide;
 pub mod error;
-pub mod evaluate;
 pub mod featurise;
 pub mod generate;
 pub mod interpret;
@@ -19,12 +17,11 @@ pub mod load;
 pub mod model;
 pub mod plan;
 pub mod plan_file;
-pub mod plot;
 pub mod prepare;
 pub mod refine;
 pub mod render;
+pub mod scene_choice;
 pub mod state;
-pub mod summary;
 pub mod task;
 pub mod validate;
 

@@ -10,7 +10,8 @@ use atamp_tamp::{ContinuousState, Model, Options, Situation};
 type Result<T = ()> = std::result::Result<T, Box<dyn std::error::Error>>;
 
 const NAMO: &str = include_str!("../../../domains/namo/namo.atamp");
-const SCENES: &str = include_str!("../../../domains/namo/scenes.atamp");
+const OPEN_SCENE: &str = include_str!("../../../domains/namo/open.atamp");
+const WALL_SCENE: &str = include_str!("../../../domains/namo/wall.atamp");
 /// `namo-open` in the compiled program: the domain's generator is scene 0.
 const OPEN: usize = 1;
 
@@ -24,12 +25,12 @@ const LINE: &str = "(define (scene namo-line)
     (= (pose b4) (pose2 0.8 4.5 0)) (= (pose b5) (pose2 1.5 4.5 0)) (= (pose b6) (pose2 2.2 4.5 0))
     (= (pose b7) (pose2 2.9 4.5 0)) (= (pose b8) (pose2 4.5 0.9 0)) (= (pose b9) (pose2 4.5 4.5 0))
     (= (pose b10) (pose2 3.6 0.5 0))))";
-/// `namo-line` after the domain's generator and `scenes.atamp`'s two.
+/// `namo-line` after the domain's generator and the two fixed scenes.
 const LINE_SCENE: usize = 3;
 
 /// Compiles `domain` with the fixed scenes and featurises scene `scene` with its featurisation.
 fn featurised(domain: &str, scene: usize) -> Result<(Model, Signature, FeatureGraph)> {
-    let program = compile_text(&[("namo.atamp", domain), ("scenes.atamp", SCENES), ("line.atamp", LINE)])?;
+    let program = compile_text(&[("namo.atamp", domain), ("open.atamp", OPEN_SCENE), ("wall.atamp", WALL_SCENE), ("line.atamp", LINE)])?;
     let model = Model::new(&program, scene)?;
     let featurisation = find(&program, program.scenes[scene].domain, None)?;
     let state = ContinuousState::from_scene(&model.scene, &model.domain);

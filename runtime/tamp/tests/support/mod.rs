@@ -10,9 +10,12 @@ pub type Result<T = ()> = std::result::Result<T, Box<dyn std::error::Error>>;
 
 /// The NAMO domain.
 pub const NAMO: &str = include_str!("../../../../domains/namo/namo.atamp");
-/// NAMO's fixed scenes.
-pub const SCENES: &str = include_str!("../../../../domains/namo/scenes.atamp");
-/// Scene indices in the compiled program: the domain's generator, then `scenes.atamp`'s.
+/// NAMO's fixed open scene.
+pub const OPEN_SCENE: &str = include_str!("../../../../domains/namo/open.atamp");
+/// NAMO's fixed walled scene.
+pub const WALL_SCENE: &str = include_str!("../../../../domains/namo/wall.atamp");
+/// Scene indices in the compiled program: the domain's generator, then `open.atamp`'s and
+/// `wall.atamp`'s.
 pub const RANDOM: usize = 0;
 /// `namo-open`.
 pub const OPEN: usize = 1;
@@ -21,7 +24,7 @@ pub const WALL: usize = 2;
 
 /// `domain` (NAMO's text, or an edit of it) with the fixed scenes, read for scene `scene`.
 pub fn model(domain: &str, scene: usize) -> Result<Model> {
-    let program = compile_text(&[("namo.atamp", domain), ("scenes.atamp", SCENES)])?;
+    let program = compile_text(&[("namo.atamp", domain), ("open.atamp", OPEN_SCENE), ("wall.atamp", WALL_SCENE)])?;
     Ok(Model::new(&program, scene)?)
 }
 

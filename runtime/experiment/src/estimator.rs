@@ -1,11 +1,12 @@
-//! The learned estimator seen from the CLI, the only place `atamp-tamp`'s featurised graphs meet
-//! `atamp-learn`: converting graphs and signatures, and Algorithm 1's batched estimate of the
-//! future cost of candidate plans' final states.
+//! The trained estimator behind `atamp-tamp`'s estimate callbacks, the one place its featurised
+//! graphs meet the estimator's: converting graphs and signatures, loading a model file for a
+//! domain's featurisation, and the estimates Algorithm 1 and preparation ask for, all on the
+//! plain-Rust forward pass (no libtorch).
 
 use std::path::Path;
 
 use atamp_compiler::ir::{self, Program};
-use atamp_learn::{CompiledEstimator, Estimator, FeatureSignature, Graph, LearnError};
+use atamp_learn::{CompiledEstimator, FeatureSignature, Graph, LearnError, Origin};
 use atamp_tamp::featurise::{self, FeatureGraph, Signature};
 use atamp_tamp::{Model, Options, Situation, TampError, TampPlan};
 
@@ -31,9 +32,7 @@ pub fn learn_signature(signature: &Signature) -> FeatureSignature {
 
 /// A model file loaded for a domain's featurisation: what `--anticipatory` estimates with.
 pub struct Anticipation<'p> {
-    estimator: Estimator,
-    /// The same function in plain Rust, for preparation's one graph at a time.
-    compiled: CompiledEstimator,
+    estimator: CompiledEstimator,
     featurisation: &'p ir::Featurisation,
 }
 
@@ -49,13 +48,13 @@ impl<'p> Anticipation<'p> {
         let domain = program.domains.iter().position(|d| d.name == model.domain.name).unwrap_or(0) as u32;
         let featurisation = featurise::find(program, domain, name)?;
         let expected = learn_signature(&featurise::signature(&model.domain, featurisation));
-        let estimator = Estimator::load(path, &expected).map_err(|error| {
+        let (estimator, origin) = load_compiled(path, &expected).map_err(|error| {
             TampError::model(
                 format!("model file {}: {error}", path.display()),
                 "train a model on this domain's featurisation: `atamp train DATA --domain DOMAIN --out MODEL`",
             )
         })?;
-        if let Some(trained) = estimator.origin().domain.as_deref().filter(|d| *d != model.domain.name) {
+        if let Some(trained) = origin.domain.as_deref().filter(|d| *d != model.domain.name) {
             return Err(TampError::model(
                 format!(
                     "model file {} was trained for domain `{trained}`, not `{}`",
@@ -65,11 +64,10 @@ impl<'p> Anticipation<'p> {
                 "train a model on this domain: `atamp train DATA --domain DOMAIN --out MODEL`",
             ));
         }
-        let compiled = estimator.compile().map_err(learn_error)?;
-        Ok(Anticipation { estimator, compiled, featurisation })
+        Ok(Anticipation { estimator, featurisation })
     }
 
-    /// The estimated future cost of each plan's final state, in one forward pass.
+    /// The estimated future cost of each plan's final state.
     pub fn estimate(&self, model: &Model, plans: &[TampPlan]) -> Result<Vec<f64>, TampError> {
         let settings = Options::default().settings;
         let situations = plans
@@ -79,7 +77,7 @@ impl<'p> Anticipation<'p> {
         self.estimate_situations(model, &situations)
     }
 
-    /// The estimated anticipatory cost of each situation, in one forward pass.
+    /// The estimated anticipatory cost of each situation.
     pub fn estimate_situations(
         &self,
         model: &Model,
@@ -90,14 +88,14 @@ impl<'p> Anticipation<'p> {
             let graph = featurise::featurise(model, self.featurisation, situation)?;
             graphs.push(learn_graph(graph, 0.0).map_err(learn_error)?);
         }
-        self.estimator.predict_batch(&graphs).map_err(learn_error)
+        graphs.iter().map(|graph| self.estimator.predict(graph).map_err(learn_error)).collect()
     }
 
-    /// The estimated anticipatory cost of one situation (by the plain-Rust forward pass, which
-    /// skips libtorch's per-operator overhead: preparation asks thousands of times in a row).
+    /// The estimated anticipatory cost of one situation (preparation asks thousands of times in
+    /// a row).
     pub fn estimate_one(&self, model: &Model, situation: &Situation) -> Result<f64, TampError> {
         let graph = featurise::featurise(model, self.featurisation, situation)?;
-        self.compiled.predict(&learn_graph(graph, 0.0).map_err(learn_error)?).map_err(learn_error)
+        self.estimator.predict(&learn_graph(graph, 0.0).map_err(learn_error)?).map_err(learn_error)
     }
 }
 
@@ -106,4 +104,10 @@ fn learn_error(error: LearnError) -> TampError {
         format!("the estimator failed: {error}"),
         "check the model file with `atamp train` again",
     )
+}
+
+/// A model file's estimator in plain Rust, and what it was trained for.
+fn load_compiled(path: &Path, expected: &FeatureSignature) -> Result<(CompiledEstimator, Origin), LearnError> {
+    let origin = atamp_learn::read_header(path)?.origin;
+    Ok((atamp_learn::Estimator::load(path, expected)?.compile()?, origin))
 }

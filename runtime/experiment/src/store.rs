@@ -7,7 +7,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use atamp_tamp::evaluate::TrialRecord;
+use crate::evaluate::TrialRecord;
 use serde::{Deserialize, Serialize};
 
 /// The version of these files' format.

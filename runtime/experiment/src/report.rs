@@ -7,12 +7,12 @@
 use std::fmt::Write;
 use std::path::Path;
 
-use atamp_tamp::evaluate::{is_prepared, TrialRecord};
-use atamp_tamp::summary::{solved_average, Summary};
+use crate::evaluate::{is_prepared, TrialRecord};
+use crate::summary::{solved_average, Summary};
 use serde::Serialize;
 
-use super::experiment::{Experiment, Paths, Pipeline};
-use super::trials::StageTimes;
+use crate::schema::{Experiment, Paths, Pipeline};
+use crate::store::StageTimes;
 
 /// `results.ron`: the summary and what it was computed from.
 #[derive(Serialize)]

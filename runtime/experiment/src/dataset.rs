@@ -9,8 +9,9 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::TampError;
-use crate::state::NamedValue;
+use atamp_tamp::TampError;
+use atamp_tamp::anticipate::TaskCost;
+use atamp_tamp::state::NamedValue;
 
 /// The dataset format's version; bump it on any change a reader would notice.
 pub const DATASET_VERSION: u32 = 1;
@@ -43,17 +44,6 @@ pub struct Record {
     pub v_ap: f64,
     /// Each task's share and best cost (`None`: no plan, counted at the penalty).
     pub tasks: Vec<TaskCost>,
-}
-
-/// One task's part of a label.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct TaskCost {
-    /// The task, `(reach b3)`.
-    pub task: String,
-    /// Its probability under the distribution.
-    pub probability: f64,
-    /// The cheapest plan's cost among the candidates, if any found one.
-    pub cost: Option<f64>,
 }
 
 /// What a dataset folder holds: written once, before any part, and compared on every resume.

@@ -6,12 +6,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::decide::{myopic, run_sequence, Estimator};
-use crate::error::TampError;
-use crate::prepare::{prepare, AnnealOptions};
-use crate::refine::Planner;
-use crate::state::Situation;
-use crate::validate::validate_solved;
+use atamp_tamp::decide::{myopic, run_sequence, Estimator};
+use atamp_tamp::TampError;
+use atamp_tamp::prepare::{prepare, AnnealOptions};
+use atamp_tamp::refine::Planner;
+use atamp_tamp::state::Situation;
+use atamp_tamp::validate::validate_solved;
 
 /// The planners of a trial, in the order records list them.
 pub const PLANNERS: [&str; 4] = ["Myopic", "AntTAMP", "Prep+Myopic", "Prep+AntTAMP"];

@@ -1,0 +1,194 @@
+//! Generating a dataset: states cut into parts of consecutive states, parts labelled in parallel
+//! on a local rayon pool (one planner per part, the model shared), each written whole, so a
+//! killed run loses only the parts in flight and a rerun skips the parts already there. A shard
+//! takes every N-th part so that machines can split the work. Each state's label depends on its
+//! seeds only: the bytes are the same for any thread count, shard split or interruption.
+
+use std::path::Path;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use atamp_tamp::{Model, Options, Planner, TampError};
+use rayon::prelude::*;
+
+use crate::dataset::{part_path, Manifest, DATASET_VERSION};
+use crate::error::ExperimentError;
+use crate::label::{label_part, DatasetSpec};
+
+/// One shard of the parts: part `i` is its when `i % count == index`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shard {
+    /// Which shard, from 0.
+    pub index: u64,
+    /// How many shards there are.
+    pub count: u64,
+}
+
+impl Shard {
+    /// Every part.
+    pub const ALL: Shard = Shard { index: 0, count: 1 };
+
+    /// Reads `K/N` with `1 ≤ K ≤ N` (K counted from 1, as users say it).
+    pub fn parse(text: &str) -> Option<Shard> {
+        let (k, n) = text.split_once('/')?;
+        let k: u64 = k.trim().parse().ok()?;
+        let n: u64 = n.trim().parse().ok()?;
+        if k == 0 || k > n {
+            return None;
+        }
+        Some(Shard { index: k - 1, count: n })
+    }
+}
+
+/// What a run of [`generate`] did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Generated {
+    /// States labelled by this run.
+    pub states: u64,
+    /// Parts written by this run.
+    pub written: u64,
+    /// Parts of the shard that were already there.
+    pub already_there: u64,
+    /// Parts in the shard.
+    pub shard_parts: u64,
+}
+
+const CODE_WRITE: &str = "atamp::datagen::write";
+const CODE_MANIFEST: &str = "atamp::datagen::manifest";
+
+/// The states `generate` would label now in `folder`, for a progress bar sized before it starts.
+pub fn pending_states(folder: &Path, spec: &DatasetSpec, shard: Shard) -> u64 {
+    pending_parts(folder, spec, shard).1.iter().map(|&i| spec.part_states(i).count() as u64).sum()
+}
+
+fn pending_parts(folder: &Path, spec: &DatasetSpec, shard: Shard) -> (Vec<u64>, Vec<u64>) {
+    let mine: Vec<u64> = (0..spec.parts()).filter(|i| i % shard.count == shard.index).collect();
+    let pending = mine.iter().copied().filter(|&i| !part_path(folder, i).exists()).collect();
+    (mine, pending)
+}
+
+/// Labels the parts of `shard` still missing from `folder` on `threads` threads, calling
+/// `on_state` after every state. The folder is created, and its manifest written or compared.
+pub fn generate(
+    model: &Model,
+    spec: &DatasetSpec,
+    shard: Shard,
+    folder: &Path,
+    threads: usize,
+    on_state: &(dyn Fn() + Sync),
+) -> Result<Generated, ExperimentError> {
+    let options = Options::default();
+    // Built once here so that a bad search string is reported before any work starts.
+    Planner::new(model, options.clone()).map_err(|e| tamp_error(&e))?;
+    let manifest = Manifest {
+        version: DATASET_VERSION,
+        domain: model.domain.name.clone(),
+        scene: model.scene.name.clone(),
+        states: spec.states,
+        part_size: spec.part_size,
+        seed: spec.seed,
+        candidates: spec.candidates,
+        penalty: spec.penalty,
+    };
+    prepare_folder(folder, &manifest)?;
+    let (mine, pending) = pending_parts(folder, spec, shard);
+    let states: u64 = pending.iter().map(|&i| spec.part_states(i).count() as u64).sum();
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|error| {
+        ExperimentError::internal(
+            "atamp::datagen::threads",
+            format!("cannot start {threads} threads: {error}"),
+            "give fewer `--threads`",
+        )
+    })?;
+    let written = AtomicU64::new(0);
+    let outcome: Result<(), TampError> = pool.install(|| {
+        pending.par_iter().try_for_each(|&index| {
+            // A planner per part: planners keep per-task caches and are not shared across threads.
+            let mut planner = Planner::new(model, options.clone())?;
+            let part = label_part(&mut planner, spec, index, on_state)?;
+            part.write(folder)?;
+            written.fetch_add(1, Ordering::Relaxed);
+            Ok(())
+        })
+    });
+    outcome.map_err(|e| tamp_error(&e))?;
+    Ok(Generated {
+        states,
+        written: written.load(Ordering::Relaxed),
+        already_there: (mine.len() - pending.len()) as u64,
+        shard_parts: mine.len() as u64,
+    })
+}
+
+/// A refinement or file error of datagen.
+fn tamp_error(error: &TampError) -> ExperimentError {
+    match error {
+        TampError::PlanFile(_) => ExperimentError::bad_input(
+            CODE_WRITE,
+            error,
+            "check that the `--out` folder is writable and has space",
+        ),
+        _ => ExperimentError::tamp("atamp::datagen::model", error),
+    }
+}
+
+/// Creates the folder and checks or writes its manifest.
+fn prepare_folder(folder: &Path, manifest: &Manifest) -> Result<(), ExperimentError> {
+    std::fs::create_dir_all(folder).map_err(|error| {
+        ExperimentError::bad_input(
+            CODE_WRITE,
+            format!("cannot create {}: {error}", folder.display()),
+            "give an `--out` folder that can be created and written",
+        )
+    })?;
+    let found = Manifest::read(folder).map_err(|error| {
+        ExperimentError::bad_input(
+            CODE_MANIFEST,
+            format!("cannot read the dataset's manifest: {error}"),
+            "remove the folder, or give another `--out`",
+        )
+    })?;
+    match found {
+        Some(found) => {
+            let differences = found.differences(manifest);
+            if differences.is_empty() {
+                return Ok(());
+            }
+            Err(ExperimentError::bad_input(
+                CODE_MANIFEST,
+                format!(
+                    "{} holds a dataset made with other arguments (its `dataset.ron` ≠ the command line): {}",
+                    folder.display(),
+                    differences.join("; ")
+                ),
+                "repeat the arguments that made it to resume it, or give another `--out`",
+            ))
+        }
+        None if has_parts(folder) => Err(ExperimentError::bad_input(
+            CODE_MANIFEST,
+            format!("{} holds parts but no `dataset.ron` saying what they are", folder.display()),
+            "give another `--out`, or remove the parts to start afresh",
+        )),
+        None => manifest.write(folder).map(|_| ()).map_err(|error| tamp_error(&error)),
+    }
+}
+
+fn has_parts(folder: &Path) -> bool {
+    let Ok(entries) = std::fs::read_dir(folder) else { return false };
+    entries.flatten().any(|entry| {
+        entry.file_name().to_str().is_some_and(|name| name.starts_with("part-") && name.ends_with(".ron"))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Shard;
+
+    #[test]
+    fn shards_are_k_of_n_counted_from_one() {
+        assert_eq!(Shard::parse("1/1"), Some(Shard { index: 0, count: 1 }));
+        assert_eq!(Shard::parse("3/4"), Some(Shard { index: 2, count: 4 }));
+        for bad in ["0/2", "3/2", "1/0", "2", "a/b", "1/2/3", "-1/2", ""] {
+            assert_eq!(Shard::parse(bad), None, "{bad}");
+        }
+    }
+}

@@ -1,0 +1,346 @@
+//! The paper's evaluation as one resumable pipeline: label the dataset and train the estimator
+//! unless the model file is there, then run the trials in parallel (per trial one random scene,
+//! one task sequence and one prepared state, shared by Myopic, AntTAMP, Prep+Myopic and
+//! Prep+AntTAMP), each written whole as it finishes, and from the finished trials the results,
+//! the plot and the report. Every result depends on seeds only, never on the thread count.
+//!
+//! Training is the caller's ([`Trainer`]): it links libtorch, which this crate does not.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::Instant;
+
+use atamp_compiler::ir::Program;
+use atamp_tamp::decide::candidate_seed;
+use atamp_tamp::generate::start;
+use atamp_tamp::prepare::AnnealOptions;
+use atamp_tamp::{Model, Options, Planner, Situation, TampError, TampPlan};
+use rayon::prelude::*;
+
+use crate::datagen::{self, Shard};
+use crate::error::ExperimentError;
+use crate::estimator::Anticipation;
+use crate::evaluate::{run_trial, TrialRecord, TrialSpec};
+use crate::label::DatasetSpec;
+use crate::plot::plot_by_position;
+use crate::report;
+use crate::schema::{EvalStage, Experiment, Paths, TrainStage};
+use crate::store::{differences, digest, to_ron, write_atomically, EvalManifest, StageTimes, Store, TRIALS_VERSION};
+use crate::summary::summarise;
+
+/// What the pipeline asks the trainer for: fit the estimator to `data` and write `out`.
+pub struct TrainRequest<'a> {
+    /// The dataset folder.
+    pub data: &'a Path,
+    /// The domain (its folder or entry file).
+    pub domain: &'a Path,
+    /// The model file to write.
+    pub out: &'a Path,
+    /// The pipeline's training stage: epochs and seed.
+    pub stage: &'a TrainStage,
+}
+
+/// Trains a model as asked (the CLI runs `atamp-train`).
+pub type Trainer<'a> = dyn Fn(&TrainRequest<'_>) -> Result<(), ExperimentError> + 'a;
+
+/// What the pipeline reports as it goes, for the caller to show.
+pub enum Event {
+    /// A stage starts or is skipped: one line to show.
+    Stage(String),
+    /// The trials start: how many there are to run.
+    TrialsStarting(u64),
+    /// A dataset state was labelled.
+    StateLabelled,
+    /// A trial finished.
+    TrialFinished,
+}
+
+/// An evaluation: the experiment, which pipeline and where its files go.
+pub struct Evaluation<'a> {
+    /// The experiment file's contents.
+    pub experiment: &'a Experiment,
+    /// The experiment file, as given (the report names it in its commands).
+    pub experiment_file: &'a Path,
+    /// Whether the `quick` pipeline runs.
+    pub quick: bool,
+    /// Where the domain, the outputs and the report are.
+    pub paths: &'a Paths,
+}
+
+fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> ExperimentError {
+    ExperimentError::bad_input(&format!("atamp::eval::{code}"), message, help)
+}
+
+impl Evaluation<'_> {
+    /// Labels, trains and runs the trials still missing, on `threads` threads.
+    pub fn run_stages(
+        &self,
+        program: &Program,
+        threads: usize,
+        trainer: &Trainer<'_>,
+        events: &(dyn Fn(Event) + Sync),
+    ) -> Result<(), ExperimentError> {
+        let (paths, pipeline) = (self.paths, self.experiment.pipeline(self.quick));
+        let store = Store::new(&paths.out);
+        let mut times = store.stage_times().map_err(|m| fail("results", m, "remove the results folder's `stages.ron`"))?;
+        times.threads = threads;
+        times.cores = std::thread::available_parallelism().map_or(0, std::num::NonZeroUsize::get);
+        let model_path = paths.model();
+        if !model_path.exists() {
+            events(Event::Stage(format!(
+                "== datagen: {} states into {}",
+                pipeline.datagen.states,
+                paths.data().display()
+            )));
+            let started = Instant::now();
+            let labelled = self.datagen(program, threads, events);
+            times.datagen_s += started.elapsed().as_secs_f64();
+            save_times(&store, &times)?;
+            labelled?;
+            events(Event::Stage(format!("== train: {} epochs into {}", pipeline.train.epochs, model_path.display())));
+            let started = Instant::now();
+            let data = paths.data();
+            let trained =
+                trainer(&TrainRequest { data: &data, domain: &paths.domain, out: &model_path, stage: &pipeline.train });
+            // Training does not resume, so its time is that of the run that made the model.
+            times.train_s = started.elapsed().as_secs_f64();
+            save_times(&store, &times)?;
+            trained?;
+        } else {
+            check_training(&model_path, &pipeline.train)?;
+            events(Event::Stage(format!(
+                "== {} exists: datagen and train skipped (remove it to train again)",
+                model_path.display()
+            )));
+        }
+        let started = Instant::now();
+        let outcome = self.run_trials(program, &store, threads, events);
+        times.eval_s += started.elapsed().as_secs_f64();
+        save_times(&store, &times)?;
+        outcome
+    }
+
+    fn datagen(&self, program: &Program, threads: usize, events: &(dyn Fn(Event) + Sync)) -> Result<(), ExperimentError> {
+        let stage = &self.experiment.pipeline(self.quick).datagen;
+        let model = generated_model(program, "atamp::datagen::no_scene")?;
+        let spec = DatasetSpec {
+            states: stage.states,
+            part_size: 100,
+            seed: stage.seed,
+            candidates: stage.candidates,
+            penalty: atamp_tamp::anticipate::DEFAULT_PENALTY,
+        };
+        let on_state = || events(Event::StateLabelled);
+        datagen::generate(&model, &spec, Shard::ALL, &self.paths.data(), threads, &on_state).map(|_| ())
+    }
+
+    /// Runs the trials that are not finished yet, then gathers them all.
+    fn run_trials(
+        &self,
+        program: &Program,
+        store: &Store,
+        threads: usize,
+        events: &(dyn Fn(Event) + Sync),
+    ) -> Result<(), ExperimentError> {
+        let eval = &self.experiment.pipeline(self.quick).eval;
+        let model = generated_model(program, "atamp::eval::no_scene")?;
+        let model_path = self.paths.model();
+        let manifest = EvalManifest {
+            version: TRIALS_VERSION,
+            domain: model.domain.name.clone(),
+            model_digest: digest(&model_path).map_err(|m| fail("model_file", m, "train the model again"))?,
+            tasks: eval.tasks,
+            candidates: eval.candidates,
+            iterations: eval.iterations,
+            scene_seed: eval.scene_seed,
+            seed: eval.seed,
+        };
+        check_manifest(store, &manifest, &self.paths.out)?;
+        // One estimator for every trial: the plain-Rust forward pass is shared across threads.
+        let anticipation = Anticipation::load(program, &model, &model_path, None)
+            .map_err(|e| fail("model_file", &e, "train the model again"))?;
+        let done = store.read().map_err(|m| fail("results", m, "remove the damaged trial file to run that trial again"))?;
+        let pending: Vec<u64> = (0..eval.trials).filter(|t| !done.contains_key(t)).collect();
+        events(Event::Stage(format!(
+            "== eval: {} trials × {} tasks × 4 planners at {} candidates, {} preparation iterations ({} finished, {} to run)",
+            eval.trials,
+            eval.tasks,
+            eval.candidates,
+            eval.iterations,
+            done.len(),
+            pending.len()
+        )));
+        events(Event::TrialsStarting(pending.len() as u64));
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| {
+            ExperimentError::internal(
+                "atamp::eval::threads",
+                format!("cannot start {threads} threads: {e}"),
+                "give fewer `--threads`",
+            )
+        })?;
+        let finished = Mutex::new(done);
+        let outcome: Result<(), String> = pool.install(|| {
+            pending.par_iter().try_for_each(|&trial| {
+                let record = one_trial(&model, &anticipation, eval, trial).map_err(|e| e.to_string())?;
+                store.write_trial(&record)?;
+                if let Ok(mut finished) = finished.lock() {
+                    finished.insert(trial, record);
+                }
+                events(Event::TrialFinished);
+                Ok(())
+            })
+        });
+        outcome.map_err(|message| fail("trial", message, "fix the cause and run again: finished trials are kept"))?;
+        let finished = finished.into_inner().unwrap_or_default();
+        store.gather(&finished).map_err(|m| fail("write", m, "check the folder is writable"))
+    }
+
+    /// Writes the results, the plot and the report from the finished trials, or with `check`
+    /// compares them and writes nothing; returns the printed table and the stale files.
+    pub fn outputs(&self, check: bool) -> Result<Outputs, ExperimentError> {
+        let (experiment, paths) = (self.experiment, self.paths);
+        let store = Store::new(&paths.out);
+        let trials = store.read().map_err(|m| fail("results", m, "run `atamp eval` again to redo the damaged trial"))?;
+        let times = store.stage_times().map_err(|m| fail("results", m, "remove `stages.ron`"))?;
+        // The experiment's trials: a folder may hold more, run when it asked for more.
+        let pipeline = experiment.pipeline(self.quick);
+        let ordered = wanted_trials(&trials, pipeline.eval.trials);
+        if ordered.is_empty() {
+            return Err(fail(
+                "results",
+                format!("{} holds no finished trial", paths.out.display()),
+                "run `atamp eval` without `--report-only`",
+            ));
+        }
+        let summary = summarise(&ordered);
+        let plot_path = paths.out.join("cost-per-task.svg");
+        let plot_link = relative_link(&paths.report, &plot_path);
+        let results = report::Results { title: &experiment.title, pipeline, summary: &summary, stages: &times };
+        let results_text = to_ron(&results).map_err(|m| ExperimentError::internal("atamp::eval::write", m, "this is a bug in atamp"))?;
+        let title = format!("{}: average cost of each task", experiment.title);
+        let markdown =
+            report::markdown(experiment, self.experiment_file, self.quick, paths, &summary, &times, &plot_link);
+        let files: Vec<(PathBuf, String)> = vec![
+            (paths.out.join("results.ron"), results_text),
+            (paths.out.join("results.csv"), report::csv(&ordered)),
+            (plot_path, plot_by_position(&summary, &title)),
+            (paths.report.clone(), markdown),
+        ];
+        let mut stale = Vec::new();
+        for (path, text) in &files {
+            if check {
+                if std::fs::read_to_string(path).ok().as_deref() != Some(text.as_str()) {
+                    stale.push(path.display().to_string());
+                }
+            } else {
+                write_atomically(path, text).map_err(|m| fail("write", m, "check the folder is writable"))?;
+            }
+        }
+        Ok(Outputs { table: report::table(&summary, experiment), stale })
+    }
+}
+
+/// What [`Evaluation::outputs`] produced.
+pub struct Outputs {
+    /// The table to print.
+    pub table: String,
+    /// With `check`, the files that are not what the trials give.
+    pub stale: Vec<String>,
+}
+
+fn wanted_trials(trials: &BTreeMap<u64, TrialRecord>, wanted: u64) -> Vec<&TrialRecord> {
+    trials.values().filter(|t| t.trial < wanted).collect()
+}
+
+/// The domain's generated scene, which trials and datasets draw from.
+fn generated_model(program: &Program, code: &str) -> Result<Model, ExperimentError> {
+    let Some(scene) = program.scenes.iter().position(|s| !s.placements.is_empty()) else {
+        return Err(ExperimentError::bad_input(
+            code,
+            "the domain defines no scene with `(:place …)` to draw trials from",
+            "add a generated scene",
+        ));
+    };
+    Model::new(program, scene).map_err(|e| ExperimentError::tamp("atamp::eval::model", &e))
+}
+
+/// Refuses a results folder of other settings; writes the manifest of a new one.
+fn check_manifest(store: &Store, manifest: &EvalManifest, out: &Path) -> Result<(), ExperimentError> {
+    match store.manifest().map_err(|m| fail("results", m, "remove the results folder to start afresh"))? {
+        Some(found) => {
+            let differing = differences(&found, manifest);
+            if differing.is_empty() {
+                return Ok(());
+            }
+            Err(fail(
+                "results",
+                format!("{} holds trials run with other settings: {}", out.display(), differing.join("; ")),
+                "restore the experiment's settings to resume, or give another `--out`",
+            ))
+        }
+        None => store.write_manifest(manifest).map_err(|m| fail("write", m, "check the folder is writable")),
+    }
+}
+
+/// Refuses a model file that says it was trained with other epochs or another seed than the
+/// pipeline's: its trials would not be the experiment's.
+fn check_training(model_path: &Path, train: &TrainStage) -> Result<(), ExperimentError> {
+    let header =
+        atamp_learn::read_header(model_path).map_err(|e| fail("model_file", e, "remove the model file to train it again"))?;
+    if let Some(training) = header.training {
+        let (epochs, seed) = (training.options.epochs, training.report.seed);
+        if (epochs, seed) != (train.epochs, train.seed) {
+            return Err(fail(
+                "model_file",
+                format!(
+                    "{} was trained for {epochs} epochs with seed {seed}, the experiment asks for {} with seed {}",
+                    model_path.display(),
+                    train.epochs,
+                    train.seed
+                ),
+                "remove the model file to train it again, or restore the experiment's `train` settings",
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn save_times(store: &Store, times: &StageTimes) -> Result<(), ExperimentError> {
+    store.write_stage_times(times).map_err(|m| fail("write", m, "check the output folder is writable"))
+}
+
+/// One trial, from its index alone.
+fn one_trial(
+    model: &Model,
+    anticipation: &Anticipation<'_>,
+    eval: &EvalStage,
+    trial: u64,
+) -> Result<TrialRecord, TampError> {
+    let options = Options::default();
+    let settings = options.settings.clone();
+    let mut planner = Planner::new(model, options)?;
+    let spec = TrialSpec {
+        trial,
+        scene_seed: eval.scene_seed + trial,
+        sequence_seed: candidate_seed(eval.seed, 2 * trial),
+        prepare_seed: candidate_seed(eval.seed, 2 * trial + 1),
+        tasks: eval.tasks,
+        candidates: eval.candidates,
+        anneal: AnnealOptions { iterations: eval.iterations, ..AnnealOptions::default() },
+    };
+    let start = start(model, spec.scene_seed, &settings)?;
+    let mut plans = |plans: &[TampPlan]| anticipation.estimate(model, plans);
+    let mut situation =
+        |situation: &Situation| -> Result<f64, TampError> { anticipation.estimate_one(model, situation) };
+    run_trial(&mut planner, &start, &spec, &mut plans, &mut situation)
+}
+
+/// `target` as a link from the file `from` (relative when `target` is inside `from`'s folder).
+fn relative_link(from: &Path, target: &Path) -> String {
+    let folder = from.parent().unwrap_or(Path::new(""));
+    match target.strip_prefix(folder) {
+        Ok(inside) => inside.display().to_string(),
+        Err(_) => std::path::absolute(target).unwrap_or_else(|_| target.to_path_buf()).display().to_string(),
+    }
+}

@@ -1,0 +1,94 @@
+//! Labelling a dataset: each state's seeds, how states are cut into parts, and a part labelled
+//! state by state with the exact anticipatory cost ([`atamp_tamp::anticipate::exact_vap`]).
+
+use std::ops::Range;
+
+use atamp_tamp::anticipate::exact_vap;
+use atamp_tamp::decide::candidate_seed;
+use atamp_tamp::generate::generate;
+use atamp_tamp::{Planner, TampError};
+
+use crate::dataset::{DatasetPart, Record, DATASET_VERSION};
+
+/// The seeds of one state of a dataset.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StateSeeds {
+    /// The random scene's seed.
+    pub scene: u64,
+    /// The seed [`exact_vap`] labels it with.
+    pub planner: u64,
+}
+
+/// State `state` of a dataset seeded `seed` draws its scene with `candidate_seed(seed, 2·state)`
+/// and is labelled with `candidate_seed(seed, 2·state + 1)`: two independent streams per state,
+/// whatever order states are computed in.
+pub fn state_seeds(seed: u64, state: u64) -> StateSeeds {
+    let even = state.wrapping_mul(2);
+    StateSeeds { scene: candidate_seed(seed, even), planner: candidate_seed(seed, even.wrapping_add(1)) }
+}
+
+/// What a dataset is: how many states, how they are cut into parts, and how they are labelled.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DatasetSpec {
+    /// States `0..states`.
+    pub states: u64,
+    /// States per part; the last part holds what remains.
+    pub part_size: u64,
+    /// The dataset's seed, from which every state's seeds derive.
+    pub seed: u64,
+    /// Candidate plans per task.
+    pub candidates: usize,
+    /// The cost of a task without a plan.
+    pub penalty: f64,
+}
+
+impl DatasetSpec {
+    /// How many parts the states fill.
+    pub fn parts(&self) -> u64 {
+        self.states.div_ceil(self.part_size.max(1))
+    }
+
+    /// The states of part `index`.
+    pub fn part_states(&self, index: u64) -> Range<u64> {
+        let size = self.part_size.max(1);
+        let start = index.saturating_mul(size).min(self.states);
+        start..start.saturating_add(size).min(self.states)
+    }
+}
+
+/// Labels state `state` of `spec`: its random scene, its values and its exact anticipatory cost.
+pub fn label_state(planner: &mut Planner<'_>, spec: &DatasetSpec, state: u64) -> Result<Record, TampError> {
+    let model = planner.model();
+    let seeds = state_seeds(spec.seed, state);
+    let situation = generate(model, seeds.scene, &planner.options().settings)?;
+    let label = exact_vap(planner, &situation, spec.candidates, seeds.planner, spec.penalty)?;
+    Ok(Record {
+        state,
+        scene_seed: seeds.scene,
+        values: situation.state.named(model),
+        v_ap: label.v_ap,
+        tasks: label.tasks,
+    })
+}
+
+/// Labels every state of part `index`, in order, calling `on_state` after each one.
+pub fn label_part(
+    planner: &mut Planner<'_>,
+    spec: &DatasetSpec,
+    index: u64,
+    mut on_state: impl FnMut(),
+) -> Result<DatasetPart, TampError> {
+    let model = planner.model();
+    let mut records = Vec::new();
+    for state in spec.part_states(index) {
+        records.push(label_state(planner, spec, state)?);
+        on_state();
+    }
+    Ok(DatasetPart {
+        version: DATASET_VERSION,
+        domain: model.domain.name.clone(),
+        scene: model.scene.name.clone(),
+        index,
+        records,
+    })
+}

@@ -1,0 +1,167 @@
+//! `atamp-train DATA --domain DOMAIN --out MODEL`, which `atamp train` runs: the estimator fitted
+//! to a dataset of labelled states. The only executable that links libtorch (through
+//! `atamp-learn`). Each record is featurised into the training set
+//! ([`atamp_experiment::training_set`]), the graphs are trained on with a seeded split, every
+//! epoch's errors are printed, and the model file carries the weights, the featurisation's
+//! signature and the training record.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+use atamp::cli::error::CommandError;
+use atamp::cli::exit;
+use atamp::cli::inputs::compile_domain;
+use atamp_experiment::training_set::{read_parts, training_set, TrainingSet};
+use atamp_learn::{EpochReport, Graph, LearnError, TrainOptions};
+use clap::Parser;
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// Train the cost estimator on a dataset of labelled states and write a model file.
+///
+/// Featurises every record with the domain's `(define (features …))`, prints each epoch's
+/// train and held-out mean absolute error, and exits 0 with the model written, 30 on bad
+/// input (a missing or unreadable dataset, a scene or featurisation the domain lacks).
+#[derive(Parser)]
+#[command(name = "atamp train", version)]
+struct TrainArguments {
+    /// The dataset: a folder of `part-NNNNN.ron` files, as `atamp datagen` writes.
+    data: PathBuf,
+    /// The domain the dataset was generated on: a folder holding `FOLDER-NAME.atamp`, or an
+    /// `.atamp` file.
+    #[arg(long)]
+    domain: PathBuf,
+    /// Write the model file here (safetensors with a JSON header).
+    #[arg(long)]
+    out: PathBuf,
+    /// Passes over the training graphs.
+    #[arg(long, default_value_t = TrainOptions::default().epochs)]
+    epochs: usize,
+    /// Graphs per gradient step.
+    #[arg(long, default_value_t = TrainOptions::default().batch_size)]
+    batch_size: usize,
+    /// AdaGrad's learning rate.
+    #[arg(long, default_value_t = TrainOptions::default().learning_rate)]
+    learning_rate: f64,
+    /// Seed of the split, the shuffles and the initial parameters.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// The share of graphs held out to measure the model, in [0, 1).
+    #[arg(long, default_value_t = TrainOptions::default().held_out_fraction)]
+    held_out: f64,
+    /// The featurisation to use, by name; by default the domain's first.
+    #[arg(long)]
+    features: Option<String>,
+    /// Learn the labels as they are, not standardised by the training labels' mean and
+    /// standard deviation.
+    #[arg(long)]
+    raw_labels: bool,
+}
+
+fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> CommandError {
+    CommandError::bad_input(&format!("atamp::train::{code}"), message, help)
+}
+
+fn main() -> ExitCode {
+    let arguments = TrainArguments::parse();
+    let code = match train(&arguments) {
+        Ok(code) => code,
+        Err(error) => {
+            eprint!("{}", error.render());
+            error.exit
+        }
+    };
+    ExitCode::from(u8::try_from(code).unwrap_or(u8::MAX))
+}
+
+/// Featurises the dataset, trains, and writes the model file; the exit code.
+fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
+    atamp_learn::init_threads();
+    let program = compile_domain(&arguments.domain, &[])?;
+    let parts = read_parts(&arguments.data)?;
+    let options = TrainOptions {
+        epochs: arguments.epochs,
+        batch_size: arguments.batch_size,
+        learning_rate: arguments.learning_rate,
+        held_out_fraction: arguments.held_out,
+        normalise_labels: !arguments.raw_labels,
+        ..TrainOptions::default()
+    };
+    options.validate().map_err(|e| fail("options", e, "see `atamp train --help` for each option's range"))?;
+    let n_records: usize = parts.iter().map(|p| p.records.len()).sum();
+    let bar = progress_bar(n_records as u64, "featurising");
+    let featurised =
+        training_set(&program, &arguments.data, &parts, arguments.features.as_deref(), &mut || bar.inc(1));
+    bar.finish_and_clear();
+    let TrainingSet { dataset, origin } = featurised?;
+    let signature = dataset.signature();
+    println!(
+        "{} graphs of {} nodes, {} edges; node width {}, edge width {}",
+        dataset.len(),
+        dataset.graphs().first().map_or(0, Graph::n_nodes),
+        dataset.graphs().first().map_or(0, Graph::n_edges),
+        signature.node_width(),
+        signature.edge_width()
+    );
+    let bar = progress_bar(options.epochs as u64 + 1, "training");
+    let started = std::time::Instant::now();
+    let show = |report: &EpochReport| {
+        let held_out = report.held_out_mae.map_or_else(|| "-".to_string(), |mae| format!("{mae:.4}"));
+        bar.suspend(|| {
+            println!("epoch {:>3}: train MAE {:.4}, held-out MAE {held_out}", report.epoch, report.train_mae)
+        });
+        bar.inc(1);
+    };
+    let trained = atamp_learn::train(&dataset, &options, arguments.seed, show);
+    bar.finish_and_clear();
+    let (mut estimator, report) = match trained {
+        Ok(trained) => trained,
+        Err(error @ (LearnError::DatasetTooSmall { .. } | LearnError::InvalidOption { .. })) => {
+            return Err(fail("options", error, "give a dataset of more records, or check the options' ranges"))
+        }
+        Err(error) => {
+            return Err(CommandError::new(
+                "atamp::train::internal",
+                format!("training failed: {error}"),
+                "this is a bug in atamp: report it with the dataset and the command",
+                exit::INTERNAL,
+            ))
+        }
+    };
+    estimator.set_origin(origin);
+    // Written under a temporary name, then renamed: a model file that exists is whole.
+    let temporary = arguments.out.with_extension("partial");
+    estimator
+        .save(&temporary)
+        .and_then(|_| {
+            std::fs::rename(&temporary, &arguments.out).map_err(|source| LearnError::Io {
+                action: "write",
+                path: arguments.out.clone(),
+                source,
+            })
+        })
+        .map_err(|error| fail("write", error, "check the folder exists and is writable"))?;
+    println!(
+        "wrote {}: {} graphs trained on, {} held out, {} epochs in {:.1} s",
+        arguments.out.display(),
+        report.n_train,
+        report.n_held_out,
+        options.epochs,
+        started.elapsed().as_secs_f64()
+    );
+    Ok(exit::SUCCESS)
+}
+
+/// A bar over `length` steps on stderr, hidden when stderr is not a terminal.
+fn progress_bar(length: u64, what: &'static str) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(length).with_message(what);
+    if let Ok(style) = ProgressStyle::with_template("{msg:>11} [{bar:40}] {pos}/{len} {elapsed}") {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.enable_steady_tick(Duration::from_millis(200));
+    bar
+}

@@ -1,0 +1,44 @@
+//! The scene arguments `run` and `prepare` share (`--scene FILE`, `--scene-seed N`), and the
+//! compilation of a domain with its scene file, choosing the scene by the library's one rule
+//! ([`atamp_tamp::scene_choice::choose_scene`]).
+
+use std::path::{Path, PathBuf};
+
+use atamp_compiler::ir::Program;
+use atamp_tamp::scene_choice::{choose_scene, SceneFile};
+
+use super::error::CommandError;
+use super::inputs::compile_domain;
+
+/// Which scene a command starts from.
+#[derive(clap::Args, Clone, Debug)]
+pub struct SceneArguments {
+    /// An `.atamp` file holding the one scene to start from, instead of the domain's own.
+    #[arg(long, conflicts_with = "scene_seed")]
+    pub scene: Option<PathBuf>,
+    /// Seed of the random scene (only the scene's placements draw from it).
+    #[arg(long, default_value_t = 0)]
+    pub scene_seed: u64,
+}
+
+impl SceneArguments {
+    /// Compiles `domain` with the scene file, if any, and chooses the scene; `code` names the
+    /// command's error (`atamp::run::no_scene`).
+    pub fn compile(&self, domain: &Path, code: &str) -> Result<(Program, usize), CommandError> {
+        let more: Vec<PathBuf> = self.scene.iter().cloned().collect();
+        let program = compile_domain(domain, &more)?;
+        // The file compiled, so it reads; its text names the scenes it defines.
+        let text = match &self.scene {
+            Some(path) => Some(std::fs::read_to_string(path).map_err(|error| {
+                CommandError::bad_input(code, format!("cannot read {}: {error}", path.display()), "check the path")
+            })?),
+            None => None,
+        };
+        let name = self.scene.as_ref().map(|p| p.display().to_string()).unwrap_or_default();
+        let file = text.as_deref().map(|text| SceneFile { name: &name, text });
+        let scene = choose_scene(&program, file).map_err(|error| {
+            CommandError::bad_input(code, &error, error.help().unwrap_or("give `--scene FILE`"))
+        })?;
+        Ok((program, scene))
+    }
+}
