@@ -1,9 +1,9 @@
 //! Batching: many graphs as one disjoint union, the layout one forward pass reads.
 
+use atamp_estimator::Graph;
 use tch::Tensor;
 
 use crate::error::LearnError;
-use crate::graph::Graph;
 
 /// Graphs stacked into one: node rows concatenated, edge indices shifted by each graph's first
 /// node, and a batch vector saying which graph each node belongs to (PyTorch Geometric's

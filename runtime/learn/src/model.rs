@@ -1,64 +1,17 @@
 //! The estimator: TransformerConv layers with leaky ReLU, mean-and-sum readout, one linear output.
 
+use atamp_estimator::{
+    EstimatorError, FeatureSignature, Graph, LabelScale, ModelConfig, ModelFormatProblem, NamedParameter,
+    Origin, TrainingRecord,
+};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
 use tch::{nn, Device, Kind, Tensor};
 
 use crate::batch::Batch;
-use crate::error::{LearnError, ModelFormatProblem};
-use crate::graph::Graph;
-use crate::signature::FeatureSignature;
-use crate::train::TrainingRecord;
-use crate::transformer_conv::{ConvConfig, TransformerConv};
-
-/// The architecture's hyperparameters, recorded in every model file.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct ModelConfig {
-    /// How many TransformerConv layers (the paper's estimator has 3).
-    pub layers: usize,
-    /// Each layer's options: the first reads the node features, the others the previous output.
-    pub conv: ConvConfig,
-}
-
-impl Default for ModelConfig {
-    /// Three layers of four concatenated heads 16 wide (64 columns), root weight, no gate.
-    fn default() -> ModelConfig {
-        ModelConfig {
-            layers: 3,
-            conv: ConvConfig { out_channels: 16, heads: 4, concat: true, beta: false, root_weight: true },
-        }
-    }
-}
-
-impl ModelConfig {
-    /// Checks that every width is positive.
-    pub fn validate(&self) -> Result<(), LearnError> {
-        let positive = |name, value: usize| match value {
-            0 => {
-                Err(LearnError::InvalidOption { name, value: "0".into(), requirement: "it must be positive" })
-            }
-            _ => Ok(()),
-        };
-        positive("layers", self.layers)?;
-        positive("heads", self.conv.heads)?;
-        positive("out_channels", self.conv.out_channels)
-    }
-}
-
-/// The slope of the leaky ReLU after each layer: PyTorch's default.
-pub const LEAKY_RELU_SLOPE: f64 = 0.01;
-
-/// A named parameter's values, row-major, with its shape.
-#[derive(Clone, Debug, PartialEq)]
-pub struct NamedParameter {
-    /// The parameter's name in the `VarStore` (`layers.0.lin_query.weight`, `output.bias`, …).
-    pub name: String,
-    /// Its shape.
-    pub shape: Vec<i64>,
-    /// Its values, row-major.
-    pub values: Vec<f32>,
-}
+use crate::error::LearnError;
+use crate::linear::Linear;
+use crate::transformer_conv::TransformerConv;
 
 /// A graph-level regressor: a model, the signature it reads, and its parameters.
 #[derive(Debug)]
@@ -67,45 +20,10 @@ pub struct Estimator {
     signature: FeatureSignature,
     var_store: nn::VarStore,
     layers: Vec<TransformerConv>,
-    output: crate::linear::Linear,
+    output: Linear,
     labels: LabelScale,
     origin: Origin,
     training: Option<TrainingRecord>,
-}
-
-/// The affine map from the network's output to a label: `label = offset + scale × output`.
-///
-/// Training sets it to the training labels' mean and standard deviation, so that the network
-/// learns numbers of order one whatever the units of the costs (NAMO's run to hundreds); an
-/// untrained estimator has the identity.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct LabelScale {
-    /// Added to the scaled output.
-    pub offset: f64,
-    /// The output's factor.
-    pub scale: f64,
-}
-
-impl Default for LabelScale {
-    fn default() -> LabelScale {
-        LabelScale { offset: 0.0, scale: 1.0 }
-    }
-}
-
-impl LabelScale {
-    /// A label from the network's output.
-    pub fn label(&self, output: f64) -> f64 {
-        self.offset + self.scale * output
-    }
-}
-
-/// What the estimator was trained for, by name, as the model file records it.
-#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Origin {
-    /// The domain whose states it estimates.
-    pub domain: Option<String>,
-    /// The featurisation it reads.
-    pub featurisation: Option<String>,
 }
 
 impl Estimator {
@@ -130,7 +48,7 @@ impl Estimator {
             )?);
             in_width = config.conv.output_width();
         }
-        let output = crate::linear::Linear::new(&(&root / "output"), 2 * in_width, 1, true, &mut rng)?;
+        let output = Linear::new(&(&root / "output"), 2 * in_width, 1, true, &mut rng)?;
         Ok(Estimator {
             config,
             signature,
@@ -253,35 +171,21 @@ impl Estimator {
             .collect()
     }
 
-    /// Overwrites every parameter: `parameters` must name each exactly once, with its shape.
+    /// Overwrites every parameter: `parameters` must name each exactly once, with its shape
+    /// ([`ModelConfig::check_parameters`]).
     pub fn set_parameters(&mut self, parameters: &[NamedParameter]) -> Result<(), LearnError> {
-        let problem = LearnError::Parameters;
+        let problem = |problem| LearnError::Estimator(EstimatorError::Parameters(problem));
+        self.config.check_parameters(&self.signature, parameters).map_err(problem)?;
         let mut variables = self.var_store.variables();
         for parameter in parameters {
+            // `check_parameters` knows the names the layers register (a test holds the two
+            // equal), so every name is found.
             let Some(variable) = variables.get_mut(&parameter.name) else {
                 return Err(problem(ModelFormatProblem::UnknownParameter { name: parameter.name.clone() }));
             };
-            let expected = variable.size();
-            if expected != parameter.shape
-                || parameter.values.len() as i64 != expected.iter().product::<i64>()
-            {
-                return Err(problem(ModelFormatProblem::ParameterShape {
-                    name: parameter.name.clone(),
-                    found: parameter.shape.iter().map(|&dim| dim.max(0) as usize).collect(),
-                    expected,
-                }));
-            }
             let values = Tensor::f_from_slice(&parameter.values)?.f_view(parameter.shape.as_slice())?;
             tch::no_grad(|| variable.f_copy_(&values))?;
         }
-        let mut missing: Vec<&String> = variables
-            .keys()
-            .filter(|name| !parameters.iter().any(|parameter| &parameter.name == *name))
-            .collect();
-        missing.sort();
-        match missing.first() {
-            Some(name) => Err(problem(ModelFormatProblem::MissingParameter { name: (*name).clone() })),
-            None => Ok(()),
-        }
+        Ok(())
     }
 }

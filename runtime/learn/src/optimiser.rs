@@ -1,24 +1,12 @@
 //! Optimisers written on tensors, as `torch.optim` defines them with its default settings.
 //!
+//! The rule itself ([`Optimiser`]) is plain data in `atamp-estimator`, recorded in model files.
 //! tch has no AdaGrad, and its optimisers panic on libtorch errors; these few lines return them.
 
-use serde::{Deserialize, Serialize};
+use atamp_estimator::Optimiser;
 use tch::{Kind, Tensor};
 
 use crate::error::LearnError;
-
-/// Which update rule training uses.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Optimiser {
-    /// `torch.optim.Adagrad` with `lr_decay = 0`, `weight_decay = 0`,
-    /// `initial_accumulator_value = 0`, `eps = 1e-10`.
-    #[default]
-    Adagrad,
-    /// `torch.optim.Adam` with `betas = (0.9, 0.999)`, `eps = 1e-8`, no weight decay.
-    Adam,
-    /// Plain gradient descent: `torch.optim.SGD` without momentum.
-    Sgd,
-}
 
 const ADAGRAD_EPS: f64 = 1e-10;
 const ADAM_BETAS: (f64, f64) = (0.9, 0.999);

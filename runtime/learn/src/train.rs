@@ -1,117 +1,16 @@
 //! Training: a seeded split, shuffled mini-batches, per-epoch errors on both halves.
 
+use atamp_estimator::{
+    Dataset, EpochReport, EstimatorError, Graph, LabelScale, Loss, TrainOptions, TrainReport, TrainingRecord,
+};
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
 use tch::Reduction;
 
 use crate::error::LearnError;
-use crate::graph::{Dataset, Graph};
-use crate::model::{Estimator, LabelScale, ModelConfig};
-use crate::optimiser::{Optimiser, OptimiserState};
-
-/// The loss minimised in training.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Loss {
-    /// Mean absolute error (`L1Loss`).
-    #[default]
-    Mae,
-    /// Mean squared error (`MSELoss`).
-    Mse,
-}
-
-/// Everything that shapes a training run besides the data and the seed.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct TrainOptions {
-    /// The architecture.
-    pub model: ModelConfig,
-    /// The loss.
-    pub loss: Loss,
-    /// The update rule.
-    pub optimiser: Optimiser,
-    /// The learning rate.
-    pub learning_rate: f64,
-    /// Graphs per gradient step.
-    pub batch_size: usize,
-    /// Passes over the training graphs.
-    pub epochs: usize,
-    /// The share of graphs held out from training to measure it, in `[0, 1)`.
-    pub held_out_fraction: f64,
-    /// Whether the network learns labels standardised by the training labels' mean and
-    /// standard deviation ([`crate::LabelScale`]); records of older files, without it, did not.
-    #[serde(default)]
-    pub normalise_labels: bool,
-}
-
-impl Default for TrainOptions {
-    /// The paper's settings: MAE, AdaGrad at 0.05, batches of 8, 10 epochs; 10% held out, and
-    /// standardised labels.
-    fn default() -> TrainOptions {
-        TrainOptions {
-            model: ModelConfig::default(),
-            loss: Loss::Mae,
-            optimiser: Optimiser::Adagrad,
-            learning_rate: 0.05,
-            batch_size: 8,
-            epochs: 10,
-            held_out_fraction: 0.1,
-            normalise_labels: true,
-        }
-    }
-}
-
-impl TrainOptions {
-    /// Checks the ranges of the numeric options and the model's.
-    pub fn validate(&self) -> Result<(), LearnError> {
-        self.model.validate()?;
-        let invalid =
-            |name, value: String, requirement| Err(LearnError::InvalidOption { name, value, requirement });
-        if !(self.learning_rate.is_finite() && self.learning_rate > 0.0) {
-            return invalid("learning_rate", self.learning_rate.to_string(), "it must be positive");
-        }
-        if self.batch_size == 0 {
-            return invalid("batch_size", "0".into(), "it must be positive");
-        }
-        if !(0.0..1.0).contains(&self.held_out_fraction) {
-            return invalid("held_out_fraction", self.held_out_fraction.to_string(), "it must lie in [0, 1)");
-        }
-        Ok(())
-    }
-}
-
-/// The errors after one epoch.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct EpochReport {
-    /// The epoch, from 1; 0 is the untrained model.
-    pub epoch: usize,
-    /// The mean absolute error over the training graphs, after the epoch.
-    pub train_mae: f64,
-    /// The mean absolute error over the held-out graphs, after the epoch; `None` without any.
-    pub held_out_mae: Option<f64>,
-}
-
-/// What a training run did: the split and every epoch's errors, the untrained model's first.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct TrainReport {
-    /// The seed of the split, the shuffles and the initial parameters.
-    pub seed: u64,
-    /// The number of graphs trained on.
-    pub n_train: usize,
-    /// The number of graphs held out.
-    pub n_held_out: usize,
-    /// Epoch 0 (before training), then one report per epoch.
-    pub epochs: Vec<EpochReport>,
-}
-
-/// The options and outcome of the run that trained a model, kept in its file.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct TrainingRecord {
-    /// The options trained with.
-    pub options: TrainOptions,
-    /// The split and the errors per epoch.
-    pub report: TrainReport,
-}
+use crate::model::Estimator;
+use crate::optimiser::OptimiserState;
 
 /// Graphs per forward pass when only measuring errors.
 const EVALUATION_BATCH: usize = 256;
@@ -127,7 +26,7 @@ pub fn train(
 ) -> Result<(Estimator, TrainReport), LearnError> {
     options.validate()?;
     if dataset.len() < 2 {
-        return Err(LearnError::DatasetTooSmall { n_graphs: dataset.len() });
+        return Err(EstimatorError::DatasetTooSmall { n_graphs: dataset.len() }.into());
     }
     let mut estimator = Estimator::new(options.model, dataset.signature().clone(), seed)?;
     // The parameters draw from stream 0 of the seed; the split and the shuffles from stream 1.

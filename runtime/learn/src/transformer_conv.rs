@@ -7,37 +7,12 @@
 //! (or, with `beta`, the gated mix `β W_s x_i + (1 − β) · message`). Parameter names and shapes
 //! are PyTorch Geometric's, so its `state_dict` loads as it is.
 
+use atamp_estimator::ConvConfig;
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
 use tch::{nn, Kind, Tensor};
 
 use crate::error::LearnError;
 use crate::linear::Linear;
-
-/// The options of one layer, named as PyTorch Geometric's constructor names them.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct ConvConfig {
-    /// The width of each head's output (`out_channels`).
-    pub out_channels: usize,
-    /// The number of attention heads (`heads`).
-    pub heads: usize,
-    /// Whether heads are concatenated (`heads × out_channels` wide) or averaged.
-    pub concat: bool,
-    /// Whether a learnt gate mixes the root term and the message (`beta`; needs `root_weight`).
-    pub beta: bool,
-    /// Whether the node's own transformed features are added (`root_weight`).
-    pub root_weight: bool,
-}
-
-impl ConvConfig {
-    /// The width of the layer's output rows.
-    pub fn output_width(&self) -> usize {
-        match self.concat {
-            true => self.heads * self.out_channels,
-            false => self.out_channels,
-        }
-    }
-}
 
 /// One `TransformerConv` layer with its parameters in a `VarStore`.
 #[derive(Debug)]

@@ -1,8 +1,8 @@
 //! Model files: a round trip keeps every prediction, and loading checks the signature.
 
 use atamp_learn::{
-    read_header, train, Estimator, Feature, FeatureSide, FeatureSignature, LabelScale, LearnError,
-    ModelFormatProblem, Origin, SignatureMismatch, TrainOptions, MODEL_FORMAT_VERSION,
+    read_header, train, Estimator, EstimatorError, Feature, FeatureSide, FeatureSignature, LabelScale,
+    LearnError, ModelFormatProblem, Origin, SignatureMismatch, TrainOptions, MODEL_FORMAT_VERSION,
 };
 
 use crate::support::{signature, total_mass_dataset, TestResult};
@@ -52,7 +52,11 @@ fn loading_names_the_feature_that_differs() -> TestResult {
     let error = Estimator::load(&path, &renamed).err().ok_or("loaded despite a renamed edge feature")?;
     assert!(matches!(
         &error,
-        LearnError::SignatureMismatch(SignatureMismatch::Differs { side: FeatureSide::Edge, index: 0, .. })
+        LearnError::Estimator(EstimatorError::SignatureMismatch(SignatureMismatch::Differs {
+            side: FeatureSide::Edge,
+            index: 0,
+            ..
+        }))
     ));
     assert_eq!(
         error.to_string(),
@@ -86,10 +90,13 @@ fn a_file_that_is_no_model_is_reported() -> TestResult {
     let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("not-a-model.safetensors");
     std::fs::write(&path, b"plain text, not a model")?;
     let error = Estimator::load(&path, &signature()).err().ok_or("loaded a text file")?;
-    assert!(matches!(error, LearnError::ModelFormat { problem: ModelFormatProblem::Container(_), .. }));
+    assert!(matches!(
+        error,
+        LearnError::Estimator(EstimatorError::ModelFormat { problem: ModelFormatProblem::Container(_), .. })
+    ));
 
     let missing = path.with_file_name("no-such-model.safetensors");
     let error = Estimator::load(&missing, &signature()).err().ok_or("loaded a missing file")?;
-    assert!(matches!(error, LearnError::Io { action: "read", .. }));
+    assert!(matches!(error, LearnError::Estimator(EstimatorError::Io { action: "read", .. })));
     Ok(())
 }

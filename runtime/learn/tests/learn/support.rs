@@ -1,6 +1,6 @@
 //! Shared helpers: a synthetic dataset whose label is a simple function of the features.
 
-use atamp_learn::{Dataset, Feature, FeatureSignature, Graph, LearnError};
+use atamp_learn::{Dataset, EstimatorError, Feature, FeatureSignature, Graph};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -14,7 +14,7 @@ pub fn signature() -> FeatureSignature {
 
 /// `n_graphs` random graphs of 2 to 8 nodes, each node linked to a few others, labelled with
 /// the total mass: a sum over nodes, which the sum readout can represent exactly.
-pub fn total_mass_dataset(n_graphs: usize, seed: u64) -> Result<Dataset, LearnError> {
+pub fn total_mass_dataset(n_graphs: usize, seed: u64) -> Result<Dataset, EstimatorError> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let graphs = (0..n_graphs)
         .map(|_| {
@@ -40,7 +40,7 @@ pub fn total_mass_dataset(n_graphs: usize, seed: u64) -> Result<Dataset, LearnEr
             }
             Graph::new(3, nodes, 1, [sources, targets], distances, label)
         })
-        .collect::<Result<Vec<Graph>, LearnError>>()?;
+        .collect::<Result<Vec<Graph>, EstimatorError>>()?;
     Dataset::new(signature(), graphs)
 }
 

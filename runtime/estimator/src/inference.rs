@@ -2,17 +2,21 @@
 //!
 //! Preparation (the paper's Algorithm 2) asks for one estimate per annealing step, thousands in
 //! a row, each of a graph of a dozen nodes; libtorch spends far longer dispatching its dozens of
-//! operators than computing them. [`CompiledEstimator`] copies the parameters out once and
-//! computes the same function — TransformerConv layers as [`crate::TransformerConv`] computes
-//! them, leaky ReLU, mean‖sum readout, linear output, label scale — in single precision, equal to libtorch's
-//! up to the order of floating-point sums (a test holds them within 1e-4 relative). Training and
-//! batched prediction stay on libtorch.
+//! operators than computing them, and planning should not link libtorch at all.
+//! [`CompiledEstimator`] holds the parameters of a model file and computes the function
+//! `atamp-learn`'s `Estimator` computes — TransformerConv layers as its `TransformerConv`
+//! computes them, leaky ReLU, mean‖sum readout, linear output, label scale — in single
+//! precision, equal to libtorch's up to the order of floating-point sums (a test of
+//! `atamp-learn` holds them within 1e-5 relative).
 
-use crate::error::{LearnError, ModelFormatProblem};
+use std::path::Path;
+
+use crate::architecture::{ConvConfig, LabelScale, ModelConfig, NamedParameter, Origin, LEAKY_RELU_SLOPE};
+use crate::error::{EstimatorError, ModelFormatProblem};
 use crate::graph::Graph;
-use crate::model::{Estimator, LabelScale, NamedParameter, LEAKY_RELU_SLOPE};
+use crate::model_file::{read_model_file, ModelHeader};
+use crate::record::TrainingRecord;
 use crate::signature::FeatureSignature;
-use crate::transformer_conv::ConvConfig;
 
 /// `y = W x + b` over rows. The weight is kept transposed, `[in, out]` row-major, so that each
 /// input adds a scaled weight row to the whole output row: loops over the outputs, which the
@@ -80,32 +84,50 @@ struct Layer {
     beta: Option<Dense>,
 }
 
-/// An estimator's parameters, copied out of libtorch for [`CompiledEstimator::predict`].
+/// A trained estimator's forward pass in plain Rust: a model file's header and its parameters,
+/// laid out for [`CompiledEstimator::predict`].
 #[derive(Clone, Debug)]
 pub struct CompiledEstimator {
+    header: ModelHeader,
     layers: Vec<Layer>,
     output: Dense,
-    labels: LabelScale,
-    signature: FeatureSignature,
 }
 
-impl Estimator {
-    /// The estimator's forward pass in plain Rust (for one graph at a time; see
-    /// [`CompiledEstimator`]).
-    pub fn compile(&self) -> Result<CompiledEstimator, LearnError> {
-        let parameters = self.parameters()?;
-        let find = |name: String| -> Result<&NamedParameter, LearnError> {
+impl CompiledEstimator {
+    /// Reads the model file at `path`, checking that it was trained for `expected` features,
+    /// without libtorch; it fails as `atamp-learn`'s `Estimator::load` does (see
+    /// [`read_model_file`]).
+    pub fn load(path: &Path, expected: &FeatureSignature) -> Result<CompiledEstimator, EstimatorError> {
+        let (header, parameters) = read_model_file(path, expected)?;
+        CompiledEstimator::from_parameters(header, &parameters).map_err(|error| match error {
+            EstimatorError::Parameters(problem) => EstimatorError::ModelFormat { path: path.into(), problem },
+            other => other,
+        })
+    }
+
+    /// The forward pass of the model `header` describes with `parameters` (in any order), which
+    /// must be every parameter of its architecture with its shape
+    /// ([`ModelConfig::check_parameters`]), else [`EstimatorError::Parameters`].
+    pub fn from_parameters(
+        header: ModelHeader,
+        parameters: &[NamedParameter],
+    ) -> Result<CompiledEstimator, EstimatorError> {
+        let config = header.model;
+        config.validate()?;
+        config.check_parameters(&header.signature, parameters).map_err(EstimatorError::Parameters)?;
+        let find = |name: String| -> Result<&NamedParameter, EstimatorError> {
             parameters
                 .iter()
                 .find(|p| p.name == name)
-                .ok_or(LearnError::Parameters(ModelFormatProblem::MissingParameter { name }))
+                .ok_or(EstimatorError::Parameters(ModelFormatProblem::MissingParameter { name }))
         };
-        let dense = |prefix: &str, bias: bool| -> Result<Dense, LearnError> {
+        // The shapes were checked above, so each weight is `[out, in]`.
+        let dense = |prefix: &str, bias: bool| -> Result<Dense, EstimatorError> {
             let weight = find(format!("{prefix}.weight"))?;
             let (out_width, in_width) = match weight.shape.as_slice() {
                 [o, i] => (*o as usize, *i as usize),
                 _ => {
-                    return Err(LearnError::Parameters(ModelFormatProblem::ParameterShape {
+                    return Err(EstimatorError::Parameters(ModelFormatProblem::ParameterShape {
                         name: weight.name.clone(),
                         found: weight.shape.iter().map(|&d| d.max(0) as usize).collect(),
                         expected: vec![0, 0],
@@ -118,7 +140,6 @@ impl Estimator {
             };
             Ok(Dense::new(&weight.values, bias, in_width, out_width))
         };
-        let config = self.config();
         let mut layers = Vec::with_capacity(config.layers);
         for l in 0..config.layers {
             let prefix = format!("layers.{l}");
@@ -128,7 +149,7 @@ impl Estimator {
                 query: dense(&format!("{prefix}.lin_query"), true)?,
                 key: dense(&format!("{prefix}.lin_key"), true)?,
                 value: dense(&format!("{prefix}.lin_value"), true)?,
-                edge: match self.signature().edge_width() {
+                edge: match header.signature.edge_width() {
                     0 => None,
                     _ => Some(dense(&format!("{prefix}.lin_edge"), false)?),
                 },
@@ -139,19 +160,61 @@ impl Estimator {
                 },
             });
         }
-        Ok(CompiledEstimator {
-            layers,
-            output: dense("output", true)?,
-            labels: self.label_scale(),
-            signature: self.signature().clone(),
-        })
+        let output = dense("output", true)?;
+        Ok(CompiledEstimator { header, layers, output })
     }
-}
 
-impl CompiledEstimator {
+    /// The header of the model: architecture, signature, label scale, origin, training.
+    pub fn header(&self) -> &ModelHeader {
+        &self.header
+    }
+
+    /// The architecture.
+    pub fn config(&self) -> &ModelConfig {
+        &self.header.model
+    }
+
+    /// The featurisation signature the estimator reads.
+    pub fn signature(&self) -> &FeatureSignature {
+        &self.header.signature
+    }
+
+    /// The map from the network's output to labels.
+    pub fn label_scale(&self) -> LabelScale {
+        self.header.labels
+    }
+
+    /// The domain and featurisation the estimator was trained for, where recorded.
+    pub fn origin(&self) -> &Origin {
+        &self.header.origin
+    }
+
+    /// How the parameters were trained, where the model file says.
+    pub fn training(&self) -> Option<&TrainingRecord> {
+        self.header.training.as_ref()
+    }
+
     /// Predicts one graph's label.
-    pub fn predict(&self, graph: &Graph) -> Result<f64, LearnError> {
-        graph.check_widths(0, &self.signature)?;
+    pub fn predict(&self, graph: &Graph) -> Result<f64, EstimatorError> {
+        graph.check_widths(0, &self.header.signature)?;
+        Ok(self.forward(graph))
+    }
+
+    /// Predicts each graph's label, one at a time; a graph of the wrong widths is named by its
+    /// position.
+    pub fn predict_batch(&self, graphs: &[Graph]) -> Result<Vec<f64>, EstimatorError> {
+        graphs
+            .iter()
+            .enumerate()
+            .map(|(position, graph)| {
+                graph.check_widths(position, &self.header.signature)?;
+                Ok(self.forward(graph))
+            })
+            .collect()
+    }
+
+    /// The label of a graph whose widths are the signature's.
+    fn forward(&self, graph: &Graph) -> f64 {
         let (sources, targets, edges) = (graph.sources(), graph.targets(), graph.edge_features());
         let n = graph.n_nodes();
         let mut hidden = graph.nodes().to_vec();
@@ -173,7 +236,7 @@ impl CompiledEstimator {
         for c in 0..width {
             readout[c] = readout[width + c] / n as f32;
         }
-        Ok(self.labels.label(f64::from(self.output.apply(&readout)[0])))
+        self.header.labels.label(f64::from(self.output.apply(&readout)[0]))
     }
 }
 

@@ -1,8 +1,6 @@
 //! Graphs and datasets: flat feature rows, an edge index and a label, checked once when built.
 
-use tch::{Kind, Tensor};
-
-use crate::error::LearnError;
+use crate::error::EstimatorError;
 use crate::signature::FeatureSignature;
 
 /// One labelled graph: `n × node_width` node features, an edge index and `e × edge_width` edge
@@ -33,44 +31,22 @@ impl Graph {
         edge_index: [Vec<i64>; 2],
         edge_features: Vec<f32>,
         label: f64,
-    ) -> Result<Graph, LearnError> {
+    ) -> Result<Graph, EstimatorError> {
         let n_nodes = rows_of("node features", nodes.len(), node_width, None)?;
         if n_nodes == 0 {
-            return Err(LearnError::EmptyGraph);
+            return Err(EstimatorError::EmptyGraph);
         }
         let [sources, targets] = edge_index;
         if sources.len() != targets.len() {
-            return Err(LearnError::EdgeIndexShape { sources: sources.len(), targets: targets.len() });
+            return Err(EstimatorError::EdgeIndexShape { sources: sources.len(), targets: targets.len() });
         }
         rows_of("edge features", edge_features.len(), edge_width, Some(sources.len()))?;
         for (edge, &node) in sources.iter().chain(&targets).enumerate() {
             if node < 0 || node as u64 >= n_nodes as u64 {
-                return Err(LearnError::EdgeOutOfRange { edge: edge % sources.len(), node, n_nodes });
+                return Err(EstimatorError::EdgeOutOfRange { edge: edge % sources.len(), node, n_nodes });
             }
         }
         Ok(Graph { n_nodes, node_width, nodes, edge_width, sources, targets, edge_features, label })
-    }
-
-    /// A graph from tensors: nodes `[n, node_width]` (float), edge index `[2, e]` (integer) and
-    /// edge features `[e, edge_width]` (float), copied out of libtorch.
-    pub fn from_tensors(
-        nodes: &Tensor,
-        edge_index: &Tensor,
-        edge_features: &Tensor,
-        label: f64,
-    ) -> Result<Graph, LearnError> {
-        let node_width = width_of("node features", nodes)?;
-        let edge_width = width_of("edge features", edge_features)?;
-        let index_shape = edge_index.size();
-        if index_shape.len() != 2 || index_shape[0] != 2 || edge_index.is_floating_point() {
-            return Err(tensor_shape_error("the edge index", "[2, e] integer", edge_index));
-        }
-        let index = edge_index.f_to_kind(Kind::Int64)?;
-        let sources = Vec::<i64>::try_from(&index.f_get(0)?)?;
-        let targets = Vec::<i64>::try_from(&index.f_get(1)?)?;
-        let nodes = Vec::<f32>::try_from(&nodes.f_to_kind(Kind::Float)?.f_flatten(0, -1)?)?;
-        let edge_features = Vec::<f32>::try_from(&edge_features.f_to_kind(Kind::Float)?.f_flatten(0, -1)?)?;
-        Graph::new(node_width, nodes, edge_width, [sources, targets], edge_features, label)
     }
 
     /// The number of nodes (at least one).
@@ -118,14 +94,11 @@ impl Graph {
         self.label
     }
 
-    /// Checks that the graph's widths are the signature's; `position` names it in the error.
-    pub(crate) fn check_widths(
-        &self,
-        position: usize,
-        signature: &FeatureSignature,
-    ) -> Result<(), LearnError> {
+    /// Checks that the graph's widths are the signature's; `position` names it in the error
+    /// (its place in a dataset or batch).
+    pub fn check_widths(&self, position: usize, signature: &FeatureSignature) -> Result<(), EstimatorError> {
         if self.node_width != signature.node_width() || self.edge_width != signature.edge_width() {
-            return Err(LearnError::GraphWidth {
+            return Err(EstimatorError::GraphWidth {
                 graph: position,
                 node_width: self.node_width,
                 edge_width: self.edge_width,
@@ -146,11 +119,11 @@ pub struct Dataset {
 
 impl Dataset {
     /// A dataset, checking that every graph has the signature's widths and a finite label.
-    pub fn new(signature: FeatureSignature, graphs: Vec<Graph>) -> Result<Dataset, LearnError> {
+    pub fn new(signature: FeatureSignature, graphs: Vec<Graph>) -> Result<Dataset, EstimatorError> {
         for (position, graph) in graphs.iter().enumerate() {
             graph.check_widths(position, &signature)?;
             if !graph.label.is_finite() {
-                return Err(LearnError::NonFiniteLabel { graph: position, label: graph.label });
+                return Err(EstimatorError::NonFiniteLabel { graph: position, label: graph.label });
             }
         }
         Ok(Dataset { signature, graphs })
@@ -179,8 +152,13 @@ impl Dataset {
 
 /// The number of rows of a flat buffer of `len` values and the given width; `rows` is the count
 /// required, where it is known (edges), and a zero width holds any number of empty rows.
-fn rows_of(what: &'static str, len: usize, width: usize, rows: Option<usize>) -> Result<usize, LearnError> {
-    let error = |rows| LearnError::FeatureShape { what, len, rows, width };
+fn rows_of(
+    what: &'static str,
+    len: usize,
+    width: usize,
+    rows: Option<usize>,
+) -> Result<usize, EstimatorError> {
+    let error = |rows| EstimatorError::FeatureShape { what, len, rows, width };
     match (width, rows) {
         (0, Some(rows)) if len == 0 => Ok(rows),
         (0, _) => Err(error(rows.unwrap_or(0))),
@@ -188,15 +166,4 @@ fn rows_of(what: &'static str, len: usize, width: usize, rows: Option<usize>) ->
         (_, _) if len % width != 0 => Err(error(len / width)),
         (_, _) => Ok(len / width),
     }
-}
-
-fn width_of(what: &'static str, tensor: &Tensor) -> Result<usize, LearnError> {
-    match tensor.size().as_slice() {
-        [_, width] if tensor.is_floating_point() => Ok(*width as usize),
-        _ => Err(tensor_shape_error(what, "[rows, width] float", tensor)),
-    }
-}
-
-fn tensor_shape_error(what: &'static str, expected: &'static str, tensor: &Tensor) -> LearnError {
-    LearnError::TensorShape { what, expected, kind: format!("{:?}", tensor.kind()), shape: tensor.size() }
 }

@@ -1,0 +1,30 @@
+//! The trained cost estimator of anticipatory planning, without libtorch: what planning needs of
+//! a model that `atamp-learn` trained.
+//!
+//! It knows nothing of planning, domains or `.atamp` files, and it links no libtorch, so a
+//! program that only plans with a trained model pays neither libtorch's start-up nor its size.
+//! Graphs of numbers go in ([`Graph`], [`Dataset`], their [`FeatureSignature`]) and numbers come
+//! out ([`CompiledEstimator::predict`]). A model file ([`write_model_file`], [`read_model_file`],
+//! [`read_header`]) is one safetensors file whose JSON header records the architecture
+//! ([`ModelConfig`]), the signature, the label scale, the domain and featurisation trained for
+//! ([`Origin`]) and the training run ([`TrainingRecord`]). [`CompiledEstimator::load`] reads one
+//! and computes the network — three TransformerConv layers with leaky ReLU, a mean‖sum readout
+//! and one linear output — in plain Rust, as `atamp-learn`'s libtorch pass does.
+
+mod architecture;
+mod error;
+mod graph;
+mod inference;
+mod model_file;
+mod record;
+mod signature;
+
+pub use architecture::{ConvConfig, LabelScale, ModelConfig, NamedParameter, Origin, LEAKY_RELU_SLOPE};
+pub use error::{EstimatorError, ModelFormatProblem};
+pub use graph::{Dataset, Graph};
+pub use inference::CompiledEstimator;
+pub use model_file::{
+    read_header, read_model_file, write_model_file, ModelHeader, HEADER_KEY, MODEL_FORMAT_VERSION, READOUT,
+};
+pub use record::{EpochReport, Loss, Optimiser, TrainOptions, TrainReport, TrainingRecord};
+pub use signature::{Feature, FeatureSide, FeatureSignature, SignatureMismatch};

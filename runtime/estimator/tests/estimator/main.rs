@@ -1,0 +1,5 @@
+//! The tests of atamp-estimator, in one binary: graphs, model files, the plain-Rust forward
+//! pass, and the crate's freedom from libtorch.
+
+mod graphs;
+mod support;
