@@ -1,8 +1,10 @@
-//! Model files: a round trip keeps every prediction, and loading checks the signature.
+//! Model files: a round trip keeps every prediction, libtorch's and the plain-Rust pass's, and
+//! loading checks the signature.
 
 use atamp_learn::{
-    read_header, train, Estimator, EstimatorError, Feature, FeatureSide, FeatureSignature, LabelScale,
-    LearnError, ModelFormatProblem, Origin, SignatureMismatch, TrainOptions, MODEL_FORMAT_VERSION,
+    read_header, train, CompiledEstimator, ConvConfig, Estimator, EstimatorError, Feature, FeatureSide,
+    FeatureSignature, LabelScale, LearnError, ModelConfig, ModelFormatProblem, Origin, SignatureMismatch,
+    TrainOptions, MODEL_FORMAT_VERSION,
 };
 
 use crate::support::{signature, total_mass_dataset, TestResult};
@@ -98,5 +100,96 @@ fn a_file_that_is_no_model_is_reported() -> TestResult {
     let missing = path.with_file_name("no-such-model.safetensors");
     let error = Estimator::load(&missing, &signature()).err().ok_or("loaded a missing file")?;
     assert!(matches!(error, LearnError::Estimator(EstimatorError::Io { action: "read", .. })));
+    Ok(())
+}
+
+/// The committed NAMO model (written by an earlier build) loads, and saving it again writes the
+/// same bytes: the file format, header included, has not drifted.
+#[test]
+fn the_committed_model_is_written_again_byte_for_byte() -> TestResult {
+    let committed = std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../domains/namo/results/model.safetensors"
+    ));
+    let header = read_header(committed)?;
+    let estimator = Estimator::load(committed, &header.signature)?;
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("committed-again.safetensors");
+    estimator.save(&path)?;
+    assert!(
+        std::fs::read(&path)? == std::fs::read(committed)?,
+        "the saved bytes differ from the committed file"
+    );
+    Ok(())
+}
+
+/// A file saved by libtorch's estimator, read back by `atamp-estimator` alone, predicts what
+/// `Estimator::compile` does, bit for bit, and what libtorch does within 1e-5.
+#[test]
+fn a_saved_model_compiles_without_libtorch() -> TestResult {
+    let (estimator, path) = trained_model_file("compiled.safetensors")?;
+    let loaded = CompiledEstimator::load(&path, &signature())?;
+    let compiled = estimator.compile()?;
+    let graphs = total_mass_dataset(20, 7)?;
+    let bits = |values: Vec<f64>| values.into_iter().map(f64::to_bits).collect::<Vec<u64>>();
+    assert_eq!(bits(loaded.predict_batch(graphs.graphs())?), bits(compiled.predict_batch(graphs.graphs())?));
+    for (found, expected) in
+        loaded.predict_batch(graphs.graphs())?.into_iter().zip(estimator.predict_batch(graphs.graphs())?)
+    {
+        assert!((found - expected).abs() / expected.abs().max(1.0) < 1e-5, "{found} ≠ {expected}");
+    }
+    assert_eq!(loaded.header(), &estimator.header());
+    assert_eq!(loaded.label_scale(), estimator.label_scale());
+    assert_eq!(loaded.training(), estimator.training());
+
+    // Both loaders refuse another featurisation with the same message.
+    let mut renamed = signature();
+    renamed.node_features[0].name = "weight".into();
+    let by_libtorch = Estimator::load(&path, &renamed).err().ok_or("loaded despite a renamed feature")?;
+    let plain = CompiledEstimator::load(&path, &renamed).err().ok_or("compiled despite a renamed feature")?;
+    assert_eq!(by_libtorch.to_string(), plain.to_string());
+    Ok(())
+}
+
+/// The parameters `atamp-estimator` expects of an architecture are the ones the libtorch layers
+/// register, by name and shape, for every option of the layers, with and without edge features.
+#[test]
+fn the_expected_parameters_are_the_registered_ones() -> TestResult {
+    for (concat, beta, root_weight) in
+        [(true, false, true), (false, false, true), (true, true, true), (false, true, false)]
+    {
+        let config = ModelConfig {
+            layers: 2,
+            conv: ConvConfig { out_channels: 5, heads: 3, concat, beta, root_weight },
+        };
+        for signature in [signature(), FeatureSignature::new(signature().node_features, Vec::new())] {
+            let estimator = Estimator::new(config, signature.clone(), 1)?;
+            let registered: Vec<(String, Vec<i64>)> = estimator
+                .parameters()?
+                .into_iter()
+                .map(|parameter| (parameter.name, parameter.shape))
+                .collect();
+            assert_eq!(config.parameter_shapes(&signature), registered, "{config:?}");
+        }
+    }
+    Ok(())
+}
+
+/// A parameter the architecture lacks is refused by name, as the file reader refuses it.
+#[test]
+fn parameters_that_do_not_fit_are_refused() -> TestResult {
+    let mut estimator = Estimator::new(ModelConfig::default(), signature(), 1)?;
+    let mut parameters = estimator.parameters()?;
+    parameters[0].name = "layers.0.lin_other.bias".into();
+    let error = estimator.set_parameters(&parameters).err().ok_or("set an unknown parameter")?;
+    assert_eq!(
+        error.to_string(),
+        "the parameters do not fit the architecture: it has the unknown parameter `layers.0.lin_other.bias`"
+    );
+    parameters.remove(0);
+    let error = estimator.set_parameters(&parameters).err().ok_or("set too few parameters")?;
+    assert!(matches!(
+        error,
+        LearnError::Estimator(EstimatorError::Parameters(ModelFormatProblem::MissingParameter { .. }))
+    ));
     Ok(())
 }

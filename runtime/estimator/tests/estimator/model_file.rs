@@ -1,0 +1,157 @@
+//! Model files: written and read back as they were, checked in a fixed order (version,
+//! signature, architecture, parameters), and the committed NAMO model still reads byte for byte.
+
+use std::collections::HashMap;
+
+use atamp_estimator::{
+    read_header, read_model_file, write_model_file, EstimatorError, Feature, FeatureSide, ModelFormatProblem,
+    Origin, SignatureMismatch, HEADER_KEY, MODEL_FORMAT_VERSION,
+};
+use safetensors::tensor::{Dtype, TensorView};
+
+use crate::support::{committed_model, header, model_file, parameters, scratch, signature, TestResult};
+
+/// The problem of a model file that does not read, or a description of the error that is not one.
+fn format_problem(error: EstimatorError) -> Result<ModelFormatProblem, String> {
+    match error {
+        EstimatorError::ModelFormat { problem, .. } => Ok(problem),
+        other => Err(format!("expected a model-format error, got: {other}")),
+    }
+}
+
+#[test]
+fn a_written_file_reads_back_as_it_was() -> TestResult {
+    let mut header = header();
+    header.origin = Origin { domain: Some("namo".into()), featurisation: Some("namo-graph".into()) };
+    let mut parameters = parameters(&header.model, &header.signature);
+    parameters.reverse();
+    let path = model_file("round-trip.safetensors", &header, &parameters)?;
+    let (read, read_parameters) = read_model_file(&path, &signature())?;
+    assert_eq!(read, header);
+    assert_eq!(read_header(&path)?, header);
+    // Parameters come back sorted by name, whatever order they were written in.
+    parameters.sort_by(|a, b| a.name.cmp(&b.name));
+    assert_eq!(read_parameters, parameters);
+    Ok(())
+}
+
+#[test]
+fn another_format_version_is_reported_as_such() -> TestResult {
+    let header = header();
+    let parameters = parameters(&header.model, &header.signature);
+    let newer = atamp_estimator::ModelHeader { format_version: MODEL_FORMAT_VERSION + 1, ..header };
+    let path = model_file("newer.safetensors", &newer, &parameters)?;
+    let error = read_header(&path).err().ok_or("read a newer format")?;
+    assert_eq!(
+        error.to_string(),
+        format!(
+            "`{}` is not a readable estimator model file: it has format version 2, but this build reads version 1",
+            path.display()
+        )
+    );
+    let problem = format_problem(read_model_file(&path, &signature()).err().ok_or("read a newer format")?)?;
+    assert!(matches!(problem, ModelFormatProblem::Version { found: 2, expected: 1 }));
+    Ok(())
+}
+
+#[test]
+fn another_signature_is_named_by_its_feature() -> TestResult {
+    let header = header();
+    let path = model_file("signature.safetensors", &header, &parameters(&header.model, &header.signature))?;
+    let mut renamed = signature();
+    renamed.edge_features[0].name = "gap".into();
+    let error = read_model_file(&path, &renamed).err().ok_or("read despite a renamed edge feature")?;
+    assert!(matches!(
+        &error,
+        EstimatorError::SignatureMismatch(SignatureMismatch::Differs {
+            side: FeatureSide::Edge,
+            index: 0,
+            ..
+        })
+    ));
+    assert_eq!(
+        error.to_string(),
+        "the model's edge feature 0 is `distance` of width 1, but `gap` of width 1 is expected"
+    );
+    let mut extended = signature();
+    extended.node_features.push(Feature::new("colour", 4));
+    let error = read_model_file(&path, &extended).err().ok_or("read despite an extra node feature")?;
+    assert_eq!(error.to_string(), "the model has no node feature `colour` (of width 4) at position 2");
+    Ok(())
+}
+
+#[test]
+fn parameters_that_do_not_fit_are_named() -> TestResult {
+    let header = header();
+    let complete = parameters(&header.model, &header.signature);
+
+    let mut missing = complete.clone();
+    let removed = missing.remove(3).name;
+    let path = model_file("missing.safetensors", &header, &missing)?;
+    let problem = format_problem(read_model_file(&path, &signature()).err().ok_or("read too few")?)?;
+    assert_eq!(problem.to_string(), format!("it lacks the parameter `{removed}`"));
+
+    let mut unknown = complete.clone();
+    unknown[0].name = "layers.0.lin_other.weight".into();
+    let path = model_file("unknown.safetensors", &header, &unknown)?;
+    let problem = format_problem(read_model_file(&path, &signature()).err().ok_or("read an unknown one")?)?;
+    assert_eq!(problem.to_string(), "it has the unknown parameter `layers.0.lin_other.weight`");
+
+    let mut misshapen = complete;
+    let output_bias = misshapen.iter_mut().find(|p| p.name == "output.bias").ok_or("no output bias")?;
+    (output_bias.shape, output_bias.values) = (vec![2], vec![0.0, 0.0]);
+    let path = model_file("misshapen.safetensors", &header, &misshapen)?;
+    let problem = format_problem(read_model_file(&path, &signature()).err().ok_or("read a misshapen one")?)?;
+    assert_eq!(problem.to_string(), "parameter `output.bias` has shape [2], but the architecture needs [1]");
+    Ok(())
+}
+
+#[test]
+fn parameters_of_another_type_are_refused() -> TestResult {
+    let header_json = serde_json::to_string(&header())?;
+    let data = 1.0_f64.to_le_bytes().to_vec();
+    let views = vec![("output.bias", TensorView::new(Dtype::F64, vec![1], &data)?)];
+    let metadata = Some(HashMap::from([(HEADER_KEY.to_owned(), header_json)]));
+    let path = scratch("f64.safetensors");
+    std::fs::write(&path, safetensors::serialize(views, &metadata)?)?;
+    let problem = format_problem(read_model_file(&path, &signature()).err().ok_or("read F64")?)?;
+    assert_eq!(problem.to_string(), "parameter `output.bias` is stored as F64, not F32");
+    Ok(())
+}
+
+#[test]
+fn files_that_are_no_models_are_reported() -> TestResult {
+    let path = scratch("not-a-model.safetensors");
+    std::fs::write(&path, b"plain text, not a model")?;
+    let problem = format_problem(read_header(&path).err().ok_or("read a text file")?)?;
+    assert!(matches!(problem, ModelFormatProblem::Container(_)));
+
+    let views: Vec<(&str, TensorView)> = Vec::new();
+    let path = scratch("no-header.safetensors");
+    std::fs::write(&path, safetensors::serialize(views, &None)?)?;
+    let problem = format_problem(read_header(&path).err().ok_or("read a file without header")?)?;
+    assert_eq!(problem.to_string(), "it has no `atamp_estimator` metadata");
+
+    let missing = scratch("no-such-model.safetensors");
+    let error = read_model_file(&missing, &signature()).err().ok_or("read a missing file")?;
+    assert!(matches!(error, EstimatorError::Io { action: "read", .. }));
+    Ok(())
+}
+
+/// The NAMO model `atamp-learn` wrote reads without libtorch, and writing what was read gives
+/// the same bytes: the format, header included, has not drifted.
+#[test]
+fn the_committed_model_is_written_again_byte_for_byte() -> TestResult {
+    let committed = committed_model();
+    let header = read_header(&committed)?;
+    assert_eq!(header.written_by, "atamp-learn 0.1.0");
+    assert_eq!(header.origin.domain.as_deref(), Some("namo"));
+    let (header, parameters) = read_model_file(&committed, &header.signature)?;
+    let path = scratch("committed-again.safetensors");
+    write_model_file(&path, &header, &parameters)?;
+    assert!(
+        std::fs::read(&path)? == std::fs::read(&committed)?,
+        "the written bytes differ from the committed file"
+    );
+    Ok(())
+}
