@@ -14,7 +14,7 @@ use atamp::cli::error::CommandError;
 use atamp::cli::exit;
 use atamp::cli::inputs::compile_domain;
 use atamp_experiment::training_set::{read_parts, training_set, TrainingSet};
-use atamp_learn::{EpochReport, Graph, LearnError, TrainOptions};
+use atamp_learn::{EpochReport, EstimatorError, Graph, LearnError, TrainOptions};
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -117,7 +117,9 @@ fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
     bar.finish_and_clear();
     let (mut estimator, report) = match trained {
         Ok(trained) => trained,
-        Err(error @ (LearnError::DatasetTooSmall { .. } | LearnError::InvalidOption { .. })) => {
+        Err(LearnError::Estimator(
+            error @ (EstimatorError::DatasetTooSmall { .. } | EstimatorError::InvalidOption { .. }),
+        )) => {
             return Err(fail("options", error, "give a dataset of more records, or check the options' ranges"))
         }
         Err(error) => {
@@ -135,10 +137,8 @@ fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
     estimator
         .save(&temporary)
         .and_then(|_| {
-            std::fs::rename(&temporary, &arguments.out).map_err(|source| LearnError::Io {
-                action: "write",
-                path: arguments.out.clone(),
-                source,
+            std::fs::rename(&temporary, &arguments.out).map_err(|source| {
+                LearnError::from(EstimatorError::Io { action: "write", path: arguments.out.clone(), source })
             })
         })
         .map_err(|error| fail("write", error, "check the folder exists and is writable"))?;

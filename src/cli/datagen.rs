@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use atamp_experiment::datagen::{generate, pending_states, Shard};
+use atamp_experiment::eval::generated_model;
 use atamp_experiment::label::DatasetSpec;
 use atamp_tamp::anticipate::{DEFAULT_CANDIDATES, DEFAULT_PENALTY};
 use atamp_tamp::Model;
@@ -12,7 +13,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use super::error::CommandError;
 use super::exit;
-use super::inputs::{compile_domain, entry_file};
+use super::inputs::compile_domain;
 
 /// Arguments of `atamp datagen`.
 #[derive(clap::Args)]
@@ -97,21 +98,10 @@ fn checked_arguments(arguments: &DatagenArguments) -> Result<(DatasetSpec, Shard
     Ok((spec, shard))
 }
 
-/// Compiles the domain and reads its first generated scene.
+/// Compiles the domain and reads its scene, which must be generated.
 fn load(domain: &Path) -> Result<Model, CommandError> {
-    let entry = entry_file(domain);
     let program = compile_domain(domain, &[])?;
-    let Some(scene) = program.scenes.iter().position(|s| !s.placements.is_empty()) else {
-        return Err(CommandError::bad_input(
-            "atamp::datagen::no_scene",
-            format!("{} defines no scene with `(:place …)` forms to draw states from", entry.display()),
-            "add a scene whose `(:place (?b - block) :state (pose ?b) :draw …)` generates states",
-        ));
-    };
-    Model::new(&program, scene).map_err(|error| {
-        let help = error.help().unwrap_or("check the domain and scene with `atamp check`").to_owned();
-        CommandError::bad_input("atamp::datagen::model", &error, help)
-    })
+    Ok(generated_model(&program, "atamp::datagen::no_scene")?)
 }
 
 fn progress_bar(states: u64, quiet: bool) -> ProgressBar {

@@ -6,12 +6,12 @@
 use std::path::Path;
 
 use atamp_compiler::ir::{self, Program};
-use atamp_learn::{CompiledEstimator, FeatureSignature, Graph, LearnError, Origin};
+use atamp_estimator::{CompiledEstimator, EstimatorError, FeatureSignature, Graph};
 use atamp_tamp::featurise::{self, FeatureGraph, Signature};
 use atamp_tamp::{Model, Options, Situation, TampError, TampPlan};
 
 /// A featurised situation as `atamp-learn` takes it.
-pub fn learn_graph(graph: FeatureGraph, label: f64) -> Result<Graph, LearnError> {
+pub fn learn_graph(graph: FeatureGraph, label: f64) -> Result<Graph, EstimatorError> {
     Graph::new(
         graph.node_width,
         graph.node_features,
@@ -25,7 +25,7 @@ pub fn learn_graph(graph: FeatureGraph, label: f64) -> Result<Graph, LearnError>
 /// A featurisation's signature as model files record it.
 pub fn learn_signature(signature: &Signature) -> FeatureSignature {
     let features = |columns: &[featurise::Column]| {
-        columns.iter().map(|c| atamp_learn::Feature::new(c.name.clone(), c.width)).collect()
+        columns.iter().map(|c| atamp_estimator::Feature::new(c.name.clone(), c.width)).collect()
     };
     FeatureSignature::new(features(&signature.node_features), features(&signature.edge_features))
 }
@@ -48,13 +48,13 @@ impl<'p> Anticipation<'p> {
         let domain = program.domains.iter().position(|d| d.name == model.domain.name).unwrap_or(0) as u32;
         let featurisation = featurise::find(program, domain, name)?;
         let expected = learn_signature(&featurise::signature(&model.domain, featurisation));
-        let (estimator, origin) = load_compiled(path, &expected).map_err(|error| {
+        let estimator = CompiledEstimator::load(path, &expected).map_err(|error| {
             TampError::model(
                 format!("model file {}: {error}", path.display()),
                 "train a model on this domain's featurisation: `atamp train DATA --domain DOMAIN --out MODEL`",
             )
         })?;
-        if let Some(trained) = origin.domain.as_deref().filter(|d| *d != model.domain.name) {
+        if let Some(trained) = estimator.origin().domain.as_deref().filter(|d| *d != model.domain.name) {
             return Err(TampError::model(
                 format!(
                     "model file {} was trained for domain `{trained}`, not `{}`",
@@ -88,7 +88,7 @@ impl<'p> Anticipation<'p> {
             let graph = featurise::featurise(model, self.featurisation, situation)?;
             graphs.push(learn_graph(graph, 0.0).map_err(learn_error)?);
         }
-        graphs.iter().map(|graph| self.estimator.predict(graph).map_err(learn_error)).collect()
+        self.estimator.predict_batch(&graphs).map_err(learn_error)
     }
 
     /// The estimated anticipatory cost of one situation (preparation asks thousands of times in
@@ -99,15 +99,9 @@ impl<'p> Anticipation<'p> {
     }
 }
 
-fn learn_error(error: LearnError) -> TampError {
+fn learn_error(error: EstimatorError) -> TampError {
     TampError::model(
         format!("the estimator failed: {error}"),
         "check the model file with `atamp train` again",
     )
-}
-
-/// A model file's estimator in plain Rust, and what it was trained for.
-fn load_compiled(path: &Path, expected: &FeatureSignature) -> Result<(CompiledEstimator, Origin), LearnError> {
-    let origin = atamp_learn::read_header(path)?.origin;
-    Ok((atamp_learn::Estimator::load(path, expected)?.compile()?, origin))
 }

@@ -15,6 +15,7 @@ use atamp_compiler::ir::Program;
 use atamp_tamp::decide::candidate_seed;
 use atamp_tamp::generate::start;
 use atamp_tamp::prepare::AnnealOptions;
+use atamp_tamp::scene_choice::choose_scene;
 use atamp_tamp::{Model, Options, Planner, Situation, TampError, TampPlan};
 use rayon::prelude::*;
 
@@ -253,16 +254,18 @@ fn wanted_trials(trials: &BTreeMap<u64, TrialRecord>, wanted: u64) -> Vec<&Trial
     trials.values().filter(|t| t.trial < wanted).collect()
 }
 
-/// The domain's generated scene, which trials and datasets draw from.
-fn generated_model(program: &Program, code: &str) -> Result<Model, ExperimentError> {
-    let Some(scene) = program.scenes.iter().position(|s| !s.placements.is_empty()) else {
+/// The domain's scene by the one rule ([`choose_scene`]), which must be generated: trials and
+/// datasets draw random states from it.
+pub fn generated_model(program: &Program, code: &str) -> Result<Model, ExperimentError> {
+    let scene = choose_scene(program, None).map_err(|e| ExperimentError::tamp(code, &e))?;
+    if program.scenes[scene].placements.is_empty() {
         return Err(ExperimentError::bad_input(
             code,
-            "the domain defines no scene with `(:place …)` to draw trials from",
-            "add a generated scene",
+            format!("scene `{}` places nothing at random (no `(:place …)`): there are no states to draw", program.scenes[scene].name),
+            "add a scene whose `(:place (?b - block) :state (pose ?b) :draw …)` generates states",
         ));
-    };
-    Model::new(program, scene).map_err(|e| ExperimentError::tamp("atamp::eval::model", &e))
+    }
+    Model::new(program, scene).map_err(|e| ExperimentError::tamp(code.replace("no_scene", "model").as_str(), &e))
 }
 
 /// Refuses a results folder of other settings; writes the manifest of a new one.
@@ -287,7 +290,7 @@ fn check_manifest(store: &Store, manifest: &EvalManifest, out: &Path) -> Result<
 /// pipeline's: its trials would not be the experiment's.
 fn check_training(model_path: &Path, train: &TrainStage) -> Result<(), ExperimentError> {
     let header =
-        atamp_learn::read_header(model_path).map_err(|e| fail("model_file", e, "remove the model file to train it again"))?;
+        atamp_estimator::read_header(model_path).map_err(|e| fail("model_file", e, "remove the model file to train it again"))?;
     if let Some(training) = header.training {
         let (epochs, seed) = (training.options.epochs, training.report.seed);
         if (epochs, seed) != (train.epochs, train.seed) {

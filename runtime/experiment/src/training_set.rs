@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use atamp_compiler::ir::{self, Program};
-use atamp_learn::{Dataset, Origin};
+use atamp_estimator::{Dataset, Origin};
 use atamp_tamp::featurise::{self, Signature};
 use atamp_tamp::{ContinuousState, Model, Options, Situation};
 
