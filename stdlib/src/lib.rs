@@ -7,12 +7,14 @@
 //! a domain.
 
 pub mod builtins;
+pub mod context;
 pub mod error;
 pub mod registry;
 pub mod scene;
 pub mod value;
 
+pub use context::Context;
 pub use error::BuiltinError;
-pub use registry::{call, find, registry, Builtin, Context};
+pub use registry::{call, find, registry, Builtin};
 pub use scene::{Scene, SceneRobot, Settings};
 pub use value::{Motion, MotionKind, Region, Value};

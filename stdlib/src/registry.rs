@@ -1,22 +1,9 @@
 //! The registry: every builtin's stdlib name and the function that computes it.
 
-use rand_chacha::ChaCha8Rng;
-
 use crate::builtins::{base_motion, features, geometry2d, geometry3d, kinematics, obstruction, samplers};
+use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::scene::Scene;
-use crate::value::{Motion, Value};
-
-/// What a builtin call sees: the scene, the call's random stream, and the motion the action
-/// being refined has planned (for `std/path-length`).
-pub struct Context<'a> {
-    /// The scene.
-    pub scene: &'a Scene,
-    /// Every random choice of the call.
-    pub rng: &'a mut ChaCha8Rng,
-    /// The action's planned motion, if any.
-    pub motion: Option<&'a Motion>,
-}
+use crate::value::Value;
 
 /// A builtin's implementation: arguments in the order of its signature, then keyword options.
 pub type Function = fn(&mut Context<'_>, &[Value], &[(String, Value)]) -> Result<Value, BuiltinError>;

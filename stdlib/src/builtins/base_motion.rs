@@ -9,8 +9,8 @@ use super::drive::{
     Conf,
 };
 use super::{arity, object, wrong};
+use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::registry::Context;
 use crate::value::Value;
 
 /// `(std/base-path ?robot ?to)`: a collision-free base motion from the robot's pose to `?to`.

@@ -14,8 +14,8 @@ use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
 use atamp_motion::{plan, Obstacles, Outcome, PlannerOptions, Se2Space};
 use nalgebra::{Point2, Vector2};
 
+use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::registry::Context;
 use crate::scene::{Answer, Scene};
 use crate::value::{Motion, MotionKind, Value};
 

@@ -3,8 +3,8 @@
 use atamp_geometry::yaw_of;
 
 use super::{arity, object};
+use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::registry::Context;
 use crate::scene::Placement;
 use crate::value::Value;
 

@@ -7,8 +7,8 @@ use atamp_geometry::{yaw_of, BodyId, Dimension, Planar, Region2};
 use nalgebra::Point2;
 
 use super::{arity, object, reference_point, wrong};
+use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::registry::Context;
 use crate::scene::{Placement, Scene};
 use crate::value::{Region, Value};
 

@@ -4,8 +4,8 @@ use atamp_geometry::{Pose3, Probe, Spatial};
 use nalgebra::{Translation3, UnitQuaternion, Vector3};
 
 use super::{arity, object, wrong};
+use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::registry::Context;
 use crate::scene::Placement;
 use crate::value::{Region, Value};
 

@@ -9,8 +9,8 @@ use nalgebra::{Translation3, UnitQuaternion};
 use rand::RngExt;
 
 use super::{arity, object, wrong};
+use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::registry::Context;
 use crate::scene::{Arm, Scene};
 use crate::value::{Motion, MotionKind, Value};
 

@@ -11,8 +11,8 @@ use super::drive::{
     approaches, base_space, body_id, call_key, conf_of, drive, drive_to_any, planner, travel, Conf,
 };
 use super::{arity, object, wrong};
+use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::registry::Context;
 use crate::scene::Answer;
 use crate::value::Value;
 

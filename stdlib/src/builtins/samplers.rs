@@ -1,8 +1,8 @@
 //! `std/samplers`: poses drawn uniformly from regions.
 
 use super::{arity, wrong};
+use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::registry::Context;
 use crate::value::{Region, Value};
 
 /// `(std/uniform-pose ?region)`: position uniform in the region, yaw uniform; spatial poses are
