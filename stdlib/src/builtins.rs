@@ -5,6 +5,7 @@ mod drive;
 pub mod features;
 pub mod geometry2d;
 pub mod geometry3d;
+pub mod key;
 pub mod kinematics;
 pub mod obstruction;
 pub mod samplers;

@@ -9,12 +9,14 @@
 pub mod builtins;
 pub mod context;
 pub mod error;
+pub mod memo;
 pub mod registry;
 pub mod scene;
 pub mod value;
 
 pub use context::Context;
 pub use error::BuiltinError;
+pub use memo::{Answer, CallKey, Memo};
 pub use registry::{call, find, registry, Builtin};
 pub use scene::{Scene, SceneRobot, Settings};
 pub use value::{Motion, MotionKind, Region, Value};

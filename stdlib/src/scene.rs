@@ -9,7 +9,8 @@ use atamp_robot::{Chain, IkOptions, RobotModel};
 use nalgebra::Point2;
 
 use crate::error::BuiltinError;
-use crate::value::{Region, Value};
+use crate::memo::Memo;
+use crate::value::Region;
 
 /// A robot's arm: its kinematics, where it is mounted, where it is, and its gripper.
 #[derive(Clone, Debug)]
@@ -90,50 +91,6 @@ pub struct Scene {
     pub settings: Settings,
     /// Answers of the builtins that depend on nothing but their arguments and the world.
     pub memo: Memo,
-}
-
-/// What a memoised builtin answered.
-#[derive(Clone, Debug)]
-pub enum Answer {
-    /// A builtin's value.
-    Value(Value),
-    /// The bodies an obstruction query found.
-    Bodies(Vec<BodyId>),
-}
-
-/// Answers of the builtins that are pure functions of their arguments and of the world (drives,
-/// obstruction queries), keyed by a hash of the builtin, its arguments, every body's pose and the
-/// settings. Every copy of a scene shares them: the candidates of one decision ask the same
-/// questions of the same world, and a body that moves changes the key. Bounded: it forgets
-/// everything when full, which changes no answer, only how often it is computed.
-#[derive(Clone, Debug, Default)]
-pub struct Memo {
-    entries: std::sync::Arc<std::sync::Mutex<std::collections::HashMap<u64, Answer>>>,
-}
-
-impl Memo {
-    /// How many answers are kept at most.
-    const CAPACITY: usize = 4096;
-
-    /// The answer kept for `key`.
-    pub fn get(&self, key: u64) -> Option<Answer> {
-        self.entries.lock().ok()?.get(&key).cloned()
-    }
-
-    /// Keeps an answer.
-    pub fn put(&self, key: u64, answer: Answer) {
-        if let Ok(mut entries) = self.entries.lock() {
-            if entries.len() >= Self::CAPACITY {
-                entries.clear();
-            }
-            entries.insert(key, answer);
-        }
-    }
-
-    /// A memo of its own, shared with nothing.
-    pub fn fresh() -> Memo {
-        Memo::default()
-    }
 }
 
 /// Where an object is: in the plane, in space, or both.

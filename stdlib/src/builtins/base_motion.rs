@@ -2,12 +2,13 @@
 //! and on. Every drive tries straight segments first and plans with RRT-Connect only when they
 //! are blocked (see [`super::drive`]); answers are pure functions of the world, memoised.
 
+use atamp_keys::derive_seed;
 use atamp_motion::Obstacles;
 
 use super::drive::{
-    approaches, base_motion, base_space, conf_of, drive, drive_to_any, memoized, planner, straight_visit,
-    Conf,
+    approaches, base_motion, base_space, conf_of, drive, drive_to_any, planner, straight_visit, Conf,
 };
+use super::key::memoized;
 use super::{arity, object, wrong};
 use crate::context::Context;
 use crate::error::BuiltinError;
@@ -105,7 +106,7 @@ pub fn base_visit(
         else {
             return Ok(Value::Nothing);
         };
-        Ok(match drive(&space, &approaches[index], &then, &planner(scene, seed.wrapping_add(1)))? {
+        Ok(match drive(&space, &approaches[index], &then, &planner(scene, derive_seed(seed, 1)))? {
             Some(onward) => {
                 path.extend(onward.into_iter().skip(1));
                 base_motion(path)

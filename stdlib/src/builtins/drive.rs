@@ -1,22 +1,19 @@
 //! Driving a robot's base, for the base-motion builtins and the obstruction query: the robot's
 //! SE(2) space, candidate poses beside a target, straight drives first and one RRT-Connect plan
-//! otherwise, and the memo keys that make these answers shared by every copy of a scene.
+//! otherwise.
 //!
-//! A drive is a pure function of its arguments and the world: the planner's seed is derived
-//! from the question, not drawn from the caller's stream. So the candidates of one decision,
-//! which ask the same questions of the same world, share one answer (the memo), and results do
-//! not depend on which candidate asks first.
-
-use std::hash::{Hash, Hasher};
+//! A drive is a pure function of its arguments and the world: the planner's seed is the stable
+//! hash of the question (`key.rs`), not drawn from the caller's stream. So the candidates of one
+//! decision, which ask the same questions of the same world, share one answer (the memo), and
+//! results do not depend on which candidate asks first.
 
 use atamp_geometry::{pose2, yaw_of, BodyId, Dimension, Planar, Pose2, Region2};
 use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
 use atamp_motion::{plan, Obstacles, Outcome, PlannerOptions, Se2Space};
 use nalgebra::{Point2, Vector2};
 
-use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::scene::{Answer, Scene};
+use crate::scene::Scene;
 use crate::value::{Motion, MotionKind, Value};
 
 /// A configuration: x, y, yaw.
@@ -175,48 +172,4 @@ pub(crate) fn straight_visit(
         }
     }
     Ok(None)
-}
-
-/// The hash of a builtin call in a world: its name, its arguments, every body's pose and the
-/// settings that shape its answer.
-pub(crate) fn call_key(scene: &Scene, name: &str, arguments: &[Value]) -> u64 {
-    let mut hasher = std::collections::hash_map::DefaultHasher::new();
-    name.hash(&mut hasher);
-    for argument in arguments {
-        match argument {
-            Value::Object(o) => o.hash(&mut hasher),
-            Value::Pose2(p) => conf_of(p).iter().for_each(|x| x.to_bits().hash(&mut hasher)),
-            Value::Real(x) => x.to_bits().hash(&mut hasher),
-            other => format!("{other:?}").hash(&mut hasher),
-        }
-    }
-    for (_, body) in scene.planar.bodies() {
-        body.name.hash(&mut hasher);
-        conf_of(&body.pose).iter().for_each(|x| x.to_bits().hash(&mut hasher));
-    }
-    let settings = &scene.settings;
-    settings.resolution.to_bits().hash(&mut hasher);
-    settings.attempts.hash(&mut hasher);
-    settings.planner.max_iterations.hash(&mut hasher);
-    settings.planner.step_size.to_bits().hash(&mut hasher);
-    settings.planner.goal_bias.to_bits().hash(&mut hasher);
-    settings.planner.shortcut_iterations.hash(&mut hasher);
-    hasher.finish()
-}
-
-/// The answer of a pure builtin: kept in the scene's memo, computed once per question and world
-/// with the question's hash as its seed.
-pub(crate) fn memoized(
-    context: &mut Context<'_>,
-    name: &str,
-    arguments: &[Value],
-    compute: impl FnOnce(&mut Context<'_>, u64) -> Result<Value, BuiltinError>,
-) -> Result<Value, BuiltinError> {
-    let key = call_key(context.scene, name, arguments);
-    if let Some(Answer::Value(value)) = context.scene.memo.get(key) {
-        return Ok(value);
-    }
-    let value = compute(context, key)?;
-    context.scene.memo.put(key, Answer::Value(value.clone()));
-    Ok(value)
 }

@@ -4,16 +4,16 @@
 //! question and world (memoised), so asking it for every obstacle in turn plans once.
 
 use atamp_geometry::{BodyId, Pose2};
+use atamp_keys::derive_seed;
 use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
 use atamp_motion::{discretise, Obstacles, Se2Space};
 
-use super::drive::{
-    approaches, base_space, body_id, call_key, conf_of, drive, drive_to_any, planner, travel, Conf,
-};
+use super::drive::{approaches, base_space, body_id, conf_of, drive, drive_to_any, planner, travel, Conf};
+use super::key::call_key;
 use super::{arity, object, wrong};
 use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::scene::Answer;
+use crate::memo::Answer;
 use crate::value::Value;
 
 /// `(std/obstructs-visit ?robot ?target ?then ?obstacle)`: whether `?obstacle` is one of the
@@ -57,10 +57,10 @@ fn obstructs(
     let obstacle = body_id(scene, object(name, arguments, obstacle)?)?;
     // One answer for every obstacle asked about: the key leaves the obstacle out.
     let key = call_key(scene, name, &arguments[..arguments.len() - 1]);
-    let swept = match scene.memo.get(key) {
+    let swept = match scene.memo.get(&key) {
         Some(Answer::Bodies(swept)) => swept,
         _ => {
-            let swept = swept_on_visit(context, robot, target, then, key)?;
+            let swept = swept_on_visit(context, robot, target, then, key.seed())?;
             context.scene.memo.put(key, Answer::Bodies(swept.clone()));
             swept
         }
@@ -110,7 +110,7 @@ fn swept_on_visit(
                 return Ok(Vec::new());
             };
             if let Some(then) = &then {
-                let options = planner(scene, seed.wrapping_add(1));
+                let options = planner(scene, derive_seed(seed, 1));
                 let Some(onward) = drive(&space, &approaches[index], then, &options)? else {
                     return Ok(Vec::new());
                 };
