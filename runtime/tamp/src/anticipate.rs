@@ -6,8 +6,10 @@
 
 use std::ops::Range;
 
+use atamp_keys::derive_seed;
+
 use crate::dataset::{DatasetPart, Record, TaskCost, DATASET_VERSION};
-use crate::decide::{best_of, candidate_seed};
+use crate::decide::best_of;
 use crate::error::TampError;
 use crate::generate::generate;
 use crate::refine::Planner;
@@ -30,7 +32,7 @@ pub struct Label {
 
 /// The exact anticipatory cost of `situation`: every instance of the model's task distribution
 /// is solved `candidates` times and its cheapest plan kept. Instance `i` decides with the seed
-/// `candidate_seed(seed, i)`, and its candidates with the seeds [`best_of`] derives from that.
+/// `derive_seed(seed, i)`, and its candidates with the seeds [`best_of`] derives from that.
 /// Probabilities are the instances' weights divided by their sum; a task that no candidate plans
 /// is recorded with `cost: None` and counts at `penalty`.
 pub fn exact_vap(
@@ -53,7 +55,7 @@ pub fn exact_vap(
     let mut label = Label { v_ap: 0.0, tasks: Vec::with_capacity(weighted.len()) };
     for (index, (instance, weight)) in weighted.iter().enumerate() {
         let probability = weight / total;
-        let decision = best_of(planner, situation, instance, candidate_seed(seed, index as u64), candidates)?;
+        let decision = best_of(planner, situation, instance, derive_seed(seed, index as u64), candidates)?;
         let cost = decision.best.map(|plan| plan.cost);
         label.v_ap += probability * cost.unwrap_or(penalty);
         label.tasks.push(TaskCost { task: instance.describe(model), probability, cost });
@@ -70,12 +72,12 @@ pub struct StateSeeds {
     pub planner: u64,
 }
 
-/// State `state` of a dataset seeded `seed` draws its scene with `candidate_seed(seed, 2·state)`
-/// and is labelled with `candidate_seed(seed, 2·state + 1)`: two independent streams per state,
+/// State `state` of a dataset seeded `seed` draws its scene with `derive_seed(seed, 2·state)`
+/// and is labelled with `derive_seed(seed, 2·state + 1)`: two independent streams per state,
 /// whatever order states are computed in.
 pub fn state_seeds(seed: u64, state: u64) -> StateSeeds {
     let even = state.wrapping_mul(2);
-    StateSeeds { scene: candidate_seed(seed, even), planner: candidate_seed(seed, even.wrapping_add(1)) }
+    StateSeeds { scene: derive_seed(seed, even), planner: derive_seed(seed, even.wrapping_add(1)) }
 }
 
 /// What a dataset is: how many states, how they are cut into parts, and how they are labelled.

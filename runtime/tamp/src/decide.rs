@@ -3,6 +3,7 @@
 //! (Algorithm 1; with no estimator, the cheapest: the paper's Myopic planner); a sequence draws
 //! tasks from the distribution and carries each plan's final state into the next task.
 
+use atamp_keys::derive_seed;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -13,12 +14,10 @@ use crate::state::Situation;
 use crate::task::{draw, instances, TaskInstance};
 
 /// The seed of candidate `index` of a decision seeded `seed`: independent streams whatever the
-/// order candidates are solved in (SplitMix64 of the pair).
+/// order candidates are solved in. It is [`atamp_keys::derive_seed`], the project's one seed
+/// derivation; the name stays for the callers that read as decisions.
 pub fn candidate_seed(seed: u64, index: u64) -> u64 {
-    let mut z = seed ^ index.wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
+    derive_seed(seed, index)
 }
 
 /// The outcome of one decision.
@@ -72,7 +71,7 @@ pub fn decide(
     let mut decision =
         Decision { best: None, costs: Vec::new(), estimates: Vec::new(), chosen: None, failure: None };
     for index in 0..candidates.max(1) as u64 {
-        match planner.solve(start, instance, candidate_seed(seed, index))? {
+        match planner.solve(start, instance, derive_seed(seed, index))? {
             Solve::Plan(plan) => {
                 decision.costs.push(Some(plan.cost));
                 plans.push((decision.costs.len() - 1, plan));
