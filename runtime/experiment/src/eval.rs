@@ -12,7 +12,7 @@ use std::sync::Mutex;
 use std::time::Instant;
 
 use atamp_compiler::ir::Program;
-use atamp_tamp::decide::candidate_seed;
+use atamp_keys::derive_seed;
 use atamp_tamp::generate::start;
 use atamp_tamp::prepare::AnnealOptions;
 use atamp_tamp::scene_choice::choose_scene;
@@ -326,8 +326,8 @@ fn one_trial(
     let spec = TrialSpec {
         trial,
         scene_seed: eval.scene_seed + trial,
-        sequence_seed: candidate_seed(eval.seed, 2 * trial),
-        prepare_seed: candidate_seed(eval.seed, 2 * trial + 1),
+        sequence_seed: derive_seed(eval.seed, 2 * trial),
+        prepare_seed: derive_seed(eval.seed, 2 * trial + 1),
         tasks: eval.tasks,
         candidates: eval.candidates,
         anneal: AnnealOptions { iterations: eval.iterations, ..AnnealOptions::default() },

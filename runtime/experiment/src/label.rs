@@ -4,7 +4,7 @@
 use std::ops::Range;
 
 use atamp_tamp::anticipate::exact_vap;
-use atamp_tamp::decide::candidate_seed;
+use atamp_keys::derive_seed;
 use atamp_tamp::generate::generate;
 use atamp_tamp::{Planner, TampError};
 
@@ -19,12 +19,12 @@ pub struct StateSeeds {
     pub planner: u64,
 }
 
-/// State `state` of a dataset seeded `seed` draws its scene with `candidate_seed(seed, 2·state)`
-/// and is labelled with `candidate_seed(seed, 2·state + 1)`: two independent streams per state,
+/// State `state` of a dataset seeded `seed` draws its scene with `derive_seed(seed, 2·state)`
+/// and is labelled with `derive_seed(seed, 2·state + 1)`: two independent streams per state,
 /// whatever order states are computed in.
 pub fn state_seeds(seed: u64, state: u64) -> StateSeeds {
     let even = state.wrapping_mul(2);
-    StateSeeds { scene: candidate_seed(seed, even), planner: candidate_seed(seed, even.wrapping_add(1)) }
+    StateSeeds { scene: derive_seed(seed, even), planner: derive_seed(seed, even.wrapping_add(1)) }
 }
 
 /// What a dataset is: how many states, how they are cut into parts, and how they are labelled.

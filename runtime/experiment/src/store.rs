@@ -169,13 +169,10 @@ pub fn differences(found: &EvalManifest, wanted: &EvalManifest) -> Vec<String> {
     out
 }
 
-/// The FNV-1a digest of a file's bytes, in hex.
+/// The stable digest of a file's bytes, in hex ([`atamp_keys::digest_hex`]).
 pub fn digest(path: &Path) -> Result<String, String> {
     let bytes = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    let hash = bytes
-        .iter()
-        .fold(0xcbf2_9ce4_8422_2325_u64, |h, b| (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3));
-    Ok(format!("{hash:016x}"))
+    Ok(atamp_keys::digest_hex(&bytes))
 }
 
 /// `value` as the pretty RON these files hold (arrays on one line).

@@ -6,7 +6,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::decide::{best_of, candidate_seed};
+use atamp_keys::derive_seed;
+
+use crate::decide::best_of;
 use crate::error::TampError;
 use crate::refine::Planner;
 use crate::state::Situation;
@@ -39,7 +41,7 @@ pub struct Label {
 
 /// The exact anticipatory cost of `situation`: every instance of the model's task distribution
 /// is solved `candidates` times and its cheapest plan kept. Instance `i` decides with the seed
-/// `candidate_seed(seed, i)`, and its candidates with the seeds [`best_of`] derives from that.
+/// `derive_seed(seed, i)`, and its candidates with the seeds [`best_of`] derives from that.
 /// Probabilities are the instances' weights divided by their sum; a task that no candidate plans
 /// is recorded with `cost: None` and counts at `penalty`.
 pub fn exact_vap(
@@ -62,7 +64,7 @@ pub fn exact_vap(
     let mut label = Label { v_ap: 0.0, tasks: Vec::with_capacity(weighted.len()) };
     for (index, (instance, weight)) in weighted.iter().enumerate() {
         let probability = weight / total;
-        let decision = best_of(planner, situation, instance, candidate_seed(seed, index as u64), candidates)?;
+        let decision = best_of(planner, situation, instance, derive_seed(seed, index as u64), candidates)?;
         let cost = decision.best.map(|plan| plan.cost);
         label.v_ap += probability * cost.unwrap_or(penalty);
         label.tasks.push(TaskCost { task: instance.describe(model), probability, cost });

@@ -8,7 +8,8 @@ use support::{fixed_start, model, Result, NAMO, OPEN, RANDOM, WALL};
 
 use std::collections::BTreeSet;
 
-use atamp_tamp::decide::{best_of, candidate_seed, run_sequence};
+use atamp_keys::derive_seed;
+use atamp_tamp::decide::{best_of, run_sequence};
 use atamp_tamp::generate::generate;
 use atamp_tamp::plan_file::{PlanFile, PlannedTask, PLAN_FILE_VERSION};
 use atamp_tamp::task::{ground_instance, instances, parse};
@@ -152,7 +153,7 @@ fn every_plan_on_random_scenes_is_valid() -> Result {
     for scene in 0..4 {
         let start = generate(&model, scene, &settings)?;
         for (i, (task, _)) in instances(&model)?.iter().enumerate() {
-            if let Solve::Plan(plan) = planner.solve(&start, task, candidate_seed(scene, i as u64))? {
+            if let Solve::Plan(plan) = planner.solve(&start, task, derive_seed(scene, i as u64))? {
                 assert_valid(&model, &plan)?;
                 solved += 1;
                 replanned += usize::from(plan.replans() > 0);
