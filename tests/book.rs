@@ -73,14 +73,30 @@ fn every_atamp_snippet_parses_as_marked() {
     assert!(checked >= 30, "only {checked} snippets found");
 }
 
-/// The diagnostic codes written out in full in a source file: `atamp::group::name`.
+/// Every `.rs` file under `folder`.
+fn rust_files(folder: &Path, found: &mut Vec<std::path::PathBuf>) {
+    for entry in std::fs::read_dir(folder).unwrap().flatten() {
+        let path = entry.path();
+        if path.is_dir() {
+            rust_files(&path, found);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            found.push(path);
+        }
+    }
+}
+
+/// The diagnostic codes written out in full in a source file's strings: `"atamp::group::name"`
+/// or `error[atamp::group::name]` (Rust paths such as `atamp::cli` are not codes).
 fn written_codes(text: &str) -> Vec<String> {
     let mut codes = Vec::new();
-    for piece in text.split("atamp::").skip(1) {
+    for (at, _) in text.match_indices("atamp::") {
+        if !matches!(text[..at].chars().next_back(), Some('"' | '[')) {
+            continue;
+        }
         let code: String =
-            piece.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == ':').collect();
-        if code.contains("::") && !code.ends_with(":") {
-            codes.push(format!("atamp::{code}"));
+            text[at..].chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == ':').collect();
+        if code.matches("::").count() >= 2 && !code.ends_with(':') {
+            codes.push(code);
         }
     }
     codes
@@ -91,31 +107,15 @@ fn every_diagnostic_code_is_documented() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let page = std::fs::read_to_string(root.join("book/src/reference/diagnostics.md")).unwrap();
     let mut codes = Vec::new();
-    for source in [
-        "lang/src/diagnostic.rs",
-        "compiler/src/diagnostic.rs",
-        "src/cli/output.rs",
-        "src/cli/fmt.rs",
-        "src/cli/datagen.rs",
-    ] {
-        let text = std::fs::read_to_string(root.join(source)).unwrap();
-        codes.extend(written_codes(&text));
+    let mut sources: Vec<std::path::PathBuf> =
+        ["lang/src/diagnostic.rs", "compiler/src/diagnostic.rs"].iter().map(|s| root.join(s)).collect();
+    // Every command's codes are written out in full where the error is made.
+    for folder in ["src", "runtime/experiment/src", "runtime/tamp/src"] {
+        rust_files(&root.join(folder), &mut sources);
     }
-    // `atamp run` and `atamp train` name their codes by the last part: `fail("no_scene", …)`.
-    for (source, command) in [
-        ("src/cli/run.rs", "run"),
-        ("src/cli/train.rs", "train"),
-        ("src/cli/prepare.rs", "prepare"),
-        ("src/cli/eval.rs", "eval"),
-    ] {
-        let text = std::fs::read_to_string(root.join(source)).unwrap();
+    for source in &sources {
+        let text = std::fs::read_to_string(source).unwrap();
         codes.extend(written_codes(&text));
-        for piece in text.split("fail(").skip(1) {
-            if let Some(rest) = piece.trim_start().strip_prefix('"') {
-                let code: String = rest.chars().take_while(|c| *c != '"').collect();
-                codes.push(format!("atamp::{command}::{code}"));
-            }
-        }
     }
     assert!(codes.iter().any(|code| code == "atamp::train::features"), "found only {codes:?}");
     assert!(codes.len() >= 20, "found only {codes:?}");

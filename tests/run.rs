@@ -102,3 +102,41 @@ fn a_task_without_a_plan_exits_twelve_with_the_report() {
     assert!(err.contains("error[atamp::run::no_plan]: no plan for (reach b10)"), "{err}");
     assert!(err.contains("samplers exhausted: clear-spot") && err.contains("help: the samplers"), "{err}");
 }
+
+#[test]
+fn a_scene_is_chosen_by_one_rule_with_no_silent_fallback() {
+    let dir = scratch("scene_rule");
+    // A file of two scenes names both and is refused.
+    let two = dir.join("two.atamp");
+    let open = std::fs::read_to_string(Path::new(&namo()).join("open.atamp")).unwrap();
+    let wall = std::fs::read_to_string(namo_wall()).unwrap();
+    std::fs::write(&two, format!("{open}\n{wall}")).unwrap();
+    let output = atamp(&["run", &namo(), "--task", "(reach b1)", "--scene", two.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(30));
+    let err = text(&output.stderr);
+    assert!(
+        err.contains("error[atamp::run::no_scene]") && err.contains("2 scenes of domain `namo`"),
+        "{err}"
+    );
+    assert!(
+        err.contains("`namo-open`, `namo-wall`") && err.contains("help: keep one scene per file"),
+        "{err}"
+    );
+    // A file with no scene of the domain says what it holds.
+    let none = dir.join("none.atamp");
+    std::fs::write(&none, "(define (tasks extra) (:domain namo) (:task (reach ?b - block) :goal (reached ?b)))\n").unwrap();
+    let output = atamp(&["run", &namo(), "--task", "(reach b1)", "--scene", none.to_str().unwrap()]);
+    let err = text(&output.stderr);
+    assert!(err.contains("holds no scene of domain `namo`") && err.contains("tasks `extra`"), "{err}");
+    // Without `--scene`, a domain of several fixed scenes and none generated is an error too.
+    let domain = std::fs::read_to_string(Path::new(&namo()).join("namo.atamp")).unwrap();
+    let (start, end) =
+        (domain.find("(define (scene namo-random)").unwrap(), domain.find("(define (tasks").unwrap());
+    let fixed = format!("{}{}\n{open}\n{wall}", &domain[..start], &domain[end..]);
+    std::fs::create_dir_all(dir.join("namo")).unwrap();
+    std::fs::write(dir.join("namo/namo.atamp"), fixed).unwrap();
+    let output = atamp(&["run", dir.join("namo").to_str().unwrap(), "--task", "(reach b1)"]);
+    assert_eq!(output.status.code(), Some(30), "{}", text(&output.stderr));
+    let err = text(&output.stderr);
+    assert!(err.contains("2 fixed scenes and no generated one"), "{err}");
+}

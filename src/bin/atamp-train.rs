@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Duration;
 
-use atamp::cli::error::CommandError;
+use atamp::cli::error::{fail, CommandError};
 use atamp::cli::exit;
 use atamp::cli::inputs::compile_domain;
 use atamp_experiment::training_set::{read_parts, training_set, TrainingSet};
@@ -59,10 +59,6 @@ struct TrainArguments {
     raw_labels: bool,
 }
 
-fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> CommandError {
-    CommandError::bad_input(&format!("atamp::train::{code}"), message, help)
-}
-
 fn main() -> ExitCode {
     let arguments = TrainArguments::parse();
     let code = match train(&arguments) {
@@ -88,7 +84,9 @@ fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
         normalise_labels: !arguments.raw_labels,
         ..TrainOptions::default()
     };
-    options.validate().map_err(|e| fail("options", e, "see `atamp train --help` for each option's range"))?;
+    options
+        .validate()
+        .map_err(|e| fail("atamp::train::options", e, "see `atamp train --help` for each option's range"))?;
     let n_records: usize = parts.iter().map(|p| p.records.len()).sum();
     let bar = progress_bar(n_records as u64, "featurising");
     let featurised =
@@ -120,7 +118,11 @@ fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
         Err(LearnError::Estimator(
             error @ (EstimatorError::DatasetTooSmall { .. } | EstimatorError::InvalidOption { .. }),
         )) => {
-            return Err(fail("options", error, "give a dataset of more records, or check the options' ranges"))
+            return Err(fail(
+                "atamp::train::options",
+                error,
+                "give a dataset of more records, or check the options' ranges",
+            ))
         }
         Err(error) => {
             return Err(CommandError::new(
@@ -141,7 +143,7 @@ fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
                 LearnError::from(EstimatorError::Io { action: "write", path: arguments.out.clone(), source })
             })
         })
-        .map_err(|error| fail("write", error, "check the folder exists and is writable"))?;
+        .map_err(|error| fail("atamp::train::write", error, "check the folder exists and is writable"))?;
     println!(
         "wrote {}: {} graphs trained on, {} held out, {} epochs in {:.1} s",
         arguments.out.display(),

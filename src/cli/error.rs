@@ -40,12 +40,21 @@ pub struct CommandError {
 
 impl CommandError {
     /// Bad input (exit 30).
-    pub fn bad_input(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> CommandError {
+    pub fn bad_input(
+        code: &str,
+        message: impl std::fmt::Display,
+        help: impl std::fmt::Display,
+    ) -> CommandError {
         CommandError::new(code, message, help, exit::BAD_INPUT)
     }
 
     /// A failure with its own exit code.
-    pub fn new(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display, exit: i32) -> CommandError {
+    pub fn new(
+        code: &str,
+        message: impl std::fmt::Display,
+        help: impl std::fmt::Display,
+        exit: i32,
+    ) -> CommandError {
         CommandError {
             code: code.to_owned(),
             message: message.to_string(),
@@ -58,7 +67,14 @@ impl CommandError {
 
     /// A failure already shown to the user (by a child process): nothing more is printed.
     pub fn already_shown(exit: i32) -> CommandError {
-        CommandError { code: String::new(), message: String::new(), notes: Vec::new(), help: None, snippet: None, exit }
+        CommandError {
+            code: String::new(),
+            message: String::new(),
+            notes: Vec::new(),
+            help: None,
+            snippet: None,
+            exit,
+        }
     }
 
     /// The same error with no help line.
@@ -118,7 +134,14 @@ impl From<ExperimentError> for CommandError {
         match error.kind {
             ErrorKind::Reported(code) => CommandError::already_shown(code),
             ErrorKind::BadInput => CommandError::bad_input(&error.code, &error.message, &error.help),
-            ErrorKind::Internal => CommandError::new(&error.code, &error.message, &error.help, exit::INTERNAL),
+            ErrorKind::Internal => {
+                CommandError::new(&error.code, &error.message, &error.help, exit::INTERNAL)
+            }
         }
     }
+}
+
+/// Bad input with the full code `code` (exit 30): the one shorthand commands use.
+pub fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> CommandError {
+    CommandError::bad_input(code, message, help)
 }

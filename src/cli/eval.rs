@@ -9,7 +9,7 @@ use atamp_experiment::schema::Experiment;
 use atamp_experiment::ExperimentError;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::error::CommandError;
+use super::error::{fail, CommandError};
 use super::inputs::compile_domain;
 use super::{exit, train};
 
@@ -36,28 +36,40 @@ pub struct EvalArguments {
     pub check: bool,
 }
 
-fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> CommandError {
-    CommandError::bad_input(&format!("atamp::eval::{code}"), message, help)
-}
-
 /// Runs `atamp eval`, returning the exit code.
 pub fn run(arguments: &EvalArguments) -> Result<i32, CommandError> {
     let experiment = Experiment::read(&arguments.experiment).map_err(|message| {
-        fail("experiment", message, "see the book's `atamp eval` page for the experiment file's fields")
+        fail(
+            "atamp::eval::experiment",
+            message,
+            "see the book's `atamp eval` page for the experiment file's fields",
+        )
     })?;
     let pipeline = experiment.pipeline(arguments.quick).clone();
     let paths = experiment.paths(&arguments.experiment, &pipeline, arguments.out.as_deref());
     std::fs::create_dir_all(&paths.out).map_err(|error| {
-        fail("write", format!("cannot create {}: {error}", paths.out.display()), "give a writable `--out`")
+        fail(
+            "atamp::eval::write",
+            format!("cannot create {}: {error}", paths.out.display()),
+            "give a writable `--out`",
+        )
     })?;
-    let evaluation =
-        Evaluation { experiment: &experiment, experiment_file: &arguments.experiment, quick: arguments.quick, paths: &paths };
+    let evaluation = Evaluation {
+        experiment: &experiment,
+        experiment_file: &arguments.experiment,
+        quick: arguments.quick,
+        paths: &paths,
+    };
     if !arguments.report_only {
         let threads = arguments
             .threads
             .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get));
         if threads == 0 {
-            return Err(fail("threads", "`--threads` must be at least 1", "leave it out to use every core"));
+            return Err(fail(
+                "atamp::eval::threads",
+                "`--threads` must be at least 1",
+                "leave it out to use every core",
+            ));
         }
         let program = compile_domain(&paths.domain, &[])?;
         let bar = ProgressBar::new(0);
@@ -103,7 +115,11 @@ fn trainer(request: &TrainRequest<'_>) -> Result<(), ExperimentError> {
     match train::run_trainer(&arguments) {
         Ok(exit::SUCCESS) => Ok(()),
         Ok(code) => Err(ExperimentError::reported("atamp::eval::train", code)),
-        Err(error) => Err(ExperimentError::internal("atamp::eval::train", error.message, error.help.unwrap_or_default())),
+        Err(error) => Err(ExperimentError::internal(
+            "atamp::eval::train",
+            error.message,
+            error.help.unwrap_or_default(),
+        )),
     }
 }
 
@@ -112,7 +128,8 @@ fn restart(bar: &ProgressBar, length: u64, what: &str) {
     // Drawn on stderr, and only when it is a terminal (indicatif hides it otherwise).
     bar.set_length(length);
     bar.set_position(0);
-    let template = format!("{{spinner}} [{{elapsed_precise}}] [{{wide_bar}}] {{pos}}/{{len}} {what}, ETA {{eta}}");
+    let template =
+        format!("{{spinner}} [{{elapsed_precise}}] [{{wide_bar}}] {{pos}}/{{len}} {what}, ETA {{eta}}");
     if let Ok(style) = ProgressStyle::with_template(&template) {
         bar.set_style(style.progress_chars("=> "));
     }

@@ -7,8 +7,8 @@ use std::time::{Duration, Instant};
 
 use atamp_search::{Exceeded, Limits, Outcome, Plan, SearchSpec, Statistics};
 
-use super::exit;
 use super::error::{CommandError, Snippet};
+use super::exit;
 use super::task::{load_task, LoadedTask};
 
 /// The search when `--search` is not given.
@@ -75,7 +75,8 @@ pub fn run(arguments: &PlanArguments) -> Result<i32, CommandError> {
     let (Some(domain), Some(problem)) = (&arguments.domain, &arguments.problem) else {
         return Ok(exit::BAD_INPUT);
     };
-    let spec = atamp_search::parse_search(&arguments.search).map_err(|e| search_error(&arguments.search, &e))?;
+    let spec =
+        atamp_search::parse_search(&arguments.search).map_err(|e| search_error(&arguments.search, &e))?;
     let start = Instant::now();
     let LoadedTask { task, domain: lifted_domain, problem: lifted_problem } = load_task(domain, problem)?;
     let grounded = start.elapsed();
@@ -91,7 +92,11 @@ pub fn run(arguments: &PlanArguments) -> Result<i32, CommandError> {
         plan: None,
     };
     if !task.goal_relaxed_reachable {
-        return Ok(finish(arguments, &report, "unsolvable: the goal cannot be reached even ignoring deletes"));
+        return Ok(finish(
+            arguments,
+            &report,
+            "unsolvable: the goal cannot be reached even ignoring deletes",
+        ));
     }
     // The limit covers the whole run: grounding has already used part of it.
     let time = Duration::from_secs_f64(arguments.time_limit.max(0.0)).saturating_sub(start.elapsed());
@@ -133,7 +138,9 @@ pub fn run(arguments: &PlanArguments) -> Result<i32, CommandError> {
     if let Some(path) = &arguments.plan_file {
         if let Err(error) = std::fs::write(path, &text) {
             let message = format!("cannot write {}: {error}", path.display());
-            return Err(CommandError::new("atamp::io::unwritable", message, "", exit::INTERNAL).without_help());
+            return Err(
+                CommandError::new("atamp::io::unwritable", message, "", exit::INTERNAL).without_help()
+            );
         }
     } else if arguments.format == PlanFormat::Human {
         print!("{text}");

@@ -11,7 +11,7 @@ use atamp_tamp::{Model, Options, Situation, TampError};
 
 use atamp_experiment::estimator::Anticipation;
 
-use super::error::CommandError;
+use super::error::{fail, CommandError};
 use super::exit;
 use super::scene::SceneArguments;
 
@@ -52,12 +52,12 @@ pub struct PrepareArguments {
     pub features: Option<String>,
 }
 
-fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> CommandError {
-    CommandError::bad_input(&format!("atamp::prepare::{code}"), message, help)
-}
-
 fn model_error(error: TampError) -> CommandError {
-    fail("model", &error, error.help().unwrap_or("check the domain and scene with `atamp check`"))
+    fail(
+        "atamp::prepare::model",
+        &error,
+        error.help().unwrap_or("check the domain and scene with `atamp check`"),
+    )
 }
 
 /// Runs `atamp prepare`, returning the exit code.
@@ -70,7 +70,7 @@ pub fn run(arguments: &PrepareArguments) -> Result<i32, CommandError> {
         && arguments.step.is_finite();
     if !numbers_ok {
         return Err(fail(
-            "options",
+            "atamp::prepare::options",
             "`--temperature` must be ≥ 0, `--cooling` in (0, 1] and `--step` > 0",
             "the defaults are --temperature 1000 --cooling 0.95 --step 0.5",
         ));
@@ -82,7 +82,11 @@ pub fn run(arguments: &PrepareArguments) -> Result<i32, CommandError> {
     let start = start(&model, arguments.scene.scene_seed, &settings).map_err(model_error)?;
     let anticipation = Anticipation::load(&program, &model, &arguments.model, arguments.features.as_deref())
         .map_err(|error| {
-            fail("model_file", &error, error.help().unwrap_or("give a model file `atamp train` wrote"))
+            fail(
+                "atamp::prepare::model_file",
+                &error,
+                error.help().unwrap_or("give a model file `atamp train` wrote"),
+            )
         })?;
     let options = AnnealOptions {
         iterations: arguments.iterations,
@@ -98,7 +102,8 @@ pub fn run(arguments: &PrepareArguments) -> Result<i32, CommandError> {
         "prepared scene `{}`: estimated V_AP {:.2} → {:.2} in {} iterations ({} moves accepted)",
         model.scene.name, prepared.start_value, prepared.value, options.iterations, prepared.accepted
     );
-    let origin = if generated { format!(" (scene seed {})", arguments.scene.scene_seed) } else { String::new() };
+    let origin =
+        if generated { format!(" (scene seed {})", arguments.scene.scene_seed) } else { String::new() };
     let comment = vec![
         format!(
             "Prepared by atamp prepare from scene `{}`{origin}, seed {}, {} iterations:",
@@ -122,6 +127,10 @@ pub fn run(arguments: &PrepareArguments) -> Result<i32, CommandError> {
 
 fn write(path: &std::path::Path, text: &str) -> Result<(), CommandError> {
     std::fs::write(path, text).map_err(|error| {
-        fail("write", format!("cannot write {}: {error}", path.display()), "check the folder exists and is writable")
+        fail(
+            "atamp::prepare::write",
+            format!("cannot write {}: {error}", path.display()),
+            "check the folder exists and is writable",
+        )
     })
 }

@@ -15,7 +15,7 @@ use atamp_tamp::{Model, NoPlan, NoPlanReason, Options, Planner, Situation, TampE
 
 use atamp_experiment::estimator::Anticipation;
 
-use super::error::CommandError;
+use super::error::{fail, CommandError};
 use super::exit;
 use super::scene::SceneArguments;
 
@@ -65,12 +65,8 @@ pub struct RunArguments {
     pub features: Option<String>,
 }
 
-fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> CommandError {
-    CommandError::bad_input(&format!("atamp::run::{code}"), message, help)
-}
-
 fn model_error(error: TampError) -> CommandError {
-    fail("model", &error, error.help().unwrap_or("check the domain and scene with `atamp check`"))
+    fail("atamp::run::model", &error, error.help().unwrap_or("check the domain and scene with `atamp check`"))
 }
 
 /// Runs `atamp run`, returning the exit code.
@@ -92,15 +88,21 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
     if !pairs.is_empty() {
         let list: Vec<String> = pairs.iter().map(|(a, b)| format!("`{a}` and `{b}`")).collect();
         return Err(fail(
-            "overlap",
+            "atamp::run::overlap",
             format!("scene `{}` starts with bodies overlapping: {}", model.scene.name, list.join(", ")),
             "move them apart in the scene's `:init` (shapes are in the domain's `(:shape …)`)",
         ));
     }
     let anticipation = match &arguments.anticipatory {
-        Some(path) => Some(Anticipation::load(&program, &model, path, arguments.features.as_deref()).map_err(
-            |error| fail("model_file", &error, error.help().unwrap_or("give a model file `atamp train` wrote")),
-        )?),
+        Some(path) => Some(
+            Anticipation::load(&program, &model, path, arguments.features.as_deref()).map_err(|error| {
+                fail(
+                    "atamp::run::model_file",
+                    &error,
+                    error.help().unwrap_or("give a model file `atamp train` wrote"),
+                )
+            })?,
+        ),
         None => None,
     };
     let mut estimate = |plans: &[TampPlan]| match &anticipation {
@@ -128,13 +130,18 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
         written.map_err(|error| write_error(path, error))?;
     }
     if let Some(path) = &arguments.render {
-        std::fs::write(path, atamp_tamp::render::render(&model, &plans)).map_err(|error| write_error(path, error))?;
+        std::fs::write(path, atamp_tamp::render::render(&model, &plans))
+            .map_err(|error| write_error(path, error))?;
     }
     Ok(exit::SUCCESS)
 }
 
 fn write_error(path: &std::path::Path, error: impl std::fmt::Display) -> CommandError {
-    fail("write", format!("cannot write {}: {error}", path.display()), "check the folder exists and is writable")
+    fail(
+        "atamp::run::write",
+        format!("cannot write {}: {error}", path.display()),
+        "check the folder exists and is writable",
+    )
 }
 
 /// Validates a plan before it is shown.
@@ -157,10 +164,11 @@ fn run_task(
     arguments: &RunArguments,
     estimate: &mut Estimator<'_>,
 ) -> Result<Vec<TampPlan>, CommandError> {
-    let instance = parse(planner.model(), task)
-        .map_err(|error| fail("task", &error, error.help().unwrap_or("write the task as `(NAME ARG…)`")))?;
-    let decision =
-        decide(planner, start, &instance, arguments.seed, arguments.candidates, estimate).map_err(model_error)?;
+    let instance = parse(planner.model(), task).map_err(|error| {
+        fail("atamp::run::task", &error, error.help().unwrap_or("write the task as `(NAME ARG…)`"))
+    })?;
+    let decision = decide(planner, start, &instance, arguments.seed, arguments.candidates, estimate)
+        .map_err(model_error)?;
     checked(planner, &decision)?;
     let Some(plan) = decision.best.clone() else {
         let report = decision.failure.unwrap_or_else(|| NoPlan {

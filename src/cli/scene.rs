@@ -30,7 +30,11 @@ impl SceneArguments {
         // The file compiled, so it reads; its text names the scenes it defines.
         let text = match &self.scene {
             Some(path) => Some(std::fs::read_to_string(path).map_err(|error| {
-                CommandError::bad_input(code, format!("cannot read {}: {error}", path.display()), "check the path")
+                CommandError::bad_input(
+                    code,
+                    format!("cannot read {}: {error}", path.display()),
+                    "check the path",
+                )
             })?),
             None => None,
         };

@@ -9,9 +9,9 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use atamp_tamp::TampError;
 use atamp_tamp::anticipate::TaskCost;
 use atamp_tamp::state::NamedValue;
+use atamp_tamp::TampError;
 
 /// The dataset format's version; bump it on any change a reader would notice.
 pub const DATASET_VERSION: u32 = 1;

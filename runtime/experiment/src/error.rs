@@ -30,7 +30,11 @@ pub struct ExperimentError {
 
 impl ExperimentError {
     /// Bad input with code `code`.
-    pub fn bad_input(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> ExperimentError {
+    pub fn bad_input(
+        code: &str,
+        message: impl std::fmt::Display,
+        help: impl std::fmt::Display,
+    ) -> ExperimentError {
         ExperimentError {
             code: code.to_owned(),
             message: message.to_string(),
@@ -40,7 +44,11 @@ impl ExperimentError {
     }
 
     /// An internal failure with code `code`.
-    pub fn internal(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> ExperimentError {
+    pub fn internal(
+        code: &str,
+        message: impl std::fmt::Display,
+        help: impl std::fmt::Display,
+    ) -> ExperimentError {
         ExperimentError { kind: ErrorKind::Internal, ..ExperimentError::bad_input(code, message, help) }
     }
 

@@ -27,7 +27,9 @@ use crate::label::DatasetSpec;
 use crate::plot::plot_by_position;
 use crate::report;
 use crate::schema::{EvalStage, Experiment, Paths, TrainStage};
-use crate::store::{differences, digest, to_ron, write_atomically, EvalManifest, StageTimes, Store, TRIALS_VERSION};
+use crate::store::{
+    differences, digest, to_ron, write_atomically, EvalManifest, StageTimes, Store, TRIALS_VERSION,
+};
 use crate::summary::summarise;
 
 /// What the pipeline asks the trainer for: fit the estimator to `data` and write `out`.
@@ -69,10 +71,6 @@ pub struct Evaluation<'a> {
     pub paths: &'a Paths,
 }
 
-fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> ExperimentError {
-    ExperimentError::bad_input(&format!("atamp::eval::{code}"), message, help)
-}
-
 impl Evaluation<'_> {
     /// Labels, trains and runs the trials still missing, on `threads` threads.
     pub fn run_stages(
@@ -84,7 +82,9 @@ impl Evaluation<'_> {
     ) -> Result<(), ExperimentError> {
         let (paths, pipeline) = (self.paths, self.experiment.pipeline(self.quick));
         let store = Store::new(&paths.out);
-        let mut times = store.stage_times().map_err(|m| fail("results", m, "remove the results folder's `stages.ron`"))?;
+        let mut times = store.stage_times().map_err(|m| {
+            ExperimentError::bad_input("atamp::eval::results", m, "remove the results folder's `stages.ron`")
+        })?;
         times.threads = threads;
         times.cores = std::thread::available_parallelism().map_or(0, std::num::NonZeroUsize::get);
         let model_path = paths.model();
@@ -99,11 +99,19 @@ impl Evaluation<'_> {
             times.datagen_s += started.elapsed().as_secs_f64();
             save_times(&store, &times)?;
             labelled?;
-            events(Event::Stage(format!("== train: {} epochs into {}", pipeline.train.epochs, model_path.display())));
+            events(Event::Stage(format!(
+                "== train: {} epochs into {}",
+                pipeline.train.epochs,
+                model_path.display()
+            )));
             let started = Instant::now();
             let data = paths.data();
-            let trained =
-                trainer(&TrainRequest { data: &data, domain: &paths.domain, out: &model_path, stage: &pipeline.train });
+            let trained = trainer(&TrainRequest {
+                data: &data,
+                domain: &paths.domain,
+                out: &model_path,
+                stage: &pipeline.train,
+            });
             // Training does not resume, so its time is that of the run that made the model.
             times.train_s = started.elapsed().as_secs_f64();
             save_times(&store, &times)?;
@@ -122,7 +130,12 @@ impl Evaluation<'_> {
         outcome
     }
 
-    fn datagen(&self, program: &Program, threads: usize, events: &(dyn Fn(Event) + Sync)) -> Result<(), ExperimentError> {
+    fn datagen(
+        &self,
+        program: &Program,
+        threads: usize,
+        events: &(dyn Fn(Event) + Sync),
+    ) -> Result<(), ExperimentError> {
         let stage = &self.experiment.pipeline(self.quick).datagen;
         let model = generated_model(program, "atamp::datagen::no_scene")?;
         let spec = DatasetSpec {
@@ -150,7 +163,9 @@ impl Evaluation<'_> {
         let manifest = EvalManifest {
             version: TRIALS_VERSION,
             domain: model.domain.name.clone(),
-            model_digest: digest(&model_path).map_err(|m| fail("model_file", m, "train the model again"))?,
+            model_digest: digest(&model_path).map_err(|m| {
+                ExperimentError::bad_input("atamp::eval::model_file", m, "train the model again")
+            })?,
             tasks: eval.tasks,
             candidates: eval.candidates,
             iterations: eval.iterations,
@@ -159,9 +174,16 @@ impl Evaluation<'_> {
         };
         check_manifest(store, &manifest, &self.paths.out)?;
         // One estimator for every trial: the plain-Rust forward pass is shared across threads.
-        let anticipation = Anticipation::load(program, &model, &model_path, None)
-            .map_err(|e| fail("model_file", &e, "train the model again"))?;
-        let done = store.read().map_err(|m| fail("results", m, "remove the damaged trial file to run that trial again"))?;
+        let anticipation = Anticipation::load(program, &model, &model_path, None).map_err(|e| {
+            ExperimentError::bad_input("atamp::eval::model_file", &e, "train the model again")
+        })?;
+        let done = store.read().map_err(|m| {
+            ExperimentError::bad_input(
+                "atamp::eval::results",
+                m,
+                "remove the damaged trial file to run that trial again",
+            )
+        })?;
         let pending: Vec<u64> = (0..eval.trials).filter(|t| !done.contains_key(t)).collect();
         events(Event::Stage(format!(
             "== eval: {} trials × {} tasks × 4 planners at {} candidates, {} preparation iterations ({} finished, {} to run)",
@@ -192,9 +214,17 @@ impl Evaluation<'_> {
                 Ok(())
             })
         });
-        outcome.map_err(|message| fail("trial", message, "fix the cause and run again: finished trials are kept"))?;
+        outcome.map_err(|message| {
+            ExperimentError::bad_input(
+                "atamp::eval::trial",
+                message,
+                "fix the cause and run again: finished trials are kept",
+            )
+        })?;
         let finished = finished.into_inner().unwrap_or_default();
-        store.gather(&finished).map_err(|m| fail("write", m, "check the folder is writable"))
+        store
+            .gather(&finished)
+            .map_err(|m| ExperimentError::bad_input("atamp::eval::write", m, "check the folder is writable"))
     }
 
     /// Writes the results, the plot and the report from the finished trials, or with `check`
@@ -202,14 +232,22 @@ impl Evaluation<'_> {
     pub fn outputs(&self, check: bool) -> Result<Outputs, ExperimentError> {
         let (experiment, paths) = (self.experiment, self.paths);
         let store = Store::new(&paths.out);
-        let trials = store.read().map_err(|m| fail("results", m, "run `atamp eval` again to redo the damaged trial"))?;
-        let times = store.stage_times().map_err(|m| fail("results", m, "remove `stages.ron`"))?;
+        let trials = store.read().map_err(|m| {
+            ExperimentError::bad_input(
+                "atamp::eval::results",
+                m,
+                "run `atamp eval` again to redo the damaged trial",
+            )
+        })?;
+        let times = store
+            .stage_times()
+            .map_err(|m| ExperimentError::bad_input("atamp::eval::results", m, "remove `stages.ron`"))?;
         // The experiment's trials: a folder may hold more, run when it asked for more.
         let pipeline = experiment.pipeline(self.quick);
         let ordered = wanted_trials(&trials, pipeline.eval.trials);
         if ordered.is_empty() {
-            return Err(fail(
-                "results",
+            return Err(ExperimentError::bad_input(
+                "atamp::eval::results",
                 format!("{} holds no finished trial", paths.out.display()),
                 "run `atamp eval` without `--report-only`",
             ));
@@ -217,11 +255,20 @@ impl Evaluation<'_> {
         let summary = summarise(&ordered);
         let plot_path = paths.out.join("cost-per-task.svg");
         let plot_link = relative_link(&paths.report, &plot_path);
-        let results = report::Results { title: &experiment.title, pipeline, summary: &summary, stages: &times };
-        let results_text = to_ron(&results).map_err(|m| ExperimentError::internal("atamp::eval::write", m, "this is a bug in atamp"))?;
+        let results =
+            report::Results { title: &experiment.title, pipeline, summary: &summary, stages: &times };
+        let results_text = to_ron(&results)
+            .map_err(|m| ExperimentError::internal("atamp::eval::write", m, "this is a bug in atamp"))?;
         let title = format!("{}: average cost of each task", experiment.title);
-        let markdown =
-            report::markdown(experiment, self.experiment_file, self.quick, paths, &summary, &times, &plot_link);
+        let markdown = report::markdown(
+            experiment,
+            self.experiment_file,
+            self.quick,
+            paths,
+            &summary,
+            &times,
+            &plot_link,
+        );
         let files: Vec<(PathBuf, String)> = vec![
             (paths.out.join("results.ron"), results_text),
             (paths.out.join("results.csv"), report::csv(&ordered)),
@@ -235,7 +282,9 @@ impl Evaluation<'_> {
                     stale.push(path.display().to_string());
                 }
             } else {
-                write_atomically(path, text).map_err(|m| fail("write", m, "check the folder is writable"))?;
+                write_atomically(path, text).map_err(|m| {
+                    ExperimentError::bad_input("atamp::eval::write", m, "check the folder is writable")
+                })?;
             }
         }
         Ok(Outputs { table: report::table(&summary, experiment), stale })
@@ -261,41 +310,50 @@ pub fn generated_model(program: &Program, code: &str) -> Result<Model, Experimen
     if program.scenes[scene].placements.is_empty() {
         return Err(ExperimentError::bad_input(
             code,
-            format!("scene `{}` places nothing at random (no `(:place …)`): there are no states to draw", program.scenes[scene].name),
+            format!(
+                "scene `{}` places nothing at random (no `(:place …)`): there are no states to draw",
+                program.scenes[scene].name
+            ),
             "add a scene whose `(:place (?b - block) :state (pose ?b) :draw …)` generates states",
         ));
     }
-    Model::new(program, scene).map_err(|e| ExperimentError::tamp(code.replace("no_scene", "model").as_str(), &e))
+    Model::new(program, scene)
+        .map_err(|e| ExperimentError::tamp(code.replace("no_scene", "model").as_str(), &e))
 }
 
 /// Refuses a results folder of other settings; writes the manifest of a new one.
 fn check_manifest(store: &Store, manifest: &EvalManifest, out: &Path) -> Result<(), ExperimentError> {
-    match store.manifest().map_err(|m| fail("results", m, "remove the results folder to start afresh"))? {
+    match store.manifest().map_err(|m| {
+        ExperimentError::bad_input("atamp::eval::results", m, "remove the results folder to start afresh")
+    })? {
         Some(found) => {
             let differing = differences(&found, manifest);
             if differing.is_empty() {
                 return Ok(());
             }
-            Err(fail(
-                "results",
+            Err(ExperimentError::bad_input(
+                "atamp::eval::results",
                 format!("{} holds trials run with other settings: {}", out.display(), differing.join("; ")),
                 "restore the experiment's settings to resume, or give another `--out`",
             ))
         }
-        None => store.write_manifest(manifest).map_err(|m| fail("write", m, "check the folder is writable")),
+        None => store
+            .write_manifest(manifest)
+            .map_err(|m| ExperimentError::bad_input("atamp::eval::write", m, "check the folder is writable")),
     }
 }
 
 /// Refuses a model file that says it was trained with other epochs or another seed than the
 /// pipeline's: its trials would not be the experiment's.
 fn check_training(model_path: &Path, train: &TrainStage) -> Result<(), ExperimentError> {
-    let header =
-        atamp_estimator::read_header(model_path).map_err(|e| fail("model_file", e, "remove the model file to train it again"))?;
+    let header = atamp_estimator::read_header(model_path).map_err(|e| {
+        ExperimentError::bad_input("atamp::eval::model_file", e, "remove the model file to train it again")
+    })?;
     if let Some(training) = header.training {
         let (epochs, seed) = (training.options.epochs, training.report.seed);
         if (epochs, seed) != (train.epochs, train.seed) {
-            return Err(fail(
-                "model_file",
+            return Err(ExperimentError::bad_input(
+                "atamp::eval::model_file",
                 format!(
                     "{} was trained for {epochs} epochs with seed {seed}, the experiment asks for {} with seed {}",
                     model_path.display(),
@@ -310,7 +368,9 @@ fn check_training(model_path: &Path, train: &TrainStage) -> Result<(), Experimen
 }
 
 fn save_times(store: &Store, times: &StageTimes) -> Result<(), ExperimentError> {
-    store.write_stage_times(times).map_err(|m| fail("write", m, "check the output folder is writable"))
+    store.write_stage_times(times).map_err(|m| {
+        ExperimentError::bad_input("atamp::eval::write", m, "check the output folder is writable")
+    })
 }
 
 /// One trial, from its index alone.

@@ -7,11 +7,11 @@
 use serde::{Deserialize, Serialize};
 
 use atamp_tamp::decide::{myopic, run_sequence, Estimator};
-use atamp_tamp::TampError;
 use atamp_tamp::prepare::{prepare, AnnealOptions};
 use atamp_tamp::refine::Planner;
 use atamp_tamp::state::Situation;
 use atamp_tamp::validate::validate_solved;
+use atamp_tamp::TampError;
 
 /// The planners of a trial, in the order records list them.
 pub const PLANNERS: [&str; 4] = ["Myopic", "AntTAMP", "Prep+Myopic", "Prep+AntTAMP"];

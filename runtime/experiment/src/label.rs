@@ -3,8 +3,8 @@
 
 use std::ops::Range;
 
-use atamp_tamp::anticipate::exact_vap;
 use atamp_keys::derive_seed;
+use atamp_tamp::anticipate::exact_vap;
 use atamp_tamp::generate::generate;
 use atamp_tamp::{Planner, TampError};
 

@@ -21,27 +21,30 @@ pub struct TrainingSet {
     pub origin: Origin,
 }
 
-fn fail(code: &str, message: impl std::fmt::Display, help: impl std::fmt::Display) -> ExperimentError {
-    ExperimentError::bad_input(&format!("atamp::train::{code}"), message, help)
-}
-
 /// The dataset's parts, in index order; an unreadable or empty folder is an error.
 pub fn read_parts(folder: &Path) -> Result<Vec<DatasetPart>, ExperimentError> {
     if !folder.is_dir() {
-        return Err(fail(
-            "dataset",
+        return Err(ExperimentError::bad_input(
+            "atamp::train::dataset",
             format!("no dataset folder `{}`", folder.display()),
             "give the folder `atamp datagen --out` wrote, holding `part-00000.ron` …",
         ));
     }
     let parts = read_dataset(folder).map_err(|error| {
-        fail("dataset", format!("cannot read the dataset: {error}"), "regenerate the part with `atamp datagen`")
+        ExperimentError::bad_input(
+            "atamp::train::dataset",
+            format!("cannot read the dataset: {error}"),
+            "regenerate the part with `atamp datagen`",
+        )
     })?;
     if parts.iter().all(|p| p.records.is_empty()) {
-        return Err(fail(
-            "dataset",
+        return Err(ExperimentError::bad_input(
+            "atamp::train::dataset",
             format!("dataset `{}` holds no records", folder.display()),
-            format!("give the folder `atamp datagen --out` wrote: it should hold `{}` …", file_name(folder, 0)),
+            format!(
+                "give the folder `atamp datagen --out` wrote: it should hold `{}` …",
+                file_name(folder, 0)
+            ),
         ));
     }
     Ok(parts)
@@ -84,14 +87,18 @@ pub fn training_set(
                 .and_then(|state| Situation::new(model, state, &settings))
                 .and_then(|situation| featurise::featurise(model, chosen, &situation))
                 .map_err(|error| {
-                    fail(
-                        "record",
+                    ExperimentError::bad_input(
+                        "atamp::train::record",
                         format!("{file}: state {}: {error}", record.state),
                         error.help().unwrap_or("regenerate the dataset with `atamp datagen`"),
                     )
                 })?;
             graphs.push(learn_graph(graph, record.v_ap).map_err(|error| {
-                fail("record", format!("{file}: state {}: {error}", record.state), "regenerate the dataset")
+                ExperimentError::bad_input(
+                    "atamp::train::record",
+                    format!("{file}: state {}: {error}", record.state),
+                    "regenerate the dataset",
+                )
             })?);
             on_record();
         }
@@ -103,8 +110,13 @@ pub fn training_set(
         ),
         _ => (Signature::default(), Origin::default()),
     };
-    let dataset = Dataset::new(learn_signature(&signature), graphs)
-        .map_err(|error| fail("dataset", error, "regenerate the dataset with `atamp datagen`"))?;
+    let dataset = Dataset::new(learn_signature(&signature), graphs).map_err(|error| {
+        ExperimentError::bad_input(
+            "atamp::train::dataset",
+            error,
+            "regenerate the dataset with `atamp datagen`",
+        )
+    })?;
     Ok(TrainingSet { dataset, origin })
 }
 
@@ -115,7 +127,11 @@ fn choose_featurisation<'p>(
 ) -> Result<&'p ir::Featurisation, ExperimentError> {
     let domain = program.domains.iter().position(|d| d.name == model.domain.name).unwrap_or(0) as u32;
     featurise::find(program, domain, features).map_err(|error| {
-        fail("features", &error, error.help().unwrap_or("define one with `(define (features …))`"))
+        ExperimentError::bad_input(
+            "atamp::train::features",
+            &error,
+            error.help().unwrap_or("define one with `(define (features …))`"),
+        )
     })
 }
 
@@ -123,22 +139,33 @@ fn choose_featurisation<'p>(
 fn scene_model(program: &Program, part: &DatasetPart, file: &str) -> Result<Model, ExperimentError> {
     let Some(scene) = program.scenes.iter().position(|s| s.name == part.scene) else {
         let names: Vec<String> = program.scenes.iter().map(|s| format!("`{}`", s.name)).collect();
-        return Err(fail(
-            "scene",
-            format!("{file} was generated from scene `{}`, which the domain's files do not define", part.scene),
+        return Err(ExperimentError::bad_input(
+            "atamp::train::scene",
+            format!(
+                "{file} was generated from scene `{}`, which the domain's files do not define",
+                part.scene
+            ),
             match names.is_empty() {
                 true => "give the domain the dataset was generated on".to_string(),
                 false => {
-                    format!("give the domain the dataset was generated on; these files define {}", names.join(", "))
+                    format!(
+                        "give the domain the dataset was generated on; these files define {}",
+                        names.join(", ")
+                    )
                 }
             },
         ));
     };
-    let model = Model::new(program, scene)
-        .map_err(|error| fail("model", &error, error.help().unwrap_or("check the domain with `atamp check`")))?;
+    let model = Model::new(program, scene).map_err(|error| {
+        ExperimentError::bad_input(
+            "atamp::train::model",
+            &error,
+            error.help().unwrap_or("check the domain with `atamp check`"),
+        )
+    })?;
     if model.domain.name != part.domain {
-        return Err(fail(
-            "scene",
+        return Err(ExperimentError::bad_input(
+            "atamp::train::scene",
             format!(
                 "{file} is a dataset of domain `{}`, but scene `{}` is of `{}`",
                 part.domain, part.scene, model.domain.name

@@ -21,7 +21,10 @@ pub struct SceneFile<'a> {
 /// the domain's entry file is compiled first).
 pub fn choose_scene(program: &Program, file: Option<SceneFile<'_>>) -> Result<usize, TampError> {
     let Some(domain) = program.domains.first().map(|d| d.name.as_str()) else {
-        return Err(TampError::model("the files define no domain", "give the domain's folder or `.atamp` file"));
+        return Err(TampError::model(
+            "the files define no domain",
+            "give the domain's folder or `.atamp` file",
+        ));
     };
     match file {
         Some(file) => scene_of_file(program, domain, file),
@@ -46,11 +49,20 @@ fn scene_of_file(program: &Program, domain: &str, file: SceneFile<'_>) -> Result
     match of_domain.as_slice() {
         [one] => Ok(*one),
         [] => Err(TampError::model(
-            format!("{} holds no scene of domain `{domain}`: {}", file.name, holdings(&parsed.file.definitions)),
+            format!(
+                "{} holds no scene of domain `{domain}`: {}",
+                file.name,
+                holdings(&parsed.file.definitions)
+            ),
             format!("give a file holding one `(define (scene NAME) (:domain {domain}) …)`"),
         )),
         several => Err(TampError::model(
-            format!("{} holds {} scenes of domain `{domain}`: {}", file.name, several.len(), names(program, several)),
+            format!(
+                "{} holds {} scenes of domain `{domain}`: {}",
+                file.name,
+                several.len(),
+                names(program, several)
+            ),
             "keep one scene per file, and give the one to start from",
         )),
     }

@@ -30,7 +30,12 @@ const LINE_SCENE: usize = 3;
 
 /// Compiles `domain` with the fixed scenes and featurises scene `scene` with its featurisation.
 fn featurised(domain: &str, scene: usize) -> Result<(Model, Signature, FeatureGraph)> {
-    let program = compile_text(&[("namo.atamp", domain), ("open.atamp", OPEN_SCENE), ("wall.atamp", WALL_SCENE), ("line.atamp", LINE)])?;
+    let program = compile_text(&[
+        ("namo.atamp", domain),
+        ("open.atamp", OPEN_SCENE),
+        ("wall.atamp", WALL_SCENE),
+        ("line.atamp", LINE),
+    ])?;
     let model = Model::new(&program, scene)?;
     let featurisation = find(&program, program.scenes[scene].domain, None)?;
     let state = ContinuousState::from_scene(&model.scene, &model.domain);

@@ -24,7 +24,8 @@ pub const WALL: usize = 2;
 
 /// `domain` (NAMO's text, or an edit of it) with the fixed scenes, read for scene `scene`.
 pub fn model(domain: &str, scene: usize) -> Result<Model> {
-    let program = compile_text(&[("namo.atamp", domain), ("open.atamp", OPEN_SCENE), ("wall.atamp", WALL_SCENE)])?;
+    let program =
+        compile_text(&[("namo.atamp", domain), ("open.atamp", OPEN_SCENE), ("wall.atamp", WALL_SCENE)])?;
     Ok(Model::new(&program, scene)?)
 }
 

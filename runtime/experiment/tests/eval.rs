@@ -1,0 +1,106 @@
+//! The evaluation pipeline as a library: with a model file in place it skips datagen and
+//! training, runs the trials, gathers them, and writes results, plot and report; a second run
+//! with another thread count gives the same bytes, and `check` finds a hand-edited report stale.
+
+use std::path::{Path, PathBuf};
+
+use atamp_experiment::eval::{Evaluation, Event, TrainRequest};
+use atamp_experiment::schema::Experiment;
+use atamp_experiment::{ErrorKind, ExperimentError};
+use atamp_tamp::load::compile_text;
+
+type Result<T = ()> = std::result::Result<T, Box<dyn std::error::Error>>;
+
+const NAMO: &str = include_str!("../../../domains/namo/namo.atamp");
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn scratch(name: &str) -> Result<PathBuf> {
+    let dir = std::env::temp_dir().join(format!("atamp-experiment-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir)?;
+    Ok(dir)
+}
+
+/// The NAMO experiment with a tiny quick pipeline writing into `out`, and the committed model
+/// (trained with the quick pipeline's epochs and seed as far as `check_training` can tell: the
+/// full pipeline's, which the tiny one copies).
+fn tiny_experiment(out: &Path) -> Result<Experiment> {
+    let file = root().join("domains/namo/experiment.ron");
+    let mut experiment = Experiment::read(&file)?;
+    let mut quick = experiment.full.clone();
+    quick.out = out.display().to_string();
+    quick.report = out.join("RESULTS.md").display().to_string();
+    quick.eval.trials = 2;
+    quick.eval.tasks = 2;
+    quick.eval.candidates = 2;
+    quick.eval.iterations = 30;
+    experiment.quick = quick;
+    std::fs::copy(root().join("domains/namo/results/model.safetensors"), out.join("model.safetensors"))?;
+    Ok(experiment)
+}
+
+fn no_trainer(_: &TrainRequest<'_>) -> std::result::Result<(), ExperimentError> {
+    Err(ExperimentError::internal("atamp::eval::train", "the model file is there: nothing to train", "-"))
+}
+
+fn run(experiment: &Experiment, threads: usize) -> Result<String> {
+    let file = root().join("domains/namo/experiment.ron");
+    let paths = experiment.paths(&file, &experiment.quick, None);
+    let evaluation = Evaluation { experiment, experiment_file: &file, quick: true, paths: &paths };
+    let program = compile_text(&[("namo.atamp", NAMO)])?;
+    let events = |_: Event| {};
+    evaluation.run_stages(&program, threads, &no_trainer, &events)?;
+    let outputs = evaluation.outputs(false)?;
+    assert!(outputs.stale.is_empty());
+    for planner in ["Myopic", "AntTAMP", "Prep+Myopic", "Prep+AntTAMP"] {
+        assert!(outputs.table.contains(planner), "{}", outputs.table);
+    }
+    Ok(std::fs::read_to_string(paths.out.join("trials.ron"))?)
+}
+
+#[test]
+fn trials_are_the_same_for_any_thread_count_and_the_report_is_checked() -> Result {
+    let one = scratch("one")?;
+    let two = scratch("two")?;
+    let trials_one = run(&tiny_experiment(&one)?, 1)?;
+    let trials_two = run(&tiny_experiment(&two)?, 2)?;
+    assert_eq!(trials_one, trials_two);
+    assert!(trials_one.contains("Prep+AntTAMP"), "{trials_one}");
+    for file in ["results.ron", "results.csv", "cost-per-task.svg", "RESULTS.md"] {
+        assert!(one.join(file).exists(), "{file}");
+    }
+    // A report edited by hand is stale; the trials rewrite it.
+    let experiment = tiny_experiment(&one)?;
+    let file = root().join("domains/namo/experiment.ron");
+    let paths = experiment.paths(&file, &experiment.quick, None);
+    std::fs::write(&paths.report, "edited by hand\n")?;
+    let evaluation =
+        Evaluation { experiment: &experiment, experiment_file: &file, quick: true, paths: &paths };
+    assert_eq!(evaluation.outputs(true)?.stale, [paths.report.display().to_string()]);
+    assert!(evaluation.outputs(false)?.stale.is_empty());
+    assert!(evaluation.outputs(true)?.stale.is_empty());
+    std::fs::remove_dir_all(&one)?;
+    std::fs::remove_dir_all(&two)?;
+    Ok(())
+}
+
+#[test]
+fn a_results_folder_of_other_settings_is_refused_with_a_code() -> Result {
+    let out = scratch("refused")?;
+    let mut experiment = tiny_experiment(&out)?;
+    experiment.quick.eval.trials = 1;
+    run(&experiment, 1)?;
+    experiment.quick.eval.seed = 9;
+    let error = match run(&experiment, 1) {
+        Err(error) => error,
+        Ok(_) => return Err("other settings were accepted".into()),
+    };
+    let error = error.downcast::<ExperimentError>().map_err(|e| format!("{e}"))?;
+    assert_eq!((error.code.as_str(), error.kind), ("atamp::eval::results", ErrorKind::BadInput));
+    assert!(error.message.contains("seed: 0 ≠ 9") || error.message.contains("seed"), "{}", error.message);
+    std::fs::remove_dir_all(&out)?;
+    Ok(())
+}
