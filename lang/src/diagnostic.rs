@@ -8,6 +8,9 @@ use std::fmt;
 
 use crate::span::Span;
 
+// Did-you-mean lives in `suggest`; the names stay reachable here for existing callers.
+pub use crate::suggest::{closest, edit_distance};
+
 /// How serious a diagnostic is. Only errors change `atamp check`'s exit code.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Severity {
@@ -444,52 +447,5 @@ impl miette::Diagnostic for ParseError {
     fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
         let label = miette::LabeledSpan::new_primary_with_span(Some(self.label().to_string()), self.span);
         Some(Box::new(std::iter::once(label)))
-    }
-}
-
-/// The candidate closest to `word` by edit distance (ignoring case), if it is close enough to
-/// be a plausible typo: at most a third of the word's length.
-pub fn closest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
-    let word = word.to_ascii_lowercase();
-    let limit = (word.chars().count() / 3).max(1);
-    candidates
-        .iter()
-        .map(|c| (edit_distance(&word, &c.to_ascii_lowercase()), *c))
-        .filter(|(d, _)| *d <= limit)
-        .min_by_key(|(d, _)| *d)
-        .map(|(_, c)| c)
-}
-
-/// Levenshtein distance, in characters.
-pub fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut previous: Vec<usize> = (0..=b.len()).collect();
-    let mut current = vec![0; b.len() + 1];
-    for (i, ca) in a.chars().enumerate() {
-        current[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let substitution = previous[j] + usize::from(ca != *cb);
-            current[j + 1] = substitution.min(previous[j + 1] + 1).min(current[j] + 1);
-        }
-        std::mem::swap(&mut previous, &mut current);
-    }
-    previous[b.len()]
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn closest_finds_typos_only() {
-        assert_eq!(closest("hodling", &["holding", "hand-empty"]), Some("holding"));
-        assert_eq!(closest(":actoin", &[":action", ":types"]), Some(":action"));
-        assert_eq!(closest("xyz", &["holding"]), None);
-    }
-
-    #[test]
-    fn edit_distance_is_levenshtein() {
-        assert_eq!(edit_distance("kitten", "sitting"), 3);
-        assert_eq!(edit_distance("", "abc"), 3);
     }
 }

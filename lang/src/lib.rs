@@ -13,6 +13,7 @@ mod pest_error;
 pub mod report;
 pub mod shapes;
 pub mod span;
+pub mod suggest;
 
 pub use diagnostic::{DefinitionKind, ParseError, ParseErrorKind, Severity};
 pub use lower::KNOWN_REQUIREMENTS;
