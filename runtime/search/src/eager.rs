@@ -1,18 +1,83 @@
 //! Eager best-first search: every successor is evaluated when it is generated. Greedy (queues
-//! by heuristic value), weighted A* and A* (by g + w·h) are this engine with other keys. A state
-//! reached again more cheaply gets the cheaper parent; with `reopen_closed` it is expanded again
-//! (what makes A* optimal with an admissible heuristic).
+//! by heuristic value), weighted A* and A* (by g + w·h) are this engine with other keys, and
+//! their descriptors are here. A state reached again more cheaply gets the cheaper parent; with
+//! `reopen_closed` it is expanded again (what makes A* optimal with an admissible heuristic).
 
 use atamp_compiler::ground::GroundTask;
 
+use crate::config::descriptor::{Component, OptionSpec};
+use crate::config::options::{
+    at_least_one, boost, reopen_closed, weighted, COST_TYPE, EVAL, EVALS, PREFERRED, WEIGHT,
+};
+use crate::config::SearchSpec;
 use crate::engine::{
-    clear_marks, extract_plan, key, mark_preferred, open_list, EngineConfig, Evaluation, NodeInfo,
+    clear_marks, extract_plan, key, mark_preferred, open_list, EngineConfig, Evaluation, NodeInfo, Priority,
 };
 use crate::limits::{LimitCheck, Limits};
 use crate::plan::{Outcome, Statistics};
 use crate::state::SearchTask;
 use crate::state_store::{StateId, StateStore};
 use crate::successor::SuccessorGenerator;
+
+/// The eager engines' `boost`: none by default.
+const BOOST: OptionSpec = boost("0");
+
+/// Weighted A*'s `reopen_closed`.
+const REOPEN_CLOSED: OptionSpec = reopen_closed("true");
+
+/// `astar(eval, cost_type)`.
+pub const ASTAR: Component = Component::engine(
+    "astar",
+    "A*: eager best-first on g + h, ties on smaller h, reopening states reached more cheaply; \
+     optimal with an admissible heuristic",
+    &[EVAL, COST_TYPE],
+    |arguments| {
+        let eval = arguments.take(&EVAL)?;
+        let cost_type = arguments.take(&COST_TYPE)?;
+        Ok(SearchSpec {
+            lazy: false,
+            priority: Priority::Weighted(1.0),
+            open: vec![eval],
+            preferred: Vec::new(),
+            boost: 0,
+            reopen_closed: true,
+            cost_type,
+            text: String::new(),
+        })
+    },
+);
+
+/// `wastar(eval, w, preferred, boost, reopen_closed, cost_type)`.
+pub const WASTAR: Component = Component::engine(
+    "wastar",
+    "weighted A*: eager best-first on g + w·h, reopening states reached more cheaply",
+    &[EVAL, WEIGHT, PREFERRED, BOOST, REOPEN_CLOSED, COST_TYPE],
+    |arguments| weighted(arguments, false, &BOOST, &REOPEN_CLOSED),
+)
+.also(&["eager_wastar"]);
+
+/// `eager_gbfs(evals, preferred, boost, cost_type)`.
+pub const EAGER_GBFS: Component = Component::engine(
+    "eager_gbfs",
+    "eager greedy best-first: successors evaluated when generated; with several heuristics, \
+     one queue each, taking turns",
+    &[EVALS, PREFERRED, BOOST, COST_TYPE],
+    |arguments| {
+        let evals = arguments.take(&EVALS)?;
+        let open = at_least_one(arguments, evals)?;
+        Ok(SearchSpec {
+            lazy: false,
+            priority: Priority::Greedy,
+            open,
+            preferred: arguments.take(&PREFERRED)?,
+            boost: arguments.take(&BOOST)?,
+            reopen_closed: false,
+            cost_type: arguments.take(&COST_TYPE)?,
+            text: String::new(),
+        })
+    },
+)
+.also(&["eager_greedy"]);
 
 /// Runs eager best-first search as `config` says.
 pub fn eager_search(task: &GroundTask, config: &mut EngineConfig, limits: &Limits) -> (Outcome, Statistics) {

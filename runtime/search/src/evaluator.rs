@@ -48,9 +48,4 @@ pub trait Evaluator {
 
     /// `node` was reached from `parent` by `operator`, as `state`.
     fn notify_transition(&mut self, _parent: usize, _operator: u32, _state: &State, _node: usize) {}
-
-    /// Whether the heuristic never overestimates (so A* with it returns optimal plans).
-    fn is_admissible(&self) -> bool {
-        false
-    }
 }

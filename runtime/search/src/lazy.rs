@@ -2,9 +2,15 @@
 //! with its parent's heuristic values and is evaluated only when it is taken out, so each
 //! expansion costs one evaluation instead of one per successor. Preferred successors also enter
 //! the preferred-only queues, which progress boosts, in the order the heuristics listed them.
+//! The lazy engines' descriptors are here.
 
 use atamp_compiler::ground::GroundTask;
 
+use crate::config::descriptor::{Component, OptionSpec};
+use crate::config::options::{
+    at_least_one, boost, reopen_closed, weighted, COST_TYPE, EVAL, EVALS, PREFERRED, WEIGHT,
+};
+use crate::config::SearchSpec;
 use crate::engine::{
     extract_plan, key, mark_preferred, open_list, EngineConfig, Evaluation, NodeInfo, Priority,
 };
@@ -13,6 +19,46 @@ use crate::plan::{Outcome, Statistics};
 use crate::state::SearchTask;
 use crate::state_store::{StateId, StateStore};
 use crate::successor::SuccessorGenerator;
+
+/// The lazy engines' `boost`: LAMA's.
+const BOOST: OptionSpec = boost("1000");
+
+/// Lazy greedy search's `reopen_closed`: off, as LAMA's first iteration.
+const GREEDY_REOPEN_CLOSED: OptionSpec = reopen_closed("false");
+
+/// Lazy weighted A*'s `reopen_closed`.
+const WEIGHTED_REOPEN_CLOSED: OptionSpec = reopen_closed("true");
+
+/// `lazy_gbfs(evals, preferred, boost, reopen_closed, cost_type)`.
+pub const LAZY_GBFS: Component = Component::engine(
+    "lazy_gbfs",
+    "lazy greedy best-first: successors queued with the parent's values and evaluated when \
+     taken out (LAMA's engine)",
+    &[EVALS, PREFERRED, BOOST, GREEDY_REOPEN_CLOSED, COST_TYPE],
+    |arguments| {
+        let evals = arguments.take(&EVALS)?;
+        let open = at_least_one(arguments, evals)?;
+        Ok(SearchSpec {
+            lazy: true,
+            priority: Priority::Greedy,
+            open,
+            preferred: arguments.take(&PREFERRED)?,
+            boost: arguments.take(&BOOST)?,
+            reopen_closed: arguments.take(&GREEDY_REOPEN_CLOSED)?,
+            cost_type: arguments.take(&COST_TYPE)?,
+            text: String::new(),
+        })
+    },
+)
+.also(&["lazy_greedy"]);
+
+/// `lazy_wastar(eval, w, preferred, boost, reopen_closed, cost_type)`.
+pub const LAZY_WASTAR: Component = Component::engine(
+    "lazy_wastar",
+    "lazy weighted A*: successors queued on g + w·h of the parent's h, evaluated when taken out",
+    &[EVAL, WEIGHT, PREFERRED, BOOST, WEIGHTED_REOPEN_CLOSED, COST_TYPE],
+    |arguments| weighted(arguments, true, &BOOST, &WEIGHTED_REOPEN_CLOSED),
+);
 
 /// A queue entry: the parent's state id and the operator to apply to it.
 type Entry = (StateId, u32);

@@ -17,7 +17,7 @@ pub mod state;
 pub mod state_store;
 pub mod successor;
 
-pub use config::{describe_components, parse_search, SearchSpec, SpecError};
+pub use config::{describe_components, parse_search, HeuristicSpec, SearchSpec, SpecError};
 pub use engine::{EngineConfig, Priority};
 pub use evaluator::{CostType, Evaluator};
 pub use limits::{Exceeded, Limits};
@@ -28,7 +28,7 @@ use atamp_compiler::ground::GroundTask;
 
 /// Runs the search `spec` describes on `task` under `limits`.
 pub fn run(task: &GroundTask, spec: &SearchSpec, limits: &Limits) -> (Outcome, Statistics) {
-    let mut config = spec.build(task);
+    let mut config = spec.build(task, &task.initial);
     if config.lazy {
         lazy::lazy_search(task, &mut config, limits)
     } else {

@@ -2,147 +2,42 @@
 //! place needs, its arguments fill the component's options (positional first, then by key),
 //! values are checked against the options' types, and missing options take their defaults.
 
-use super::components::{self, Component, Kind, OptionType};
-use super::parse::{parse, Expr, ExprKind};
-use super::{HeuristicSpec, SearchSpec, SpecError};
-use crate::engine::Priority;
+use std::ops::Range;
+
+use atamp_lang::suggest::nearest;
+
+use super::components::{self, Component};
+use super::descriptor::{Arguments, Build, Kind, OptionType, Value};
+use super::error::SpecError;
+use super::parse::{parse, Argument, Expr, ExprKind};
+use super::spec::{HeuristicSpec, SearchSpec};
 use crate::evaluator::CostType;
-
-/// A bound option value.
-#[derive(Clone, Debug)]
-enum Value {
-    Heuristic(HeuristicSpec),
-    Heuristics(Vec<HeuristicSpec>),
-    Count(u64),
-    Number(f64),
-    Bool(bool),
-    Cost(CostType),
-}
-
-/// The options of one call, in the component's order.
-struct Bound {
-    component: &'static Component,
-    values: Vec<Value>,
-}
-
-impl Bound {
-    fn get(&self, name: &str) -> Option<&Value> {
-        let index = self.component.options.iter().position(|o| o.name == name)?;
-        self.values.get(index)
-    }
-
-    fn heuristic(&self, name: &str) -> HeuristicSpec {
-        match self.get(name) {
-            Some(Value::Heuristic(h)) => h.clone(),
-            _ => HeuristicSpec::Blind(CostType::Normal),
-        }
-    }
-
-    fn heuristics(&self, name: &str) -> Vec<HeuristicSpec> {
-        match self.get(name) {
-            Some(Value::Heuristics(list)) => list.clone(),
-            _ => Vec::new(),
-        }
-    }
-
-    fn count(&self, name: &str) -> u64 {
-        match self.get(name) {
-            Some(Value::Count(n)) => *n,
-            _ => 0,
-        }
-    }
-
-    fn number(&self, name: &str) -> f64 {
-        match self.get(name) {
-            Some(Value::Number(n)) => *n,
-            _ => 1.0,
-        }
-    }
-
-    fn flag(&self, name: &str) -> bool {
-        matches!(self.get(name), Some(Value::Bool(true)))
-    }
-
-    fn cost_type(&self) -> CostType {
-        match self.get("cost_type") {
-            Some(Value::Cost(c)) => *c,
-            _ => CostType::Normal,
-        }
-    }
-}
 
 /// The search engine `expr` describes.
 pub(super) fn engine(expr: &Expr, text: &str) -> Result<SearchSpec, SpecError> {
-    let bound = call(expr, Kind::Engine)?;
-    let cost_type = bound.cost_type();
-    let text = text.to_string();
-    let spec = match bound.component.name {
-        "astar" => SearchSpec {
-            lazy: false,
-            priority: Priority::Weighted(1.0),
-            open: vec![bound.heuristic("eval")],
-            preferred: Vec::new(),
-            boost: 0,
-            reopen_closed: true,
-            cost_type,
-            text,
-        },
-        "wastar" | "lazy_wastar" => SearchSpec {
-            lazy: bound.component.name == "lazy_wastar",
-            priority: Priority::Weighted(bound.number("w")),
-            open: vec![bound.heuristic("eval")],
-            preferred: bound.heuristics("preferred"),
-            boost: bound.count("boost"),
-            reopen_closed: bound.flag("reopen_closed"),
-            cost_type,
-            text,
-        },
-        name => {
-            let open = bound.heuristics("evals");
-            if open.is_empty() {
-                return Err(SpecError::new(
-                    "atamp::search::option",
-                    &format!("`{name}` needs at least one heuristic"),
-                    expr.span.clone(),
-                    "give one, e.g. `lazy_gbfs(ff())`",
-                ));
-            }
-            SearchSpec {
-                lazy: name == "lazy_gbfs",
-                priority: Priority::Greedy,
-                open,
-                preferred: bound.heuristics("preferred"),
-                boost: bound.count("boost"),
-                reopen_closed: bound.flag("reopen_closed"),
-                cost_type,
-                text,
-            }
-        }
-    };
+    let (component, mut arguments) = call(expr, Kind::Engine)?;
+    let Build::Engine(build) = component.build else { return Err(wrong_kind(expr, component, Kind::Engine)) };
+    let mut spec = build(&mut arguments)?;
+    arguments.finish()?;
+    spec.text = text.to_string();
     Ok(spec)
 }
 
 /// The heuristic `expr` describes.
 fn heuristic(expr: &Expr) -> Result<HeuristicSpec, SpecError> {
-    let bound = call(expr, Kind::Heuristic)?;
-    let cost_type = bound.cost_type();
-    Ok(match bound.component.name {
-        "blind" => HeuristicSpec::Blind(cost_type),
-        "goalcount" => HeuristicSpec::GoalCount,
-        "hmax" => HeuristicSpec::HMax,
-        "hadd" => HeuristicSpec::HAdd(cost_type),
-        "ff" => HeuristicSpec::Ff(cost_type),
-        "lmcut" => HeuristicSpec::LmCut(cost_type),
-        _ => HeuristicSpec::LmCount(cost_type),
-    })
+    let (component, mut arguments) = call(expr, Kind::Heuristic)?;
+    let Build::Heuristic(build) = component.build else {
+        return Err(wrong_kind(expr, component, Kind::Heuristic));
+    };
+    let spec = build(&mut arguments)?;
+    arguments.finish()?;
+    Ok(spec)
 }
 
-/// Binds a call to a component of kind `kind`.
-fn call(expr: &Expr, kind: Kind) -> Result<Bound, SpecError> {
-    let what = match kind {
-        Kind::Engine => "a search engine",
-        Kind::Heuristic => "a heuristic",
-    };
+/// Binds a call to a component of kind `kind`: its arguments, checked and with defaults
+/// filled in, one value per declared option.
+fn call(expr: &Expr, kind: Kind) -> Result<(&'static Component, Arguments), SpecError> {
+    let what = kind.article_name();
     let ExprKind::Call { name, arguments, .. } = &expr.kind else {
         return Err(SpecError::new(
             "atamp::search::type",
@@ -156,21 +51,16 @@ fn call(expr: &Expr, kind: Kind) -> Result<Bound, SpecError> {
         return Err(unknown(name, name_span, kind));
     };
     if component.kind != kind {
-        let actual = match component.kind {
-            Kind::Engine => "a search engine",
-            Kind::Heuristic => "a heuristic",
-        };
-        let help = match kind {
-            Kind::Engine => format!("give a heuristic to an engine, e.g. `lazy_gbfs({name}())`"),
-            Kind::Heuristic => "an engine's arguments are heuristics, e.g. `ff()`".to_string(),
-        };
-        return Err(SpecError::new(
-            "atamp::search::type",
-            &format!("`{name}` is {actual}, but {what} is expected here"),
-            name_span,
-            &help,
-        ));
+        return Err(wrong_kind(expr, component, kind));
     }
+    let slots = slots(component, arguments)?;
+    let values = with_defaults(component, slots, expr)?;
+    Ok((component, Arguments::new(component, expr.span.clone(), values)))
+}
+
+/// The values `arguments` give `component`'s options, by position or by key, each checked
+/// against its option's type; `None` where an option is not given.
+fn slots(component: &Component, arguments: &[Argument]) -> Result<Vec<Option<Value>>, SpecError> {
     let options = component.options;
     let mut slots: Vec<Option<Value>> = vec![None; options.len()];
     let mut keyword_seen = false;
@@ -178,19 +68,10 @@ fn call(expr: &Expr, kind: Kind) -> Result<Bound, SpecError> {
         let index = match &argument.key {
             Some((key, span)) => {
                 keyword_seen = true;
-                options.iter().position(|o| o.name == key).ok_or_else(|| {
-                    let known: Vec<&str> = options.iter().map(|o| o.name).collect();
-                    SpecError::new(
-                        "atamp::search::option",
-                        &format!("`{}` has no option `{key}`", component.name),
-                        span.clone(),
-                        &if known.is_empty() {
-                            format!("`{}` takes no options", component.name)
-                        } else {
-                            format!("its options are {}", known.join(", "))
-                        },
-                    )
-                })?
+                options
+                    .iter()
+                    .position(|o| o.name == key)
+                    .ok_or_else(|| no_such_option(component, key, span))?
             }
             None if keyword_seen => {
                 return Err(SpecError::new(
@@ -221,8 +102,34 @@ fn call(expr: &Expr, kind: Kind) -> Result<Bound, SpecError> {
         }
         slots[index] = Some(value(&argument.value, options[index].kind)?);
     }
-    let mut values = Vec::with_capacity(options.len());
-    for (slot, option) in slots.into_iter().zip(options) {
+    Ok(slots)
+}
+
+/// The error for a keyword `key` that names none of `component`'s options.
+fn no_such_option(component: &Component, key: &str, span: &Range<usize>) -> SpecError {
+    let known: Vec<&str> = component.options.iter().map(|o| o.name).collect();
+    let help = if known.is_empty() {
+        format!("`{}` takes no options", component.name)
+    } else {
+        format!("its options are {}", known.join(", "))
+    };
+    SpecError::new(
+        "atamp::search::option",
+        &format!("`{}` has no option `{key}`", component.name),
+        span.clone(),
+        &help,
+    )
+}
+
+/// Every option's value: the one given, else the declared default (bound as if written),
+/// else an error for the call `expr`.
+fn with_defaults(
+    component: &Component,
+    slots: Vec<Option<Value>>,
+    expr: &Expr,
+) -> Result<Vec<Value>, SpecError> {
+    let mut values = Vec::with_capacity(slots.len());
+    for (slot, option) in slots.into_iter().zip(component.options) {
         let value = match (slot, option.default) {
             (Some(value), _) => value,
             (None, Some(default)) => value(&parse(default)?, option.kind)?,
@@ -237,7 +144,30 @@ fn call(expr: &Expr, kind: Kind) -> Result<Bound, SpecError> {
         };
         values.push(value);
     }
-    Ok(Bound { component, values })
+    Ok(values)
+}
+
+/// The error for a call of `component` where a component of kind `expected` belongs.
+fn wrong_kind(expr: &Expr, component: &Component, expected: Kind) -> SpecError {
+    let name = match &expr.kind {
+        ExprKind::Call { name, .. } => name.as_str(),
+        _ => component.name,
+    };
+    let name_span = expr.span.start..expr.span.start + name.len();
+    let help = match expected {
+        Kind::Engine => format!("give a heuristic to an engine, e.g. `lazy_gbfs({name}())`"),
+        Kind::Heuristic => "an engine's arguments are heuristics, e.g. `ff()`".to_string(),
+    };
+    SpecError::new(
+        "atamp::search::type",
+        &format!(
+            "`{name}` is {}, but {} is expected here",
+            component.kind.article_name(),
+            expected.article_name()
+        ),
+        name_span,
+        &help,
+    )
 }
 
 /// Converts an argument to an option of type `kind`.
@@ -287,7 +217,7 @@ fn value(expr: &Expr, kind: OptionType) -> Result<Value, SpecError> {
 }
 
 /// The error for a name no component has, with the nearest name of the right kind.
-fn unknown(name: &str, span: std::ops::Range<usize>, kind: Kind) -> SpecError {
+fn unknown(name: &str, span: Range<usize>, kind: Kind) -> SpecError {
     if components::alias(name).is_some() {
         return SpecError::new(
             "atamp::search::alias",
@@ -296,30 +226,13 @@ fn unknown(name: &str, span: std::ops::Range<usize>, kind: Kind) -> SpecError {
             &format!("write `--search {name}` alone"),
         );
     }
-    let nearest = components::COMPONENTS
+    let candidates = components::COMPONENTS
         .iter()
         .filter(|c| c.kind == kind)
-        .flat_map(|c| std::iter::once(c.name).chain(c.synonyms.iter().copied()))
-        .min_by_key(|candidate| edit_distance(name, candidate));
-    let help = match nearest {
-        Some(candidate) if edit_distance(name, candidate) <= 3 => format!("did you mean `{candidate}`?"),
-        _ => "see `atamp plan --help-search` for the components".to_string(),
+        .flat_map(|c| std::iter::once(c.name).chain(c.synonyms.iter().copied()));
+    let help = match nearest(name, candidates, 3) {
+        Some(candidate) => format!("did you mean `{candidate}`?"),
+        None => "see `atamp plan --help-search` for the components".to_string(),
     };
     SpecError::new("atamp::search::unknown", &format!("no component is named `{name}`"), span, &help)
-}
-
-/// Levenshtein distance, for did-you-mean.
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut previous = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let current = row[j + 1];
-            row[j + 1] = (previous + usize::from(ca != *cb)).min(row[j] + 1).min(current + 1);
-            previous = current;
-        }
-    }
-    row[b.len()]
 }

@@ -1,74 +1,27 @@
-//! The registry: every engine and heuristic a search string can name, with its options (type,
-//! default, doc line), the other names it answers to, and the aliases. `--help-search` prints
-//! this table; binding checks a parsed string against it.
+//! The registry: the list of every engine and heuristic a search string can name (each
+//! declares its descriptor in its own file: name, doc line, options, build function,
+//! admissibility) and the aliases. `--help-search` prints this list; binding looks names up in
+//! it. Adding a component is one descriptor in its file and one line here.
 
-/// What a component is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
-    /// A search engine: the whole search.
-    Engine,
-    /// A heuristic: an argument of an engine.
-    Heuristic,
-}
+pub use super::descriptor::{Component, Kind, OptionSpec, OptionType};
+use crate::heuristic::{ff, lmcount, lmcut, simple};
+use crate::{eager, lazy};
 
-/// The type of an option.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum OptionType {
-    /// One heuristic.
-    Heuristic,
-    /// A list of heuristics (one heuristic is a list of one).
-    Heuristics,
-    /// A whole number ≥ 0.
-    Count,
-    /// A number.
-    Number,
-    /// `true` or `false`.
-    Bool,
-    /// `normal`, `one` or `plusone`.
-    CostType,
-}
-
-impl OptionType {
-    /// How `--help-search` names it.
-    pub fn name(self) -> &'static str {
-        match self {
-            OptionType::Heuristic => "heuristic",
-            OptionType::Heuristics => "list of heuristics",
-            OptionType::Count => "count",
-            OptionType::Number => "number",
-            OptionType::Bool => "bool",
-            OptionType::CostType => "normal | one | plusone",
-        }
-    }
-}
-
-/// One option of a component.
-#[derive(Debug)]
-pub struct OptionSpec {
-    /// Its keyword.
-    pub name: &'static str,
-    /// Its type.
-    pub kind: OptionType,
-    /// Its default, as it would be written; `None` for a required option.
-    pub default: Option<&'static str>,
-    /// What it does.
-    pub doc: &'static str,
-}
-
-/// One component.
-#[derive(Debug)]
-pub struct Component {
-    /// Its name.
-    pub name: &'static str,
-    /// Other names it answers to (Fast Downward's, mostly).
-    pub synonyms: &'static [&'static str],
-    /// Engine or heuristic.
-    pub kind: Kind,
-    /// What it is.
-    pub doc: &'static str,
-    /// Its options, in positional order.
-    pub options: &'static [OptionSpec],
-}
+/// Every component, in the order `--help-search` lists them (engines, then heuristics).
+pub const COMPONENTS: &[Component] = &[
+    eager::ASTAR,
+    eager::WASTAR,
+    eager::EAGER_GBFS,
+    lazy::LAZY_GBFS,
+    lazy::LAZY_WASTAR,
+    simple::BLIND,
+    simple::GOALCOUNT,
+    simple::HMAX,
+    simple::HADD,
+    ff::FF,
+    lmcut::LMCUT,
+    lmcount::LMCOUNT,
+];
 
 /// A named configuration.
 #[derive(Debug)]
@@ -80,146 +33,6 @@ pub struct Alias {
     /// What it is for.
     pub doc: &'static str,
 }
-
-const COST_TYPE: OptionSpec = OptionSpec {
-    name: "cost_type",
-    kind: OptionType::CostType,
-    default: Some("normal"),
-    doc: "how operator costs count: as given, all 1, or each plus 1",
-};
-
-const PREFERRED: OptionSpec = OptionSpec {
-    name: "preferred",
-    kind: OptionType::Heuristics,
-    default: Some("[]"),
-    doc: "heuristics whose preferred operators feed the preferred-only queues",
-};
-
-const EVAL: OptionSpec =
-    OptionSpec { name: "eval", kind: OptionType::Heuristic, default: None, doc: "the heuristic" };
-
-const EVALS: OptionSpec = OptionSpec {
-    name: "evals",
-    kind: OptionType::Heuristics,
-    default: None,
-    doc: "the heuristics ordering the queues",
-};
-
-const WEIGHT: OptionSpec =
-    OptionSpec { name: "w", kind: OptionType::Number, default: Some("2"), doc: "the weight of h" };
-
-/// The `boost` option, with the engine's default.
-const fn boost(default: &'static str) -> OptionSpec {
-    OptionSpec {
-        name: "boost",
-        kind: OptionType::Count,
-        default: Some(default),
-        doc: "turns the preferred queues get ahead on progress",
-    }
-}
-
-/// The `reopen_closed` option, with the engine's default.
-const fn reopen_closed(default: &'static str) -> OptionSpec {
-    OptionSpec {
-        name: "reopen_closed",
-        kind: OptionType::Bool,
-        default: Some(default),
-        doc: "expand again states reached more cheaply after their expansion",
-    }
-}
-
-/// Every component.
-pub const COMPONENTS: &[Component] = &[
-    Component {
-        name: "astar",
-        synonyms: &[],
-        kind: Kind::Engine,
-        doc: "A*: eager best-first on g + h, ties on smaller h, reopening states reached more cheaply; \
-              optimal with an admissible heuristic",
-        options: &[EVAL, COST_TYPE],
-    },
-    Component {
-        name: "wastar",
-        synonyms: &["eager_wastar"],
-        kind: Kind::Engine,
-        doc: "weighted A*: eager best-first on g + w·h, reopening states reached more cheaply",
-        options: &[EVAL, WEIGHT, PREFERRED, boost("0"), reopen_closed("true"), COST_TYPE],
-    },
-    Component {
-        name: "eager_gbfs",
-        synonyms: &["eager_greedy"],
-        kind: Kind::Engine,
-        doc: "eager greedy best-first: successors evaluated when generated; with several heuristics, \
-              one queue each, taking turns",
-        options: &[EVALS, PREFERRED, boost("0"), COST_TYPE],
-    },
-    Component {
-        name: "lazy_gbfs",
-        synonyms: &["lazy_greedy"],
-        kind: Kind::Engine,
-        doc: "lazy greedy best-first: successors queued with the parent's values and evaluated when \
-              taken out (LAMA's engine)",
-        options: &[EVALS, PREFERRED, boost("1000"), reopen_closed("false"), COST_TYPE],
-    },
-    Component {
-        name: "lazy_wastar",
-        synonyms: &[],
-        kind: Kind::Engine,
-        doc: "lazy weighted A*: successors queued on g + w·h of the parent's h, evaluated when taken out",
-        options: &[EVAL, WEIGHT, PREFERRED, boost("1000"), reopen_closed("true"), COST_TYPE],
-    },
-    Component {
-        name: "blind",
-        synonyms: &[],
-        kind: Kind::Heuristic,
-        doc: "0 on goal states, the cheapest operator's cost elsewhere (admissible)",
-        options: &[COST_TYPE],
-    },
-    Component {
-        name: "goalcount",
-        synonyms: &["goal_count"],
-        kind: Kind::Heuristic,
-        doc: "the number of goal literals that do not hold",
-        options: &[],
-    },
-    Component {
-        name: "hmax",
-        synonyms: &[],
-        kind: Kind::Heuristic,
-        doc: "h_max: the costliest precondition chain to the goal in the delete relaxation (admissible)",
-        options: &[],
-    },
-    Component {
-        name: "hadd",
-        synonyms: &["add"],
-        kind: Kind::Heuristic,
-        doc: "h_add: the summed precondition costs to the goal in the delete relaxation",
-        options: &[COST_TYPE],
-    },
-    Component {
-        name: "ff",
-        synonyms: &[],
-        kind: Kind::Heuristic,
-        doc: "h_FF: the cost of a relaxed plan from h_add's best supporters; its operators are preferred",
-        options: &[COST_TYPE],
-    },
-    Component {
-        name: "lmcut",
-        synonyms: &[],
-        kind: Kind::Heuristic,
-        doc: "LM-cut: a cost partitioning over disjunctive action landmarks from h_max cuts (admissible \
-              with cost_type=normal; conditional effects and axioms supported)",
-        options: &[COST_TYPE],
-    },
-    Component {
-        name: "lmcount",
-        synonyms: &["landmark_sum", "lm_count"],
-        kind: Kind::Heuristic,
-        doc: "the landmark count: landmarks (RHW-style, by backchaining from the goal) not yet reached \
-              or needed again; achievers of unreached landmarks are preferred",
-        options: &[COST_TYPE],
-    },
-];
 
 /// Every alias.
 pub const ALIASES: &[Alias] = &[

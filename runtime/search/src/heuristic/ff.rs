@@ -3,11 +3,43 @@
 //! preferred ones. Conditional effects and axioms are relaxed actions of their own; an infinite
 //! value proves a dead end.
 
-use atamp_compiler::ground::GroundTask;
+use atamp_compiler::ground::{FactId, GroundTask};
 
 use super::relaxed::{Aggregation, Exploration, RelaxedTask};
+use crate::config::descriptor::Component;
+use crate::config::options::COST_TYPE;
+use crate::config::HeuristicOptions;
 use crate::evaluator::{CostType, Evaluator};
 use crate::state::State;
+
+/// `ff(cost_type)`.
+pub const FF: Component = Component::heuristic(
+    "ff",
+    "h_FF: the cost of a relaxed plan from h_add's best supporters; its operators are preferred",
+    &[COST_TYPE],
+    |arguments| {
+        let cost_type = arguments.take(&COST_TYPE)?;
+        Ok(arguments.heuristic(FfOptions { cost_type }))
+    },
+);
+
+/// The options of `ff()`.
+#[derive(Debug, PartialEq)]
+pub struct FfOptions {
+    /// How the relaxed plan's operators count.
+    pub cost_type: CostType,
+}
+
+impl HeuristicOptions for FfOptions {
+    fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
+        Box::new(FfHeuristic::new(task, self.cost_type))
+    }
+
+    // A relaxed plan is any plan of the relaxation, not a cheapest one.
+    fn admissible(&self) -> bool {
+        false
+    }
+}
 
 /// h_FF over a task's delete relaxation.
 pub struct FfHeuristic {

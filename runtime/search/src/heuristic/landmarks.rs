@@ -65,23 +65,23 @@ struct Builder<'t> {
 }
 
 impl LandmarkGraph {
-    /// The landmarks of `task`.
-    pub fn generate(task: &GroundTask) -> LandmarkGraph {
+    /// The landmarks of `task` searched from the state where the facts `initial` hold.
+    pub fn generate(task: &GroundTask, initial: &[FactId]) -> LandmarkGraph {
         let relaxed = RelaxedTask::new(task, |c| c);
         let facts = task.facts.len();
         let mut achievers = vec![Vec::new(); facts + 1];
         for (index, action) in relaxed.actions.iter().enumerate() {
             achievers[action.add as usize].push(index as u32);
         }
-        let mut initial = vec![false; facts];
-        for fact in &task.initial {
-            initial[fact.0 as usize] = true;
+        let mut initial_facts = vec![false; facts];
+        for fact in initial {
+            initial_facts[fact.0 as usize] = true;
         }
         let mut builder = Builder {
             task,
             relaxed,
             achievers,
-            initial,
+            initial: initial_facts,
             graph: LandmarkGraph::default(),
             index: HashMap::new(),
             simple: vec![false; facts],

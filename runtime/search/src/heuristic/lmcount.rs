@@ -5,11 +5,45 @@
 //! state whose parent had reached all landmarks ordered before it. Preferred operators are the
 //! achievers of landmarks not reached yet.
 
-use atamp_compiler::ground::GroundTask;
+use atamp_compiler::ground::{FactId, GroundTask};
 
 use super::landmarks::LandmarkGraph;
+use crate::config::descriptor::Component;
+use crate::config::options::COST_TYPE;
+use crate::config::HeuristicOptions;
 use crate::evaluator::{CostType, Evaluator};
 use crate::state::State;
+
+/// `lmcount(cost_type)`.
+pub const LMCOUNT: Component = Component::heuristic(
+    "lmcount",
+    "the landmark count: landmarks (RHW-style, by backchaining from the goal) not yet reached \
+     or needed again; achievers of unreached landmarks are preferred",
+    &[COST_TYPE],
+    |arguments| {
+        let cost_type = arguments.take(&COST_TYPE)?;
+        Ok(arguments.heuristic(LandmarkCountOptions { cost_type }))
+    },
+)
+.also(&["landmark_sum", "lm_count"]);
+
+/// The options of `lmcount()`.
+#[derive(Debug, PartialEq)]
+pub struct LandmarkCountOptions {
+    /// How a landmark's cheapest achiever's cost counts.
+    pub cost_type: CostType,
+}
+
+impl HeuristicOptions for LandmarkCountOptions {
+    fn build(&self, task: &GroundTask, initial: &[FactId]) -> Box<dyn Evaluator> {
+        Box::new(LandmarkCount::new(task, initial, self.cost_type))
+    }
+
+    // A reached landmark can be needed again, and the costs are not partitioned.
+    fn admissible(&self) -> bool {
+        false
+    }
+}
 
 /// h_LM.
 pub struct LandmarkCount {
@@ -31,10 +65,10 @@ fn set_bit(bits: &mut [u64], index: usize) {
 }
 
 impl LandmarkCount {
-    /// h_LM for `task` with RHW-style landmarks; a landmark costs its cheapest achiever's cost
-    /// counted as `cost_type` says.
-    pub fn new(task: &GroundTask, cost_type: CostType) -> LandmarkCount {
-        let graph = LandmarkGraph::generate(task);
+    /// h_LM for `task` searched from the facts `initial`, with RHW-style landmarks; a landmark
+    /// costs its cheapest achiever's cost counted as `cost_type` says.
+    pub fn new(task: &GroundTask, initial: &[FactId], cost_type: CostType) -> LandmarkCount {
+        let graph = LandmarkGraph::generate(task, initial);
         let costs = graph
             .landmarks
             .iter()

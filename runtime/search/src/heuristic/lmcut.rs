@@ -11,12 +11,45 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-use atamp_compiler::ground::GroundTask;
+use atamp_compiler::ground::{FactId, GroundTask};
 
 use super::relaxed::RelaxedTask;
+use crate::config::descriptor::Component;
+use crate::config::options::COST_TYPE;
+use crate::config::HeuristicOptions;
 use crate::engine::priority;
 use crate::evaluator::{CostType, Evaluator};
 use crate::state::State;
+
+/// `lmcut(cost_type)`.
+pub const LMCUT: Component = Component::heuristic(
+    "lmcut",
+    "LM-cut: a cost partitioning over disjunctive action landmarks from h_max cuts (admissible \
+     with cost_type=normal; conditional effects and axioms supported)",
+    &[COST_TYPE],
+    |arguments| {
+        let cost_type = arguments.take(&COST_TYPE)?;
+        Ok(arguments.heuristic(LmCutOptions { cost_type }))
+    },
+);
+
+/// The options of `lmcut()`.
+#[derive(Debug, PartialEq)]
+pub struct LmCutOptions {
+    /// How the landmarks' operators count.
+    pub cost_type: CostType,
+}
+
+impl HeuristicOptions for LmCutOptions {
+    fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
+        Box::new(LmCut::new(task, self.cost_type))
+    }
+
+    // Admissible for the costs it counts; only the task's own costs make A*'s plans optimal.
+    fn admissible(&self) -> bool {
+        self.cost_type == CostType::Normal
+    }
+}
 
 /// Costs below this are zero: guards against rounding in fractional costs.
 const EPSILON: f64 = 1e-9;
@@ -453,9 +486,5 @@ impl Evaluator for LmCut {
             }
             self.hmax_after_cut(&reduced);
         }
-    }
-
-    fn is_admissible(&self) -> bool {
-        true
     }
 }

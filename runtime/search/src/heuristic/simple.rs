@@ -6,8 +6,114 @@
 use atamp_compiler::ground::{FactId, GroundCondition, GroundTask};
 
 use super::relaxed::{Aggregation, Exploration, RelaxedTask};
+use crate::config::descriptor::Component;
+use crate::config::options::COST_TYPE;
+use crate::config::HeuristicOptions;
 use crate::evaluator::{CostType, Evaluator};
 use crate::state::{holds, State};
+
+/// `blind(cost_type)`.
+pub const BLIND: Component = Component::heuristic(
+    "blind",
+    "0 on goal states, the cheapest operator's cost elsewhere (admissible)",
+    &[COST_TYPE],
+    |arguments| {
+        let cost_type = arguments.take(&COST_TYPE)?;
+        Ok(arguments.heuristic(BlindOptions { cost_type }))
+    },
+);
+
+/// `goalcount()`.
+pub const GOALCOUNT: Component =
+    Component::heuristic("goalcount", "the number of goal literals that do not hold", &[], |arguments| {
+        Ok(arguments.heuristic(GoalCountOptions))
+    })
+    .also(&["goal_count"]);
+
+/// `hmax()`.
+pub const HMAX: Component = Component::heuristic(
+    "hmax",
+    "h_max: the costliest precondition chain to the goal in the delete relaxation (admissible)",
+    &[],
+    |arguments| Ok(arguments.heuristic(HMaxOptions)),
+);
+
+/// `hadd(cost_type)`.
+pub const HADD: Component = Component::heuristic(
+    "hadd",
+    "h_add: the summed precondition costs to the goal in the delete relaxation",
+    &[COST_TYPE],
+    |arguments| {
+        let cost_type = arguments.take(&COST_TYPE)?;
+        Ok(arguments.heuristic(HAddOptions { cost_type }))
+    },
+)
+.also(&["add"]);
+
+/// The options of `blind()`.
+#[derive(Debug, PartialEq)]
+pub struct BlindOptions {
+    /// How the cheapest operator's cost counts.
+    pub cost_type: CostType,
+}
+
+impl HeuristicOptions for BlindOptions {
+    fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
+        Box::new(Blind::new(task, self.cost_type))
+    }
+
+    // At other costs than the task's, the cheapest operator may cost more than any real plan.
+    fn admissible(&self) -> bool {
+        self.cost_type == CostType::Normal
+    }
+}
+
+/// The options of `goalcount()`: none.
+#[derive(Debug, PartialEq)]
+pub struct GoalCountOptions;
+
+impl HeuristicOptions for GoalCountOptions {
+    fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
+        Box::new(GoalCount::new(task))
+    }
+
+    // One operator may achieve several goals, and costs are ignored.
+    fn admissible(&self) -> bool {
+        false
+    }
+}
+
+/// The options of `hmax()`: none (it always counts the task's costs).
+#[derive(Debug, PartialEq)]
+pub struct HMaxOptions;
+
+impl HeuristicOptions for HMaxOptions {
+    fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
+        Box::new(RelaxedCost::hmax(task))
+    }
+
+    fn admissible(&self) -> bool {
+        true
+    }
+}
+
+/// The options of `hadd()`.
+#[derive(Debug, PartialEq)]
+pub struct HAddOptions {
+    /// How precondition costs count.
+    pub cost_type: CostType,
+}
+
+impl HeuristicOptions for HAddOptions {
+    fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
+        Box::new(RelaxedCost::hadd(task, self.cost_type))
+    }
+
+    // Summing counts shared subgoals more than once.
+    fn admissible(&self) -> bool {
+        false
+    }
+}
 
 /// 0 on goal states, the cheapest operator's cost elsewhere: A* with it is uniform-cost search.
 pub struct Blind {
@@ -26,10 +132,6 @@ impl Blind {
 impl Evaluator for Blind {
     fn evaluate(&mut self, state: &State, _node: usize, _preferred: Option<&mut Vec<u32>>) -> Option<f64> {
         Some(if holds(&self.goal, state) { 0.0 } else { self.cheapest })
-    }
-
-    fn is_admissible(&self) -> bool {
-        true
     }
 }
 
@@ -94,9 +196,5 @@ impl Evaluator for RelaxedCost {
         self.exploration.run(&self.relaxed, state, self.aggregation);
         let cost = self.exploration.goal_cost();
         cost.is_finite().then_some(cost)
-    }
-
-    fn is_admissible(&self) -> bool {
-        self.aggregation == Aggregation::Max
     }
 }
