@@ -13,6 +13,7 @@ pub mod lazy;
 pub mod limits;
 mod open_list;
 pub mod plan;
+mod space;
 pub mod state;
 pub mod state_store;
 pub mod successor;
@@ -28,11 +29,13 @@ use atamp_compiler::ground::GroundTask;
 
 /// Runs the search `spec` describes on `task` under `limits`.
 pub fn run(task: &GroundTask, spec: &SearchSpec, limits: &Limits) -> (Outcome, Statistics) {
+    let search = SearchTask::new(task);
     let mut config = spec.build(task, &task.initial);
+    let initial = search.initial_state();
     if config.lazy {
-        lazy::lazy_search(task, &mut config, limits)
+        lazy::lazy_search(&search, initial, &mut config, limits)
     } else {
-        eager::eager_search(task, &mut config, limits)
+        eager::eager_search(&search, initial, &mut config, limits)
     }
 }
 
