@@ -25,17 +25,42 @@ pub use limits::{Exceeded, Limits};
 pub use plan::{Outcome, Plan, Statistics};
 pub use state::{SearchTask, State};
 
-use atamp_compiler::ground::GroundTask;
+use atamp_compiler::ground::{FactId, GroundTask};
 
-/// Runs the search `spec` describes on `task` under `limits`.
+/// Runs the search `spec` describes on `task` from its initial state under `limits`.
 pub fn run(task: &GroundTask, spec: &SearchSpec, limits: &Limits) -> (Outcome, Statistics) {
+    search_from(&SearchTask::new(task), &task.initial, spec, limits)
+}
+
+/// Runs the search `spec` describes on `task` from `start` instead of the task's initial
+/// state, under `limits`: the same search as on a copy of the task whose initial facts are
+/// `start`'s basic (not derived) facts, without the copy. `start`'s derived facts are
+/// recomputed, so they need not be up to date.
+pub fn run_from(
+    task: &GroundTask,
+    start: &State,
+    spec: &SearchSpec,
+    limits: &Limits,
+) -> (Outcome, Statistics) {
     let search = SearchTask::new(task);
-    let mut config = spec.build(task, &task.initial);
-    let initial = search.initial_state();
+    let facts = search.basic_facts(start);
+    search_from(&search, &facts, spec, limits)
+}
+
+/// The search from the state where exactly `facts` (and what they derive) hold. The
+/// heuristics are built for that state too: the landmarks depend on where the search starts.
+fn search_from(
+    search: &SearchTask<'_>,
+    facts: &[FactId],
+    spec: &SearchSpec,
+    limits: &Limits,
+) -> (Outcome, Statistics) {
+    let mut config = spec.build(search.task, facts);
+    let initial = search.state_of(facts);
     if config.lazy {
-        lazy::lazy_search(&search, initial, &mut config, limits)
+        lazy::lazy_search(search, initial, &mut config, limits)
     } else {
-        eager::eager_search(&search, initial, &mut config, limits)
+        eager::eager_search(search, initial, &mut config, limits)
     }
 }
 

@@ -79,12 +79,23 @@ impl<'t> SearchTask<'t> {
 
     /// The initial state, derived facts included.
     pub fn initial_state(&self) -> State {
+        self.state_of(&self.task.initial)
+    }
+
+    /// The state where exactly `facts` and the facts they derive hold.
+    pub fn state_of(&self, facts: &[FactId]) -> State {
         let mut state = State::empty(self.task.facts.len());
-        for fact in &self.task.initial {
+        for fact in facts {
             state.set(*fact, true);
         }
         self.derive(&mut state);
         state
+    }
+
+    /// The facts of `state` that are not derived, in increasing order: what the state is
+    /// made of, the derived facts following from them.
+    pub fn basic_facts(&self, state: &State) -> Vec<FactId> {
+        state.facts().filter(|fact| !self.derived.get(fact.0 as usize).copied().unwrap_or(false)).collect()
     }
 
     /// Recomputes the derived facts of `state`: all false, then every axiom whose body holds

@@ -76,6 +76,16 @@ enum StepOutcome {
     Failed(StepFailure, Vec<FactId>),
 }
 
+/// What the classical planner gave for a skeleton from a state.
+enum Skeleton {
+    /// A skeleton: ground operators in order (none when the state already satisfies the goal).
+    Found(Vec<u32>),
+    /// The planner proved that no skeleton exists from the state.
+    Unsolvable,
+    /// The time left ran out first.
+    LimitReached,
+}
+
 /// Tests decided on the scene: the true ones as facts, and both kinds as text.
 struct Decided {
     learned: Vec<FactId>,
@@ -144,9 +154,9 @@ impl<'m> Planner<'m> {
                 return no_plan(NoPlanReason::TimeLimit, skeletons, asserted);
             }
             let operators = match self.skeleton(&ground, &search_task, &symbolic, remaining) {
-                Some(Ok(operators)) => operators,
-                Some(Err(())) => return no_plan(NoPlanReason::TimeLimit, skeletons, asserted),
-                None => {
+                Skeleton::Found(operators) => operators,
+                Skeleton::LimitReached => return no_plan(NoPlanReason::TimeLimit, skeletons, asserted),
+                Skeleton::Unsolvable => {
                     // Facts asserted earlier may no longer hold where the robot and the blocks
                     // are now: decide them again, and replan if any is gone.
                     redecisions += 1;
@@ -220,25 +230,22 @@ impl<'m> Planner<'m> {
         no_plan(NoPlanReason::SkeletonLimit(self.options.max_skeletons), skeletons, asserted)
     }
 
-    /// A skeleton from `state`: `None` when the planner proves none exists, `Some(Err)` at the
-    /// time limit.
+    /// A skeleton from `state`, searched on the ground task itself (no copy per replan).
     fn skeleton(
         &self,
         ground: &GroundTask,
         search_task: &SearchTask<'_>,
         state: &State,
         remaining: Duration,
-    ) -> Option<Result<Vec<u32>, ()>> {
+    ) -> Skeleton {
         if search_task.is_goal(state) {
-            return Some(Ok(Vec::new()));
+            return Skeleton::Found(Vec::new());
         }
-        let mut from = ground.clone();
-        from.initial = state.facts().filter(|f| !search_task.derived[f.0 as usize]).collect();
-        let (outcome, _) = atamp_search::run(&from, &self.search, &Limits::time(remaining));
+        let (outcome, _) = atamp_search::run_from(ground, state, &self.search, &Limits::time(remaining));
         match outcome {
-            Outcome::Solved(plan) => Some(Ok(plan.operators)),
-            Outcome::Unsolvable => None,
-            Outcome::Limit(_) => Some(Err(())),
+            Outcome::Solved(plan) => Skeleton::Found(plan.operators),
+            Outcome::Unsolvable => Skeleton::Unsolvable,
+            Outcome::Limit(_) => Skeleton::LimitReached,
         }
     }
 
