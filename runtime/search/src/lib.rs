@@ -13,26 +13,54 @@ pub mod lazy;
 pub mod limits;
 mod open_list;
 pub mod plan;
+mod space;
 pub mod state;
 pub mod state_store;
 pub mod successor;
 
-pub use config::{describe_components, parse_search, SearchSpec, SpecError};
+pub use config::{describe_components, parse_search, HeuristicSpec, SearchSpec, SpecError};
 pub use engine::{EngineConfig, Priority};
 pub use evaluator::{CostType, Evaluator};
 pub use limits::{Exceeded, Limits};
 pub use plan::{Outcome, Plan, Statistics};
 pub use state::{SearchTask, State};
 
-use atamp_compiler::ground::GroundTask;
+use atamp_compiler::ground::{FactId, GroundTask};
 
-/// Runs the search `spec` describes on `task` under `limits`.
+/// Runs the search `spec` describes on `task` from its initial state under `limits`.
 pub fn run(task: &GroundTask, spec: &SearchSpec, limits: &Limits) -> (Outcome, Statistics) {
-    let mut config = spec.build(task);
+    search_from(&SearchTask::new(task), &task.initial, spec, limits)
+}
+
+/// Runs the search `spec` describes on `task` from `start` instead of the task's initial
+/// state, under `limits`: the same search as on a copy of the task whose initial facts are
+/// `start`'s basic (not derived) facts, without the copy. `start`'s derived facts are
+/// recomputed, so they need not be up to date.
+pub fn run_from(
+    task: &GroundTask,
+    start: &State,
+    spec: &SearchSpec,
+    limits: &Limits,
+) -> (Outcome, Statistics) {
+    let search = SearchTask::new(task);
+    let facts = search.basic_facts(start);
+    search_from(&search, &facts, spec, limits)
+}
+
+/// The search from the state where exactly `facts` (and what they derive) hold. The
+/// heuristics are built for that state too: the landmarks depend on where the search starts.
+fn search_from(
+    search: &SearchTask<'_>,
+    facts: &[FactId],
+    spec: &SearchSpec,
+    limits: &Limits,
+) -> (Outcome, Statistics) {
+    let mut config = spec.build(search.task, facts);
+    let initial = search.state_of(facts);
     if config.lazy {
-        lazy::lazy_search(task, &mut config, limits)
+        lazy::lazy_search(search, initial, &mut config, limits)
     } else {
-        eager::eager_search(task, &mut config, limits)
+        eager::eager_search(search, initial, &mut config, limits)
     }
 }
 
