@@ -124,7 +124,11 @@ fn a_scene_is_chosen_by_one_rule_with_no_silent_fallback() {
     );
     // A file with no scene of the domain says what it holds.
     let none = dir.join("none.atamp");
-    std::fs::write(&none, "(define (tasks extra) (:domain namo) (:task (reach ?b - block) :goal (reached ?b)))\n").unwrap();
+    std::fs::write(
+        &none,
+        "(define (tasks extra) (:domain namo) (:task (reach ?b - block) :goal (reached ?b)))\n",
+    )
+    .unwrap();
     let output = atamp(&["run", &namo(), "--task", "(reach b1)", "--scene", none.to_str().unwrap()]);
     let err = text(&output.stderr);
     assert!(err.contains("holds no scene of domain `namo`") && err.contains("tasks `extra`"), "{err}");

@@ -51,9 +51,7 @@ pub fn run(arguments: &CheckArguments) -> Result<i32, CommandError> {
                     Ok(text) => println!("{text}"),
                     Err(error) => {
                         let message = format!("cannot write the IR: {error}");
-                        return Err(
-                            CommandError::new("atamp::io::emit", message, "", exit::INTERNAL).without_help()
-                        );
+                        return Err(CommandError::internal("atamp::io::emit", message, exit::INTERNAL));
                     }
                 }
             }

@@ -50,34 +50,16 @@ pub struct DatagenArguments {
     pub quiet: bool,
 }
 
-fn argument_error(message: impl std::fmt::Display, help: &str) -> CommandError {
-    CommandError::bad_input("atamp::datagen::argument", message, help)
-}
-
-/// The arguments' numbers, checked.
+/// The arguments, checked: the numbers by [`DatasetSpec::check`], the shard by [`Shard::parse`].
 fn checked_arguments(arguments: &DatagenArguments) -> Result<(DatasetSpec, Shard), CommandError> {
-    let positive = [
-        ("--states", arguments.states, "label at least one state: `--states 1000`"),
-        ("--part-size", arguments.part_size, "give parts at least one state: `--part-size 100`"),
-        ("--candidates", arguments.candidates as u64, "solve each task at least once: `--candidates 10`"),
-    ];
-    for (flag, value, help) in positive {
-        if value == 0 {
-            return Err(argument_error(format!("`{flag}` must be at least 1"), help));
-        }
-    }
-    if arguments.threads == Some(0) {
-        return Err(argument_error(
-            "`--threads` must be at least 1",
-            "leave it out to use every core, or give `--threads 1`",
-        ));
-    }
-    if !arguments.penalty.is_finite() {
-        return Err(argument_error(
-            format!("`--penalty` must be a finite number, not `{}`", arguments.penalty),
-            "give a cost well above any plan's: `--penalty 1000`",
-        ));
-    }
+    let spec = DatasetSpec {
+        states: arguments.states,
+        part_size: arguments.part_size,
+        seed: arguments.seed,
+        candidates: arguments.candidates,
+        penalty: arguments.penalty,
+    };
+    spec.check(arguments.threads)?;
     let shard = match &arguments.shard {
         None => Shard::ALL,
         Some(text) => Shard::parse(text).ok_or_else(|| {
@@ -87,13 +69,6 @@ fn checked_arguments(arguments: &DatagenArguments) -> Result<(DatasetSpec, Shard
                 "write `--shard 1/4` … `--shard 4/4` for four machines, K counted from 1",
             )
         })?,
-    };
-    let spec = DatasetSpec {
-        states: arguments.states,
-        part_size: arguments.part_size,
-        seed: arguments.seed,
-        candidates: arguments.candidates,
-        penalty: arguments.penalty,
     };
     Ok((spec, shard))
 }

@@ -48,6 +48,11 @@ impl CommandError {
         CommandError::new(code, message, help, exit::BAD_INPUT)
     }
 
+    /// An internal failure with no help to give (exit 40 or the code given).
+    pub fn internal(code: &str, message: impl std::fmt::Display, exit: i32) -> CommandError {
+        CommandError { help: None, ..CommandError::new(code, message, "", exit) }
+    }
+
     /// A failure with its own exit code.
     pub fn new(
         code: &str,
@@ -77,21 +82,9 @@ impl CommandError {
         }
     }
 
-    /// The same error with no help line.
-    pub fn without_help(mut self) -> CommandError {
-        self.help = None;
-        self
-    }
-
     /// The same error about `snippet`.
     pub fn about(mut self, snippet: Snippet) -> CommandError {
         self.snippet = Some(snippet);
-        self
-    }
-
-    /// The same error with `notes` shown under the message.
-    pub fn with_notes(mut self, notes: Vec<String>) -> CommandError {
-        self.notes = notes;
         self
     }
 

@@ -126,21 +126,19 @@ pub fn run(arguments: &PlanArguments) -> Result<i32, CommandError> {
     };
     let text = plan.ipc_text(&task);
     // Every plan is validated, by code independent of the search, before it is printed.
-    if let Err(problem) = validate_own_plan(&task, (&lifted_domain, &lifted_problem), &text, &plan) {
-        return Err(CommandError::new(
+    if let Err(problem) =
+        atamp_validate::validate_found(&task, (&lifted_domain, &lifted_problem), &text, plan.cost)
+    {
+        return Err(CommandError::internal(
             "atamp::plan::invalid",
             format!("internal: the plan found does not validate: {problem}"),
-            "",
             exit::INTERNAL_INVALID_PLAN,
-        )
-        .without_help());
+        ));
     }
     if let Some(path) = &arguments.plan_file {
         if let Err(error) = std::fs::write(path, &text) {
             let message = format!("cannot write {}: {error}", path.display());
-            return Err(
-                CommandError::new("atamp::io::unwritable", message, "", exit::INTERNAL).without_help()
-            );
+            return Err(CommandError::internal("atamp::io::unwritable", message, exit::INTERNAL));
         }
     } else if arguments.format == PlanFormat::Human {
         print!("{text}");
@@ -158,25 +156,6 @@ pub fn search_error(text: &str, error: &atamp_search::SpecError) -> CommandError
         text: text.to_owned(),
         span: error.span.clone(),
     })
-}
-
-/// Replays the plan's text on the ground task and on the lifted domain, and compares the costs.
-fn validate_own_plan(
-    task: &atamp_compiler::ground::GroundTask,
-    (domain, problem): (&atamp_compiler::ir::Domain, &atamp_compiler::ir::Problem),
-    text: &str,
-    plan: &Plan,
-) -> Result<(), String> {
-    let steps = atamp_validate::parse_plan(text)
-        .map_err(|error| format!("it does not read back at line {}", error.line))?;
-    match atamp_validate::validate(task, &steps) {
-        Ok(valid) if valid.cost == plan.cost => {}
-        other => return Err(format!("on the ground task: {other:?}")),
-    }
-    match atamp_validate::validate_lifted(domain, problem, &steps) {
-        Ok(valid) if atamp_validate::costs_agree(valid.cost, plan.cost) => Ok(()),
-        other => Err(format!("on the lifted domain: {other:?}")),
-    }
 }
 
 /// Writes the statistics and the outcome, and returns the exit code.

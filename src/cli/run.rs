@@ -179,7 +179,7 @@ fn run_task(
         });
         return Err(no_plan(&report));
     };
-    print_plan(&plan, &decision);
+    print!("{}", decision.describe(&plan));
     Ok(vec![plan])
 }
 
@@ -223,46 +223,6 @@ fn run_tasks(
     Ok(plans)
 }
 
-/// Prints a plan: one line per step with its values, its cost and what refinement asserted.
-fn print_plan(plan: &TampPlan, decision: &Decision) {
-    let solved = decision.costs.iter().filter(|c| c.is_some()).count();
-    println!(
-        "{}: cost {:.2}, {} steps, {} replans; {} of {} candidates found a plan",
-        plan.task,
-        plan.cost,
-        plan.steps.len(),
-        plan.replans(),
-        solved,
-        decision.costs.len()
-    );
-    if let Some(Some(future)) = decision.chosen.and_then(|k| decision.estimates.get(k)) {
-        if *future != 0.0 {
-            println!(
-                "      estimated future cost {future:.2}: chosen for cost + estimate {:.2}",
-                plan.cost + future
-            );
-        }
-    }
-    for (index, step) in plan.steps.iter().enumerate() {
-        for fact in &step.retracted {
-            println!("      refinement found no longer {fact}");
-        }
-        for fact in &step.asserted {
-            println!("      refinement found {fact}");
-        }
-        let values: Vec<String> = step
-            .values
-            .iter()
-            .map(|(name, v)| {
-                let coordinates: Vec<String> = v.iter().map(|x| format!("{x:.3}")).collect();
-                format!("?{name} = ({})", coordinates.join(", "))
-            })
-            .collect();
-        let driven = step.motion.as_ref().map_or(String::new(), |m| format!("drives {:.2} m", m.length));
-        println!("{:>4}. {:<20} {:>9.2}  {} {}", index + 1, step.action, step.cost, driven, values.join(" "));
-    }
-}
-
 /// Why a task has no plan, with the exit code its reason has.
 fn no_plan(report: &NoPlan) -> CommandError {
     let lines = report.explain();
@@ -273,6 +233,6 @@ fn no_plan(report: &NoPlan) -> CommandError {
         NoPlanReason::TimeLimit => exit::TIME_LIMIT,
     };
     let message = format!("no plan for {}: {}", report.task, lines.first().map_or("", String::as_str));
-    CommandError::new("atamp::run::no_plan", message, report.help(), exit)
-        .with_notes(lines.iter().skip(1).cloned().collect())
+    let notes = lines.iter().skip(1).cloned().collect();
+    CommandError { notes, ..CommandError::new("atamp::run::no_plan", message, report.help(), exit) }
 }

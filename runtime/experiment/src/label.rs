@@ -9,6 +9,7 @@ use atamp_tamp::generate::generate;
 use atamp_tamp::{Planner, TampError};
 
 use crate::dataset::{DatasetPart, Record, DATASET_VERSION};
+use crate::error::ExperimentError;
 
 /// The seeds of one state of a dataset.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -43,6 +44,36 @@ pub struct DatasetSpec {
 }
 
 impl DatasetSpec {
+    /// Checks the numbers as `atamp datagen` takes them (and `threads`, its `--threads`): every
+    /// count at least 1, a finite penalty.
+    pub fn check(&self, threads: Option<usize>) -> Result<(), ExperimentError> {
+        let argument = |message: String, help: &str| {
+            Err(ExperimentError::bad_input("atamp::datagen::argument", message, help))
+        };
+        let positive = [
+            ("--states", self.states, "label at least one state: `--states 1000`"),
+            ("--part-size", self.part_size, "give parts at least one state: `--part-size 100`"),
+            ("--candidates", self.candidates as u64, "solve each task at least once: `--candidates 10`"),
+            (
+                "--threads",
+                threads.map_or(1, |t| t as u64),
+                "leave it out to use every core, or give `--threads 1`",
+            ),
+        ];
+        for (flag, value, help) in positive {
+            if value == 0 {
+                return argument(format!("`{flag}` must be at least 1"), help);
+            }
+        }
+        if !self.penalty.is_finite() {
+            return argument(
+                format!("`--penalty` must be a finite number, not `{}`", self.penalty),
+                "give a cost well above any plan's: `--penalty 1000`",
+            );
+        }
+        Ok(())
+    }
+
     /// How many parts the states fill.
     pub fn parts(&self) -> u64 {
         self.states.div_ceil(self.part_size.max(1))

@@ -157,3 +157,55 @@ pub fn run_sequence(
     }
     Ok((out, situation))
 }
+
+impl Decision {
+    /// The chosen plan as `atamp run` shows it: a summary line (cost, steps, replans, how many
+    /// candidates found a plan, the estimate it was chosen by), then one line per step with its
+    /// values, its cost, and what refinement found true or no longer true.
+    pub fn describe(&self, plan: &TampPlan) -> String {
+        let solved = self.costs.iter().filter(|c| c.is_some()).count();
+        let mut out = format!(
+            "{}: cost {:.2}, {} steps, {} replans; {} of {} candidates found a plan\n",
+            plan.task,
+            plan.cost,
+            plan.steps.len(),
+            plan.replans(),
+            solved,
+            self.costs.len()
+        );
+        if let Some(Some(future)) = self.chosen.and_then(|k| self.estimates.get(k)) {
+            if *future != 0.0 {
+                let total = plan.cost + future;
+                out += &format!(
+                    "      estimated future cost {future:.2}: chosen for cost + estimate {total:.2}\n"
+                );
+            }
+        }
+        for (index, step) in plan.steps.iter().enumerate() {
+            for fact in &step.retracted {
+                out += &format!("      refinement found no longer {fact}\n");
+            }
+            for fact in &step.asserted {
+                out += &format!("      refinement found {fact}\n");
+            }
+            let values: Vec<String> = step
+                .values
+                .iter()
+                .map(|(name, v)| {
+                    let coordinates: Vec<String> = v.iter().map(|x| format!("{x:.3}")).collect();
+                    format!("?{name} = ({})", coordinates.join(", "))
+                })
+                .collect();
+            let driven = step.motion.as_ref().map_or(String::new(), |m| format!("drives {:.2} m", m.length));
+            out += &format!(
+                "{:>4}. {:<20} {:>9.2}  {} {}\n",
+                index + 1,
+                step.action,
+                step.cost,
+                driven,
+                values.join(" ")
+            );
+        }
+        out
+    }
+}
