@@ -32,8 +32,8 @@ pub struct CommandError {
     pub notes: Vec<String>,
     /// How to fix it.
     pub help: Option<String>,
-    /// The text it is about.
-    pub snippet: Option<Snippet>,
+    /// The text it is about (boxed: most errors have none, and results stay small).
+    pub snippet: Option<Box<Snippet>>,
     /// The exit code.
     pub exit: i32,
 }
@@ -84,7 +84,7 @@ impl CommandError {
 
     /// The same error about `snippet`.
     pub fn about(mut self, snippet: Snippet) -> CommandError {
-        self.snippet = Some(snippet);
+        self.snippet = Some(Box::new(snippet));
         self
     }
 

@@ -31,7 +31,7 @@ impl FileSources {
     }
 
     /// How many files are known.
-    pub fn len(&self) -> usize {
+    fn len(&self) -> usize {
         self.files.len()
     }
 
