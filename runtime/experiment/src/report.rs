@@ -82,7 +82,7 @@ pub fn csv(trials: &[&TrialRecord]) -> String {
 }
 
 /// The Markdown report of experiment `file`, with the plot linked at `plot` (relative to the
-/// report).
+/// report): the headline table, the intervals, the plot, the wall time and the commands.
 pub fn markdown(
     experiment: &Experiment,
     file: &Path,
@@ -95,6 +95,16 @@ pub fn markdown(
     let pipeline = experiment.pipeline(quick);
     let mut text = format!("# {}\n\n", experiment.title);
     text.push_str("<!-- Written by `atamp eval`; regenerate with `atamp eval … --report-only`. -->\n\n");
+    headline(&mut text, experiment, summary);
+    intervals(&mut text, pipeline, summary);
+    let _ = writeln!(text, "\n![Average cost of each task of the sequence, with 95% intervals]({plot})\n");
+    wall_time(&mut text, stages);
+    commands(&mut text, file, quick, paths, pipeline);
+    text
+}
+
+/// `| planner | atamp | paper |`: each planner's average beside the paper's.
+fn headline(text: &mut String, experiment: &Experiment, summary: &Summary) {
     text.push_str("| planner | atamp | paper |\n|---|---|---|\n");
     for planner in &summary.planners {
         let _ = writeln!(
@@ -105,6 +115,11 @@ pub fn markdown(
             paper_value(experiment, &planner.planner)
         );
     }
+}
+
+/// What the averages are over, each planner's interval, reduction, moves and failures, and the
+/// share of prepared states' tasks that moved no block.
+fn intervals(text: &mut String, pipeline: &Pipeline, summary: &Summary) {
     let _ = write!(
         text,
         "\nAverage cost per task over {} trials of {} tasks, each task the choice among {} candidate plans; \
@@ -141,7 +156,10 @@ pub fn markdown(
             100.0 * solved_prepared / all_prepared as f64
         );
     }
-    let _ = writeln!(text, "\n![Average cost of each task of the sequence, with 95% intervals]({plot})\n");
+}
+
+/// Each stage's wall time, their sum, and the threads and cores they ran on.
+fn wall_time(text: &mut String, stages: &StageTimes) {
     text.push_str("## Wall time\n\n| stage | seconds |\n|---|---|\n");
     for (stage, seconds) in
         [("datagen", stages.datagen_s), ("train", stages.train_s), ("eval", stages.eval_s)]
@@ -158,6 +176,10 @@ pub fn markdown(
         stages.datagen_s + stages.train_s + stages.eval_s,
         stages.threads
     );
+}
+
+/// The command that reproduces the report, and the stage commands it amounts to.
+fn commands(text: &mut String, file: &Path, quick: bool, paths: &Paths, pipeline: &Pipeline) {
     text.push_str("## Commands\n\n```sh\n");
     let _ = writeln!(text, "atamp eval {}{}", display(file), if quick { " --quick" } else { "" });
     text.push_str("```\n\nruns, resumably, the same as:\n\n```sh\n");
@@ -199,7 +221,6 @@ pub fn markdown(
         display(&paths.model())
     );
     text.push_str("```\n\n(`atamp eval` derives each trial's sequence, decision and preparation seeds from the experiment's seed and the trial's index.)\n");
-    text
 }
 
 fn display(path: &Path) -> String {
