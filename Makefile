@@ -45,7 +45,9 @@ book: $(MDBOOK)
 	$(MDBOOK) build book
 
 bench:
-	cargo bench --locked --bench parse_corpus
+	cargo bench --locked -p atamp-lang --bench parse_corpus
+	cargo bench --locked -p atamp-compiler --bench check_large
+	cargo bench --locked -p atamp-compiler --bench ground_corpus
 
 ## Fuzz the parser for ten minutes (needs cargo-fuzz; nightly flags via RUSTC_BOOTSTRAP).
 fuzz:

@@ -11,8 +11,15 @@ use std::path::{Path, PathBuf};
 pub fn root() -> PathBuf {
     match std::env::var_os("ATAMP_BENCHMARKS") {
         Some(dir) => PathBuf::from(dir),
-        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks"),
+        None => checkout().join("../shared/benchmarks"),
     }
+}
+
+/// The checkout's root: the nearest folder holding `Cargo.lock` above the crate that includes
+/// this file (the root crate's tests, or the benches of `lang/` and `compiler/`).
+fn checkout() -> PathBuf {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    manifest.ancestors().find(|dir| dir.join("Cargo.lock").is_file()).unwrap_or(manifest).to_path_buf()
 }
 
 /// The corpus root if it exists. When it does not, a test fails under CI (where the corpus must

@@ -3,7 +3,7 @@
 //! and ground, as FD's translate time includes parsing). Prints figures; asserts nothing about
 //! speed.
 
-#[path = "../tests/support/corpus.rs"]
+#[path = "../../tests/support/corpus.rs"]
 mod corpus;
 
 use std::collections::BTreeMap;

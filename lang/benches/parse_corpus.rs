@@ -1,7 +1,7 @@
 //! Parse time of the tier-1 IPC corpus, and the scan's linearity on hostile input.
 //! Prints figures; asserts nothing about speed (machines here are shared and noisy).
 
-#[path = "../tests/support/corpus.rs"]
+#[path = "../../tests/support/corpus.rs"]
 mod corpus;
 
 use std::time::{Duration, Instant};
