@@ -243,7 +243,7 @@ pub fn scan(src: &str, errors: &mut Vec<ParseError>) -> Tree {
     Tree { items: top }
 }
 
-/// The error list with a cap: past [`crate::parser::MAX_ERRORS`] errors it notes that more
+/// The error list with a cap: past [`crate::diagnostic::MAX_ERRORS`] errors it notes that more
 /// were dropped, so that 10 MB of `)` costs linear time and bounded memory.
 struct Capped<'e> {
     errors: &'e mut Vec<ParseError>,
@@ -252,13 +252,13 @@ struct Capped<'e> {
 
 impl Capped<'_> {
     fn push(&mut self, error: ParseError) {
-        if self.errors.len() < crate::parser::MAX_ERRORS {
+        if self.errors.len() < crate::diagnostic::MAX_ERRORS {
             self.errors.push(error);
         } else if !self.dropped {
             self.dropped = true;
             let span = error.span;
             self.errors.push(ParseError::new(
-                ParseErrorKind::TooManyErrors { limit: crate::parser::MAX_ERRORS },
+                ParseErrorKind::TooManyErrors { limit: crate::diagnostic::MAX_ERRORS },
                 span,
             ));
         }

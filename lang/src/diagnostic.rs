@@ -8,6 +8,9 @@ use std::fmt;
 
 use crate::span::Span;
 
+/// After this many errors the parser stops reading the file (and the scan stops recording).
+pub const MAX_ERRORS: usize = 100;
+
 /// How serious a diagnostic is. Only errors change `atamp check`'s exit code.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Severity {

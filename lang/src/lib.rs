@@ -7,6 +7,7 @@ pub mod ast;
 pub mod cst;
 pub mod diagnostic;
 pub mod fmt;
+pub mod grammar;
 mod lower;
 pub mod parser;
 mod pest_error;

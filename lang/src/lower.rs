@@ -16,7 +16,7 @@ use pest::iterators::Pair;
 
 use crate::ast::*;
 use crate::diagnostic::ParseError;
-use crate::parser::Rule;
+use crate::grammar::Rule;
 use crate::span::Span;
 
 /// What lowering needs besides the pairs: where the parsed slice starts in the file, and

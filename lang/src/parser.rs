@@ -5,22 +5,14 @@
 //! every independent error of the file is reported in one run.
 
 use pest::Parser as _;
-use pest_derive::Parser;
 
 use crate::ast::*;
 use crate::cst::{self, Item, ItemKind, Tree};
-use crate::diagnostic::{closest, DefinitionKind, ParseError, ParseErrorKind, Severity};
+use crate::diagnostic::{closest, DefinitionKind, ParseError, ParseErrorKind, Severity, MAX_ERRORS};
+use crate::grammar::{AtampParser, Rule};
 use crate::lower::{children, Lowerer};
 use crate::pest_error;
 use crate::span::Span;
-
-/// The pest parser generated from `grammar.pest`.
-#[derive(Parser)]
-#[grammar = "grammar.pest"]
-pub struct AtampParser;
-
-/// After this many errors the parser stops reading the file.
-pub const MAX_ERRORS: usize = 100;
 
 /// What parsing a file produced: the syntax tree of everything that parsed, the lossless tree
 /// the formatter prints, and every diagnostic.

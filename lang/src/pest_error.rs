@@ -5,7 +5,7 @@ use pest::error::{ErrorVariant, InputLocation};
 
 use crate::cst::{Item, ItemKind};
 use crate::diagnostic::{ParseError, ParseErrorKind};
-use crate::parser::Rule;
+use crate::grammar::Rule;
 use crate::span::Span;
 
 /// Converts a pest error from parsing `src[offset..]` (or part of it) into a diagnostic.

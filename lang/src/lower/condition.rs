@@ -4,7 +4,7 @@ use pest::iterators::Pair;
 
 use super::{children, Lowerer};
 use crate::ast::*;
-use crate::parser::Rule;
+use crate::grammar::Rule;
 
 impl Lowerer<'_> {
     /// `condition`

@@ -5,7 +5,7 @@ use pest::iterators::Pair;
 use super::{children, Lowerer};
 use crate::ast::*;
 use crate::diagnostic::{closest, ParseError, ParseErrorKind};
-use crate::parser::Rule;
+use crate::grammar::Rule;
 
 /// The requirement flags atamp knows: PDDL's (those of LANGUAGE.md, plus the ones IPC files
 /// commonly declare). Unknown flags are warnings, never errors, as in Fast Downward.

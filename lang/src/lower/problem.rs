@@ -5,7 +5,7 @@ use pest::iterators::Pair;
 
 use super::{children, Lowerer};
 use crate::ast::*;
-use crate::parser::Rule;
+use crate::grammar::Rule;
 
 impl Lowerer<'_> {
     /// Any `problem_section` alternative.
