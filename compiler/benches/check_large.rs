@@ -38,8 +38,8 @@ unsafe impl GlobalAlloc for Counting {
         let moved = unsafe { System.realloc(pointer, layout, new_size) };
         if !moved.is_null() {
             if new_size >= layout.size() {
-                let live = LIVE.fetch_add(new_size - layout.size(), Ordering::Relaxed) + new_size
-                    - layout.size();
+                let live =
+                    LIVE.fetch_add(new_size - layout.size(), Ordering::Relaxed) + new_size - layout.size();
                 PEAK.fetch_max(live, Ordering::Relaxed);
             } else {
                 LIVE.fetch_sub(layout.size() - new_size, Ordering::Relaxed);
@@ -113,6 +113,14 @@ fn main() {
     PEAK.store(before, Ordering::Relaxed);
     let first = check_once(&src);
     let peak_heap = PEAK.load(Ordering::Relaxed) - before;
+    // The parse alone: its peak, and what its syntax tree keeps once the lossless tree is gone.
+    let before_parse = LIVE.load(Ordering::Relaxed);
+    PEAK.store(before_parse, Ordering::Relaxed);
+    let parsed = atamp_lang::parse_syntax_bytes(src.as_bytes());
+    let parse_peak = PEAK.load(Ordering::Relaxed) - before_parse;
+    let file = parsed.file;
+    let ast = LIVE.load(Ordering::Relaxed) - before_parse;
+    drop(std::hint::black_box(file));
     let mut samples = vec![first];
     samples.extend((0..4).map(|_| check_once(&src)));
     samples.sort();
@@ -130,5 +138,10 @@ fn main() {
         peak_heap as f64 / 1e6,
         peak_heap as f64 / src.len() as f64,
         peak_resident().map_or_else(|| "unknown".to_string(), |b| format!("{:.1} MB", b as f64 / 1e6))
+    );
+    println!(
+        "parse alone (parse_syntax_bytes): peak heap {:.1} MB; its syntax tree holds {:.1} MB",
+        parse_peak as f64 / 1e6,
+        ast as f64 / 1e6
     );
 }

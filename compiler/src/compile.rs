@@ -64,17 +64,21 @@ impl Compiled {
 /// Checking runs only when every file parses: definitions that did not parse would show up as
 /// unknown names.
 pub fn compile(roots: &[FileId], sources: &mut dyn SourceProvider) -> Compiled {
-    let parsed: Vec<_> = roots.iter().map(|r| (*r, atamp_lang::parse_bytes(sources.bytes(*r)))).collect();
     let mut diagnostics: Vec<Diagnostic> = Vec::new();
     let mut parse_failed = false;
-    for (file, result) in &parsed {
+    // Only the syntax trees are kept: the lossless tree is the formatter's, and freeing it
+    // section by section keeps it out of the peak memory of a large file.
+    let mut parsed = Vec::with_capacity(roots.len());
+    for root in roots {
+        let result = atamp_lang::parse_syntax_bytes(sources.bytes(*root));
         parse_failed |= result.has_errors();
-        diagnostics.extend(result.errors.iter().cloned().map(|e| Diagnostic::Parse(*file, e)));
+        diagnostics.extend(result.errors.into_iter().map(|e| Diagnostic::Parse(*root, e)));
+        parsed.push((*root, result.file));
     }
     if parse_failed {
         return Compiled { program: Program::empty(), diagnostics };
     }
-    let files: Vec<_> = parsed.iter().map(|(file, result)| (*file, &result.file)).collect();
+    let files: Vec<_> = parsed.iter().map(|(file, parsed)| (*file, parsed)).collect();
     let imported = resolve_imports(&files, sources, &mut diagnostics);
     let Checked { program, errors } = check_files_with(&files, Some(&imported));
     diagnostics.extend(errors.into_iter().map(Diagnostic::Compile));

@@ -108,7 +108,7 @@ impl Importer<'_> {
                 Loaded::Failed => Vec::new(),
             };
         }
-        let parsed = atamp_lang::parse_bytes(self.sources.bytes(file));
+        let parsed = atamp_lang::parse_syntax_bytes(self.sources.bytes(file));
         let failed = parsed.has_errors();
         diagnostics.extend(parsed.errors.into_iter().map(|e| Diagnostic::Parse(file, e)));
         if failed {

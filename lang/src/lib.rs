@@ -6,6 +6,7 @@
 pub mod ast;
 pub mod cst;
 pub mod diagnostic;
+mod direct;
 pub mod fmt;
 pub mod grammar;
 mod lower;
@@ -17,5 +18,5 @@ pub mod span;
 
 pub use diagnostic::{DefinitionKind, ParseError, ParseErrorKind, Severity};
 pub use lower::KNOWN_REQUIREMENTS;
-pub use parser::{parse, parse_bytes, Parsed};
+pub use parser::{parse, parse_bytes, parse_syntax_bytes, Parsed, Syntax};
 pub use span::{line_column, LineColumn, LineIndex, Span};

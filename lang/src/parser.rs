@@ -33,33 +33,73 @@ impl Parsed {
     }
 }
 
+/// What parsing a file for checking produced: the syntax tree and every diagnostic, without
+/// the lossless tree, which only the formatter needs.
+#[derive(Debug)]
+pub struct Syntax {
+    /// The definitions that parsed (whole, or with their broken sections left out).
+    pub file: File,
+    /// Every diagnostic, in source order.
+    pub errors: Vec<ParseError>,
+}
+
+impl Syntax {
+    /// Whether any diagnostic is an error (warnings do not count).
+    pub fn has_errors(&self) -> bool {
+        self.errors.iter().any(|e| e.severity() == Severity::Error)
+    }
+}
+
+/// Whether parsing keeps the lossless tree or frees each section's part of it once lowered.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Keep {
+    Tree,
+    SyntaxOnly,
+}
+
 /// Parses raw bytes: checks that they are UTF-8 first, so that a binary file gets a diagnostic
 /// with a position rather than a failure.
 pub fn parse_bytes(bytes: &[u8]) -> Parsed {
     match std::str::from_utf8(bytes) {
         Ok(src) => parse(src),
         Err(error) => {
-            let start = error.valid_up_to();
-            let end = start + error.error_len().unwrap_or(bytes.len() - start).max(1);
-            Parsed {
-                file: File::default(),
-                tree: Tree::default(),
-                errors: vec![ParseError::new(
-                    ParseErrorKind::InvalidUtf8,
-                    Span::new(start, end.min(bytes.len())),
-                )],
-            }
+            Parsed { file: File::default(), tree: Tree::default(), errors: vec![utf8_error(bytes, &error)] }
         }
     }
 }
 
+/// [`parse_bytes`] for checking: the same syntax tree and diagnostics, but each section's part
+/// of the lossless tree is freed as soon as it is lowered, so a large file never holds both trees
+/// whole at once.
+pub fn parse_syntax_bytes(bytes: &[u8]) -> Syntax {
+    match std::str::from_utf8(bytes) {
+        Ok(src) => {
+            let (file, _, errors) = parse_keeping(src, Keep::SyntaxOnly);
+            Syntax { file, errors }
+        }
+        Err(error) => Syntax { file: File::default(), errors: vec![utf8_error(bytes, &error)] },
+    }
+}
+
+/// The diagnostic for bytes that are not UTF-8, at the first bad byte.
+fn utf8_error(bytes: &[u8], error: &std::str::Utf8Error) -> ParseError {
+    let start = error.valid_up_to();
+    let end = start + error.error_len().unwrap_or(bytes.len() - start).max(1);
+    ParseError::new(ParseErrorKind::InvalidUtf8, Span::new(start, end.min(bytes.len())))
+}
+
 /// Parses one file's text.
 pub fn parse(src: &str) -> Parsed {
+    let (file, tree, errors) = parse_keeping(src, Keep::Tree);
+    Parsed { file, tree, errors }
+}
+
+fn parse_keeping(src: &str, keep: Keep) -> (File, Tree, Vec<ParseError>) {
     let mut errors = Vec::new();
-    let tree = cst::scan(src, &mut errors);
+    let mut tree = cst::scan(src, &mut errors);
     let mut file = File::default();
     let mut saw_form = !errors.is_empty();
-    for item in &tree.items {
+    for item in &mut tree.items {
         if item.is_comment() {
             continue;
         }
@@ -70,7 +110,7 @@ pub fn parse(src: &str) -> Parsed {
             }
             break;
         }
-        if let Some(definition) = parse_form(src, item, &mut errors) {
+        if let Some(definition) = parse_form(src, item, &mut errors, keep) {
             file.definitions.push(definition);
         }
     }
@@ -78,7 +118,10 @@ pub fn parse(src: &str) -> Parsed {
         errors.push(ParseError::new(ParseErrorKind::EmptyFile, Span::new(0, 0)));
     }
     errors.sort_by_key(|e| (e.span.start, e.span.end));
-    Parsed { file, tree, errors }
+    if keep == Keep::SyntaxOnly {
+        tree = Tree::default();
+    }
+    (file, tree, errors)
 }
 
 fn count_errors(errors: &[ParseError]) -> usize {
@@ -113,7 +156,29 @@ fn describe(src: &str, item: &Item) -> String {
 }
 
 /// Parses one top-level form, recovering at its sections when it does not parse whole.
-fn parse_form(src: &str, item: &Item, errors: &mut Vec<ParseError>) -> Option<Definition> {
+fn parse_form(src: &str, item: &mut Item, errors: &mut Vec<ParseError>, keep: Keep) -> Option<Definition> {
+    let kind = definition_kind(src, item, errors)?;
+    if let Some(definition) = parse_by_parts(src, item, kind, errors, keep) {
+        return Some(definition);
+    }
+    let form_text = text(src, item);
+    let offset = item.span.start;
+    let mut own_errors = Vec::new();
+    if let Ok(mut pairs) = AtampParser::parse(Rule::definition_only, form_text) {
+        let definition = pairs.next().and_then(|only| children(&only).next()).and_then(|pair| {
+            let mut lowerer = Lowerer { offset, errors: &mut own_errors };
+            lower_definition(&mut lowerer, kind, &pair)
+        });
+        errors.append(&mut own_errors);
+        return definition;
+    }
+    let parts = significant(item);
+    recover(src, item, kind, &parts, errors)
+}
+
+/// The kind of definition a top-level form's header names, or an error when the form is not
+/// `(define (KIND NAME) …)` with a known kind.
+fn definition_kind(src: &str, item: &Item, errors: &mut Vec<ParseError>) -> Option<DefinitionKind> {
     let parts = significant(item);
     let is_define = matches!(item.kind, ItemKind::List(_))
         && parts.first().is_some_and(|head| text(src, head).eq_ignore_ascii_case("define"));
@@ -132,7 +197,8 @@ fn parse_form(src: &str, item: &Item, errors: &mut Vec<ParseError>) -> Option<De
         return None;
     };
     let kind_word = significant(header).first().map(|w| text(src, w)).unwrap_or_default();
-    let Some(kind) = DefinitionKind::from_keyword(kind_word) else {
+    let kind = DefinitionKind::from_keyword(kind_word);
+    if kind.is_none() {
         let keywords: Vec<&str> = DefinitionKind::ALL.iter().map(|k| k.keyword()).collect();
         let (found, span) = match significant(header).first() {
             Some(word) if matches!(word.kind, ItemKind::Atom) => (kind_word.to_string(), word.span),
@@ -140,21 +206,127 @@ fn parse_form(src: &str, item: &Item, errors: &mut Vec<ParseError>) -> Option<De
         };
         let suggestion = closest(&found, &keywords);
         errors.push(ParseError::new(ParseErrorKind::UnknownDefinitionKind { found, suggestion }, span));
-        return None;
-    };
-
-    let form_text = text(src, item);
-    let offset = item.span.start;
-    let mut own_errors = Vec::new();
-    if let Ok(mut pairs) = AtampParser::parse(Rule::definition_only, form_text) {
-        let definition = pairs.next().and_then(|only| children(&only).next()).and_then(|pair| {
-            let mut lowerer = Lowerer { offset, errors: &mut own_errors };
-            lower_definition(&mut lowerer, kind, &pair)
-        });
-        errors.append(&mut own_errors);
-        return definition;
     }
-    recover(src, item, kind, &parts, errors)
+    kind
+}
+
+/// Parses a form part by part: its header, then each section straight from the tree where
+/// `direct` covers it, else with pest's rule for one section. Only one section's pest pairs are
+/// alive at a time, rather than a whole domain's; with [`Keep::SyntaxOnly`], each section's part
+/// of the lossless tree is freed once lowered. `None` when a part does not parse: the form is
+/// then parsed whole (and recovered from) as before, so its diagnostics are the grammar's.
+///
+/// The parts of a form are separated by nothing but spaces and comments, as the grammar's
+/// `WHITESPACE` and `COMMENT` read them, except for NUL bytes, which the scan steps over: a
+/// form holding one is left to the whole parse.
+fn parse_by_parts(
+    src: &str,
+    form: &mut Item,
+    kind: DefinitionKind,
+    errors: &mut Vec<ParseError>,
+    keep: Keep,
+) -> Option<Definition> {
+    if text(src, form).as_bytes().contains(&0) {
+        return None;
+    }
+    let sections: Vec<usize> = match &form.kind {
+        ItemKind::List(children) => {
+            children.iter().enumerate().filter(|(_, c)| !c.is_comment()).map(|(i, _)| i).collect()
+        }
+        _ => return None,
+    };
+    let header = form.children().and_then(|children| children.get(*sections.get(1)?))?;
+    let name = header_name(src, kind, header)?;
+    let mut definition = empty_definition(kind, name, form.span);
+    reserve_sections(&mut definition, sections.len().saturating_sub(2));
+    let mut own_errors = Vec::new();
+    let mut freed = false;
+    for &index in sections.iter().skip(2) {
+        let section = form.children().and_then(|children| children.get(index))?;
+        if !add_section_by_itself(src, &mut definition, section, kind, &mut own_errors) {
+            if freed {
+                // The whole parse and the recovery read every section: give the form back its
+                // lossless tree.
+                *form = cst::rescan_form(src, form.span)?;
+            }
+            return None;
+        }
+        if keep == Keep::SyntaxOnly {
+            if let ItemKind::List(children) = &mut form.kind {
+                if let Some(ItemKind::List(grandchildren)) = children.get_mut(index).map(|c| &mut c.kind) {
+                    *grandchildren = Vec::new();
+                    freed = true;
+                }
+            }
+        }
+    }
+    errors.append(&mut own_errors);
+    Some(definition)
+}
+
+/// Lowers one section into `definition`, from the tree where `direct` covers it, else with
+/// pest's rule for a section of `kind`; false when it does not parse on its own.
+fn add_section_by_itself(
+    src: &str,
+    definition: &mut Definition,
+    section: &Item,
+    kind: DefinitionKind,
+    errors: &mut Vec<ParseError>,
+) -> bool {
+    if add_direct_section(src, definition, section, errors) {
+        return true;
+    }
+    let (_, section_rule) = recovery_rules(kind);
+    let Ok(mut pairs) = AtampParser::parse(section_rule, text(src, section)) else { return false };
+    let Some(only) = pairs.next() else { return false };
+    let mut lowerer = Lowerer { offset: section.span.start, errors };
+    for pair in children(&only).filter(|pair| pair.as_rule() != Rule::EOI) {
+        add_section(&mut lowerer, definition, &pair);
+    }
+    true
+}
+
+/// Room for `n` sections, so that a domain of thousands of actions is not copied as its
+/// vector of sections doubles.
+fn reserve_sections(definition: &mut Definition, n: usize) {
+    match definition {
+        Definition::Domain(domain) => domain.sections.reserve_exact(n),
+        Definition::Problem(problem) => problem.sections.reserve_exact(n),
+        Definition::Scene(scene) => scene.sections.reserve_exact(n),
+        _ => {}
+    }
+}
+
+/// The name in a header `(KIND NAME)` whose keyword the caller has read: a `name`, or a
+/// `qualified_name` for modules, as the header rules say.
+fn header_name(src: &str, kind: DefinitionKind, header: &Item) -> Option<Name> {
+    let words = significant(header);
+    let [_, name] = words.as_slice() else { return None };
+    let text = src.get(name.span.start..name.span.end).filter(|_| matches!(name.kind, ItemKind::Atom))?;
+    let valid = match kind {
+        DefinitionKind::Module => crate::direct::is_qualified_name(text),
+        _ => crate::direct::is_name(text),
+    };
+    valid.then(|| Name { text: text.to_string(), span: name.span })
+}
+
+/// Lowers `section` into `definition` straight from the tree; false when `direct` does not
+/// cover it (and nothing was added).
+fn add_direct_section(
+    src: &str,
+    definition: &mut Definition,
+    section: &Item,
+    errors: &mut Vec<ParseError>,
+) -> bool {
+    match definition {
+        Definition::Domain(domain) => crate::direct::domain_section(src, section, errors)
+            .map(|lowered| domain.sections.push(lowered))
+            .is_some(),
+        Definition::Problem(problem) => crate::direct::problem_section(src, section, errors)
+            .map(|lowered| problem.sections.push(lowered))
+            .is_some(),
+        _ => false,
+    }
 }
 
 /// Lowers a whole definition that parsed.

@@ -69,6 +69,7 @@ struct Builder<'e> {
 }
 
 impl Builder<'_> {
+    #[inline]
     fn token(&mut self, token: Token, cursor: &Cursor<'_>) {
         match token.kind {
             TokenKind::Newline => {

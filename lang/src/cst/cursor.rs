@@ -73,6 +73,7 @@ impl<'s> Cursor<'s> {
 impl Iterator for Cursor<'_> {
     type Item = Token;
 
+    #[inline]
     fn next(&mut self) -> Option<Token> {
         let start = self.at;
         let first = *self.bytes.get(start)?;
