@@ -251,7 +251,7 @@ pub enum Effect {
     /// `ATOM`
     Add(Atom),
     /// `(increase (total-cost) 1)`, `(assign (pose ?o) ?p)` …
-    Numeric(Assignment, FunctionTerm, Expression, Span),
+    Numeric(Assignment, Box<FunctionTerm>, Expression, Span),
 }
 
 impl Effect {
@@ -309,8 +309,8 @@ pub enum Expression {
     String(StringLiteral),
     /// `(+ A B)` …
     Arithmetic(ArithmeticOperator, Vec<Expression>, Span),
-    /// `(f ARG… :OPTION VALUE)`
-    Call(Call),
+    /// `(f ARG… :OPTION VALUE)`, boxed so that the common expressions stay small.
+    Call(Box<Call>),
 }
 
 impl Expression {

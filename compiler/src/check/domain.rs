@@ -51,6 +51,8 @@ pub fn check_domain(
         samplers: Vec::new(),
     };
     declare_vocabulary(domain, &mut symbols, &mut ir_domain, reporter);
+    let n_actions = domain.sections.iter().filter(|s| matches!(s, DomainSection::Action(_))).count();
+    ir_domain.actions.reserve_exact(n_actions);
     let sampler_order = sampler_order(domain);
 
     let imports = check_imports(domain, imported.is_some(), reporter);
@@ -505,9 +507,13 @@ fn check_action(action: &ast::Action, sampler_order: &[String], context: &mut Co
         1 => costs.pop(),
         _ => Some(ir::Expression::Add(costs)),
     };
+    // A domain may have tens of thousands of actions: keep no spare capacity in each.
+    effects.shrink_to_fit();
+    let mut variables = std::mem::take(&mut context.scope.variables);
+    variables.shrink_to_fit();
     ir::Action {
         name: action.name.text.to_ascii_lowercase(),
-        variables: std::mem::take(&mut context.scope.variables),
+        variables,
         parameters: parameters.len() as u32,
         precondition,
         effects,
@@ -686,7 +692,7 @@ fn region_spec(body: &ast::RegionBody, context: &mut Context<'_, '_>) -> ir::Reg
             ir::RegionSpec::Box([v[0], v[1], v[2], v[3], v[4], v[5]])
         }
         ast::RegionBody::Call(call) => {
-            ir::RegionSpec::Call(context.expression(&ast::Expression::Call(call.clone())).0)
+            ir::RegionSpec::Call(context.expression(&ast::Expression::Call(Box::new(call.clone()))).0)
         }
     }
 }

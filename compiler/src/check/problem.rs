@@ -535,7 +535,7 @@ fn check_features(
 
 /// Checks one feature call: a stdlib builtin with a width; returns it with its width.
 fn check_feature(feature: &ast::Call, domain: &ir::Domain, c: &mut Context<'_, '_>) -> Option<ir::Feature> {
-    let (lowered, _) = c.expression(&ast::Expression::Call(feature.clone()));
+    let (lowered, _) = c.expression(&ast::Expression::Call(Box::new(feature.clone())));
     let key = feature.function.text.to_ascii_lowercase();
     let Some(signature) = crate::stdlib::stdlib().builtins.get(&key) else {
         // An unknown builtin was reported by the expression check.

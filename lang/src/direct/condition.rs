@@ -135,7 +135,8 @@ pub(crate) fn effect(src: &str, item: &Item) -> Option<Effect> {
     };
     if let Some(operator) = assignment {
         let (target, value) = pair(rest)?;
-        return Some(Effect::Numeric(operator, function_term(src, target)?, expression(src, value)?, span));
+        let target = Box::new(function_term(src, target)?);
+        return Some(Effect::Numeric(operator, target, expression(src, value)?, span));
     }
     Some(match word {
         "and" => Effect::And(all(rest, |e| effect(src, e))?, span),
@@ -191,5 +192,10 @@ pub(crate) fn expression(src: &str, item: &Item) -> Option<Expression> {
     if rest.clone().any(|argument| atom(src, argument).is_some_and(|a| a.starts_with(':'))) {
         return None;
     }
-    Some(Expression::Call(Call { function, arguments: operands()?, options: Vec::new(), span: item.span }))
+    Some(Expression::Call(Box::new(Call {
+        function,
+        arguments: operands()?,
+        options: Vec::new(),
+        span: item.span,
+    })))
 }

@@ -116,7 +116,7 @@ impl Lowerer<'_> {
                     None => self.empty_function_term(&inner),
                 };
                 let value = self.next_expression(&mut parts, &inner);
-                Effect::Numeric(operator, target, value, span)
+                Effect::Numeric(operator, Box::new(target), value, span)
             }
             _ => Effect::Add(self.lower_atom(&inner)),
         }
@@ -178,7 +178,7 @@ impl Lowerer<'_> {
                 let operands = parts.map(|p| self.lower_expression(&p)).collect();
                 Expression::Arithmetic(operator, operands, self.span(&inner))
             }
-            Rule::call => Expression::Call(self.lower_call(&inner)),
+            Rule::call => Expression::Call(Box::new(self.lower_call(&inner))),
             _ => Expression::Name(self.name(&inner)),
         }
     }
