@@ -5,43 +5,21 @@ mod domain;
 mod formula;
 pub(crate) mod module;
 mod problem;
+pub mod reporter;
 mod requirements;
 mod scope;
 mod symbols;
 mod types;
 
 use atamp_lang::ast::{Definition, File};
-use atamp_lang::{Severity, Span};
+use atamp_lang::Severity;
 
 use crate::diagnostic::{CompileError, CompileErrorKind, FileId, NameKind};
 use crate::imports::ImportedBuiltins;
 use crate::ir::{self, Program};
 
+pub use reporter::{suggest, Reporter};
 pub use symbols::DomainSymbols;
-
-/// Collects diagnostics for one file.
-pub struct Reporter<'e> {
-    file: FileId,
-    errors: &'e mut Vec<CompileError>,
-}
-
-impl<'e> Reporter<'e> {
-    /// A reporter for `file` that appends to `errors`.
-    pub fn new(file: FileId, errors: &'e mut Vec<CompileError>) -> Reporter<'e> {
-        Reporter { file, errors }
-    }
-
-    /// Reports an error-level (or, by kind, warning-level) diagnostic at `span`.
-    pub fn error(&mut self, kind: CompileErrorKind, span: Span) {
-        self.errors.push(CompileError::new(kind, self.file, span));
-    }
-}
-
-/// The closest of `candidates` to `word`, if it is a plausible typo.
-pub fn suggest<'a>(word: &str, candidates: impl Iterator<Item = &'a str>) -> Option<String> {
-    let candidates: Vec<&str> = candidates.collect();
-    atamp_lang::diagnostic::closest(word, &candidates).map(str::to_string)
-}
 
 /// What checking produced: the IR of everything that checked, and every diagnostic.
 #[derive(Debug)]
@@ -82,7 +60,7 @@ pub fn check_files_with(files: &[(FileId, &File)], imported: Option<&ImportedBui
     for (file, parsed) in files {
         for definition in &parsed.definitions {
             let Definition::Domain(domain) = definition else { continue };
-            let mut reporter = Reporter { file: *file, errors: &mut errors };
+            let mut reporter = Reporter::new(*file, &mut errors);
             if program.domains.iter().any(|d| d.name == domain.name.text.to_ascii_lowercase()) {
                 reporter.error(
                     CompileErrorKind::Duplicate { kind: NameKind::Domain, name: domain.name.text.clone() },
@@ -101,7 +79,7 @@ pub fn check_files_with(files: &[(FileId, &File)], imported: Option<&ImportedBui
     let mut definition_names: Vec<(String, &'static str, String, FileId)> = Vec::new();
     for (file, parsed) in files {
         for definition in &parsed.definitions {
-            let mut reporter = Reporter { file: *file, errors: &mut errors };
+            let mut reporter = Reporter::new(*file, &mut errors);
             if !matches!(definition, Definition::Domain(_)) {
                 let kind = definition_kind(definition);
                 let key = (definition.name().text.to_ascii_lowercase(), kind, domain_of(definition), *file);

@@ -1,48 +1,13 @@
 //! The compiler's entry: from files a source provider holds to the typed IR and every
 //! diagnostic, parse errors included.
 
-use atamp_lang::{ParseError, Severity};
+use atamp_lang::Severity;
 
 use crate::check::{check_files_with, Checked};
-use crate::diagnostic::{CompileError, FileId};
+use crate::diagnostic::{Diagnostic, FileId};
 use crate::imports::resolve_imports;
 use crate::ir::Program;
 use crate::source::SourceProvider;
-
-/// A diagnostic of any phase, with the file it concerns.
-#[derive(Clone, Debug)]
-pub enum Diagnostic {
-    /// A syntax error (or warning) in a file.
-    Parse(FileId, ParseError),
-    /// A semantic error (or warning).
-    Compile(CompileError),
-}
-
-impl Diagnostic {
-    /// The file it concerns.
-    pub fn file(&self) -> FileId {
-        match self {
-            Diagnostic::Parse(file, _) => *file,
-            Diagnostic::Compile(error) => error.file,
-        }
-    }
-
-    /// How serious it is.
-    pub fn severity(&self) -> Severity {
-        match self {
-            Diagnostic::Parse(_, error) => error.severity(),
-            Diagnostic::Compile(error) => error.severity(),
-        }
-    }
-
-    /// The diagnostic for rendering.
-    pub fn as_miette(&self) -> &dyn miette::Diagnostic {
-        match self {
-            Diagnostic::Parse(_, error) => error,
-            Diagnostic::Compile(error) => error,
-        }
-    }
-}
 
 /// What compiling produced.
 #[derive(Debug)]

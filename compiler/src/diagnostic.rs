@@ -5,7 +5,42 @@
 
 use std::fmt;
 
-use atamp_lang::{Severity, Span};
+use atamp_lang::{ParseError, Severity, Span};
+
+/// A diagnostic of any phase, with the file it concerns.
+#[derive(Clone, Debug)]
+pub enum Diagnostic {
+    /// A syntax error (or warning) in a file.
+    Parse(FileId, ParseError),
+    /// A semantic error (or warning).
+    Compile(CompileError),
+}
+
+impl Diagnostic {
+    /// The file it concerns.
+    pub fn file(&self) -> FileId {
+        match self {
+            Diagnostic::Parse(file, _) => *file,
+            Diagnostic::Compile(error) => error.file,
+        }
+    }
+
+    /// How serious it is.
+    pub fn severity(&self) -> Severity {
+        match self {
+            Diagnostic::Parse(_, error) => error.severity(),
+            Diagnostic::Compile(error) => error.severity(),
+        }
+    }
+
+    /// The diagnostic for rendering.
+    pub fn as_miette(&self) -> &dyn miette::Diagnostic {
+        match self {
+            Diagnostic::Parse(_, error) => error,
+            Diagnostic::Compile(error) => error,
+        }
+    }
+}
 
 /// Which of the files handed to the compiler a diagnostic concerns (an index into that list).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]

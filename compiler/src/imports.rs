@@ -6,9 +6,9 @@ use std::collections::BTreeMap;
 
 use atamp_lang::ast::{Definition, File, ModulePath, StringLiteral};
 
-use crate::check::{module::check_module, Reporter};
-use crate::compile::Diagnostic;
-use crate::diagnostic::{CompileError, CompileErrorKind, FileId, NameKind};
+use crate::check::module::check_module;
+use crate::check::reporter::Reporter;
+use crate::diagnostic::{CompileError, CompileErrorKind, Diagnostic, FileId, NameKind};
 use crate::source::SourceProvider;
 use crate::stdlib::{signature, Signature};
 

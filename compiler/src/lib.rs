@@ -13,6 +13,6 @@ pub mod source;
 pub mod stdlib;
 
 pub use check::{check_files, Checked};
-pub use compile::{compile, Compiled, Diagnostic};
-pub use diagnostic::{CompileError, CompileErrorKind, FileId, NameKind};
+pub use compile::{compile, Compiled};
+pub use diagnostic::{CompileError, CompileErrorKind, Diagnostic, FileId, NameKind};
 pub use source::{MemorySources, SourceProvider};

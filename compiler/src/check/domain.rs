@@ -4,11 +4,11 @@
 use atamp_lang::ast::{self, DomainSection};
 
 use super::formula::{Context, ExpressionType};
+use super::reporter::{suggest, Reporter};
 use super::requirements::{check_requirements, Usage};
 use super::scope::Scope;
 use super::symbols::{DomainSymbols, SamplerSignature};
 use super::types::{value_type, TypeTable};
-use super::{suggest, Reporter};
 use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::ir::{self, ObjectId, PredicateKind, TypeId, TypeSet, ValueType, VariableType};
 use crate::stdlib::{stdlib, Kind, Signature};

@@ -5,10 +5,10 @@ use std::collections::BTreeMap;
 
 use atamp_lang::ast;
 
+use super::reporter::{suggest, Reporter};
 use super::requirements::Usage;
 use super::scope::Scope;
 use super::symbols::DomainSymbols;
-use super::{suggest, Reporter};
 use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::ir::{self, Argument, ObjectId, PredicateKind, TypeId, TypeSet, ValueType, VariableType};
 use crate::stdlib::{stdlib, Kind};

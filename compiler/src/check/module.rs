@@ -4,7 +4,7 @@
 
 use atamp_lang::ast;
 
-use super::Reporter;
+use super::reporter::Reporter;
 use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::stdlib::{kinds_of, width_of, Kind};
 

@@ -6,10 +6,10 @@ use std::collections::BTreeMap;
 use atamp_lang::ast::{self, Definition, InitElement, ProblemSection, SceneSection};
 
 use super::formula::{value_expression_type, Context, ExpressionType};
+use super::reporter::Reporter;
 use super::requirements::Usage;
 use super::scope::Scope;
 use super::symbols::DomainSymbols;
-use super::Reporter;
 use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::ir::{self, ObjectId, PredicateKind, TypeId, TypeSet, VariableType};
 use crate::stdlib::Kind;

@@ -6,7 +6,7 @@
 use atamp_lang::ast::DomainSection;
 use atamp_lang::KNOWN_REQUIREMENTS;
 
-use super::Reporter;
+use super::reporter::Reporter;
 use crate::diagnostic::CompileErrorKind;
 
 /// What a domain's formulas use.

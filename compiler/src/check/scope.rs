@@ -3,8 +3,8 @@
 
 use atamp_lang::ast;
 
+use super::reporter::Reporter;
 use super::types::{value_type, TypeTable};
-use super::Reporter;
 use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::ir::{TypeId, TypeSet, Variable, VariableType};
 

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use atamp_lang::ast::{self, TypeRef};
 
-use super::Reporter;
+use super::reporter::Reporter;
 use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::ir::{Type, TypeId, TypeSet, ValueType};
 
