@@ -10,6 +10,7 @@ mod requirements;
 mod scope;
 mod symbols;
 mod types;
+mod vocabulary;
 
 use atamp_lang::ast::{Definition, File};
 use atamp_lang::Severity;

@@ -1,5 +1,6 @@
-//! Checking a domain: its vocabulary first (types, constants, predicates, functions, tests,
-//! samplers, regions, robots), then every action, axiom, test body and sampler against it.
+//! Checking a domain: its vocabulary first (`vocabulary.rs`), then each section against it, one
+//! `check_*` per kind of section (actions, shapes, the workspace, regions, axioms, tests,
+//! samplers).
 
 use atamp_lang::ast::{self, DomainSection};
 
@@ -7,10 +8,11 @@ use super::formula::{Context, ExpressionType};
 use super::reporter::{suggest, Reporter};
 use super::requirements::{check_requirements, Usage};
 use super::scope::Scope;
-use super::symbols::{DomainSymbols, SamplerSignature};
-use super::types::{value_type, TypeTable};
+use super::symbols::DomainSymbols;
+use super::types::TypeTable;
+use super::vocabulary::declare_vocabulary;
 use crate::diagnostic::{CompileErrorKind, NameKind};
-use crate::ir::{self, ObjectId, PredicateKind, TypeId, TypeSet, ValueType, VariableType};
+use crate::ir::{self, TypeId, TypeSet, ValueType, VariableType};
 use crate::stdlib::{stdlib, Kind, Signature};
 use std::collections::BTreeMap;
 
@@ -24,32 +26,10 @@ pub fn check_domain(
     reporter: &mut Reporter<'_>,
 ) -> (ir::Domain, DomainSymbols) {
     let mut usage = Usage::default();
-    let type_sections: Vec<&ast::TypedNames> = domain
-        .sections
-        .iter()
-        .filter_map(|s| match s {
-            DomainSection::Types(t, _) => Some(t),
-            _ => None,
-        })
-        .collect();
-    let types = TypeTable::build(&type_sections, reporter);
+    let types = type_table(domain, reporter);
     usage.typing |= types.types.len() > 1;
     let mut symbols = DomainSymbols { types, ..DomainSymbols::default() };
-    let mut ir_domain = ir::Domain {
-        name: domain.name.text.to_ascii_lowercase(),
-        requirements: Vec::new(),
-        types: Vec::new(),
-        constants: Vec::new(),
-        predicates: Vec::new(),
-        functions: Vec::new(),
-        actions: Vec::new(),
-        axioms: Vec::new(),
-        shapes: Vec::new(),
-        workspace: None,
-        regions: Vec::new(),
-        tests: Vec::new(),
-        samplers: Vec::new(),
-    };
+    let mut ir_domain = empty_ir_domain(domain.name.text.to_ascii_lowercase());
     declare_vocabulary(domain, &mut symbols, &mut ir_domain, reporter);
     let n_actions = domain.sections.iter().filter(|s| matches!(s, DomainSection::Action(_))).count();
     ir_domain.actions.reserve_exact(n_actions);
@@ -60,6 +40,15 @@ pub fn check_domain(
     let local_builtins = imported.unwrap_or(&no_builtins);
     let object_types: Vec<TypeId> = ir_domain.constants.iter().map(|c| c.type_).collect();
     let constants = symbols.constants.clone();
+    let mut out = SectionOutputs {
+        actions: &mut ir_domain.actions,
+        shapes: &mut ir_domain.shapes,
+        workspace: &mut ir_domain.workspace,
+        regions: &mut ir_domain.regions,
+        axioms: &mut ir_domain.axioms,
+        tests: &mut ir_domain.tests,
+        samplers: &mut ir_domain.samplers,
+    };
     for section in &domain.sections {
         let mut context = Context {
             symbols: &symbols,
@@ -76,88 +65,143 @@ pub fn check_domain(
             imports: Some(&imports),
             local_builtins,
         };
-        match section {
-            DomainSection::Action(action) => {
-                let checked = check_action(action, &sampler_order, &mut context);
-                ir_domain.actions.push(checked);
-            }
-            DomainSection::Shape(shape) => {
-                if let Some(def) = check_shape(shape, context.symbols, context.reporter) {
-                    ir_domain.shapes.push(def);
-                }
-            }
-            DomainSection::Workspace(body, _) => {
-                ir_domain.workspace = Some(region_spec(body, &mut context));
-            }
-            DomainSection::Region(region) => {
-                for argument in &region.parameters {
-                    if let ast::RegionArgument::Variables(group) = argument {
-                        context.scope.declare(&vec![group.clone()], &symbols.types, context.reporter);
-                    }
-                }
-                let body = region_spec(&region.body, &mut context);
-                let name = region.name.text.to_ascii_lowercase();
-                if !ir_domain.regions.iter().any(|r| r.name == name) {
-                    let parameters = region.parameters.len() as u32;
-                    ir_domain.regions.push(ir::RegionDef { name, parameters, body });
-                }
-            }
-            DomainSection::Derived(derived) => {
-                context.usage.derived = true;
-                if let Some(axiom) = check_axiom(derived, &mut context) {
-                    ir_domain.axioms.push(axiom);
-                }
-            }
-            DomainSection::Test(test) => {
-                context.scope.declare(&test.head.parameters, &symbols.types, context.reporter);
-                let body = context.expect(&test.body, Kind::Bool, "a test");
-                if let Some(&predicate) = symbols.predicates.get(&test.head.name.text.to_ascii_lowercase()) {
-                    if !ir_domain.tests.iter().any(|t| t.predicate == predicate) {
-                        let variables = std::mem::take(&mut context.scope.variables);
-                        ir_domain.tests.push(ir::TestDef { predicate, variables, body });
-                    }
-                }
-            }
-            DomainSection::Sampler(sampler) => {
-                let inputs = context.scope.declare(&sampler.inputs, &symbols.types, context.reporter);
-                let outputs = context.scope.declare(&sampler.outputs, &symbols.types, context.reporter);
-                let mut draw_ir = None;
-                if let Some(draw) = &sampler.draw {
-                    // A sampler of one continuous output draws a value of that type.
-                    let kind = match outputs.as_slice() {
-                        [slot] => match &context.scope.variables[*slot as usize].type_ {
-                            VariableType::Value(ValueType::Pose2) => Some(Kind::Pose2),
-                            VariableType::Value(ValueType::Pose3) => Some(Kind::Pose3),
-                            VariableType::Value(ValueType::Conf) => Some(Kind::Conf),
-                            VariableType::Value(ValueType::Number) => Some(Kind::Real),
-                            _ => None,
-                        },
-                        _ => None,
-                    };
-                    draw_ir = Some(match kind {
-                        Some(kind) => context.expect(draw, kind, "`:draw`"),
-                        None => context.expression(draw).0,
-                    });
-                }
-                let certifies =
-                    sampler.certifies.as_ref().map(|c| context.expect(c, Kind::Bool, "`:certifies`"));
-                let name = sampler.name.text.to_ascii_lowercase();
-                if !ir_domain.samplers.iter().any(|s| s.name == name) {
-                    ir_domain.samplers.push(ir::SamplerDef {
-                        name,
-                        variables: std::mem::take(&mut context.scope.variables),
-                        inputs: inputs.len() as u32,
-                        draw: draw_ir,
-                        certifies,
-                    });
-                }
-            }
-            _ => {}
-        }
+        check_section(section, &sampler_order, &mut context, &mut out);
     }
     ir_domain.requirements = check_requirements(&domain.sections, &usage, reporter);
     ir_domain.types = symbols.types.types.clone();
     (ir_domain, symbols)
+}
+
+/// The type hierarchy of every `:types` section of a domain.
+fn type_table(domain: &ast::Domain, reporter: &mut Reporter<'_>) -> TypeTable {
+    let type_sections: Vec<&ast::TypedNames> = domain
+        .sections
+        .iter()
+        .filter_map(|s| match s {
+            DomainSection::Types(t, _) => Some(t),
+            _ => None,
+        })
+        .collect();
+    TypeTable::build(&type_sections, reporter)
+}
+
+/// A domain's IR before anything is declared in it.
+fn empty_ir_domain(name: String) -> ir::Domain {
+    ir::Domain {
+        name,
+        requirements: Vec::new(),
+        types: Vec::new(),
+        constants: Vec::new(),
+        predicates: Vec::new(),
+        functions: Vec::new(),
+        actions: Vec::new(),
+        axioms: Vec::new(),
+        shapes: Vec::new(),
+        workspace: None,
+        regions: Vec::new(),
+        tests: Vec::new(),
+        samplers: Vec::new(),
+    }
+}
+
+/// The parts of a domain's IR that checking its sections adds to, borrowed apart from the
+/// vocabulary (predicates, functions) that the checking context reads meanwhile.
+struct SectionOutputs<'d> {
+    actions: &'d mut Vec<ir::Action>,
+    shapes: &'d mut Vec<ir::ShapeDef>,
+    workspace: &'d mut Option<ir::RegionSpec>,
+    regions: &'d mut Vec<ir::RegionDef>,
+    axioms: &'d mut Vec<ir::Axiom>,
+    tests: &'d mut Vec<ir::TestDef>,
+    samplers: &'d mut Vec<ir::SamplerDef>,
+}
+
+/// Checks one section against the domain's vocabulary, adding what it defines to `out`.
+fn check_section(
+    section: &DomainSection,
+    sampler_order: &[String],
+    context: &mut Context<'_, '_>,
+    out: &mut SectionOutputs<'_>,
+) {
+    match section {
+        DomainSection::Action(action) => out.actions.push(check_action(action, sampler_order, context)),
+        DomainSection::Shape(shape) => {
+            out.shapes.extend(check_shape(shape, context.symbols, context.reporter))
+        }
+        DomainSection::Workspace(body, _) => *out.workspace = Some(region_spec(body, context)),
+        DomainSection::Region(region) => check_region(region, context, out.regions),
+        DomainSection::Derived(derived) => {
+            context.usage.derived = true;
+            out.axioms.extend(check_axiom(derived, context));
+        }
+        DomainSection::Test(test) => check_test(test, context, out.tests),
+        DomainSection::Sampler(sampler) => check_sampler(sampler, context, out.samplers),
+        _ => {}
+    }
+}
+
+/// `(:region …)`: its parameters in scope, its body; the first region of a name is kept.
+fn check_region(region: &ast::RegionDecl, context: &mut Context<'_, '_>, regions: &mut Vec<ir::RegionDef>) {
+    for argument in &region.parameters {
+        if let ast::RegionArgument::Variables(group) = argument {
+            context.scope.declare(&vec![group.clone()], &context.symbols.types, context.reporter);
+        }
+    }
+    let body = region_spec(&region.body, context);
+    let name = region.name.text.to_ascii_lowercase();
+    if !regions.iter().any(|r| r.name == name) {
+        let parameters = region.parameters.len() as u32;
+        regions.push(ir::RegionDef { name, parameters, body });
+    }
+}
+
+/// `(:test …)`: its body must be a boolean expression; the first test of a predicate is kept.
+fn check_test(test: &ast::TestDecl, context: &mut Context<'_, '_>, tests: &mut Vec<ir::TestDef>) {
+    context.scope.declare(&test.head.parameters, &context.symbols.types, context.reporter);
+    let body = context.expect(&test.body, Kind::Bool, "a test");
+    if let Some(&predicate) = context.symbols.predicates.get(&test.head.name.text.to_ascii_lowercase()) {
+        if !tests.iter().any(|t| t.predicate == predicate) {
+            let variables = std::mem::take(&mut context.scope.variables);
+            tests.push(ir::TestDef { predicate, variables, body });
+        }
+    }
+}
+
+/// `(:sampler …)`: inputs and outputs in scope, the draw and the certificate; the first sampler
+/// of a name is kept.
+fn check_sampler(sampler: &ast::Sampler, context: &mut Context<'_, '_>, samplers: &mut Vec<ir::SamplerDef>) {
+    let inputs = context.scope.declare(&sampler.inputs, &context.symbols.types, context.reporter);
+    let outputs = context.scope.declare(&sampler.outputs, &context.symbols.types, context.reporter);
+    let draw = sampler.draw.as_ref().map(|draw| check_draw(draw, &outputs, context));
+    let certifies = sampler.certifies.as_ref().map(|c| context.expect(c, Kind::Bool, "`:certifies`"));
+    let name = sampler.name.text.to_ascii_lowercase();
+    if !samplers.iter().any(|s| s.name == name) {
+        samplers.push(ir::SamplerDef {
+            name,
+            variables: std::mem::take(&mut context.scope.variables),
+            inputs: inputs.len() as u32,
+            draw,
+            certifies,
+        });
+    }
+}
+
+/// A sampler's `:draw`: a sampler of one continuous output draws a value of that type.
+fn check_draw(draw: &ast::Expression, outputs: &[u32], context: &mut Context<'_, '_>) -> ir::Expression {
+    let kind = match outputs {
+        [slot] => match &context.scope.variables[*slot as usize].type_ {
+            VariableType::Value(ValueType::Pose2) => Some(Kind::Pose2),
+            VariableType::Value(ValueType::Pose3) => Some(Kind::Pose3),
+            VariableType::Value(ValueType::Conf) => Some(Kind::Conf),
+            VariableType::Value(ValueType::Number) => Some(Kind::Real),
+            _ => None,
+        },
+        _ => None,
+    };
+    match kind {
+        Some(kind) => context.expect(draw, kind, "`:draw`"),
+        None => context.expression(draw).0,
+    }
 }
 
 /// The stdlib modules a domain imports, reporting unknown ones.
@@ -199,258 +243,6 @@ fn check_imports(domain: &ast::Domain, resolved: bool, reporter: &mut Reporter<'
         }
     }
     imports
-}
-
-/// Declares every name of the domain, in an order that lets sections refer to each other.
-fn declare_vocabulary(
-    domain: &ast::Domain,
-    symbols: &mut DomainSymbols,
-    ir_domain: &mut ir::Domain,
-    reporter: &mut Reporter<'_>,
-) {
-    for section in &domain.sections {
-        match section {
-            DomainSection::Constants(groups, _) => {
-                for group in groups {
-                    let type_ = group_type(&symbols.types, group.type_.as_ref(), reporter);
-                    for name in &group.items {
-                        declare_object(symbols, ir_domain, name, type_, reporter);
-                    }
-                }
-            }
-            DomainSection::Robot(robot) => {
-                declare_object(symbols, ir_domain, &robot.name, TypeId(0), reporter)
-            }
-            _ => {}
-        }
-    }
-    for section in &domain.sections {
-        match section {
-            DomainSection::Predicates(skeletons, _) => {
-                for skeleton in skeletons {
-                    declare_predicate(symbols, ir_domain, skeleton, PredicateKind::Fluent, reporter);
-                }
-            }
-            DomainSection::Test(test) => {
-                declare_predicate(symbols, ir_domain, &test.head, PredicateKind::Test, reporter)
-            }
-            DomainSection::Functions(groups, _) | DomainSection::State(groups, _) => {
-                let continuous = matches!(section, DomainSection::State(..));
-                for group in groups {
-                    let value =
-                        function_value(&symbols.types, group.value_type.as_ref(), continuous, reporter);
-                    for skeleton in &group.functions {
-                        declare_function(symbols, ir_domain, skeleton, value.clone(), continuous, reporter);
-                    }
-                }
-            }
-            DomainSection::Region(region) => declare_region(symbols, region, reporter),
-            DomainSection::Sampler(sampler) => declare_sampler(symbols, sampler, reporter),
-            DomainSection::Action(action) => {
-                let key = action.name.text.to_ascii_lowercase();
-                if symbols.actions.insert(key, action.name.span).is_some() {
-                    reporter.error(
-                        CompileErrorKind::Duplicate {
-                            kind: NameKind::Action,
-                            name: action.name.text.clone(),
-                        },
-                        action.name.span,
-                    );
-                }
-            }
-            _ => {}
-        }
-    }
-    for section in &domain.sections {
-        if let DomainSection::Derived(derived) = section {
-            match symbols.predicates.get(&derived.head.name.text.to_ascii_lowercase()) {
-                Some(id) => ir_domain.predicates[id.0 as usize].kind = PredicateKind::Derived,
-                None => {
-                    // PDDL declares derived predicates in `:predicates`; atamp declares them
-                    // from their rule when the file does not, as planners do.
-                    declare_predicate(symbols, ir_domain, &derived.head, PredicateKind::Derived, reporter);
-                }
-            }
-        }
-    }
-}
-
-/// The single type of a typed group of names (`- (either …)` is not an object's type).
-fn group_type(types: &TypeTable, type_: Option<&ast::TypeRef>, reporter: &mut Reporter<'_>) -> TypeId {
-    match type_ {
-        None => TypeId(0),
-        Some(written) => types.resolve(written, reporter).0.first().copied().unwrap_or(TypeId(0)),
-    }
-}
-
-/// Declares an object, or reports that the name is taken.
-pub fn declare_object(
-    symbols: &mut DomainSymbols,
-    ir_domain: &mut ir::Domain,
-    name: &ast::Name,
-    type_: TypeId,
-    reporter: &mut Reporter<'_>,
-) {
-    let key = name.text.to_ascii_lowercase();
-    if symbols.constants.contains_key(&key) {
-        reporter.error(
-            CompileErrorKind::Duplicate { kind: NameKind::Object, name: name.text.clone() },
-            name.span,
-        );
-        return;
-    }
-    symbols.constants.insert(key.clone(), ObjectId(ir_domain.constants.len() as u32));
-    ir_domain.constants.push(ir::Object { name: key, type_ });
-}
-
-/// The parameter types of a signature; continuous parameter types are errors here.
-fn parameter_types(
-    types: &TypeTable,
-    parameters: &ast::TypedVariables,
-    reporter: &mut Reporter<'_>,
-) -> Vec<TypeSet> {
-    let mut out = Vec::new();
-    for group in parameters {
-        let set = match &group.type_ {
-            None => TypeSet(vec![TypeId(0)]),
-            Some(written) => types.resolve(written, reporter),
-        };
-        out.extend(std::iter::repeat_n(set, group.items.len()));
-    }
-    out
-}
-
-fn declare_predicate(
-    symbols: &mut DomainSymbols,
-    ir_domain: &mut ir::Domain,
-    skeleton: &ast::AtomSkeleton,
-    kind: PredicateKind,
-    reporter: &mut Reporter<'_>,
-) {
-    let key = skeleton.name.text.to_ascii_lowercase();
-    if symbols.predicates.contains_key(&key) {
-        reporter.error(
-            CompileErrorKind::Duplicate { kind: NameKind::Predicate, name: skeleton.name.text.clone() },
-            skeleton.name.span,
-        );
-        return;
-    }
-    let parameters = parameter_types(&symbols.types, &skeleton.parameters, reporter);
-    symbols.predicates.insert(key.clone(), ir::PredicateId(ir_domain.predicates.len() as u32));
-    ir_domain.predicates.push(ir::Predicate { name: key, parameters, kind });
-}
-
-fn function_value(
-    types: &TypeTable,
-    written: Option<&ast::Name>,
-    continuous: bool,
-    reporter: &mut Reporter<'_>,
-) -> ValueType {
-    let Some(name) = written else { return ValueType::Number };
-    if let Some(value) = value_type(&name.text) {
-        return value;
-    }
-    match types.lookup(&name.text) {
-        Some(id) if !continuous => ValueType::Object(id),
-        _ => {
-            let candidates: Vec<&str> =
-                types.names().chain(super::types::VALUE_TYPES.iter().copied()).collect();
-            reporter.error(
-                CompileErrorKind::Unknown {
-                    kind: NameKind::Type,
-                    name: name.text.clone(),
-                    suggestion: suggest(&name.text, candidates.into_iter()),
-                    actually: None,
-                },
-                name.span,
-            );
-            ValueType::Number
-        }
-    }
-}
-
-fn declare_function(
-    symbols: &mut DomainSymbols,
-    ir_domain: &mut ir::Domain,
-    skeleton: &ast::AtomSkeleton,
-    value: ValueType,
-    continuous: bool,
-    reporter: &mut Reporter<'_>,
-) {
-    let key = skeleton.name.text.to_ascii_lowercase();
-    if symbols.functions.contains_key(&key) {
-        reporter.error(
-            CompileErrorKind::Duplicate { kind: NameKind::Function, name: skeleton.name.text.clone() },
-            skeleton.name.span,
-        );
-        return;
-    }
-    let parameters = parameter_types(&symbols.types, &skeleton.parameters, reporter);
-    symbols.functions.insert(key.clone(), ir::FunctionId(ir_domain.functions.len() as u32));
-    ir_domain.functions.push(ir::Function { name: key, parameters, value, continuous });
-}
-
-fn declare_region(symbols: &mut DomainSymbols, region: &ast::RegionDecl, reporter: &mut Reporter<'_>) {
-    let key = region.name.text.to_ascii_lowercase();
-    let mut parameters = Vec::new();
-    for argument in &region.parameters {
-        match argument {
-            ast::RegionArgument::Variables(group) => {
-                let set = match &group.type_ {
-                    None => TypeSet(vec![TypeId(0)]),
-                    Some(t) => symbols.types.resolve(t, reporter),
-                };
-                parameters.extend(std::iter::repeat_n(set, group.items.len()));
-            }
-            ast::RegionArgument::Constant(name) => {
-                match symbols.constants.get(&name.text.to_ascii_lowercase()) {
-                    Some(_) => parameters.push(TypeSet(vec![TypeId(0)])),
-                    None => {
-                        let candidates: Vec<&str> = symbols.constants.keys().map(String::as_str).collect();
-                        reporter.error(
-                            CompileErrorKind::Unknown {
-                                kind: NameKind::Object,
-                                name: name.text.clone(),
-                                suggestion: suggest(&name.text, candidates.into_iter()),
-                                actually: symbols.kind_of(&name.text),
-                            },
-                            name.span,
-                        );
-                    }
-                }
-            }
-        }
-    }
-    match symbols.regions.get(&key) {
-        // A family may be given case by case: `(inside cabinet)` and `(inside table)`.
-        Some(existing) if existing.len() == parameters.len() && !region.parameters.is_empty() => {}
-        Some(_) => reporter.error(
-            CompileErrorKind::Duplicate { kind: NameKind::Region, name: region.name.text.clone() },
-            region.name.span,
-        ),
-        None => {
-            symbols.regions.insert(key, parameters);
-        }
-    }
-}
-
-fn declare_sampler(symbols: &mut DomainSymbols, sampler: &ast::Sampler, reporter: &mut Reporter<'_>) {
-    let key = sampler.name.text.to_ascii_lowercase();
-    if symbols.samplers.contains_key(&key) {
-        reporter.error(
-            CompileErrorKind::Duplicate { kind: NameKind::Sampler, name: sampler.name.text.clone() },
-            sampler.name.span,
-        );
-        return;
-    }
-    let mut scope = Scope::default();
-    let inputs = scope.declare(&sampler.inputs, &symbols.types, reporter);
-    let outputs = scope.declare(&sampler.outputs, &symbols.types, reporter);
-    let signature = SamplerSignature {
-        inputs: inputs.iter().map(|slot| scope.variables[*slot as usize].clone()).collect(),
-        outputs: outputs.iter().map(|slot| scope.variables[*slot as usize].clone()).collect(),
-    };
-    symbols.samplers.insert(key, signature);
 }
 
 /// Checks an action's parameters, precondition, effects, samples, motion and cost.
