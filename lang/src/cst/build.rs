@@ -23,6 +23,12 @@ pub(crate) fn build(src: &str, errors: &mut Vec<ParseError>) -> Tree {
     };
     while let Some(token) = cursor.next() {
         builder.token(token, &cursor);
+        if let Some(depth) = builder.skip_depth.as_mut() {
+            // Runs of parentheses (10 MB of `(`, say) are skipped without a token each.
+            if cursor.skip_parentheses(depth) {
+                builder.skip_depth = None;
+            }
+        }
         cursor.strings = builder.skip_depth.is_none();
     }
     builder.report_unclosed();

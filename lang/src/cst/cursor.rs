@@ -57,10 +57,30 @@ impl<'s> Cursor<'s> {
         Cursor { bytes: src.as_bytes(), at: 0, strings: true }
     }
 
-    /// Offset of the first byte not yet read.
+    /// Advances past the bytes that `keep` accepts.
     fn run_while(&mut self, keep: impl Fn(u8) -> bool) {
         let rest = &self.bytes[self.at..];
         self.at += rest.iter().position(|&b| !keep(b)).unwrap_or(rest.len());
+    }
+
+    /// Steps over the parentheses that follow, counting `depth` up at each `(` and down at each
+    /// `)`, until another byte or until `depth` reaches zero; returns whether it did.
+    pub fn skip_parentheses(&mut self, depth: &mut usize) -> bool {
+        while let Some(&byte) = self.bytes.get(self.at) {
+            match byte {
+                b'(' => *depth += 1,
+                b')' => {
+                    *depth -= 1;
+                    if *depth == 0 {
+                        self.at += 1;
+                        return true;
+                    }
+                }
+                _ => return false,
+            }
+            self.at += 1;
+        }
+        false
     }
 
     /// Whether the bytes after the current position start with the word `define` (after
