@@ -77,39 +77,7 @@ struct Builder<'e> {
 impl Builder<'_> {
     #[inline]
     fn token(&mut self, token: Token, cursor: &Cursor<'_>) {
-        match token.kind {
-            TokenKind::Newline => {
-                let layout = &mut self.layout;
-                layout.newlines += 1;
-                layout.line += 1;
-                layout.indent = 0;
-                layout.token_on_line = false;
-                return;
-            }
-            TokenKind::Space => {
-                if !self.layout.token_on_line {
-                    self.layout.indent += token.end - token.start;
-                }
-                return;
-            }
-            TokenKind::Nul => {
-                self.errors.push(ParseError::new(ParseErrorKind::NulByte, span(token)));
-                return;
-            }
-            _ => {}
-        }
-        if let Some(depth) = self.skip_depth.as_mut() {
-            // Only parentheses count until the offending top-level form closes.
-            match token.kind {
-                TokenKind::Open => *depth += 1,
-                TokenKind::Close => {
-                    *depth -= 1;
-                    if *depth == 0 {
-                        self.skip_depth = None;
-                    }
-                }
-                _ => {}
-            }
+        if self.layout_or_nul(token) || self.skipped(token) {
             return;
         }
         let first_on_line = !self.layout.token_on_line;
@@ -140,6 +108,47 @@ impl Builder<'_> {
         self.layout.newlines = 0;
         self.layout.at_file_start = false;
         self.add(item);
+    }
+
+    /// Newlines and spaces move the layout; a NUL byte is an error wherever it is. True when
+    /// `token` was one of them.
+    #[inline]
+    fn layout_or_nul(&mut self, token: Token) -> bool {
+        match token.kind {
+            TokenKind::Newline => {
+                let layout = &mut self.layout;
+                layout.newlines += 1;
+                layout.line += 1;
+                layout.indent = 0;
+                layout.token_on_line = false;
+            }
+            TokenKind::Space => {
+                if !self.layout.token_on_line {
+                    self.layout.indent += token.end - token.start;
+                }
+            }
+            TokenKind::Nul => self.errors.push(ParseError::new(ParseErrorKind::NulByte, span(token))),
+            _ => return false,
+        }
+        true
+    }
+
+    /// While a form that nested too deep is skipped, only parentheses count, until it closes.
+    /// True when `token` was skipped.
+    #[inline]
+    fn skipped(&mut self, token: Token) -> bool {
+        let Some(depth) = self.skip_depth.as_mut() else { return false };
+        match token.kind {
+            TokenKind::Open => *depth += 1,
+            TokenKind::Close => {
+                *depth -= 1;
+                if *depth == 0 {
+                    self.skip_depth = None;
+                }
+            }
+            _ => {}
+        }
+        true
     }
 
     /// The first token of a line: a clue to a missing `)`, or a `(define` that shows the form
