@@ -1,48 +1,13 @@
 //! The compiler's entry: from files a source provider holds to the typed IR and every
 //! diagnostic, parse errors included.
 
-use atamp_lang::{ParseError, Severity};
+use atamp_lang::Severity;
 
 use crate::check::{check_files_with, Checked};
-use crate::diagnostic::{CompileError, FileId};
+use crate::diagnostic::{Diagnostic, FileId};
 use crate::imports::resolve_imports;
 use crate::ir::Program;
 use crate::source::SourceProvider;
-
-/// A diagnostic of any phase, with the file it concerns.
-#[derive(Clone, Debug)]
-pub enum Diagnostic {
-    /// A syntax error (or warning) in a file.
-    Parse(FileId, ParseError),
-    /// A semantic error (or warning).
-    Compile(CompileError),
-}
-
-impl Diagnostic {
-    /// The file it concerns.
-    pub fn file(&self) -> FileId {
-        match self {
-            Diagnostic::Parse(file, _) => *file,
-            Diagnostic::Compile(error) => error.file,
-        }
-    }
-
-    /// How serious it is.
-    pub fn severity(&self) -> Severity {
-        match self {
-            Diagnostic::Parse(_, error) => error.severity(),
-            Diagnostic::Compile(error) => error.severity(),
-        }
-    }
-
-    /// The diagnostic for rendering.
-    pub fn as_miette(&self) -> &dyn miette::Diagnostic {
-        match self {
-            Diagnostic::Parse(_, error) => error,
-            Diagnostic::Compile(error) => error,
-        }
-    }
-}
 
 /// What compiling produced.
 #[derive(Debug)]
@@ -64,17 +29,21 @@ impl Compiled {
 /// Checking runs only when every file parses: definitions that did not parse would show up as
 /// unknown names.
 pub fn compile(roots: &[FileId], sources: &mut dyn SourceProvider) -> Compiled {
-    let parsed: Vec<_> = roots.iter().map(|r| (*r, atamp_lang::parse_bytes(sources.bytes(*r)))).collect();
     let mut diagnostics: Vec<Diagnostic> = Vec::new();
     let mut parse_failed = false;
-    for (file, result) in &parsed {
+    // Only the syntax trees are kept: the lossless tree is the formatter's, and freeing it
+    // section by section keeps it out of the peak memory of a large file.
+    let mut parsed = Vec::with_capacity(roots.len());
+    for root in roots {
+        let result = atamp_lang::parse_syntax_bytes(sources.bytes(*root));
         parse_failed |= result.has_errors();
-        diagnostics.extend(result.errors.iter().cloned().map(|e| Diagnostic::Parse(*file, e)));
+        diagnostics.extend(result.errors.into_iter().map(|e| Diagnostic::Parse(*root, e)));
+        parsed.push((*root, result.file));
     }
     if parse_failed {
         return Compiled { program: Program::empty(), diagnostics };
     }
-    let files: Vec<_> = parsed.iter().map(|(file, result)| (*file, &result.file)).collect();
+    let files: Vec<_> = parsed.iter().map(|(file, parsed)| (*file, parsed)).collect();
     let imported = resolve_imports(&files, sources, &mut diagnostics);
     let Checked { program, errors } = check_files_with(&files, Some(&imported));
     diagnostics.extend(errors.into_iter().map(Diagnostic::Compile));

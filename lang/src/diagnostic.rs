@@ -11,6 +11,9 @@ use crate::span::Span;
 // Did-you-mean lives in `suggest`; the names stay reachable here for existing callers.
 pub use crate::suggest::{closest, edit_distance};
 
+/// After this many errors the parser stops reading the file (and the scan stops recording).
+pub const MAX_ERRORS: usize = 100;
+
 /// How serious a diagnostic is. Only errors change `atamp check`'s exit code.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Severity {

@@ -6,7 +6,9 @@
 pub mod ast;
 pub mod cst;
 pub mod diagnostic;
+mod direct;
 pub mod fmt;
+pub mod grammar;
 mod lower;
 pub mod parser;
 mod pest_error;
@@ -17,5 +19,5 @@ pub mod suggest;
 
 pub use diagnostic::{DefinitionKind, ParseError, ParseErrorKind, Severity};
 pub use lower::KNOWN_REQUIREMENTS;
-pub use parser::{parse, parse_bytes, Parsed};
+pub use parser::{parse, parse_bytes, parse_syntax_bytes, Parsed, Syntax};
 pub use span::{line_column, LineColumn, LineIndex, Span};

@@ -6,10 +6,10 @@ use std::collections::BTreeMap;
 use atamp_lang::ast::{self, Definition, InitElement, ProblemSection, SceneSection};
 
 use super::formula::{value_expression_type, Context, ExpressionType};
+use super::reporter::Reporter;
 use super::requirements::Usage;
 use super::scope::Scope;
 use super::symbols::DomainSymbols;
-use super::Reporter;
 use crate::diagnostic::{CompileErrorKind, NameKind};
 use crate::ir::{self, ObjectId, PredicateKind, TypeId, TypeSet, VariableType};
 use crate::stdlib::Kind;
@@ -535,7 +535,7 @@ fn check_features(
 
 /// Checks one feature call: a stdlib builtin with a width; returns it with its width.
 fn check_feature(feature: &ast::Call, domain: &ir::Domain, c: &mut Context<'_, '_>) -> Option<ir::Feature> {
-    let (lowered, _) = c.expression(&ast::Expression::Call(feature.clone()));
+    let (lowered, _) = c.expression(&ast::Expression::Call(Box::new(feature.clone())));
     let key = feature.function.text.to_ascii_lowercase();
     let Some(signature) = crate::stdlib::stdlib().builtins.get(&key) else {
         // An unknown builtin was reported by the expression check.
