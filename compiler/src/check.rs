@@ -82,7 +82,7 @@ pub fn check_files_with(files: &[(FileId, &File)], imported: Option<&ImportedBui
         for definition in &parsed.definitions {
             let mut reporter = Reporter::new(*file, &mut errors);
             if !matches!(definition, Definition::Domain(_)) {
-                let kind = definition_kind(definition);
+                let kind = definition.keyword();
                 let key = (definition.name().text.to_ascii_lowercase(), kind, domain_of(definition), *file);
                 if definition_names.contains(&key) {
                     reporter.error(
@@ -133,13 +133,3 @@ fn domain_of(definition: &Definition) -> String {
     name.map(|n| n.text.to_ascii_lowercase()).unwrap_or_default()
 }
 
-fn definition_kind(definition: &Definition) -> &'static str {
-    match definition {
-        Definition::Domain(_) => "domain",
-        Definition::Problem(_) => "problem",
-        Definition::Tasks(_) => "tasks",
-        Definition::Features(_) => "features",
-        Definition::Scene(_) => "scene",
-        Definition::Module(_) => "module",
-    }
-}

@@ -55,6 +55,18 @@ impl Definition {
             Definition::Module(m) => m.span,
         }
     }
+
+    /// The keyword of the definition's header, `(define (KEYWORD NAME) …)`: `domain`, `scene`, ….
+    pub fn keyword(&self) -> &'static str {
+        match self {
+            Definition::Domain(_) => "domain",
+            Definition::Problem(_) => "problem",
+            Definition::Tasks(_) => "tasks",
+            Definition::Features(_) => "features",
+            Definition::Scene(_) => "scene",
+            Definition::Module(_) => "module",
+        }
+    }
 }
 
 /// A name as written: an object, type, predicate, action or definition name.

@@ -4,26 +4,15 @@
 
 use std::time::Duration;
 
+mod support;
+
+use support::fixture_task;
+
 use atamp_compiler::ground::{ground, GroundTask};
 use atamp_compiler::{compile, MemorySources};
+
 use atamp_search::heuristic::{LmCut, RelaxedCost};
 use atamp_search::{Evaluator, Limits, Outcome, Plan, SearchTask};
-
-fn fixture_task(name: &str) -> GroundTask {
-    let read = |file: &str| {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../tests/fixtures/pddl")
-            .join(name)
-            .join(file);
-        std::fs::read_to_string(path).unwrap()
-    };
-    let mut sources = MemorySources::new();
-    let roots =
-        [sources.add("domain.pddl", &read("domain.pddl")), sources.add("p01.pddl", &read("p01.pddl"))];
-    let compiled = compile(&roots, &mut sources);
-    assert!(!compiled.has_errors(), "{:#?}", compiled.diagnostics);
-    ground(&compiled.program.domains[0], &compiled.program.problems[0])
-}
 
 /// Optimal costs: delivery, drive hq-a (4), load p1, drive a-b (2), load p2, drive b-hq (5), two
 /// unloads = 15; elevator, three stops (origins and destinations) and two moves = 5; towers,

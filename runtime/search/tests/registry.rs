@@ -2,26 +2,12 @@
 //! documented option is accepted with the default `--help-search` prints, admissibility comes
 //! from the descriptors, names are unique, and unknown names and options get their help.
 
-use atamp_compiler::ground::{ground, GroundTask};
-use atamp_compiler::{compile, MemorySources};
+mod support;
+
+use support::fixture_task;
+
 use atamp_search::config::components::{Component, Kind, ALIASES, COMPONENTS};
 use atamp_search::{describe_components, parse_search, SearchTask, SpecError};
-
-fn fixture_task(name: &str) -> GroundTask {
-    let read = |file: &str| {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../tests/fixtures/pddl")
-            .join(name)
-            .join(file);
-        std::fs::read_to_string(path).unwrap()
-    };
-    let mut sources = MemorySources::new();
-    let roots =
-        [sources.add("domain.pddl", &read("domain.pddl")), sources.add("p01.pddl", &read("p01.pddl"))];
-    let compiled = compile(&roots, &mut sources);
-    assert!(!compiled.has_errors(), "{:#?}", compiled.diagnostics);
-    ground(&compiled.program.domains[0], &compiled.program.problems[0])
-}
 
 /// A search string calling `component` with only its required options, plus `extra`.
 fn call_with(component: &Component, extra: &str) -> String {

@@ -3,25 +3,13 @@
 
 use std::time::Duration;
 
-use atamp_compiler::ground::{ground, GroundTask};
-use atamp_compiler::{compile, MemorySources};
-use atamp_search::{Limits, Outcome, SearchTask, State};
+mod support;
 
-fn fixture_task(name: &str) -> GroundTask {
-    let read = |file: &str| {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../tests/fixtures/pddl")
-            .join(name)
-            .join(file);
-        std::fs::read_to_string(path).unwrap()
-    };
-    let mut sources = MemorySources::new();
-    let roots =
-        [sources.add("domain.pddl", &read("domain.pddl")), sources.add("p01.pddl", &read("p01.pddl"))];
-    let compiled = compile(&roots, &mut sources);
-    assert!(!compiled.has_errors(), "{:#?}", compiled.diagnostics);
-    ground(&compiled.program.domains[0], &compiled.program.problems[0])
-}
+use support::fixture_task;
+
+use atamp_compiler::ground::GroundTask;
+
+use atamp_search::{Limits, Outcome, SearchTask, State};
 
 fn limits() -> Limits {
     Limits::time(Duration::from_secs(60))

@@ -106,17 +106,7 @@ fn holdings(definitions: &[Definition]) -> String {
     }
     let each: Vec<String> = definitions
         .iter()
-        .map(|definition| {
-            let kind = match definition {
-                Definition::Domain(_) => "domain",
-                Definition::Problem(_) => "problem",
-                Definition::Tasks(_) => "tasks",
-                Definition::Features(_) => "features",
-                Definition::Scene(_) => "scene",
-                Definition::Module(_) => "module",
-            };
-            format!("{kind} `{}`", definition.name().text)
-        })
+        .map(|definition| format!("{} `{}`", definition.keyword(), definition.name().text))
         .collect();
     format!("it defines {}", each.join(", "))
 }
