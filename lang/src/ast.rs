@@ -1,10 +1,14 @@
 //! The abstract syntax tree of `.atamp` files. Every node keeps the byte span it came from;
-//! names keep the case they were written in (the compiler compares them case-insensitively).
+//! names keep the case they were written in, beside a key folded once (the compiler compares
+//! keys, so names match ignoring case).
 
 // A file has a few dozen sections at most, so keeping the large ones (actions) unboxed costs
 // little memory and keeps pattern matching on the tree plain.
 #![allow(clippy::large_enum_variant)]
 
+use std::fmt;
+
+use crate::fold::Folded;
 use crate::span::Span;
 
 /// A parsed file: its definitions in source order.
@@ -70,28 +74,74 @@ impl Definition {
 }
 
 /// A name as written: an object, type, predicate, action or definition name.
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+///
+/// Built only by [`Name::new`], which folds its case once: [`Name::key`] is what the compiler
+/// compares and looks names up by, `text` what messages show. `text` is not to be changed
+/// afterwards (the key would go stale); build a new name instead.
+#[derive(Clone, PartialEq, Eq, Hash)]
 pub struct Name {
     /// The text, in its original case.
     pub text: String,
     /// Where it was written.
     pub span: Span,
+    folded: Folded,
 }
 
 impl Name {
+    /// The name `text` written at `span`, its key folded now.
+    pub fn new(text: String, span: Span) -> Name {
+        Name { folded: Folded::of(&text), text, span }
+    }
+
+    /// The case-folded text, by which PDDL compares names: `Move` and `MOVE` are `move`.
+    pub fn key(&self) -> &str {
+        self.folded.key(&self.text)
+    }
+
     /// Whether this name equals `other` ignoring ASCII case, as PDDL compares names.
     pub fn is(&self, other: &str) -> bool {
         self.text.eq_ignore_ascii_case(other)
     }
 }
 
+// Written by hand to print what the derive printed before names had keys: the key follows from
+// the text, and the snapshot tests that print trees stay as they were.
+impl fmt::Debug for Name {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Name").field("text", &self.text).field("span", &self.span).finish()
+    }
+}
+
 /// A variable such as `?x`; `text` excludes the `?`.
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+///
+/// Like [`Name`], built only by [`Variable::new`], which folds its case once into
+/// [`Variable::key`].
+#[derive(Clone, PartialEq, Eq, Hash)]
 pub struct Variable {
     /// The name after `?`, in its original case.
     pub text: String,
     /// Where it was written, `?` included.
     pub span: Span,
+    folded: Folded,
+}
+
+impl Variable {
+    /// The variable `?text` written at `span`, its key folded now.
+    pub fn new(text: String, span: Span) -> Variable {
+        Variable { folded: Folded::of(&text), text, span }
+    }
+
+    /// The case-folded name after `?`, by which variables are compared.
+    pub fn key(&self) -> &str {
+        self.folded.key(&self.text)
+    }
+}
+
+// By hand for the same reason as `Name`'s.
+impl fmt::Debug for Variable {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Variable").field("text", &self.text).field("span", &self.span).finish()
+    }
 }
 
 /// A number literal, with its text kept so the formatter never rewrites it.

@@ -10,6 +10,7 @@
 
 use crate::cst::{Item, ItemKind, Tree};
 use crate::diagnostic::ParseError;
+use crate::fold::fold;
 
 /// The line width the formatter fills to.
 pub const WIDTH: usize = 100;
@@ -153,10 +154,7 @@ impl Printer<'_> {
     }
 
     fn head(&self, children: &[Item]) -> Option<String> {
-        children
-            .first()
-            .filter(|c| matches!(c.kind, ItemKind::Atom))
-            .map(|c| self.text(c).to_ascii_lowercase())
+        children.first().filter(|c| matches!(c.kind, ItemKind::Atom)).map(|c| fold(self.text(c)).into_owned())
     }
 
     fn list(&mut self, children: &[Item], item: &Item) {

@@ -8,6 +8,7 @@ pub mod cst;
 pub mod diagnostic;
 mod direct;
 pub mod fmt;
+pub mod fold;
 pub mod grammar;
 mod lower;
 pub mod parser;
@@ -18,6 +19,7 @@ pub mod span;
 pub mod suggest;
 
 pub use diagnostic::{DefinitionKind, ParseError, ParseErrorKind, Severity};
+pub use fold::fold;
 pub use lower::KNOWN_REQUIREMENTS;
 pub use parser::{parse, parse_bytes, parse_syntax_bytes, Parsed, Syntax};
 pub use span::{line_column, LineColumn, LineIndex, Span};

@@ -37,12 +37,12 @@ impl Lowerer<'_> {
 
     /// A name from a `name` or `qualified_name` pair.
     pub fn name(&self, pair: &Pair<'_, Rule>) -> Name {
-        Name { text: pair.as_str().to_string(), span: self.span(pair) }
+        Name::new(pair.as_str().to_string(), self.span(pair))
     }
 
     /// A variable from a `variable` pair.
     pub fn variable(&self, pair: &Pair<'_, Rule>) -> Variable {
-        Variable { text: pair.as_str().trim_start_matches('?').to_string(), span: self.span(pair) }
+        Variable::new(pair.as_str().trim_start_matches('?').to_string(), self.span(pair))
     }
 
     /// A number from a `number` pair.
@@ -61,7 +61,7 @@ impl Lowerer<'_> {
     /// A name standing in for one the grammar guarantees but the tree lacks.
     pub fn missing_name(&self, parent: &Pair<'_, Rule>) -> Name {
         let span = self.span(parent);
-        Name { text: String::new(), span: Span::new(span.start, span.start) }
+        Name::new(String::new(), Span::new(span.start, span.start))
     }
 
     /// The first `name` child of `pair`, or a placeholder.

@@ -307,7 +307,7 @@ fn header_name(src: &str, kind: DefinitionKind, header: &Item) -> Option<Name> {
         DefinitionKind::Module => crate::direct::is_qualified_name(text),
         _ => crate::direct::is_name(text),
     };
-    valid.then(|| Name { text: text.to_string(), span: name.span })
+    valid.then(|| Name::new(text.to_string(), name.span))
 }
 
 /// Lowers `section` into `definition` straight from the tree; false when `direct` does not
@@ -452,7 +452,7 @@ fn recover(
             None
         }
     };
-    let name = name.unwrap_or(Name { text: String::new(), span: header.span });
+    let name = name.unwrap_or(Name::new(String::new(), header.span));
     let mut definition = empty_definition(kind, name, item.span);
 
     for section in &parts[2..] {

@@ -4,8 +4,7 @@
 /// The shape of the form whose head is `head` (a section keyword, `define`, or an operator
 /// such as `forall`), matched case-insensitively.
 pub fn shape_of(head: &str) -> Option<&'static str> {
-    let head = head.to_ascii_lowercase();
-    let shape = match head.as_str() {
+    let shape = match crate::fold::fold(head).as_ref() {
         "define" => "(define (domain NAME) SECTION…)",
         "domain" => "(domain NAME)",
         "problem" => "(problem NAME)",

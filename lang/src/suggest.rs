@@ -2,14 +2,16 @@
 //! shared by every diagnostic that suggests a name (the language's, the compiler's and the
 //! search strings').
 
+use crate::fold::fold;
+
 /// The candidate closest to `word` by edit distance (ignoring case), if it is close enough to
 /// be a plausible typo: at most a third of the word's length.
 pub fn closest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
-    let word = word.to_ascii_lowercase();
+    let word = fold(word);
     let limit = (word.chars().count() / 3).max(1);
     candidates
         .iter()
-        .map(|c| (edit_distance(&word, &c.to_ascii_lowercase()), *c))
+        .map(|c| (edit_distance(&word, &fold(c)), *c))
         .filter(|(d, _)| *d <= limit)
         .min_by_key(|(d, _)| *d)
         .map(|(_, c)| c)

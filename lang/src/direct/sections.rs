@@ -6,6 +6,7 @@ use super::typed::{atom_skeleton, function_groups, typed_list};
 use crate::ast::{Action, DomainSection, InitElement, ProblemSection, Requirement};
 use crate::cst::Item;
 use crate::diagnostic::{closest, ParseError, ParseErrorKind};
+use crate::fold::fold;
 use crate::lower::KNOWN_REQUIREMENTS;
 
 /// A domain section, or `None` for the grammar to read. Diagnostics lowering finds (unknown
@@ -13,7 +14,7 @@ use crate::lower::KNOWN_REQUIREMENTS;
 pub(crate) fn domain_section(src: &str, item: &Item, errors: &mut Vec<ParseError>) -> Option<DomainSection> {
     let (head, rest) = head_keyword(src, item)?;
     let span = item.span;
-    Some(match head.to_ascii_lowercase().as_str() {
+    Some(match fold(head).as_ref() {
         ":requirements" => DomainSection::Requirements(requirements(src, rest, errors)?, span),
         ":types" => DomainSection::Types(typed_list(src, item, rest, tokens::name)?, span),
         ":constants" => DomainSection::Constants(typed_list(src, item, rest, tokens::name)?, span),
@@ -32,7 +33,7 @@ pub(crate) fn problem_section(
 ) -> Option<ProblemSection> {
     let (head, mut rest) = head_keyword(src, item)?;
     let span = item.span;
-    Some(match head.to_ascii_lowercase().as_str() {
+    Some(match fold(head).as_ref() {
         ":domain" => {
             let name = tokens::name(src, rest.next()?)?;
             rest.next().is_none().then_some(())?;

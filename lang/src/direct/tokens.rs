@@ -75,19 +75,19 @@ pub(crate) fn is_number(text: &str) -> bool {
 /// A `name` atom.
 pub(crate) fn name(src: &str, item: &Item) -> Option<Name> {
     let text = atom(src, item)?;
-    is_name(text).then(|| Name { text: text.to_string(), span: item.span })
+    is_name(text).then(|| Name::new(text.to_string(), item.span))
 }
 
 /// A `qualified_name` atom.
 pub(crate) fn qualified_name(src: &str, item: &Item) -> Option<Name> {
     let text = atom(src, item)?;
-    is_qualified_name(text).then(|| Name { text: text.to_string(), span: item.span })
+    is_qualified_name(text).then(|| Name::new(text.to_string(), item.span))
 }
 
 /// A `variable` atom; its text leaves out the `?`.
 pub(crate) fn variable(src: &str, item: &Item) -> Option<Variable> {
     let text = atom(src, item)?.strip_prefix('?')?;
-    is_name(text).then(|| Variable { text: text.to_string(), span: item.span })
+    is_name(text).then(|| Variable::new(text.to_string(), item.span))
 }
 
 /// A `number` atom.

@@ -214,7 +214,7 @@ impl Lowerer<'_> {
         let mut parts = children(pair);
         let key = parts.next().map_or_else(
             || self.missing_name(pair),
-            |p| Name { text: p.as_str().trim_start_matches(':').to_string(), span: self.span(&p) },
+            |p| Name::new(p.as_str().trim_start_matches(':').to_string(), self.span(&p)),
         );
         let value = parts.next().map(|p| self.lower_expression(&p));
         KeywordArgument { key, value, span: self.span(pair) }
