@@ -62,15 +62,14 @@ pub fn check_files_with(files: &[(FileId, &File)], imported: Option<&ImportedBui
         for definition in &parsed.definitions {
             let Definition::Domain(domain) = definition else { continue };
             let mut reporter = Reporter::new(*file, &mut errors);
-            if program.domains.iter().any(|d| d.name == domain.name.text.to_ascii_lowercase()) {
+            if program.domains.iter().any(|d| d.name == domain.name.key()) {
                 reporter.error(
                     CompileErrorKind::Duplicate { kind: NameKind::Domain, name: domain.name.text.clone() },
                     domain.name.span,
                 );
                 continue;
             }
-            let local =
-                imported.map(|i| i.get(&domain.name.text.to_ascii_lowercase()).cloned().unwrap_or_default());
+            let local = imported.map(|i| i.get(domain.name.key()).cloned().unwrap_or_default());
             let (ir_domain, table) = domain::check_domain(domain, local.as_ref(), &mut reporter);
             program.domains.push(ir_domain);
             symbols.push(table);
@@ -83,7 +82,7 @@ pub fn check_files_with(files: &[(FileId, &File)], imported: Option<&ImportedBui
             let mut reporter = Reporter::new(*file, &mut errors);
             if !matches!(definition, Definition::Domain(_)) {
                 let kind = definition.keyword();
-                let key = (definition.name().text.to_ascii_lowercase(), kind, domain_of(definition), *file);
+                let key = (definition.name().key().to_string(), kind, domain_of(definition), *file);
                 if definition_names.contains(&key) {
                     reporter.error(
                         CompileErrorKind::Duplicate {
@@ -117,7 +116,7 @@ pub fn check_files_with(files: &[(FileId, &File)], imported: Option<&ImportedBui
     Checked { program, errors }
 }
 
-/// The lower-cased name of the domain a definition refers to, or empty.
+/// The folded name of the domain a definition refers to, or empty.
 fn domain_of(definition: &Definition) -> String {
     let name = match definition {
         Definition::Domain(d) => Some(&d.name),
@@ -130,6 +129,5 @@ fn domain_of(definition: &Definition) -> String {
         }),
         Definition::Module(_) => None,
     };
-    name.map(|n| n.text.to_ascii_lowercase()).unwrap_or_default()
+    name.map(|n| n.key().to_string()).unwrap_or_default()
 }
-

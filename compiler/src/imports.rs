@@ -5,6 +5,7 @@
 use std::collections::BTreeMap;
 
 use atamp_lang::ast::{Definition, File, ModulePath, StringLiteral};
+use atamp_lang::fold;
 
 use crate::check::module::check_module;
 use crate::check::reporter::Reporter;
@@ -52,7 +53,7 @@ pub fn resolve_imports(
                     }
                 }
             }
-            imported.insert(domain.name.text.to_ascii_lowercase(), builtins);
+            imported.insert(domain.name.key().to_string(), builtins);
         }
     }
     imported
@@ -67,7 +68,7 @@ fn merge(
     diagnostics: &mut Vec<Diagnostic>,
 ) {
     for signature in found {
-        let prefix = signature.module.split('/').next().unwrap_or_default().to_ascii_lowercase();
+        let prefix = fold(signature.module.split('/').next().unwrap_or_default());
         let called = format!("{prefix}/{}", signature.name);
         if builtins.get(&called).is_some_and(|existing: &Signature| existing.module != signature.module) {
             diagnostics.push(Diagnostic::Compile(CompileError::new(

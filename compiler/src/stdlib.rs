@@ -43,9 +43,10 @@ pub enum Kind {
 }
 
 impl Kind {
-    /// The kind a word names, in a builtin's signature.
-    pub fn from_word(word: &str) -> Option<Kind> {
-        Some(match word.to_ascii_lowercase().as_str() {
+    /// The kind a word names, in a builtin's signature, given the word's key
+    /// ([`ast::Name::key`]).
+    pub fn from_word(key: &str) -> Option<Kind> {
+        Some(match key {
             "object" => Kind::Object,
             "real" | "number" => Kind::Real,
             "pose2" => Kind::Pose2,
@@ -148,7 +149,7 @@ pub fn kinds_of(type_: Option<&TypeRef>) -> Result<Vec<Kind>, &ast::Name> {
         TypeRef::Name(n) => vec![n],
         TypeRef::Either { types, .. } => types.iter().collect(),
     };
-    names.into_iter().map(|n| Kind::from_word(&n.text).ok_or(n)).collect()
+    names.into_iter().map(|n| Kind::from_word(n.key()).ok_or(n)).collect()
 }
 
 /// The width a written `:width` gives.
@@ -171,7 +172,7 @@ pub fn signature(module: &str, builtin: &ast::Builtin) -> Option<Signature> {
         parameters.extend(std::iter::repeat_n(kinds, group.items.len()));
     }
     let result = match &builtin.result {
-        Some(word) => Kind::from_word(&word.text)?,
+        Some(word) => Kind::from_word(word.key())?,
         None => Kind::Bool,
     };
     let width = match &builtin.width {
@@ -180,11 +181,11 @@ pub fn signature(module: &str, builtin: &ast::Builtin) -> Option<Signature> {
     };
     Some(Signature {
         module: module.to_string(),
-        name: builtin.signature.name.text.to_ascii_lowercase(),
+        name: builtin.signature.name.key().to_string(),
         parameters,
         result,
         width,
-        options: builtin.options.iter().map(|o| o.text.to_ascii_lowercase()).collect(),
+        options: builtin.options.iter().map(|o| o.key().to_string()).collect(),
         doc: builtin.doc.as_ref().map(|d| d.value.clone()).unwrap_or_default(),
     })
 }

@@ -3,6 +3,7 @@
 //! samplers).
 
 use atamp_lang::ast::{self, DomainSection};
+use atamp_lang::fold;
 
 use super::formula::{Context, ExpressionType};
 use super::reporter::{suggest, Reporter};
@@ -29,7 +30,7 @@ pub fn check_domain(
     let types = type_table(domain, reporter);
     usage.typing |= types.types.len() > 1;
     let mut symbols = DomainSymbols { types, ..DomainSymbols::default() };
-    let mut ir_domain = empty_ir_domain(domain.name.text.to_ascii_lowercase());
+    let mut ir_domain = empty_ir_domain(domain.name.key().to_string());
     declare_vocabulary(domain, &mut symbols, &mut ir_domain, reporter);
     let n_actions = domain.sections.iter().filter(|s| matches!(s, DomainSection::Action(_))).count();
     ir_domain.actions.reserve_exact(n_actions);
@@ -148,7 +149,7 @@ fn check_region(region: &ast::RegionDecl, context: &mut Context<'_, '_>, regions
         }
     }
     let body = region_spec(&region.body, context);
-    let name = region.name.text.to_ascii_lowercase();
+    let name = region.name.key().to_string();
     if !regions.iter().any(|r| r.name == name) {
         let parameters = region.parameters.len() as u32;
         regions.push(ir::RegionDef { name, parameters, body });
@@ -159,7 +160,7 @@ fn check_region(region: &ast::RegionDecl, context: &mut Context<'_, '_>, regions
 fn check_test(test: &ast::TestDecl, context: &mut Context<'_, '_>, tests: &mut Vec<ir::TestDef>) {
     context.scope.declare(&test.head.parameters, &context.symbols.types, context.reporter);
     let body = context.expect(&test.body, Kind::Bool, "a test");
-    if let Some(&predicate) = context.symbols.predicates.get(&test.head.name.text.to_ascii_lowercase()) {
+    if let Some(&predicate) = context.symbols.predicates.get(test.head.name.key()) {
         if !tests.iter().any(|t| t.predicate == predicate) {
             let variables = std::mem::take(&mut context.scope.variables);
             tests.push(ir::TestDef { predicate, variables, body });
@@ -174,7 +175,7 @@ fn check_sampler(sampler: &ast::Sampler, context: &mut Context<'_, '_>, samplers
     let outputs = context.scope.declare(&sampler.outputs, &context.symbols.types, context.reporter);
     let draw = sampler.draw.as_ref().map(|draw| check_draw(draw, &outputs, context));
     let certifies = sampler.certifies.as_ref().map(|c| context.expect(c, Kind::Bool, "`:certifies`"));
-    let name = sampler.name.text.to_ascii_lowercase();
+    let name = sampler.name.key().to_string();
     if !samplers.iter().any(|s| s.name == name) {
         samplers.push(ir::SamplerDef {
             name,
@@ -228,7 +229,7 @@ fn check_imports(domain: &ast::Domain, resolved: bool, reporter: &mut Reporter<'
                 ast::ModulePath::File(_) => continue,
             };
             if known.iter().any(|m| name.is(m)) {
-                imports.push(name.text.to_ascii_lowercase());
+                imports.push(name.key().to_string());
             } else {
                 reporter.error(
                     CompileErrorKind::Unknown {
@@ -265,8 +266,8 @@ fn check_action(action: &ast::Action, sampler_order: &[String], context: &mut Co
     for binding in &action.samples {
         let (outputs, arguments) = check_sample(binding, context);
         sampled.extend(outputs.iter().copied());
-        let key = binding.sampler.text.to_ascii_lowercase();
-        if let Some(index) = sampler_order.iter().position(|s| *s == key) {
+        let key = binding.sampler.key();
+        if let Some(index) = sampler_order.iter().position(|s| s == key) {
             samples.push(ir::SampleUse { sampler: index as u32, arguments, outputs });
         }
     }
@@ -278,7 +279,7 @@ fn check_action(action: &ast::Action, sampler_order: &[String], context: &mut Co
                 .parameters
                 .iter()
                 .flat_map(|g| &g.items)
-                .find(|v| v.text.eq_ignore_ascii_case(&name))
+                .find(|v| v.key() == name)
                 .map_or(action.name.span, |v| v.span);
             context.reporter.error(CompileErrorKind::UnboundContinuousParameter { name }, span);
         }
@@ -304,7 +305,7 @@ fn check_action(action: &ast::Action, sampler_order: &[String], context: &mut Co
     let mut variables = std::mem::take(&mut context.scope.variables);
     variables.shrink_to_fit();
     ir::Action {
-        name: action.name.text.to_ascii_lowercase(),
+        name: action.name.key().to_string(),
         variables,
         parameters: parameters.len() as u32,
         precondition,
@@ -320,15 +321,14 @@ fn check_sample(
     binding: &ast::SampleBinding,
     context: &mut Context<'_, '_>,
 ) -> (Vec<u32>, Vec<ir::Argument>) {
-    let key = binding.sampler.text.to_ascii_lowercase();
-    let Some(signature) = context.symbols.samplers.get(&key) else {
+    let Some(signature) = context.symbols.samplers.get(binding.sampler.key()) else {
         let candidates: Vec<&str> = context.symbols.samplers.keys().map(String::as_str).collect();
         context.reporter.error(
             CompileErrorKind::Unknown {
                 kind: NameKind::Sampler,
                 name: binding.sampler.text.clone(),
                 suggestion: suggest(&binding.sampler.text, candidates.into_iter()),
-                actually: context.symbols.kind_of(&binding.sampler.text),
+                actually: context.symbols.kind_of(binding.sampler.key()),
             },
             binding.sampler.span,
         );
@@ -352,7 +352,7 @@ fn check_sample(
         );
     }
     for (output, declared) in binding.outputs.iter().zip(&signature.outputs) {
-        let Some(slot) = context.scope.lookup(&output.text) else {
+        let Some(slot) = context.scope.lookup(output.key()) else {
             context.reporter.error(
                 CompileErrorKind::Unknown {
                     kind: NameKind::Variable,
@@ -367,7 +367,7 @@ fn check_sample(
         let bound_type = &context.scope.variables[slot as usize].type_;
         if *bound_type != declared.type_ {
             let words = |t: &VariableType| match t {
-                VariableType::Value(v) => format!("a `{}`", format!("{v:?}").to_ascii_lowercase()),
+                VariableType::Value(v) => format!("a `{}`", fold(&format!("{v:?}"))),
                 VariableType::Objects(set) => {
                     format!("an object of type {}", context.symbols.types.describe(set))
                 }
@@ -416,7 +416,7 @@ fn sampler_order(domain: &ast::Domain) -> Vec<String> {
     let mut order: Vec<String> = Vec::new();
     for section in &domain.sections {
         if let DomainSection::Sampler(sampler) = section {
-            let name = sampler.name.text.to_ascii_lowercase();
+            let name = sampler.name.key().to_string();
             if !order.contains(&name) {
                 order.push(name);
             }
@@ -431,10 +431,10 @@ fn check_shape(
     symbols: &DomainSymbols,
     reporter: &mut Reporter<'_>,
 ) -> Option<ir::ShapeDef> {
-    let key = shape.target.text.to_ascii_lowercase();
-    let target = if let Some(type_) = symbols.types.lookup(&key) {
+    let key = shape.target.key();
+    let target = if let Some(type_) = symbols.types.lookup(key) {
         ir::ShapeTarget::Type(type_)
-    } else if let Some(&object) = symbols.constants.get(&key) {
+    } else if let Some(&object) = symbols.constants.get(key) {
         ir::ShapeTarget::Object(object)
     } else {
         let candidates: Vec<&str> =
@@ -444,7 +444,7 @@ fn check_shape(
                 kind: NameKind::Type,
                 name: shape.target.text.clone(),
                 suggestion: suggest(&shape.target.text, candidates.into_iter()),
-                actually: symbols.kind_of(&shape.target.text),
+                actually: symbols.kind_of(shape.target.key()),
             },
             shape.target.span,
         );
@@ -465,9 +465,7 @@ fn shape_spec(shape: &ast::Shape) -> ir::ShapeSpec {
         ast::Shape::Compound(parts, _) => ir::ShapeSpec::Compound(
             parts.iter().map(|(pose, part)| (numbers(&pose.values), shape_spec(part))).collect(),
         ),
-        ast::Shape::Link(robot, link, _) => {
-            ir::ShapeSpec::Link(robot.text.to_ascii_lowercase(), link.text.clone())
-        }
+        ast::Shape::Link(robot, link, _) => ir::ShapeSpec::Link(robot.key().to_string(), link.text.clone()),
     }
 }
 
@@ -491,7 +489,7 @@ fn region_spec(body: &ast::RegionBody, context: &mut Context<'_, '_>) -> ir::Reg
 
 /// Checks a derived predicate's rule.
 fn check_axiom(derived: &ast::Derived, context: &mut Context<'_, '_>) -> Option<ir::Axiom> {
-    let id = *context.symbols.predicates.get(&derived.head.name.text.to_ascii_lowercase())?;
+    let id = *context.symbols.predicates.get(derived.head.name.key())?;
     let declared = context.predicates[id.0 as usize].parameters.clone();
     let slots = context.scope.declare(&derived.head.parameters, &context.symbols.types, context.reporter);
     if slots.len() != declared.len() {

@@ -125,7 +125,7 @@ pub struct Context<'a, 'e> {
 impl Context<'_, '_> {
     fn unknown(&mut self, kind: NameKind, name: &ast::Name, candidates: Vec<&str>) {
         let suggestion = suggest(&name.text, candidates.into_iter());
-        let actually = self.symbols.kind_of(&name.text).filter(|k| *k != kind);
+        let actually = self.symbols.kind_of(name.key()).filter(|k| *k != kind);
         self.reporter.error(
             CompileErrorKind::Unknown { kind, name: name.text.clone(), suggestion, actually },
             name.span,
@@ -143,7 +143,7 @@ impl Context<'_, '_> {
                     );
                     return Argument::Object(ObjectId(0));
                 }
-                let Some(slot) = self.scope.lookup(&variable.text) else {
+                let Some(slot) = self.scope.lookup(variable.key()) else {
                     let suggestion = suggest(&variable.text, self.scope.visible_names());
                     self.reporter.error(
                         CompileErrorKind::Unknown {
@@ -174,7 +174,7 @@ impl Context<'_, '_> {
                 Argument::Variable(slot)
             }
             ast::Term::Name(name) => {
-                let Some(&id) = self.objects.get(&name.text.to_ascii_lowercase()) else {
+                let Some(&id) = self.objects.get(name.key()) else {
                     let candidates = self.objects.keys().map(String::as_str).collect();
                     self.unknown(NameKind::Object, name, candidates);
                     return Argument::Object(ObjectId(0));
@@ -199,8 +199,7 @@ impl Context<'_, '_> {
 
     /// Checks an atom's predicate, arity and argument types.
     pub fn atom(&mut self, atom: &ast::Atom) -> Option<(ir::Atom, PredicateKind)> {
-        let key = atom.predicate.text.to_ascii_lowercase();
-        let Some(&id) = self.symbols.predicates.get(&key) else {
+        let Some(&id) = self.symbols.predicates.get(atom.predicate.key()) else {
             let candidates = self.symbols.predicates.keys().map(String::as_str).collect();
             self.unknown(NameKind::Predicate, &atom.predicate, candidates);
             return None;
@@ -246,7 +245,7 @@ impl Context<'_, '_> {
         let object = self.argument(&atom.arguments[0], &TypeSet(vec![TypeId(0)]), "member-of");
         let subset = match &atom.arguments[1] {
             ast::Term::Variable(v) => {
-                self.scope.lookup(&v.text).filter(|s| self.subset_variables.contains(s))
+                self.scope.lookup(v.key()).filter(|s| self.subset_variables.contains(s))
             }
             ast::Term::Name(_) => None,
         };
@@ -332,7 +331,7 @@ impl Context<'_, '_> {
         out: &mut Vec<ir::Effect>,
         costs: &mut Vec<ir::Expression>,
     ) {
-        let key = target.function.text.to_ascii_lowercase();
+        let key = target.function.key();
         let Some((id, function, arguments)) = self.function_target(target) else { return };
         let (lowered, found) = self.expression(value);
         let expected = value_expression_type(&function.value);
@@ -379,8 +378,7 @@ impl Context<'_, '_> {
         &mut self,
         target: &ast::FunctionTerm,
     ) -> Option<(ir::FunctionId, ir::Function, Vec<Argument>)> {
-        let key = target.function.text.to_ascii_lowercase();
-        let Some(&id) = self.symbols.functions.get(&key) else {
+        let Some(&id) = self.symbols.functions.get(target.function.key()) else {
             let candidates = self.symbols.functions.keys().map(String::as_str).collect();
             self.unknown(NameKind::Function, &target.function, candidates);
             return None;
@@ -552,21 +550,21 @@ impl Context<'_, '_> {
 
     /// A bare name in an expression: an object, a region, or a zero-argument function.
     fn name_expression(&mut self, name: &ast::Name) -> (ir::Expression, ExpressionType) {
-        let key = name.text.to_ascii_lowercase();
-        if let Some(&id) = self.objects.get(&key) {
+        let key = name.key();
+        if let Some(&id) = self.objects.get(key) {
             let type_ = self.object_types.get(id.0 as usize).copied().unwrap_or(TypeId(0));
             return (
                 ir::Expression::Argument(Argument::Object(id)),
                 ExpressionType::Object(TypeSet(vec![type_])),
             );
         }
-        if self.symbols.regions.contains_key(&key) {
+        if self.symbols.regions.contains_key(key) {
             return (ir::Expression::Call(format!("region:{key}"), Vec::new()), ExpressionType::Region);
         }
-        if self.symbols.types.lookup(&key).is_some() {
+        if self.symbols.types.lookup(key).is_some() {
             return (ir::Expression::Call(format!("type:{key}"), Vec::new()), ExpressionType::Type);
         }
-        if let Some(&id) = self.symbols.functions.get(&key) {
+        if let Some(&id) = self.symbols.functions.get(key) {
             // Some IPC files write `total-cost` without parentheses.
             let value = self.functions[id.0 as usize].value.clone();
             return (ir::Expression::Function(id, Vec::new()), value_expression_type(&value));
@@ -578,8 +576,8 @@ impl Context<'_, '_> {
     /// A call: a function or state variable, a region family, a value constructor, or a stdlib
     /// builtin (checked against its declaration once the stdlib declares it).
     fn call(&mut self, call: &ast::Call) -> (ir::Expression, ExpressionType) {
-        let key = call.function.text.to_ascii_lowercase();
-        if let Some(&id) = self.symbols.functions.get(&key) {
+        let key = call.function.key();
+        if let Some(&id) = self.symbols.functions.get(key) {
             let function = self.functions[id.0 as usize].clone();
             if function.parameters.len() != call.arguments.len() {
                 self.reporter.error(
@@ -620,10 +618,10 @@ impl Context<'_, '_> {
             .iter()
             .filter_map(|o| {
                 let value = self.expression(o.value.as_ref()?).0;
-                Some(ir::Expression::Call(format!("option:{}", o.key.text.to_ascii_lowercase()), vec![value]))
+                Some(ir::Expression::Call(format!("option:{}", o.key.key()), vec![value]))
             })
             .collect();
-        let type_ = match key.as_str() {
+        let type_ = match key {
             "pose2" | "pose3" => {
                 let dimension = if key == "pose2" { 3 } else { 6 };
                 if typed.len() != dimension {
@@ -648,8 +646,8 @@ impl Context<'_, '_> {
                 let value = if key == "pose2" { ValueType::Pose2 } else { ValueType::Pose3 };
                 ExpressionType::Value(value)
             }
-            _ if self.symbols.regions.contains_key(&key) => {
-                let expected = self.symbols.regions.get(&key).map_or(0, Vec::len);
+            _ if self.symbols.regions.contains_key(key) => {
+                let expected = self.symbols.regions.get(key).map_or(0, Vec::len);
                 if expected != typed.len() {
                     self.reporter.error(
                         CompileErrorKind::Arity {
@@ -663,7 +661,7 @@ impl Context<'_, '_> {
                 }
                 ExpressionType::Region
             }
-            _ if key.contains('/') => self.builtin_call(call, &key, &typed),
+            _ if key.contains('/') => self.builtin_call(call, key, &typed),
             _ => {
                 let candidates = self.symbols.functions.keys().map(String::as_str).collect();
                 self.unknown(NameKind::Function, &call.function, candidates);
@@ -672,7 +670,7 @@ impl Context<'_, '_> {
         };
         let mut all: Vec<ir::Expression> = typed.into_iter().map(|(e, _)| e).collect();
         all.extend(options);
-        (ir::Expression::Call(key, all), type_)
+        (ir::Expression::Call(key.to_string(), all), type_)
     }
 
     /// Checks a call of a stdlib builtin against its declared signature.

@@ -12,7 +12,7 @@ use crate::stdlib::{kinds_of, width_of, Kind};
 pub fn check_module(module: &ast::Module, reporter: &mut Reporter<'_>) {
     let mut names: Vec<String> = Vec::new();
     for builtin in &module.builtins {
-        let key = builtin.signature.name.text.to_ascii_lowercase();
+        let key = builtin.signature.name.key().to_string();
         if names.contains(&key) {
             reporter.error(
                 CompileErrorKind::Duplicate {
@@ -32,7 +32,7 @@ pub fn check_module(module: &ast::Module, reporter: &mut Reporter<'_>) {
             }
         }
         if let Some(result) = &builtin.result {
-            if Kind::from_word(&result.text).is_none() {
+            if Kind::from_word(result.key()).is_none() {
                 reporter.error(
                     CompileErrorKind::InvalidSignature { detail: format!("`{}` is not a kind", result.text) },
                     result.span,

@@ -66,7 +66,7 @@ pub fn check_definition(
         );
         return;
     };
-    let key = domain_name.text.to_ascii_lowercase();
+    let key = domain_name.key();
     let Some(index) = domains.iter().position(|d| d.name == key) else {
         reporter.error(
             CompileErrorKind::MissingDomain { domain: domain_name.text.clone(), definition: noun },
@@ -112,7 +112,7 @@ fn objects_of(
                 Some(t) => table.types.resolve(t, reporter).0.first().copied().unwrap_or(TypeId(0)),
             };
             for name in &group.items {
-                let key = name.text.to_ascii_lowercase();
+                let key = name.key().to_string();
                 if let Some(existing) = by_name.get(&key) {
                     if objects[existing.0 as usize].type_ != type_ || !table.constants.contains_key(&key) {
                         reporter.error(
@@ -343,7 +343,7 @@ fn check_problem(
         return None;
     };
     Some(ir::Problem {
-        name: problem.name.text.to_ascii_lowercase(),
+        name: problem.name.key().to_string(),
         domain: domain_index,
         objects,
         init: init.0,
@@ -372,7 +372,7 @@ fn check_scene(
     let (objects, by_name, object_types) = objects_of(&groups, domain, table, reporter);
     let mut usage = Usage::default();
     let mut checked = ir::Scene {
-        name: scene.name.text.to_ascii_lowercase(),
+        name: scene.name.key().to_string(),
         domain: domain_index,
         objects: objects.clone(),
         init: Vec::new(),
@@ -424,7 +424,7 @@ fn check_tasks(
     let mut names: Vec<String> = Vec::new();
     let mut checked = Vec::new();
     for task in &tasks.tasks {
-        let key = task.name.text.to_ascii_lowercase();
+        let key = task.name.key().to_string();
         if names.contains(&key) {
             reporter.error(
                 CompileErrorKind::Duplicate { kind: NameKind::Task, name: task.name.text.clone() },
@@ -476,7 +476,7 @@ fn check_tasks(
     for task in &mut checked {
         task.share = task.weight / total;
     }
-    ir::TaskDistribution { name: tasks.name.text.to_ascii_lowercase(), domain: domain_index, tasks: checked }
+    ir::TaskDistribution { name: tasks.name.key().to_string(), domain: domain_index, tasks: checked }
 }
 
 fn check_features(
@@ -521,7 +521,7 @@ fn check_features(
     }
     let width = |list: &[ir::Feature]| list.iter().map(|f| f.width).sum();
     ir::Featurisation {
-        name: features.name.text.to_ascii_lowercase(),
+        name: features.name.key().to_string(),
         domain: domain_index,
         node_width: width(&node_features),
         edge_width: width(&edge_features),
@@ -536,8 +536,8 @@ fn check_features(
 /// Checks one feature call: a stdlib builtin with a width; returns it with its width.
 fn check_feature(feature: &ast::Call, domain: &ir::Domain, c: &mut Context<'_, '_>) -> Option<ir::Feature> {
     let (lowered, _) = c.expression(&ast::Expression::Call(Box::new(feature.clone())));
-    let key = feature.function.text.to_ascii_lowercase();
-    let Some(signature) = crate::stdlib::stdlib().builtins.get(&key) else {
+    let key = feature.function.key();
+    let Some(signature) = crate::stdlib::stdlib().builtins.get(key) else {
         // An unknown builtin was reported by the expression check.
         if !key.starts_with("std/") {
             c.reporter
@@ -566,5 +566,5 @@ fn check_feature(feature: &ast::Call, domain: &ir::Domain, c: &mut Context<'_, '
         ir::Expression::Call(_, arguments) => arguments,
         _ => Vec::new(),
     };
-    Some(ir::Feature { builtin: key, arguments, width })
+    Some(ir::Feature { builtin: key.to_string(), arguments, width })
 }

@@ -4,7 +4,7 @@
 //! opted out of declaring).
 
 use atamp_lang::ast::DomainSection;
-use atamp_lang::KNOWN_REQUIREMENTS;
+use atamp_lang::{fold, KNOWN_REQUIREMENTS};
 
 use super::reporter::Reporter;
 use crate::diagnostic::CompileErrorKind;
@@ -73,7 +73,7 @@ fn expands(flag: &str) -> &'static [&'static str] {
     }
 }
 
-/// Warns about missing and unused flags; returns the declared flags, lower-cased.
+/// Warns about missing and unused flags; returns the declared flags, folded.
 pub fn check_requirements(
     sections: &[DomainSection],
     usage: &Usage,
@@ -84,7 +84,7 @@ pub fn check_requirements(
     for section in sections {
         if let DomainSection::Requirements(flags, span) = section {
             section_span.get_or_insert(*span);
-            declared.extend(flags.iter().map(|f| (f.text.to_ascii_lowercase(), f.span)));
+            declared.extend(flags.iter().map(|f| (fold(&f.text).into_owned(), f.span)));
         }
     }
     let Some(section_span) = section_span else {

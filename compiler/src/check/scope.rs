@@ -13,7 +13,7 @@ use crate::ir::{TypeId, TypeSet, Variable, VariableType};
 pub struct Scope {
     /// Every variable declared so far, by slot.
     pub variables: Vec<Variable>,
-    /// Visible variables: (lower-cased name, slot), innermost last.
+    /// Visible variables: (folded name, slot), innermost last.
     visible: Vec<(String, u32)>,
 }
 
@@ -31,8 +31,8 @@ impl Scope {
         for group in groups {
             let type_ = match &group.type_ {
                 None => VariableType::Objects(TypeSet(vec![TypeId(0)])),
-                Some(ast::TypeRef::Name(name)) if value_type(&name.text).is_some() => {
-                    VariableType::Value(value_type(&name.text).unwrap_or(crate::ir::ValueType::Number))
+                Some(ast::TypeRef::Name(name)) if value_type(name.key()).is_some() => {
+                    VariableType::Value(value_type(name.key()).unwrap_or(crate::ir::ValueType::Number))
                 }
                 Some(written) => VariableType::Objects(types.resolve(written, reporter)),
             };
@@ -51,7 +51,7 @@ impl Scope {
         first_new: usize,
         reporter: &mut Reporter<'_>,
     ) -> u32 {
-        let key = variable.text.to_ascii_lowercase();
+        let key = variable.key().to_string();
         if let Some(position) = self.visible.iter().rposition(|(name, _)| *name == key) {
             let kind = if position >= first_new {
                 CompileErrorKind::Duplicate { kind: NameKind::Variable, name: format!("?{}", variable.text) }
@@ -76,10 +76,9 @@ impl Scope {
         self.visible.truncate(mark);
     }
 
-    /// The slot of a visible variable.
-    pub fn lookup(&self, name: &str) -> Option<u32> {
-        let key = name.to_ascii_lowercase();
-        self.visible.iter().rev().find(|(n, _)| *n == key).map(|(_, slot)| *slot)
+    /// The slot of the visible variable whose key is `key` ([`ast::Variable::key`]).
+    pub fn lookup(&self, key: &str) -> Option<u32> {
+        self.visible.iter().rev().find(|(n, _)| n == key).map(|(_, slot)| *slot)
     }
 
     /// The names of visible variables, for suggestions.

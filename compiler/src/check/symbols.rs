@@ -1,5 +1,5 @@
 //! The symbols of a domain: types, constants, predicates, functions, samplers, regions and
-//! robots, by lower-cased name, with the spans of their declarations.
+//! robots, by folded name (`Name::key`), with the spans of their declarations.
 
 use std::collections::BTreeMap;
 
@@ -38,22 +38,22 @@ pub struct DomainSymbols {
 }
 
 impl DomainSymbols {
-    /// What `name` is, if it is anything: for "a type, not an object" hints.
-    pub fn kind_of(&self, name: &str) -> Option<NameKind> {
-        let key = name.to_ascii_lowercase();
-        if self.constants.contains_key(&key) {
+    /// What the name whose key is `key` ([`Name::key`](atamp_lang::ast::Name::key)) is, if it
+    /// is anything: for "a type, not an object" hints.
+    pub fn kind_of(&self, key: &str) -> Option<NameKind> {
+        if self.constants.contains_key(key) {
             Some(NameKind::Object)
-        } else if self.types.lookup(&key).is_some() {
+        } else if self.types.lookup(key).is_some() {
             Some(NameKind::Type)
-        } else if self.predicates.contains_key(&key) {
+        } else if self.predicates.contains_key(key) {
             Some(NameKind::Predicate)
-        } else if self.functions.contains_key(&key) {
+        } else if self.functions.contains_key(key) {
             Some(NameKind::Function)
-        } else if self.regions.contains_key(&key) {
+        } else if self.regions.contains_key(key) {
             Some(NameKind::Region)
-        } else if self.samplers.contains_key(&key) {
+        } else if self.samplers.contains_key(key) {
             Some(NameKind::Sampler)
-        } else if self.actions.contains_key(&key) {
+        } else if self.actions.contains_key(key) {
             Some(NameKind::Action)
         } else {
             None

@@ -12,9 +12,9 @@ use crate::ir::{Type, TypeId, TypeSet, ValueType};
 /// Names atamp reserves for values rather than objects.
 pub const VALUE_TYPES: &[&str] = &["number", "real", "pose2", "pose3", "conf"];
 
-/// The value type a reserved name denotes.
-pub fn value_type(name: &str) -> Option<ValueType> {
-    match name.to_ascii_lowercase().as_str() {
+/// The value type the reserved name whose key is `key` ([`ast::Name::key`]) denotes.
+pub fn value_type(key: &str) -> Option<ValueType> {
+    match key {
         "number" | "real" => Some(ValueType::Number),
         "pose2" => Some(ValueType::Pose2),
         "pose3" => Some(ValueType::Pose3),
@@ -42,8 +42,8 @@ impl TypeTable {
         for groups in sections {
             for group in groups.iter() {
                 for name in &group.items {
-                    let key = name.text.to_ascii_lowercase();
-                    if value_type(&key).is_some() {
+                    let key = name.key();
+                    if value_type(key).is_some() {
                         reporter.error(CompileErrorKind::ReservedType { name: name.text.clone() }, name.span);
                         continue;
                     }
@@ -52,18 +52,18 @@ impl TypeTable {
                     }
                     // Listing a type again (`a - b` then `a - c`), or after it appeared as a
                     // parent, adds parents, not a second type; IPC files repeat harmlessly.
-                    declared.entry(key.clone()).or_insert(name.span);
-                    if table.lookup(&key).is_some() {
+                    declared.entry(key.to_string()).or_insert(name.span);
+                    if table.lookup(key).is_some() {
                         continue;
                     }
-                    table.insert(&key);
+                    table.insert(key);
                 }
                 // A parent that is never listed on the left is declared implicitly, as PDDL
                 // planners accept (`(:types truck - vehicle)` declares `vehicle`).
                 for parent in group.type_.iter().flat_map(type_names) {
-                    let key = parent.text.to_ascii_lowercase();
-                    if value_type(&key).is_none() && table.lookup(&key).is_none() {
-                        table.insert(&key);
+                    let key = parent.key();
+                    if value_type(key).is_none() && table.lookup(key).is_none() {
+                        table.insert(key);
                     }
                 }
             }
@@ -71,9 +71,9 @@ impl TypeTable {
         for groups in sections {
             for group in groups.iter() {
                 let parents: Vec<TypeId> =
-                    group.type_.iter().flat_map(type_names).filter_map(|p| table.lookup(&p.text)).collect();
+                    group.type_.iter().flat_map(type_names).filter_map(|p| table.lookup(p.key())).collect();
                 for name in &group.items {
-                    let Some(id) = table.lookup(&name.text) else { continue };
+                    let Some(id) = table.lookup(name.key()) else { continue };
                     if id.0 == 0 {
                         continue;
                     }
@@ -103,9 +103,9 @@ impl TypeTable {
         id
     }
 
-    /// The type named `name`, ignoring case.
-    pub fn lookup(&self, name: &str) -> Option<TypeId> {
-        self.by_name.get(&name.to_ascii_lowercase()).copied()
+    /// The type whose key ([`ast::Name::key`]) is `key`.
+    pub fn lookup(&self, key: &str) -> Option<TypeId> {
+        self.by_name.get(key).copied()
     }
 
     /// Every type name, for suggestions.
@@ -175,7 +175,7 @@ impl TypeTable {
     pub fn resolve(&self, type_: &TypeRef, reporter: &mut Reporter<'_>) -> TypeSet {
         let mut set = Vec::new();
         for name in type_names(type_) {
-            match self.lookup(&name.text) {
+            match self.lookup(name.key()) {
                 Some(id) => set.push(id),
                 None => {
                     let suggestion = super::suggest(&name.text, self.names());

@@ -57,7 +57,7 @@ pub(super) fn declare_vocabulary(
             DomainSection::Region(region) => declare_region(symbols, region, reporter),
             DomainSection::Sampler(sampler) => declare_sampler(symbols, sampler, reporter),
             DomainSection::Action(action) => {
-                let key = action.name.text.to_ascii_lowercase();
+                let key = action.name.key().to_string();
                 if symbols.actions.insert(key, action.name.span).is_some() {
                     reporter.error(
                         CompileErrorKind::Duplicate {
@@ -73,7 +73,7 @@ pub(super) fn declare_vocabulary(
     }
     for section in &domain.sections {
         if let DomainSection::Derived(derived) = section {
-            match symbols.predicates.get(&derived.head.name.text.to_ascii_lowercase()) {
+            match symbols.predicates.get(derived.head.name.key()) {
                 Some(id) => ir_domain.predicates[id.0 as usize].kind = PredicateKind::Derived,
                 None => {
                     // PDDL declares derived predicates in `:predicates`; atamp declares them
@@ -101,7 +101,7 @@ pub fn declare_object(
     type_: TypeId,
     reporter: &mut Reporter<'_>,
 ) {
-    let key = name.text.to_ascii_lowercase();
+    let key = name.key().to_string();
     if symbols.constants.contains_key(&key) {
         reporter.error(
             CompileErrorKind::Duplicate { kind: NameKind::Object, name: name.text.clone() },
@@ -137,7 +137,7 @@ fn declare_predicate(
     kind: PredicateKind,
     reporter: &mut Reporter<'_>,
 ) {
-    let key = skeleton.name.text.to_ascii_lowercase();
+    let key = skeleton.name.key().to_string();
     if symbols.predicates.contains_key(&key) {
         reporter.error(
             CompileErrorKind::Duplicate { kind: NameKind::Predicate, name: skeleton.name.text.clone() },
@@ -157,10 +157,10 @@ fn function_value(
     reporter: &mut Reporter<'_>,
 ) -> ValueType {
     let Some(name) = written else { return ValueType::Number };
-    if let Some(value) = value_type(&name.text) {
+    if let Some(value) = value_type(name.key()) {
         return value;
     }
-    match types.lookup(&name.text) {
+    match types.lookup(name.key()) {
         Some(id) if !continuous => ValueType::Object(id),
         _ => {
             let candidates: Vec<&str> =
@@ -187,7 +187,7 @@ fn declare_function(
     continuous: bool,
     reporter: &mut Reporter<'_>,
 ) {
-    let key = skeleton.name.text.to_ascii_lowercase();
+    let key = skeleton.name.key().to_string();
     if symbols.functions.contains_key(&key) {
         reporter.error(
             CompileErrorKind::Duplicate { kind: NameKind::Function, name: skeleton.name.text.clone() },
@@ -201,7 +201,7 @@ fn declare_function(
 }
 
 fn declare_region(symbols: &mut DomainSymbols, region: &ast::RegionDecl, reporter: &mut Reporter<'_>) {
-    let key = region.name.text.to_ascii_lowercase();
+    let key = region.name.key().to_string();
     let mut parameters = Vec::new();
     for argument in &region.parameters {
         match argument {
@@ -212,23 +212,21 @@ fn declare_region(symbols: &mut DomainSymbols, region: &ast::RegionDecl, reporte
                 };
                 parameters.extend(std::iter::repeat_n(set, group.items.len()));
             }
-            ast::RegionArgument::Constant(name) => {
-                match symbols.constants.get(&name.text.to_ascii_lowercase()) {
-                    Some(_) => parameters.push(TypeSet(vec![TypeId(0)])),
-                    None => {
-                        let candidates: Vec<&str> = symbols.constants.keys().map(String::as_str).collect();
-                        reporter.error(
-                            CompileErrorKind::Unknown {
-                                kind: NameKind::Object,
-                                name: name.text.clone(),
-                                suggestion: suggest(&name.text, candidates.into_iter()),
-                                actually: symbols.kind_of(&name.text),
-                            },
-                            name.span,
-                        );
-                    }
+            ast::RegionArgument::Constant(name) => match symbols.constants.get(name.key()) {
+                Some(_) => parameters.push(TypeSet(vec![TypeId(0)])),
+                None => {
+                    let candidates: Vec<&str> = symbols.constants.keys().map(String::as_str).collect();
+                    reporter.error(
+                        CompileErrorKind::Unknown {
+                            kind: NameKind::Object,
+                            name: name.text.clone(),
+                            suggestion: suggest(&name.text, candidates.into_iter()),
+                            actually: symbols.kind_of(name.key()),
+                        },
+                        name.span,
+                    );
                 }
-            }
+            },
         }
     }
     match symbols.regions.get(&key) {
@@ -245,7 +243,7 @@ fn declare_region(symbols: &mut DomainSymbols, region: &ast::RegionDecl, reporte
 }
 
 fn declare_sampler(symbols: &mut DomainSymbols, sampler: &ast::Sampler, reporter: &mut Reporter<'_>) {
-    let key = sampler.name.text.to_ascii_lowercase();
+    let key = sampler.name.key().to_string();
     if symbols.samplers.contains_key(&key) {
         reporter.error(
             CompileErrorKind::Duplicate { kind: NameKind::Sampler, name: sampler.name.text.clone() },

@@ -39,7 +39,7 @@ fn scene_of_file(program: &Program, domain: &str, file: SceneFile<'_>) -> Result
         .definitions
         .iter()
         .filter_map(|definition| match definition {
-            Definition::Scene(scene) => Some(scene.name.text.to_ascii_lowercase()),
+            Definition::Scene(scene) => Some(scene.name.key().to_string()),
             _ => None,
         })
         .collect();
