@@ -8,3 +8,20 @@ use pest_derive::Parser;
 #[derive(Parser)]
 #[grammar = "grammar.pest"]
 pub struct AtampParser;
+
+/// The words that open a compound condition or effect, which no atom may start with: what the
+/// grammar's `condition` and `effect` rules try before an atom.
+pub const CONNECTIVES: &[&str] = &[
+    "and",
+    "or",
+    "not",
+    "imply",
+    "exists",
+    "forall",
+    "when",
+    "assign",
+    "increase",
+    "decrease",
+    "scale-up",
+    "scale-down",
+];

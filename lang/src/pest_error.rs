@@ -5,7 +5,7 @@ use pest::error::{ErrorVariant, InputLocation};
 
 use crate::cst::{Item, ItemKind};
 use crate::diagnostic::{ParseError, ParseErrorKind};
-use crate::grammar::Rule;
+use crate::grammar::{Rule, CONNECTIVES};
 use crate::span::Span;
 
 /// Converts a pest error from parsing `src[offset..]` (or part of it) into a diagnostic.
@@ -103,22 +103,7 @@ fn starts_like_bad_name(token: &str) -> bool {
 
 /// Whether `word` opens a compound condition or effect.
 fn is_connective(word: &str) -> bool {
-    [
-        "and",
-        "or",
-        "not",
-        "imply",
-        "exists",
-        "forall",
-        "when",
-        "assign",
-        "increase",
-        "decrease",
-        "scale-up",
-        "scale-down",
-    ]
-    .iter()
-    .any(|c| c.eq_ignore_ascii_case(word))
+    CONNECTIVES.iter().any(|c| c.eq_ignore_ascii_case(word))
 }
 
 /// Words for the token at `position`, and its span.

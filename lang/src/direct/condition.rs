@@ -8,22 +8,7 @@ use crate::ast::{
     TypedVariables,
 };
 use crate::cst::Item;
-
-/// The words that open a compound condition or effect, which no atom may start with.
-const CONNECTIVES: &[&str] = &[
-    "and",
-    "or",
-    "not",
-    "imply",
-    "exists",
-    "forall",
-    "when",
-    "assign",
-    "increase",
-    "decrease",
-    "scale-up",
-    "scale-down",
-];
+use crate::grammar::CONNECTIVES;
 
 fn is_connective(word: &str) -> bool {
     keyword(word).is_some()
