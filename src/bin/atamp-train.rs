@@ -113,37 +113,9 @@ fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
     };
     let trained = atamp_learn::train(&dataset, &options, arguments.seed, show);
     bar.finish_and_clear();
-    let (mut estimator, report) = match trained {
-        Ok(trained) => trained,
-        Err(LearnError::Estimator(
-            error @ (EstimatorError::DatasetTooSmall { .. } | EstimatorError::InvalidOption { .. }),
-        )) => {
-            return Err(fail(
-                "atamp::train::options",
-                error,
-                "give a dataset of more records, or check the options' ranges",
-            ))
-        }
-        Err(error) => {
-            return Err(CommandError::new(
-                "atamp::train::internal",
-                format!("training failed: {error}"),
-                "this is a bug in atamp: report it with the dataset and the command",
-                exit::INTERNAL,
-            ))
-        }
-    };
+    let (mut estimator, report) = trained.map_err(training_error)?;
     estimator.set_origin(origin);
-    // Written under a temporary name, then renamed: a model file that exists is whole.
-    let temporary = arguments.out.with_extension("partial");
-    estimator
-        .save(&temporary)
-        .and_then(|_| {
-            std::fs::rename(&temporary, &arguments.out).map_err(|source| {
-                LearnError::from(EstimatorError::Io { action: "write", path: arguments.out.clone(), source })
-            })
-        })
-        .map_err(|error| fail("atamp::train::write", error, "check the folder exists and is writable"))?;
+    save(&estimator, &arguments.out)?;
     println!(
         "wrote {}: {} graphs trained on, {} held out, {} epochs in {:.1} s",
         arguments.out.display(),
@@ -153,6 +125,39 @@ fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
         started.elapsed().as_secs_f64()
     );
     Ok(exit::SUCCESS)
+}
+
+/// What a failed training run is: bad options or too small a dataset, else a bug.
+fn training_error(error: LearnError) -> CommandError {
+    match error {
+        LearnError::Estimator(
+            error @ (EstimatorError::DatasetTooSmall { .. } | EstimatorError::InvalidOption { .. }),
+        ) => fail(
+            "atamp::train::options",
+            error,
+            "give a dataset of more records, or check the options' ranges",
+        ),
+        error => CommandError::new(
+            "atamp::train::internal",
+            format!("training failed: {error}"),
+            "this is a bug in atamp: report it with the dataset and the command",
+            exit::INTERNAL,
+        ),
+    }
+}
+
+/// Writes the model file under a temporary name, then renames it: a model file that exists is
+/// whole.
+fn save(estimator: &atamp_learn::Estimator, out: &std::path::Path) -> Result<(), CommandError> {
+    let temporary = out.with_extension("partial");
+    estimator
+        .save(&temporary)
+        .and_then(|_| {
+            std::fs::rename(&temporary, out).map_err(|source| {
+                LearnError::from(EstimatorError::Io { action: "write", path: out.to_path_buf(), source })
+            })
+        })
+        .map_err(|error| fail("atamp::train::write", error, "check the folder exists and is writable"))
 }
 
 /// A bar over `length` steps on stderr, hidden when stderr is not a terminal.
