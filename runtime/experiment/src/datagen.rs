@@ -10,7 +10,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use atamp_tamp::{Model, Options, Planner, TampError};
 use rayon::prelude::*;
 
-use crate::dataset::{part_path, Manifest, DATASET_VERSION};
+use crate::dataset::{is_part_file, part_path, Manifest, DATASET_VERSION};
 use crate::error::ExperimentError;
 use crate::label::{label_part, DatasetSpec};
 
@@ -174,9 +174,7 @@ fn prepare_folder(folder: &Path, manifest: &Manifest) -> Result<(), ExperimentEr
 
 fn has_parts(folder: &Path) -> bool {
     let Ok(entries) = std::fs::read_dir(folder) else { return false };
-    entries.flatten().any(|entry| {
-        entry.file_name().to_str().is_some_and(|name| name.starts_with("part-") && name.ends_with(".ron"))
-    })
+    entries.flatten().any(|entry| entry.file_name().to_str().is_some_and(is_part_file))
 }
 
 #[cfg(test)]

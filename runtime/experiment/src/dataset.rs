@@ -11,6 +11,8 @@ use serde::{Deserialize, Serialize};
 
 use atamp_tamp::anticipate::TaskCost;
 use atamp_tamp::state::NamedValue;
+
+use crate::store;
 use atamp_tamp::TampError;
 
 /// The dataset format's version; bump it on any change a reader would notice.
@@ -112,12 +114,9 @@ impl Manifest {
     }
 }
 
+/// `value` in the RON layout of every file the experiment crate writes ([`store::to_ron`]).
 fn to_ron<T: Serialize>(value: &T) -> Result<String, TampError> {
-    let config = ron::ser::PrettyConfig::new().indentor("  ".to_string()).compact_arrays(true);
-    let mut text =
-        ron::ser::to_string_pretty(value, config).map_err(|e| TampError::PlanFile(e.to_string()))?;
-    text.push('\n');
-    Ok(text)
+    store::to_ron(value).map_err(TampError::PlanFile)
 }
 
 /// Writes `text` to `temporary`, then renames it to `path`: a reader sees all of it or nothing.
@@ -125,6 +124,11 @@ fn write_whole(text: &str, temporary: &Path, path: &Path) -> Result<(), TampErro
     std::fs::write(temporary, text)
         .map_err(|e| TampError::PlanFile(format!("{}: {e}", temporary.display())))?;
     std::fs::rename(temporary, path).map_err(|e| TampError::PlanFile(format!("{}: {e}", path.display())))
+}
+
+/// Whether `name` is a part's file name, as [`part_path`] writes them.
+pub fn is_part_file(name: &str) -> bool {
+    name.starts_with("part-") && name.ends_with(".ron")
 }
 
 /// The file of part `index` in `folder`.
@@ -165,11 +169,7 @@ pub fn read_dataset(folder: &Path) -> Result<Vec<DatasetPart>, TampError> {
     let mut paths: Vec<PathBuf> = entries
         .flatten()
         .map(|e| e.path())
-        .filter(|p| {
-            p.file_name()
-                .and_then(|n| n.to_str())
-                .is_some_and(|n| n.starts_with("part-") && n.ends_with(".ron"))
-        })
+        .filter(|p| p.file_name().and_then(|n| n.to_str()).is_some_and(is_part_file))
         .collect();
     paths.sort();
     paths.iter().map(|p| DatasetPart::read(p)).collect()
