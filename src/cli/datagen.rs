@@ -4,8 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use atamp_experiment::datagen::{generate, pending_states, Shard};
-use atamp_experiment::eval::generated_model;
+use atamp_experiment::datagen::{generate, generated_model, pending_states, Shard};
 use atamp_experiment::label::DatasetSpec;
 use atamp_tamp::anticipate::{DEFAULT_CANDIDATES, DEFAULT_PENALTY};
 use atamp_tamp::Model;
@@ -76,7 +75,7 @@ fn checked_arguments(arguments: &DatagenArguments) -> Result<(DatasetSpec, Shard
 /// Compiles the domain and reads its scene, which must be generated.
 fn load(domain: &Path) -> Result<Model, CommandError> {
     let program = compile_domain(domain, &[])?;
-    Ok(generated_model(&program, "atamp::datagen::no_scene")?)
+    Ok(generated_model(&program, "atamp::datagen::no_scene", "atamp::datagen::model")?)
 }
 
 fn progress_bar(states: u64, quiet: bool) -> ProgressBar {

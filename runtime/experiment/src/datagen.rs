@@ -7,6 +7,8 @@
 use std::path::Path;
 use std::sync::atomic::{AtomicU64, Ordering};
 
+use atamp_compiler::ir::Program;
+use atamp_tamp::scene_choice::choose_scene;
 use atamp_tamp::{Model, Options, Planner, TampError};
 use rayon::prelude::*;
 
@@ -37,6 +39,24 @@ impl Shard {
         }
         Some(Shard { index: k - 1, count: n })
     }
+}
+
+/// The domain's scene by the one rule ([`choose_scene`]), which must be generated: datasets and
+/// trials draw random states from it. `no_scene` codes a missing or fixed scene, `model` a scene
+/// refinement cannot read.
+pub fn generated_model(program: &Program, no_scene: &str, model: &str) -> Result<Model, ExperimentError> {
+    let scene = choose_scene(program, None).map_err(|e| ExperimentError::tamp(no_scene, &e))?;
+    if program.scenes[scene].placements.is_empty() {
+        return Err(ExperimentError::bad_input(
+            no_scene,
+            format!(
+                "scene `{}` places nothing at random (no `(:place …)`): there are no states to draw",
+                program.scenes[scene].name
+            ),
+            "add a scene whose `(:place (?b - block) :state (pose ?b) :draw …)` generates states",
+        ));
+    }
+    Model::new(program, scene).map_err(|e| ExperimentError::tamp(model, &e))
 }
 
 /// What a run of [`generate`] did.

@@ -15,11 +15,10 @@ use atamp_compiler::ir::Program;
 use atamp_keys::derive_seed;
 use atamp_tamp::generate::start;
 use atamp_tamp::prepare::AnnealOptions;
-use atamp_tamp::scene_choice::choose_scene;
 use atamp_tamp::{Model, Options, Planner, Situation, TampError, TampPlan};
 use rayon::prelude::*;
 
-use crate::datagen::{self, Shard};
+use crate::datagen::{self, generated_model, Shard};
 use crate::error::ExperimentError;
 use crate::estimator::Anticipation;
 use crate::evaluate::{run_trial, TrialRecord, TrialSpec};
@@ -137,7 +136,7 @@ impl Evaluation<'_> {
         events: &(dyn Fn(Event) + Sync),
     ) -> Result<(), ExperimentError> {
         let stage = &self.experiment.pipeline(self.quick).datagen;
-        let model = generated_model(program, "atamp::datagen::no_scene")?;
+        let model = generated_model(program, "atamp::datagen::no_scene", "atamp::datagen::model")?;
         let spec = DatasetSpec {
             states: stage.states,
             part_size: 100,
@@ -158,7 +157,7 @@ impl Evaluation<'_> {
         events: &(dyn Fn(Event) + Sync),
     ) -> Result<(), ExperimentError> {
         let eval = &self.experiment.pipeline(self.quick).eval;
-        let model = generated_model(program, "atamp::eval::no_scene")?;
+        let model = generated_model(program, "atamp::eval::no_scene", "atamp::eval::model")?;
         let model_path = self.paths.model();
         let manifest = EvalManifest {
             version: TRIALS_VERSION,
@@ -301,24 +300,6 @@ pub struct Outputs {
 
 fn wanted_trials(trials: &BTreeMap<u64, TrialRecord>, wanted: u64) -> Vec<&TrialRecord> {
     trials.values().filter(|t| t.trial < wanted).collect()
-}
-
-/// The domain's scene by the one rule ([`choose_scene`]), which must be generated: trials and
-/// datasets draw random states from it.
-pub fn generated_model(program: &Program, code: &str) -> Result<Model, ExperimentError> {
-    let scene = choose_scene(program, None).map_err(|e| ExperimentError::tamp(code, &e))?;
-    if program.scenes[scene].placements.is_empty() {
-        return Err(ExperimentError::bad_input(
-            code,
-            format!(
-                "scene `{}` places nothing at random (no `(:place …)`): there are no states to draw",
-                program.scenes[scene].name
-            ),
-            "add a scene whose `(:place (?b - block) :state (pose ?b) :draw …)` generates states",
-        ));
-    }
-    Model::new(program, scene)
-        .map_err(|e| ExperimentError::tamp(code.replace("no_scene", "model").as_str(), &e))
 }
 
 /// Refuses a results folder of other settings; writes the manifest of a new one.
