@@ -4,21 +4,26 @@
 
 use std::path::{Path, PathBuf};
 
-fn book_pages() -> Vec<PathBuf> {
-    let mut pages = Vec::new();
-    let mut pending = vec![Path::new(env!("CARGO_MANIFEST_DIR")).join("book/src")];
+/// Every file under `folder` whose name ends in `.extension`, in sorted order.
+fn files_under(folder: &Path, extension: &str) -> Vec<PathBuf> {
+    let mut found = Vec::new();
+    let mut pending = vec![folder.to_path_buf()];
     while let Some(dir) = pending.pop() {
         for entry in std::fs::read_dir(&dir).unwrap().flatten() {
             let path = entry.path();
             if path.is_dir() {
                 pending.push(path);
-            } else if path.extension().is_some_and(|e| e == "md") {
-                pages.push(path);
+            } else if path.extension().is_some_and(|e| e == extension) {
+                found.push(path);
             }
         }
     }
-    pages.sort();
-    pages
+    found.sort();
+    found
+}
+
+fn book_pages() -> Vec<PathBuf> {
+    files_under(&Path::new(env!("CARGO_MANIFEST_DIR")).join("book/src"), "md")
 }
 
 /// The fenced code blocks of a page: (info string, body, line of the fence).
@@ -73,18 +78,6 @@ fn every_atamp_snippet_parses_as_marked() {
     assert!(checked >= 30, "only {checked} snippets found");
 }
 
-/// Every `.rs` file under `folder`.
-fn rust_files(folder: &Path, found: &mut Vec<std::path::PathBuf>) {
-    for entry in std::fs::read_dir(folder).unwrap().flatten() {
-        let path = entry.path();
-        if path.is_dir() {
-            rust_files(&path, found);
-        } else if path.extension().is_some_and(|e| e == "rs") {
-            found.push(path);
-        }
-    }
-}
-
 /// The diagnostic codes written out in full in a source file's strings: `"atamp::group::name"`
 /// or `error[atamp::group::name]` (Rust paths such as `atamp::cli` are not codes).
 fn written_codes(text: &str) -> Vec<String> {
@@ -107,11 +100,11 @@ fn every_diagnostic_code_is_documented() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let page = std::fs::read_to_string(root.join("book/src/reference/diagnostics.md")).unwrap();
     let mut codes = Vec::new();
-    let mut sources: Vec<std::path::PathBuf> =
+    let mut sources: Vec<PathBuf> =
         ["lang/src/diagnostic.rs", "compiler/src/diagnostic.rs"].iter().map(|s| root.join(s)).collect();
     // Every command's codes are written out in full where the error is made.
     for folder in ["src", "runtime/experiment/src", "runtime/tamp/src"] {
-        rust_files(&root.join(folder), &mut sources);
+        sources.extend(files_under(&root.join(folder), "rs"));
     }
     for source in &sources {
         let text = std::fs::read_to_string(source).unwrap();
