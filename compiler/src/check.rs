@@ -3,7 +3,7 @@
 
 mod domain;
 mod formula;
-pub(crate) mod module;
+mod module;
 mod problem;
 pub mod reporter;
 mod requirements;
@@ -16,7 +16,7 @@ use atamp_lang::ast::{Definition, File};
 use atamp_lang::Severity;
 
 use crate::diagnostic::{CompileError, CompileErrorKind, FileId, NameKind};
-use crate::imports::ImportedBuiltins;
+use crate::imports::Imports;
 use crate::ir::{self, Program};
 
 pub use reporter::{suggest, Reporter};
@@ -45,10 +45,21 @@ pub fn check_files(files: &[(FileId, &File)]) -> Checked {
     check_files_with(files, None)
 }
 
-/// [`check_files`] with the builtins each domain imports from files, as
-/// [`crate::imports::resolve_imports`] found them.
-pub fn check_files_with(files: &[(FileId, &File)], imported: Option<&ImportedBuiltins>) -> Checked {
+/// [`check_files`] with what [`crate::imports::resolve_imports`] found: the builtins each domain
+/// imports, and the imported files, whose modules are checked here beside the roots' own.
+pub fn check_files_with(files: &[(FileId, &File)], imports: Option<&Imports>) -> Checked {
     let mut errors = Vec::new();
+    let imported_files =
+        imports.into_iter().flat_map(|i| i.files.iter().map(|(file, parsed)| (*file, parsed)));
+    for (file, parsed) in imported_files.chain(files.iter().copied()) {
+        let mut reporter = Reporter::new(file, &mut errors);
+        for definition in &parsed.definitions {
+            if let Definition::Module(module) = definition {
+                module::check_module(module, &mut reporter);
+            }
+        }
+    }
+    let imported = imports.map(|i| &i.builtins);
     let mut program = Program {
         version: ir::IR_VERSION,
         domains: Vec::new(),
@@ -95,8 +106,7 @@ pub fn check_files_with(files: &[(FileId, &File)], imported: Option<&ImportedBui
                 }
                 definition_names.push(key);
             }
-            if let Definition::Module(module) = definition {
-                module::check_module(module, &mut reporter);
+            if matches!(definition, Definition::Module(_)) {
                 continue;
             }
             problem::check_definition(

@@ -44,8 +44,8 @@ pub fn compile(roots: &[FileId], sources: &mut dyn SourceProvider) -> Compiled {
         return Compiled { program: Program::empty(), diagnostics };
     }
     let files: Vec<_> = parsed.iter().map(|(file, parsed)| (*file, parsed)).collect();
-    let imported = resolve_imports(&files, sources, &mut diagnostics);
-    let Checked { program, errors } = check_files_with(&files, Some(&imported));
+    let imports = resolve_imports(&files, sources, &mut diagnostics);
+    let Checked { program, errors } = check_files_with(&files, Some(&imports));
     diagnostics.extend(errors.into_iter().map(Diagnostic::Compile));
     Compiled { program, diagnostics }
 }

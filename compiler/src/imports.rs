@@ -7,8 +7,6 @@ use std::collections::BTreeMap;
 use atamp_lang::ast::{Definition, File, ModulePath, StringLiteral};
 use atamp_lang::fold;
 
-use crate::check::module::check_module;
-use crate::check::reporter::Reporter;
 use crate::diagnostic::{CompileError, CompileErrorKind, Diagnostic, FileId, NameKind};
 use crate::source::SourceProvider;
 use crate::stdlib::{signature, Signature};
@@ -16,6 +14,15 @@ use crate::stdlib::{signature, Signature};
 /// The builtins each domain imports from files, by domain name (lower-cased), then by the name
 /// they are called by.
 pub type ImportedBuiltins = BTreeMap<String, BTreeMap<String, Signature>>;
+
+/// What resolving a set of files' imports found.
+pub struct Imports {
+    /// The builtins each domain imports.
+    pub builtins: ImportedBuiltins,
+    /// Every imported file that parsed, in the order first read. The checker checks their modules
+    /// beside the roots' own, so every module is checked by one path.
+    pub files: Vec<(FileId, File)>,
+}
 
 /// What importing one file produced, cached so a file imported twice is read once.
 #[derive(Clone)]
@@ -30,6 +37,7 @@ struct Importer<'s> {
     sources: &'s mut dyn SourceProvider,
     cache: BTreeMap<FileId, Loaded>,
     stack: Vec<FileId>,
+    files: Vec<(FileId, File)>,
 }
 
 /// Resolves every relative import of every domain in `files`.
@@ -37,8 +45,8 @@ pub fn resolve_imports(
     files: &[(FileId, &File)],
     sources: &mut dyn SourceProvider,
     diagnostics: &mut Vec<Diagnostic>,
-) -> ImportedBuiltins {
-    let mut importer = Importer { sources, cache: BTreeMap::new(), stack: Vec::new() };
+) -> Imports {
+    let mut importer = Importer { sources, cache: BTreeMap::new(), stack: Vec::new(), files: Vec::new() };
     let mut imported = ImportedBuiltins::new();
     for (file, parsed) in files {
         for definition in &parsed.definitions {
@@ -56,7 +64,7 @@ pub fn resolve_imports(
             imported.insert(domain.name.key().to_string(), builtins);
         }
     }
-    imported
+    Imports { builtins: imported, files: importer.files }
 }
 
 /// Adds imported builtins, reporting a name two imports both bring.
@@ -83,7 +91,8 @@ fn merge(
 }
 
 impl Importer<'_> {
-    /// Reads, parses and checks the file `path` of `from` names, and the files it imports.
+    /// Reads and parses the file `path` of `from` names, and the files it imports, and collects
+    /// the builtins their modules declare.
     fn load(
         &mut self,
         from: FileId,
@@ -124,9 +133,6 @@ impl Importer<'_> {
                 only_modules = false;
                 continue;
             };
-            let mut errors = Vec::new();
-            check_module(module, &mut Reporter::new(file, &mut errors));
-            diagnostics.extend(errors.into_iter().map(Diagnostic::Compile));
             let mut inner = BTreeMap::new();
             for import in &module.imports {
                 if let ModulePath::File(inner_path) = import {
@@ -142,6 +148,7 @@ impl Importer<'_> {
             diagnostics.push(error(CompileErrorKind::ImportNotAModule { path: path.value.clone() }));
         }
         self.cache.insert(file, Loaded::Builtins(builtins.clone()));
+        self.files.push((file, parsed.file));
         builtins
     }
 }

@@ -1,6 +1,7 @@
 //! Relative imports, read through an in-memory source provider: builtins of imported modules
 //! are callable by their module's prefix; missing files, cycles, non-module files, syntax errors
-//! in imported files and clashing builtins are reported against the right file.
+//! in imported files and clashing builtins are reported against the right file; imported modules
+//! are checked by the same path as a root's own.
 
 use atamp_compiler::{compile, Diagnostic, MemorySources};
 
@@ -113,4 +114,23 @@ fn syntax_errors_in_a_root_stop_checking() {
     let compiled = compile(&[root], &mut sources);
     assert_eq!(codes(&compiled), [(0, "atamp::parse::unknown_section".to_string())]);
     assert!(compiled.program.domains.is_empty());
+}
+
+#[test]
+fn imported_and_root_modules_are_checked_alike() {
+    const BAD: &str = r#"(define (module lab/bad) (:builtin (f ?x - shoe) - real :doc "f") (:builtin (f) - real :doc "again"))"#;
+    let mut sources = MemorySources::new();
+    let root = sources.add("d.atamp", &domain(r#""bad.atamp""#, ""));
+    sources.add("bad.atamp", BAD);
+    let imported = codes(&compile(&[root], &mut sources));
+    let mut sources = MemorySources::new();
+    let root = sources.add("bad.atamp", BAD);
+    let direct = codes(&compile(&[root], &mut sources));
+    let expected = ["atamp::stdlib::invalid_signature", "atamp::resolve::duplicate_builtin"];
+    assert_eq!(imported.iter().map(|(_, code)| code.as_str()).collect::<Vec<_>>(), expected);
+    assert_eq!(
+        imported.iter().map(|(_, code)| code.as_str()).collect::<Vec<_>>(),
+        direct.iter().map(|(_, code)| code.as_str()).collect::<Vec<_>>()
+    );
+    assert!(imported.iter().all(|(file, _)| *file == 1), "{imported:?}");
 }
