@@ -93,17 +93,20 @@ fn peak_resident() -> Option<usize> {
     Some(kilobytes * 1024)
 }
 
-/// Parses and checks `src` as `atamp check` does, returning the time taken.
-fn check_once(src: &str) -> Duration {
+/// Parses and checks `src` once as `atamp check` does; returns the time and the heap the result
+/// (the IR, the diagnostics and the source provider's copy of the text) still holds.
+fn check_once(src: &str) -> (Duration, usize) {
+    let before = LIVE.load(Ordering::Relaxed);
     let mut sources = atamp_compiler::MemorySources::new();
     let root = sources.add("generated.atamp", src);
     let start = Instant::now();
     let compiled = atamp_compiler::compile(&[root], &mut sources);
     let elapsed = start.elapsed();
+    let retained = LIVE.load(Ordering::Relaxed).saturating_sub(before);
     assert!(!compiled.has_errors(), "{:?}", compiled.diagnostics.first());
     assert_eq!(compiled.program.domains.first().map(|d| d.actions.len()), Some(ACTIONS));
     drop(std::hint::black_box(compiled));
-    elapsed
+    (elapsed, retained)
 }
 
 fn main() {
@@ -111,7 +114,7 @@ fn main() {
     let megabytes = src.len() as f64 / 1e6;
     let before = LIVE.load(Ordering::Relaxed);
     PEAK.store(before, Ordering::Relaxed);
-    let first = check_once(&src);
+    let (first, retained) = check_once(&src);
     let peak_heap = PEAK.load(Ordering::Relaxed) - before;
     // The parse alone: its peak, and what its syntax tree keeps once the lossless tree is gone.
     let before_parse = LIVE.load(Ordering::Relaxed);
@@ -122,7 +125,7 @@ fn main() {
     let ast = LIVE.load(Ordering::Relaxed) - before_parse;
     drop(std::hint::black_box(file));
     let mut samples = vec![first];
-    samples.extend((0..4).map(|_| check_once(&src)));
+    samples.extend((0..4).map(|_| check_once(&src).0));
     samples.sort();
     let median = samples[samples.len() / 2];
     println!(
@@ -139,6 +142,7 @@ fn main() {
         peak_heap as f64 / src.len() as f64,
         peak_resident().map_or_else(|| "unknown".to_string(), |b| format!("{:.1} MB", b as f64 / 1e6))
     );
+    println!("what compiling returns (IR, diagnostics, the text's copy): {:.1} MB", retained as f64 / 1e6);
     println!(
         "parse alone (parse_syntax_bytes): peak heap {:.1} MB; its syntax tree holds {:.1} MB",
         parse_peak as f64 / 1e6,

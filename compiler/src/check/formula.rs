@@ -368,7 +368,7 @@ impl Context<'_, '_> {
         out.push(ir::Effect {
             forall: forall.to_vec(),
             condition: condition.clone(),
-            change: ir::Change::Assign { operator, function: id, arguments, value: lowered },
+            change: ir::Change::Assign { operator, function: id, arguments, value: Box::new(lowered) },
         });
     }
 
@@ -500,7 +500,7 @@ impl Context<'_, '_> {
             ast::Comparison::Greater => ir::Comparison::Greater,
             ast::Comparison::GreaterEqual => ir::Comparison::GreaterEqual,
         };
-        ir::Condition::Compare(operator, left, right)
+        ir::Condition::Compare(operator, Box::new(left), Box::new(right))
     }
 
     /// Checks an expression and says what it evaluates to.

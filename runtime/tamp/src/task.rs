@@ -191,9 +191,11 @@ fn substitute(condition: &Condition, objects: &[ObjectId]) -> Condition {
             arguments: atom.arguments.iter().map(argument).collect(),
         }),
         Condition::Equal(a, b) => Condition::Equal(argument(a), argument(b)),
-        Condition::Compare(op, a, b) => {
-            Condition::Compare(*op, substitute_expression(a, objects), substitute_expression(b, objects))
-        }
+        Condition::Compare(op, a, b) => Condition::Compare(
+            *op,
+            Box::new(substitute_expression(a, objects)),
+            Box::new(substitute_expression(b, objects)),
+        ),
         Condition::MemberOf(a, subset) => Condition::MemberOf(argument(a), *subset),
     }
 }
