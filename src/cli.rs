@@ -12,6 +12,7 @@ pub mod output;
 pub mod plan;
 pub mod prepare;
 pub mod run;
+pub mod sampling;
 pub mod scene;
 pub mod sources;
 pub mod task;

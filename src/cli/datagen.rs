@@ -6,16 +6,22 @@ use std::path::{Path, PathBuf};
 
 use atamp_experiment::datagen::{generate, generated_model, pending_states, Shard};
 use atamp_experiment::label::DatasetSpec;
-use atamp_tamp::anticipate::{DEFAULT_CANDIDATES, DEFAULT_PENALTY};
+use atamp_tamp::anticipate::DEFAULT_PENALTY;
 use atamp_tamp::Model;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::error::CommandError;
 use super::exit;
 use super::inputs::compile_domain;
+use super::sampling::SamplingArguments;
+
+/// `datagen`'s default `--candidates`, as clap takes a default: `atamp_tamp::anticipate::DEFAULT_CANDIDATES` written
+/// out (a test holds the two equal).
+const DEFAULT_CANDIDATES_TEXT: &str = "10";
 
 /// Arguments of `atamp datagen`.
 #[derive(clap::Args)]
+#[command(mut_arg("candidates", |arg| arg.default_value(DEFAULT_CANDIDATES_TEXT)))]
 pub struct DatagenArguments {
     /// The domain: a folder holding `FOLDER-NAME.atamp` (as `domains/namo`), or an `.atamp` file.
     /// Its first scene with `(:place …)` forms generates the states.
@@ -32,12 +38,9 @@ pub struct DatagenArguments {
     /// Threads labelling parts (default: the machine's available parallelism).
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Candidate plans per task: each task's cost is the cheapest of them.
-    #[arg(long, default_value_t = DEFAULT_CANDIDATES)]
-    pub candidates: usize,
-    /// The dataset's seed: state i's scene and planner seeds derive from it and i.
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
+    /// The dataset's seed, and the candidate plans per task: each task's cost is the cheapest.
+    #[command(flatten)]
+    pub sampling: SamplingArguments,
     /// States per part file.
     #[arg(long, default_value_t = 100)]
     pub part_size: u64,
@@ -54,8 +57,8 @@ fn checked_arguments(arguments: &DatagenArguments) -> Result<(DatasetSpec, Shard
     let spec = DatasetSpec {
         states: arguments.states,
         part_size: arguments.part_size,
-        seed: arguments.seed,
-        candidates: arguments.candidates,
+        seed: arguments.sampling.seed,
+        candidates: arguments.sampling.candidates,
         penalty: arguments.penalty,
     };
     spec.check(arguments.threads)?;
@@ -116,4 +119,24 @@ pub fn run(arguments: &DatagenArguments) -> Result<i32, CommandError> {
         );
     }
     Ok(exit::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use atamp_tamp::anticipate::DEFAULT_CANDIDATES;
+    use clap::Parser;
+
+    #[derive(clap::Parser)]
+    struct Command {
+        #[command(flatten)]
+        datagen: DatagenArguments,
+    }
+
+    #[test]
+    fn datagen_labels_with_the_library_default_candidates() {
+        assert_eq!(DEFAULT_CANDIDATES_TEXT.parse::<usize>(), Ok(DEFAULT_CANDIDATES));
+        let parsed = Command::try_parse_from(["datagen", "domains/namo", "--states", "1", "--out", "d"]);
+        assert_eq!(parsed.map(|c| c.datagen.sampling.candidates).ok(), Some(DEFAULT_CANDIDATES));
+    }
 }

@@ -17,6 +17,7 @@ use atamp_experiment::estimator::Anticipation;
 
 use super::error::{fail, CommandError};
 use super::exit;
+use super::sampling::SamplingArguments;
 use super::scene::SceneArguments;
 
 /// Arguments of `atamp run`.
@@ -35,12 +36,9 @@ pub struct RunArguments {
     /// Which scene to start from.
     #[command(flatten)]
     pub scene: SceneArguments,
-    /// Seed of the planner (samplers, motion planner, task draws).
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
-    /// Sample this many plans per task and keep the cheapest.
-    #[arg(long, default_value_t = 1)]
-    pub candidates: usize,
+    /// The seed, and how many plans each task samples.
+    #[command(flatten)]
+    pub sampling: SamplingArguments,
     /// Write the plans here, as versioned RON.
     #[arg(long)]
     pub plan_file: Option<PathBuf>,
@@ -119,8 +117,8 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
         domain: model.domain.name.clone(),
         scene: model.scene.name.clone(),
         scene_seed: generated.then_some(arguments.scene.scene_seed),
-        seed: arguments.seed,
-        candidates: arguments.candidates,
+        seed: arguments.sampling.seed,
+        candidates: arguments.sampling.candidates,
         tasks: plans.iter().map(|p| PlannedTask::of(&model, p)).collect(),
     };
     if let Some(path) = &arguments.plan_file {
@@ -167,8 +165,9 @@ fn run_task(
     let instance = parse(planner.model(), task).map_err(|error| {
         fail("atamp::run::task", &error, error.help().unwrap_or("write the task as `(NAME ARG…)`"))
     })?;
-    let decision = decide(planner, start, &instance, arguments.seed, arguments.candidates, estimate)
-        .map_err(model_error)?;
+    let decision =
+        decide(planner, start, &instance, arguments.sampling.seed, arguments.sampling.candidates, estimate)
+            .map_err(model_error)?;
     checked(planner, &decision)?;
     let Some(plan) = decision.best.clone() else {
         let report = decision.failure.unwrap_or_else(|| NoPlan {
@@ -196,8 +195,8 @@ fn run_tasks(
         planner,
         start,
         length,
-        arguments.seed,
-        arguments.candidates,
+        arguments.sampling.seed,
+        arguments.sampling.candidates,
         estimate,
         |index, done: &atamp_tamp::decide::SequenceTask| match &done.decision.best {
             Some(plan) => {
