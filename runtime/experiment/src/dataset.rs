@@ -73,11 +73,10 @@ pub struct Manifest {
 pub const MANIFEST_FILE: &str = "dataset.ron";
 
 impl Manifest {
-    /// Writes the manifest whole: to a temporary file named after this process, then renamed.
+    /// Writes the manifest whole ([`store::write_atomically`]).
     pub fn write(&self, folder: &Path) -> Result<PathBuf, TampError> {
         let path = folder.join(MANIFEST_FILE);
-        let temporary = folder.join(format!(".{MANIFEST_FILE}.{}.tmp", std::process::id()));
-        write_whole(&to_ron(self)?, &temporary, &path)?;
+        store::write_atomically(&path, &to_ron(self)?).map_err(TampError::PlanFile)?;
         Ok(path)
     }
 
@@ -119,13 +118,6 @@ fn to_ron<T: Serialize>(value: &T) -> Result<String, TampError> {
     store::to_ron(value).map_err(TampError::PlanFile)
 }
 
-/// Writes `text` to `temporary`, then renames it to `path`: a reader sees all of it or nothing.
-fn write_whole(text: &str, temporary: &Path, path: &Path) -> Result<(), TampError> {
-    std::fs::write(temporary, text)
-        .map_err(|e| TampError::PlanFile(format!("{}: {e}", temporary.display())))?;
-    std::fs::rename(temporary, path).map_err(|e| TampError::PlanFile(format!("{}: {e}", path.display())))
-}
-
 /// Whether `name` is a part's file name, as [`part_path`] writes them.
 pub fn is_part_file(name: &str) -> bool {
     name.starts_with("part-") && name.ends_with(".ron")
@@ -137,11 +129,10 @@ pub fn part_path(folder: &Path, index: u64) -> PathBuf {
 }
 
 impl DatasetPart {
-    /// Writes the part whole: to a temporary file beside it, then renamed into place.
+    /// Writes the part whole ([`store::write_atomically`]).
     pub fn write(&self, folder: &Path) -> Result<PathBuf, TampError> {
         let path = part_path(folder, self.index);
-        let temporary = folder.join(format!(".part-{:05}.ron.tmp", self.index));
-        write_whole(&to_ron(self)?, &temporary, &path)?;
+        store::write_atomically(&path, &to_ron(self)?).map_err(TampError::PlanFile)?;
         Ok(path)
     }
 

@@ -202,8 +202,11 @@ fn check_version(path: &Path, version: u32) -> Result<(), String> {
 }
 
 /// Writes `text` to a temporary file beside `path`, then renames it: `path` is whole or absent.
+/// The temporary file is hidden and named after this process, so shards in other processes
+/// writing the same file (a dataset's manifest) never write into each other's.
 pub fn write_atomically(path: &Path, text: &str) -> Result<(), String> {
-    let temporary = path.with_extension("partial");
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let temporary = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
     std::fs::write(&temporary, text)
         .and_then(|_| std::fs::rename(&temporary, path))
         .map_err(|e| format!("cannot write {}: {e}", path.display()))
