@@ -89,6 +89,8 @@ pub enum Width {
     Classes,
     /// The dimension of the domain's pose state: 3 for `pose2`, 6 for `pose3`.
     Pose,
+    /// The dimension of the domain's positions: 2 for `pose2`, 3 for `pose3`.
+    Position,
 }
 
 /// A builtin's declaration.
@@ -160,6 +162,7 @@ pub fn width_of(expression: &ast::Expression) -> Option<Width> {
         }
         ast::Expression::Name(n) if n.is("classes") => Some(Width::Classes),
         ast::Expression::Name(n) if n.is("pose") => Some(Width::Pose),
+        ast::Expression::Name(n) if n.is("position") => Some(Width::Position),
         _ => None,
     }
 }

@@ -33,6 +33,8 @@ fn signatures_carry_kinds_widths_and_options() {
     assert_eq!(count.width, Some(Width::Fixed(1)));
     assert_eq!(count.options, ["ignore", "clearance"]);
     assert_eq!(stdlib().builtins["std/one-hot-type"].width, Some(Width::Classes));
+    assert_eq!(stdlib().builtins["std/position"].width, Some(Width::Position));
+    assert_eq!(stdlib().builtins["std/heading"].width, Some(Width::Fixed(2)));
     assert_eq!(stdlib().builtins["std/uniform-pose"].result, Kind::Pose);
 }
 

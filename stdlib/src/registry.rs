@@ -52,6 +52,8 @@ const REGISTRY: &[Builtin] = &[
     builtin("std/one-hot-type", "std/features", features::one_hot_type),
     builtin("std/one-hot-kind", "std/features", features::one_hot_kind),
     builtin("std/pose", "std/features", features::pose),
+    builtin("std/position", "std/features", features::position),
+    builtin("std/heading", "std/features", features::heading),
 ];
 
 /// Every registered builtin.

@@ -290,6 +290,34 @@ fn features_of_bodies() -> Result {
         Value::Vector(vec![0.0, 0.0, 1.0, 0.0])
     );
     assert_eq!(run(&scene, 0, "std/pose", &[object("goal")])?, Value::Vector(vec![8.0, 3.0, 0.0]));
+    assert_eq!(run(&scene, 0, "std/position", &[object("goal")])?, Value::Vector(vec![8.0, 3.0]));
+    Ok(())
+}
+
+/// A square turned by a quarter turn, or by a hair across the ±180° seam, gets the same
+/// heading columns with `:symmetry 4`; without it only the full turn does.
+#[test]
+fn headings_respect_the_shape_s_symmetry() -> Result {
+    let heading_at = |yaw: f64, options: &[(String, Value)]| -> Result<Vec<f64>> {
+        let mut scene = room()?;
+        let id = scene.planar.find("aside").ok_or("no aside")?;
+        scene.planar.set_pose(id, pose2(3.0, 3.0, yaw))?;
+        let mut rng = ChaCha8Rng::seed_from_u64(0);
+        let context = &mut Context { scene: &scene, rng: &mut rng, motion: None };
+        match call("std/heading", context, &[object("aside")], options)? {
+            Value::Vector(columns) => Ok(columns),
+            other => Err(format!("not a vector: {other:?}").into()),
+        }
+    };
+    let four = [("symmetry".to_string(), Value::Real(4.0))];
+    let near = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9);
+    let q = std::f64::consts::FRAC_PI_2;
+    assert!(near(&heading_at(0.1, &four)?, &heading_at(0.1 + q, &four)?));
+    assert!(near(&heading_at(3.14, &four)?, &heading_at(3.14 - 4.0 * q, &four)?));
+    assert!(!near(&heading_at(0.1, &[])?, &heading_at(0.1 + q, &[])?));
+    assert!(near(&heading_at(0.0, &[])?, &[1.0, 0.0]));
+    let half = [("symmetry".to_string(), Value::Real(2.5))];
+    assert!(heading_at(0.0, &half).is_err(), "a fractional symmetry is refused");
     Ok(())
 }
 

@@ -533,6 +533,11 @@ fn check_features(
     }
 }
 
+/// Whether the domain's state holds 3-D poses (`pose3`), which sets the width of pose features.
+fn is_spatial(domain: &ir::Domain) -> bool {
+    domain.functions.iter().any(|f| f.continuous && f.value == ir::ValueType::Pose3)
+}
+
 /// Checks one feature call: a stdlib builtin with a width; returns it with its width.
 fn check_feature(feature: &ast::Call, domain: &ir::Domain, c: &mut Context<'_, '_>) -> Option<ir::Feature> {
     let (lowered, _) = c.expression(&ast::Expression::Call(Box::new(feature.clone())));
@@ -553,14 +558,14 @@ fn check_feature(feature: &ast::Call, domain: &ir::Domain, c: &mut Context<'_, '
         crate::stdlib::Width::Fixed(n) => n,
         // One column per declared object type (every type but the root `object`).
         crate::stdlib::Width::Classes => (domain.types.len().saturating_sub(1)).max(1) as u32,
-        crate::stdlib::Width::Pose => {
-            let spatial = domain.functions.iter().any(|f| f.continuous && f.value == ir::ValueType::Pose3);
-            if spatial {
-                6
-            } else {
-                3
-            }
-        }
+        crate::stdlib::Width::Pose => match is_spatial(domain) {
+            true => 6,
+            false => 3,
+        },
+        crate::stdlib::Width::Position => match is_spatial(domain) {
+            true => 3,
+            false => 2,
+        },
     };
     let arguments = match lowered {
         ir::Expression::Call(_, arguments) => arguments,

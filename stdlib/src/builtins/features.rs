@@ -58,3 +58,60 @@ pub fn pose(
         }
     }))
 }
+
+/// `(std/position ?x)`: (x, y) of a planar body; (x, y, z) of a spatial one.
+pub fn position(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    _: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/position";
+    arity(NAME, arguments, 1)?;
+    let scene = context.scene;
+    Ok(Value::Vector(match scene.placement(object(NAME, arguments, 0)?)? {
+        Placement::Planar(id) => {
+            let t = scene.planar.body(id)?.pose.translation;
+            vec![t.x, t.y]
+        }
+        Placement::Spatial(id) => {
+            let t = scene.spatial.body(id)?.pose.translation.vector;
+            vec![t.x, t.y, t.z]
+        }
+    }))
+}
+
+/// The largest `:symmetry` a heading takes: a body that looks the same under more rotations
+/// than this is as good as round.
+const MAX_SYMMETRY: f64 = 12.0;
+
+/// `(std/heading ?x :symmetry K)`: (cos K·yaw, sin K·yaw) of the body's yaw about the vertical.
+/// A body that looks the same turned by 360°/K (a square block: K = 4) gets the same columns in
+/// every such pose, and nearby headings get nearby columns: raw yaw is neither (a square at
+/// 89° and at −1° is one shape, yet far apart as numbers, and yaw jumps at ±180°).
+pub fn heading(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    options: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/heading";
+    arity(NAME, arguments, 1)?;
+    let symmetry = match options.iter().find(|(key, _)| key == "symmetry") {
+        None => 1.0,
+        Some((_, Value::Real(k))) if k.fract() == 0.0 && (1.0..=MAX_SYMMETRY).contains(k) => *k,
+        Some((_, other)) => {
+            return Err(BuiltinError::BadArguments {
+                builtin: NAME,
+                problem: format!(
+                    "`:symmetry` must be a whole number from 1 to {MAX_SYMMETRY}, not {}",
+                    other.kind_word()
+                ),
+            })
+        }
+    };
+    let scene = context.scene;
+    let yaw = match scene.placement(object(NAME, arguments, 0)?)? {
+        Placement::Planar(id) => yaw_of(&scene.planar.body(id)?.pose),
+        Placement::Spatial(id) => scene.spatial.body(id)?.pose.rotation.euler_angles().2,
+    };
+    Ok(Value::Vector(vec![(symmetry * yaw).cos(), (symmetry * yaw).sin()]))
+}
