@@ -1,7 +1,7 @@
 //! Preparation (the paper's Algorithm 2): before any task arrives, simulated annealing over the
 //! scene's movable bodies towards a state of low estimated anticipatory cost. A neighbour moves
-//! one movable body by a bounded step to a pose free of every other body (the robot stays where
-//! it is); it is accepted when it lowers the estimate, or with probability e^(−Δ/T) otherwise,
+//! one movable body by a bounded step to a pose free of every other body and inside what the
+//! scene's generator could have drawn (`support.rs`; the robot stays where it is); it is accepted when it lowers the estimate, or with probability e^(−Δ/T) otherwise,
 //! the temperature falling by a constant factor each iteration. The best state visited wins. As
 //! in the paper, the effort of carrying out the preparation is not counted: the prepared state
 //! is where the task sequence starts.
@@ -14,6 +14,10 @@ use rand_chacha::ChaCha8Rng;
 use crate::error::TampError;
 use crate::model::Model;
 use crate::state::{ContinuousState, Situation};
+
+mod support;
+
+use support::Support;
 
 /// How the annealing runs.
 #[derive(Clone, Debug)]
@@ -78,6 +82,7 @@ pub fn prepare(
             "preparation moves bodies whose pose an action assigns, as NAMO's blocks",
         ));
     }
+    let supports = movable.iter().map(|o| Support::of(model, *o, start)).collect::<Result<Vec<_>, _>>()?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut current = start.clone();
     let mut current_value = estimate(&current)?;
@@ -86,7 +91,7 @@ pub fn prepare(
     let mut temperature = options.initial_temperature;
     let (mut accepted, mut best_trace) = (0, Vec::with_capacity(options.iterations));
     for _ in 0..options.iterations {
-        if let Some(neighbour) = neighbour(model, &current, &movable, options, &mut rng)? {
+        if let Some(neighbour) = neighbour(model, &current, &movable, &supports, options, &mut rng)? {
             let value = estimate(&neighbour)?;
             let delta = value - current_value;
             let accept = delta <= 0.0
@@ -105,15 +110,18 @@ pub fn prepare(
     Ok(Prepared { state: best, value: best_value, start_value, accepted, best_trace })
 }
 
-/// One movable body moved by a bounded random step to a free pose, if a draw finds one.
+/// One movable body moved by a bounded random step to a free pose its placement rule admits
+/// (`supports[i]` is `movable[i]`'s), if a draw finds one.
 fn neighbour(
     model: &Model,
     current: &Situation,
     movable: &[ObjectId],
+    supports: &[Option<Support<'_>>],
     options: &AnnealOptions,
     rng: &mut ChaCha8Rng,
 ) -> Result<Option<Situation>, TampError> {
-    let object = movable[rng.random_range(0..movable.len())];
+    let index = rng.random_range(0..movable.len());
+    let (object, support) = (movable[index], supports.get(index).and_then(Option::as_ref));
     let (Some(id), Some(pose)) = (current.body(object), current.state.get(model.pose, &[object])) else {
         return Ok(None);
     };
@@ -129,8 +137,11 @@ fn neighbour(
         // Free of every other body, walls and robot included, by the motion checks' contact distance.
         if world.within(probe, &at, atamp_motion::se2::CONTACT, |other, _| other != id)?.is_empty() {
             let mut next = current.clone();
-            next.assign(model, model.pose, &[object], candidate)?;
-            return Ok(Some(next));
+            next.assign(model, model.pose, &[object], candidate.clone())?;
+            match support {
+                Some(support) if !support.admits(model, object, &next, &candidate, rng)? => continue,
+                _ => return Ok(Some(next)),
+            }
         }
     }
     Ok(None)

@@ -318,6 +318,13 @@ fn preparation_anneals_to_a_better_state_without_overlaps_and_leaves_the_robot()
     assert_eq!(prepared.state.get(model.pose, &[robot]), start.state.get(model.pose, &[robot]));
     let situation = Situation::new(&model, prepared.state.clone(), &settings)?;
     assert!(situation.overlaps()?.is_empty());
+    // Pulled towards the corner, the blocks stay where the generator puts them: in the floor
+    // region (0.4 … 4.6), not against the walls, where the estimator never saw a block.
+    let farthest = (1..=10)
+        .filter_map(|b| model.object(&format!("b{b}")))
+        .filter_map(|o| prepared.state.get(model.pose, &[o]).map(|p| p[0].max(p[1])))
+        .fold(0.0, f64::max);
+    assert!(farthest > 4.3 && farthest <= 4.6, "the farthest block's coordinate is {farthest}");
     assert_eq!(run(1)?.state, prepared.state, "the seed decides the result");
     assert_ne!(run(2)?.state, prepared.state);
     // The prepared state as a scene file reads back into the same state.
