@@ -21,8 +21,9 @@ use rayon::prelude::*;
 use crate::datagen::{self, generated_model, Shard};
 use crate::error::ExperimentError;
 use crate::estimator::Anticipation;
-use crate::evaluate::{run_trial, TrialRecord, TrialSpec};
+use crate::evaluate::{run_trial, ExactLabels, TrialRecord, TrialSpec};
 use crate::label::DatasetSpec;
+use crate::label_check::{self, CheckSpec, LabelCheck};
 use crate::plot::plot_by_position;
 use crate::report;
 use crate::schema::{EvalStage, Experiment, Paths, TrainStage};
@@ -122,11 +123,38 @@ impl Evaluation<'_> {
                 model_path.display()
             )));
         }
+        if let Some(check) = &pipeline.datagen.check {
+            if store.label_check().map_err(results_error)?.is_none() {
+                events(Event::Stage(format!(
+                    "== label check: the first {} states again at {} candidates into {}",
+                    check.states,
+                    check.candidates,
+                    store.label_check_data().display()
+                )));
+                let started = Instant::now();
+                let checked = self.label_check(program, &store, threads, events);
+                times.label_check_s += started.elapsed().as_secs_f64();
+                save_times(&store, &times)?;
+                store.write_label_check(&checked?).map_err(write_error)?;
+            }
+        }
         let started = Instant::now();
         let outcome = self.run_trials(program, &store, threads, events);
         times.eval_s += started.elapsed().as_secs_f64();
         save_times(&store, &times)?;
         outcome
+    }
+
+    /// The dataset the pipeline labels.
+    fn dataset_spec(&self) -> DatasetSpec {
+        let stage = &self.experiment.pipeline(self.quick).datagen;
+        DatasetSpec {
+            states: stage.states,
+            part_size: 100,
+            seed: stage.seed,
+            candidates: stage.candidates,
+            penalty: atamp_tamp::anticipate::DEFAULT_PENALTY,
+        }
     }
 
     fn datagen(
@@ -135,17 +163,38 @@ impl Evaluation<'_> {
         threads: usize,
         events: &(dyn Fn(Event) + Sync),
     ) -> Result<(), ExperimentError> {
-        let stage = &self.experiment.pipeline(self.quick).datagen;
         let model = generated_model(program, "atamp::datagen::no_scene", "atamp::datagen::model")?;
-        let spec = DatasetSpec {
-            states: stage.states,
-            part_size: 100,
-            seed: stage.seed,
-            candidates: stage.candidates,
-            penalty: atamp_tamp::anticipate::DEFAULT_PENALTY,
-        };
         let on_state = || events(Event::StateLabelled);
-        datagen::generate(&model, &spec, Shard::ALL, &self.paths.data(), threads, &on_state).map(|_| ())
+        datagen::generate(&model, &self.dataset_spec(), Shard::ALL, &self.paths.data(), threads, &on_state)
+            .map(|_| ())
+    }
+
+    /// Labels the label check's states again and compares ([`crate::label_check`]).
+    fn label_check(
+        &self,
+        program: &Program,
+        store: &Store,
+        threads: usize,
+        events: &(dyn Fn(Event) + Sync),
+    ) -> Result<LabelCheck, ExperimentError> {
+        let Some(check) = &self.experiment.pipeline(self.quick).datagen.check else {
+            return Err(ExperimentError::internal(
+                "atamp::eval::label_check",
+                "the pipeline asks for no label check",
+                "this is a bug in atamp",
+            ));
+        };
+        let model = generated_model(program, "atamp::datagen::no_scene", "atamp::datagen::model")?;
+        let on_state = || events(Event::StateLabelled);
+        let (dataset, data, folder) = (self.dataset_spec(), self.paths.data(), store.label_check_data());
+        let spec = CheckSpec {
+            dataset: &dataset,
+            data: &data,
+            states: check.states,
+            candidates: check.candidates,
+            folder: &folder,
+        };
+        label_check::run(&model, &spec, threads, &on_state)
     }
 
     /// Runs the trials that are not finished yet, then gathers them all.
@@ -157,6 +206,7 @@ impl Evaluation<'_> {
         events: &(dyn Fn(Event) + Sync),
     ) -> Result<(), ExperimentError> {
         let eval = &self.experiment.pipeline(self.quick).eval;
+        let dataset = self.dataset_spec();
         let model = generated_model(program, "atamp::eval::no_scene", "atamp::eval::model")?;
         let model_path = self.paths.model();
         let manifest = EvalManifest {
@@ -170,6 +220,7 @@ impl Evaluation<'_> {
             iterations: eval.iterations,
             scene_seed: eval.scene_seed,
             seed: eval.seed,
+            exact_labels: eval.exact_labels,
         };
         check_manifest(store, &manifest, &self.paths.out)?;
         // One estimator for every trial: the plain-Rust forward pass is shared across threads.
@@ -204,7 +255,8 @@ impl Evaluation<'_> {
         let finished = Mutex::new(done);
         let outcome: Result<(), String> = pool.install(|| {
             pending.par_iter().try_for_each(|&trial| {
-                let record = one_trial(&model, &anticipation, eval, trial).map_err(|e| e.to_string())?;
+                let record =
+                    one_trial(&model, &anticipation, eval, &dataset, trial).map_err(|e| e.to_string())?;
                 store.write_trial(&record)?;
                 if let Ok(mut finished) = finished.lock() {
                     finished.insert(trial, record);
@@ -259,15 +311,18 @@ impl Evaluation<'_> {
         let results_text = to_ron(&results)
             .map_err(|m| ExperimentError::internal("atamp::eval::write", m, "this is a bug in atamp"))?;
         let title = format!("{}: average cost of each task", experiment.title);
-        let markdown = report::markdown(
+        let label_check = store.label_check().map_err(results_error)?;
+        let markdown = report::markdown(&report::Sources {
             experiment,
-            self.experiment_file,
-            self.quick,
+            file: self.experiment_file,
+            quick: self.quick,
             paths,
-            &summary,
-            &times,
-            &plot_link,
-        );
+            trials: &ordered,
+            summary: &summary,
+            stages: &times,
+            plot: &plot_link,
+            label_check: label_check.as_ref(),
+        });
         let files: Vec<(PathBuf, String)> = vec![
             (paths.out.join("results.ron"), results_text),
             (paths.out.join("results.csv"), report::csv(&ordered)),
@@ -348,6 +403,14 @@ fn check_training(model_path: &Path, train: &TrainStage) -> Result<(), Experimen
     Ok(())
 }
 
+fn results_error(message: String) -> ExperimentError {
+    ExperimentError::bad_input("atamp::eval::results", message, "remove the damaged file to compute it again")
+}
+
+fn write_error(message: String) -> ExperimentError {
+    ExperimentError::bad_input("atamp::eval::write", message, "check the output folder is writable")
+}
+
 fn save_times(store: &Store, times: &StageTimes) -> Result<(), ExperimentError> {
     store.write_stage_times(times).map_err(|m| {
         ExperimentError::bad_input("atamp::eval::write", m, "check the output folder is writable")
@@ -359,6 +422,7 @@ fn one_trial(
     model: &Model,
     anticipation: &Anticipation<'_>,
     eval: &EvalStage,
+    dataset: &DatasetSpec,
     trial: u64,
 ) -> Result<TrialRecord, TampError> {
     let options = Options::default();
@@ -372,6 +436,11 @@ fn one_trial(
         tasks: eval.tasks,
         candidates: eval.candidates,
         anneal: AnnealOptions { iterations: eval.iterations, ..AnnealOptions::default() },
+        exact: (trial < eval.exact_labels).then(|| ExactLabels {
+            candidates: dataset.candidates,
+            penalty: dataset.penalty,
+            seed: derive_seed(derive_seed(eval.seed, 2 * trial + 1), 1),
+        }),
     };
     let start = start(model, spec.scene_seed, &settings)?;
     let mut plans = |plans: &[TampPlan]| anticipation.estimate(model, plans);

@@ -6,6 +6,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use atamp_tamp::anticipate::exact_vap;
 use atamp_tamp::decide::{myopic, run_sequence, Estimator};
 use atamp_tamp::prepare::{prepare, AnnealOptions};
 use atamp_tamp::refine::Planner;
@@ -38,6 +39,20 @@ pub struct TrialSpec {
     pub candidates: usize,
     /// How preparation anneals.
     pub anneal: AnnealOptions,
+    /// Label the random scene and the prepared state exactly, as datagen labels states, to
+    /// set the estimates beside the truth; `None` for the trials that do not.
+    pub exact: Option<ExactLabels>,
+}
+
+/// How a trial labels its two start states exactly: datagen's labeller and settings.
+#[derive(Clone, Copy, Debug)]
+pub struct ExactLabels {
+    /// Candidate plans per task.
+    pub candidates: usize,
+    /// The cost of a task without a plan.
+    pub penalty: f64,
+    /// The labeller's seed.
+    pub seed: u64,
 }
 
 /// What a trial found: the tasks drawn and each planner's costs on them.
@@ -68,6 +83,10 @@ pub struct PreparedRecord {
     pub estimate: f64,
     /// Annealing proposals accepted.
     pub accepted: usize,
+    /// The exact anticipatory costs (datagen's labels) of the random scene and of the prepared
+    /// state, in the trials that measure them.
+    #[serde(default)]
+    pub exact: Option<(f64, f64)>,
 }
 
 /// One planner's run of a trial's sequence.
@@ -104,6 +123,13 @@ pub fn run_trial(
             start_estimate: prepared.start_value,
             estimate: prepared.value,
             accepted: prepared.accepted,
+            exact: match spec.exact {
+                Some(exact) => Some((
+                    exact_vap(planner, start, exact.candidates, exact.seed, exact.penalty)?.v_ap,
+                    exact_vap(planner, &prepared_start, exact.candidates, exact.seed, exact.penalty)?.v_ap,
+                )),
+                None => None,
+            },
         },
         planners: Vec::with_capacity(PLANNERS.len()),
     };

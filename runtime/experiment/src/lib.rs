@@ -16,6 +16,7 @@ pub mod estimator;
 pub mod eval;
 pub mod evaluate;
 pub mod label;
+pub mod label_check;
 pub mod plot;
 pub mod report;
 pub mod schema;

@@ -11,8 +11,11 @@ use crate::evaluate::{is_prepared, TrialRecord};
 use crate::summary::{solved_average, Summary};
 use serde::Serialize;
 
+use crate::label_check::LabelCheck;
 use crate::schema::{Experiment, Paths, Pipeline};
 use crate::store::StageTimes;
+
+mod checks;
 
 /// `results.ron`: the summary and what it was computed from.
 #[derive(Serialize)]
@@ -81,23 +84,42 @@ pub fn csv(trials: &[&TrialRecord]) -> String {
     text
 }
 
-/// The Markdown report of experiment `file`, with the plot linked at `plot` (relative to the
-/// report): the headline table, the intervals, the plot, the wall time and the commands.
-pub fn markdown(
-    experiment: &Experiment,
-    file: &Path,
-    quick: bool,
-    paths: &Paths,
-    summary: &Summary,
-    stages: &StageTimes,
-    plot: &str,
-) -> String {
+/// What the Markdown report is written from.
+pub struct Sources<'a> {
+    /// The experiment file's contents.
+    pub experiment: &'a Experiment,
+    /// The experiment file, as given.
+    pub file: &'a Path,
+    /// Whether the quick pipeline ran.
+    pub quick: bool,
+    /// Where the domain, outputs and report are.
+    pub paths: &'a Paths,
+    /// The finished trials the summary is of.
+    pub trials: &'a [&'a TrialRecord],
+    /// Their summary.
+    pub summary: &'a Summary,
+    /// The stages' wall times.
+    pub stages: &'a StageTimes,
+    /// The plot, linked relative to the report.
+    pub plot: &'a str,
+    /// The label check's finding, if it ran.
+    pub label_check: Option<&'a LabelCheck>,
+}
+
+/// The Markdown report: the headline table, the intervals, the plot, the checks of labels and
+/// estimates, the wall time and the commands.
+pub fn markdown(sources: &Sources<'_>) -> String {
+    let Sources { experiment, file, quick, paths, summary, stages, plot, .. } = *sources;
     let pipeline = experiment.pipeline(quick);
     let mut text = format!("# {}\n\n", experiment.title);
     text.push_str("<!-- Written by `atamp eval`; regenerate with `atamp eval … --report-only`. -->\n\n");
     headline(&mut text, experiment, summary);
     intervals(&mut text, pipeline, summary);
     let _ = writeln!(text, "\n![Average cost of each task of the sequence, with 95% intervals]({plot})\n");
+    checks::exact_labels(&mut text, sources.trials);
+    if let Some(check) = sources.label_check {
+        checks::label_check(&mut text, check);
+    }
     wall_time(&mut text, stages);
     commands(&mut text, file, quick, paths, pipeline);
     text
@@ -126,12 +148,11 @@ fn intervals(text: &mut String, pipeline: &Pipeline, summary: &Summary) {
          Prep planners start from a state prepared by {} iterations of annealing, one per trial and shared by both.\n\n",
         summary.trials, pipeline.eval.tasks, pipeline.eval.candidates, pipeline.eval.iterations
     );
-    text.push_str("| planner | average cost per task | 95% interval | below Myopic | tasks with no block moved | tasks without a plan |\n|---|---|---|---|---|---|\n");
+    text.push_str("| planner | average cost per task | 95% interval | below Myopic (paired 95% interval) | tasks with no block moved | tasks without a plan |\n|---|---|---|---|---|---|\n");
     for planner in &summary.planners {
-        let reduction = summary
-            .reduction(&planner.planner, "Myopic")
-            .filter(|_| planner.planner != "Myopic")
-            .map_or("—".to_string(), |r| format!("{:.1}%", 100.0 * r));
+        let reduction = planner.gain.map_or("—".to_string(), |gain| {
+            format!("{:.1}% ({:.1} – {:.1}%)", 100.0 * gain.mean, 100.0 * gain.low, 100.0 * gain.high)
+        });
         let _ = writeln!(
             text,
             "| {} | {:.2} | {:.2} – {:.2} | {} | {:.1}% | {} of {} |",
@@ -161,9 +182,12 @@ fn intervals(text: &mut String, pipeline: &Pipeline, summary: &Summary) {
 /// Each stage's wall time, their sum, and the threads and cores they ran on.
 fn wall_time(text: &mut String, stages: &StageTimes) {
     text.push_str("## Wall time\n\n| stage | seconds |\n|---|---|\n");
-    for (stage, seconds) in
-        [("datagen", stages.datagen_s), ("train", stages.train_s), ("eval", stages.eval_s)]
-    {
+    for (stage, seconds) in [
+        ("datagen", stages.datagen_s),
+        ("label check", stages.label_check_s),
+        ("train", stages.train_s),
+        ("eval", stages.eval_s),
+    ] {
         let _ = writeln!(text, "| {stage} | {seconds:.0} |");
     }
     let machine = match stages.cores {
@@ -173,7 +197,7 @@ fn wall_time(text: &mut String, stages: &StageTimes) {
     let _ = writeln!(
         text,
         "| all | {:.0} |\n\nOn {} worker threads{machine}.\n",
-        stages.datagen_s + stages.train_s + stages.eval_s,
+        stages.datagen_s + stages.label_check_s + stages.train_s + stages.eval_s,
         stages.threads
     );
 }

@@ -49,6 +49,20 @@ pub struct DatagenStage {
     pub candidates: usize,
     /// The dataset's seed.
     pub seed: u64,
+    /// Label the first states again with the decisions' candidates and compare
+    /// ([`crate::label_check`]).
+    #[serde(default)]
+    pub check: Option<LabelCheckStage>,
+}
+
+/// The label check's share of datagen.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LabelCheckStage {
+    /// States labelled again: the dataset's first.
+    pub states: u64,
+    /// Candidate plans per task of the second labelling.
+    pub candidates: usize,
 }
 
 /// `atamp train`'s share.
@@ -77,6 +91,10 @@ pub struct EvalStage {
     pub scene_seed: u64,
     /// The seed of the task sequences, decisions and preparations.
     pub seed: u64,
+    /// In trials `0..exact_labels`, label the random scene and the prepared state exactly (as
+    /// datagen does) beside their estimates.
+    #[serde(default)]
+    pub exact_labels: u64,
 }
 
 /// Where one pipeline's files are: the output folder holds `data/` (the dataset),

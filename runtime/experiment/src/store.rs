@@ -8,6 +8,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use crate::evaluate::TrialRecord;
+use crate::label_check::LabelCheck;
 use serde::{Deserialize, Serialize};
 
 /// The version of these files' format.
@@ -32,6 +33,9 @@ pub struct EvalManifest {
     pub scene_seed: u64,
     /// The seed of sequences, decisions and preparations.
     pub seed: u64,
+    /// Trials whose start states are labelled exactly.
+    #[serde(default)]
+    pub exact_labels: u64,
 }
 
 /// Every finished trial, in order.
@@ -52,6 +56,9 @@ pub struct StageTimes {
     pub train_s: f64,
     /// Running the trials.
     pub eval_s: f64,
+    /// Labelling the label check's states again with the decisions' candidates.
+    #[serde(default)]
+    pub label_check_s: f64,
     /// Worker threads of the last run.
     pub threads: usize,
     /// The cores of the machine of the last run (0: not recorded).
@@ -148,7 +155,29 @@ impl Store {
     pub fn write_stage_times(&self, times: &StageTimes) -> Result<(), String> {
         write_atomically(&self.folder.join("stages.ron"), &to_ron(times)?)
     }
+
+    /// The label check's finding, if it ran ([`crate::label_check`]).
+    pub fn label_check(&self) -> Result<Option<LabelCheck>, String> {
+        let path = self.folder.join(LABEL_CHECK_FILE);
+        match path.exists() {
+            true => read_ron(&path).map(Some),
+            false => Ok(None),
+        }
+    }
+
+    /// Writes the label check's finding.
+    pub fn write_label_check(&self, check: &LabelCheck) -> Result<(), String> {
+        write_atomically(&self.folder.join(LABEL_CHECK_FILE), &to_ron(check)?)
+    }
+
+    /// The folder the label check's dataset is labelled into.
+    pub fn label_check_data(&self) -> PathBuf {
+        self.folder.join("label-check")
+    }
 }
+
+/// The label check's file in the results folder.
+const LABEL_CHECK_FILE: &str = "label-check.ron";
 
 /// What differs between the manifest found and the one wanted, field by field.
 pub fn differences(found: &EvalManifest, wanted: &EvalManifest) -> Vec<String> {
@@ -166,6 +195,7 @@ pub fn differences(found: &EvalManifest, wanted: &EvalManifest) -> Vec<String> {
     compare("iterations", found.iterations.to_string(), wanted.iterations.to_string());
     compare("scene_seed", found.scene_seed.to_string(), wanted.scene_seed.to_string());
     compare("seed", found.seed.to_string(), wanted.seed.to_string());
+    compare("exact_labels", found.exact_labels.to_string(), wanted.exact_labels.to_string());
     out
 }
 

@@ -35,6 +35,10 @@ pub struct PlannerSummary {
     pub unsolved: usize,
     /// Tasks run, over every trial.
     pub tasks: usize,
+    /// How much lower its average cost is than Myopic's, as a fraction, with the 95% interval of
+    /// a paired bootstrap over trials (`None` for Myopic itself).
+    #[serde(default)]
+    pub gain: Option<Interval>,
 }
 
 /// Every planner's summary, in [`PLANNERS`] order.
@@ -68,6 +72,17 @@ pub fn solved_average(run: &PlannerRecord) -> f64 {
 /// The mean of `values` (NaN for none).
 fn mean_of(values: &[f64]) -> f64 {
     values.iter().sum::<f64>() / values.len() as f64
+}
+
+/// The planner every gain is measured against.
+pub const BASELINE: &str = "Myopic";
+
+/// Each trial's (baseline, `name`) average costs, where both solved a task.
+fn paired_averages(trials: &[&TrialRecord], name: &str) -> Vec<(f64, f64)> {
+    let average = |trial: &TrialRecord, planner: &str| {
+        trial.planners.iter().find(|p| p.planner == planner).map(solved_average).filter(|a| !a.is_nan())
+    };
+    trials.iter().filter_map(|t| Some((average(t, BASELINE)?, average(t, name)?))).collect()
 }
 
 /// Summarises `trials` (any order).
@@ -104,6 +119,7 @@ pub fn summarise(trials: &[&TrialRecord]) -> Summary {
                 },
                 unsolved: tasks - solved.len(),
                 tasks,
+                gain: (*name != BASELINE).then(|| paired_gain(&paired_averages(trials, name))),
             }
         })
         .collect();
@@ -133,9 +149,55 @@ pub fn interval(values: &[f64]) -> Interval {
     Interval { mean, low: at(0.025).min(mean), high: at(0.975).max(mean) }
 }
 
+/// The gain `1 − Σ planner / Σ baseline` over paired (baseline, planner) averages of the same
+/// trials, with its 95% interval: the percentiles of the gain over [`RESAMPLES`] resamples of
+/// whole trials (a paired bootstrap: both planners ran the same scene and tasks, so resampling
+/// the pairs keeps what they share out of the interval).
+pub fn paired_gain(pairs: &[(f64, f64)]) -> Interval {
+    let gain = |sample: &mut dyn Iterator<Item = (f64, f64)>| {
+        let (baseline, planner) = sample.fold((0.0, 0.0), |(b, p), (x, y)| (b + x, p + y));
+        if baseline > 0.0 {
+            1.0 - planner / baseline
+        } else {
+            f64::NAN
+        }
+    };
+    let n = pairs.len();
+    let point = gain(&mut pairs.iter().copied());
+    if n == 0 || point.is_nan() {
+        return Interval { mean: point, low: point, high: point };
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    let mut gains: Vec<f64> = (0..RESAMPLES)
+        .map(|_| gain(&mut (0..n).map(|_| pairs[rng.random_range(0..n)])))
+        .filter(|g| !g.is_nan())
+        .collect();
+    if gains.is_empty() {
+        return Interval { mean: point, low: point, high: point };
+    }
+    gains.sort_by(f64::total_cmp);
+    let at = |q: f64| gains[((q * gains.len() as f64) as usize).min(gains.len() - 1)];
+    Interval { mean: point, low: at(0.025).min(point), high: at(0.975).max(point) }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn paired_gains_resample_whole_trials() {
+        // Every trial halves the baseline's cost: the gain is exactly 0.5, whatever is drawn.
+        let halved: Vec<(f64, f64)> = (1..=40).map(|k| (k as f64 * 10.0, k as f64 * 5.0)).collect();
+        assert_eq!(paired_gain(&halved), Interval { mean: 0.5, low: 0.5, high: 0.5 });
+        // Noisy pairs: the interval holds the point and narrows as trials are added.
+        let noisy = |n: usize| -> Vec<(f64, f64)> {
+            (0..n).map(|k| (50.0 + (k % 7) as f64 * 10.0, 30.0 + (k % 5) as f64 * 12.0)).collect()
+        };
+        let (few, many) = (paired_gain(&noisy(20)), paired_gain(&noisy(400)));
+        assert!(few.low < few.mean && few.mean < few.high, "{few:?}");
+        assert!(many.high - many.low < few.high - few.low, "{few:?} {many:?}");
+        assert!(paired_gain(&[]).mean.is_nan());
+    }
 
     #[test]
     fn intervals_hold_the_mean_and_stay_within_the_values() {

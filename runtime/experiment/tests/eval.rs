@@ -37,6 +37,10 @@ fn tiny_experiment(out: &Path) -> Result<Experiment> {
     quick.eval.tasks = 2;
     quick.eval.candidates = 2;
     quick.eval.iterations = 30;
+    quick.eval.exact_labels = 1;
+    // The label check labels the dataset again, and these tests have no dataset: its own test
+    // below makes one.
+    quick.datagen.check = None;
     experiment.quick = quick;
     std::fs::copy(root().join("domains/namo/results/model.safetensors"), out.join("model.safetensors"))?;
     Ok(experiment)
@@ -72,6 +76,10 @@ fn trials_are_the_same_for_any_thread_count_and_the_report_is_checked() -> Resul
     for file in ["results.ron", "results.csv", "cost-per-task.svg", "RESULTS.md"] {
         assert!(one.join(file).exists(), "{file}");
     }
+    // Trial 0 labelled its start states exactly, and the report sets them beside the estimates.
+    let report = std::fs::read_to_string(one.join("RESULTS.md"))?;
+    assert!(report.contains("## Estimates and exact values\n\nIn 1 trials"), "{report}");
+    assert!(trials_one.contains("exact: Some(("), "{trials_one}");
     // A report edited by hand is stale; the trials rewrite it.
     let experiment = tiny_experiment(&one)?;
     let file = root().join("domains/namo/experiment.ron");
@@ -101,6 +109,53 @@ fn a_results_folder_of_other_settings_is_refused_with_a_code() -> Result {
     let error = error.downcast::<ExperimentError>().map_err(|e| format!("{e}"))?;
     assert_eq!((error.code.as_str(), error.kind), ("atamp::eval::results", ErrorKind::BadInput));
     assert!(error.message.contains("seed: 0 ≠ 9") || error.message.contains("seed"), "{}", error.message);
+    std::fs::remove_dir_all(&out)?;
+    Ok(())
+}
+
+/// The label check labels the dataset's first states again with more candidates, from the same
+/// seeds, and the report states the gap; a second run finds it done.
+#[test]
+fn the_label_check_compares_the_dataset_with_labels_made_as_decisions() -> Result {
+    let out = scratch("label-check")?;
+    let mut experiment = tiny_experiment(&out)?;
+    experiment.quick.eval.trials = 1;
+    experiment.quick.datagen.states = 4;
+    experiment.quick.datagen.candidates = 1;
+    experiment.quick.datagen.check =
+        Some(atamp_experiment::schema::LabelCheckStage { states: 2, candidates: 3 });
+    let program = compile_text(&[("namo.atamp", NAMO)])?;
+    let model = atamp_experiment::datagen::generated_model(&program, "no_scene", "model")?;
+    let spec = atamp_experiment::label::DatasetSpec {
+        states: 4,
+        part_size: 100,
+        seed: experiment.quick.datagen.seed,
+        candidates: 1,
+        penalty: atamp_tamp::anticipate::DEFAULT_PENALTY,
+    };
+    atamp_experiment::datagen::generate(
+        &model,
+        &spec,
+        atamp_experiment::datagen::Shard::ALL,
+        &out.join("data"),
+        1,
+        &|| {},
+    )?;
+    run(&experiment, 1)?;
+    let check = std::fs::read_to_string(out.join("label-check.ron"))?;
+    assert!(check.contains("states: 2") && check.contains("check_candidates: 3"), "{check}");
+    let report = std::fs::read_to_string(out.join("RESULTS.md"))?;
+    assert!(
+        report.contains(
+            "## Labels as decisions\n\nThe dataset's first 2 states were labelled again with 3 candidates"
+        ),
+        "{report}"
+    );
+    // The first of the three candidates is the one candidate of the dataset: best of 3 is never dearer.
+    let parsed: atamp_experiment::label_check::LabelCheck = ron::from_str(&check)?;
+    assert!(parsed.check_mean <= parsed.dataset_mean + 1e-9, "{parsed:?}");
+    run(&experiment, 1)?;
+    assert_eq!(std::fs::read_to_string(out.join("label-check.ron"))?, check, "done once");
     std::fs::remove_dir_all(&out)?;
     Ok(())
 }
