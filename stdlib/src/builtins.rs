@@ -1,6 +1,7 @@
 //! The builtins, one file per stdlib module, and the argument readers they share.
 
 pub mod base_motion;
+pub mod crossings;
 mod drive;
 pub mod features;
 pub mod geometry2d;

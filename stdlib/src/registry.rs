@@ -1,6 +1,8 @@
 //! The registry: every builtin's stdlib name and the function that computes it.
 
-use crate::builtins::{base_motion, features, geometry2d, geometry3d, kinematics, obstruction, samplers};
+use crate::builtins::{
+    base_motion, crossings, features, geometry2d, geometry3d, kinematics, obstruction, samplers,
+};
 use crate::context::Context;
 use crate::error::BuiltinError;
 use crate::value::Value;
@@ -35,6 +37,7 @@ const REGISTRY: &[Builtin] = &[
     builtin("std/leaves-free", "std/geometry2d", geometry2d::leaves_free),
     builtin("std/blocks-route", "std/geometry2d", geometry2d::blocks_route),
     builtin("std/count-between", "std/geometry2d", geometry2d::count_between),
+    builtin("std/crossings", "std/geometry2d", crossings::crossings),
     builtin("std/base-round-trip", "std/geometry2d", base_motion::base_round_trip),
     builtin("std/base-to", "std/geometry2d", base_motion::base_to),
     builtin("std/base-visit", "std/geometry2d", base_motion::base_visit),

@@ -83,6 +83,26 @@ fn the_plug_blocks_the_route_and_the_box_aside_does_not() -> Result {
     Ok(())
 }
 
+/// The goal beyond the plugged doorway costs the plug; the plug and the box aside cost nothing;
+/// the robot itself counts 0, and moving the plug opens the way (a new world, a new answer).
+#[test]
+fn crossings_count_the_bodies_a_route_must_pass() -> Result {
+    let mut scene = room()?;
+    let crossings = |scene: &Scene, of: &str| run(scene, 0, "std/crossings", &[object(of), object("robot")]);
+    assert_eq!(crossings(&scene, "goal")?, Value::Real(1.0));
+    assert_eq!(crossings(&scene, "plug")?, Value::Real(0.0));
+    assert_eq!(crossings(&scene, "aside")?, Value::Real(0.0));
+    assert_eq!(crossings(&scene, "robot")?, Value::Real(0.0));
+    let plug = scene.planar.find("plug").ok_or("no plug")?;
+    scene.planar.set_pose(plug, pose2(8.0, 5.0, 0.0))?;
+    assert_eq!(crossings(&scene, "goal")?, Value::Real(0.0));
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    let coarse = [("resolution".to_string(), Value::Real(0.001))];
+    let context = &mut Context { scene: &scene, rng: &mut rng, motion: None };
+    assert!(call("std/crossings", context, &[object("goal"), object("robot")], &coarse).is_err());
+    Ok(())
+}
+
 #[test]
 fn counts_between_select_by_type_and_class() -> Result {
     let scene = room()?;

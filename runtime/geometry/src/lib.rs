@@ -6,6 +6,7 @@
 //! meet only in [`convert`]. Every query is about shapes, poses and bodies: none knows a domain.
 
 pub mod convert;
+pub mod crossings;
 pub mod dimension;
 mod dimension_impl;
 pub mod error;

@@ -57,8 +57,9 @@ fn namo_open_has_a_row_per_body_and_an_edge_per_ordered_pair() -> Result {
     let (model, signature, graph) = featurised(NAMO, OPEN)?;
     let node_names: Vec<&str> = graph.nodes.iter().map(|o| model.name(*o)).collect();
     assert_eq!(node_names, ["robot", "b1", "b2", "b3", "b4", "b5", "b6", "b7", "b8", "b9", "b10"]);
-    // Four types below `object` (block, movable, robot, body), a pose2 and a distance.
-    assert_eq!(graph.node_width, 8);
+    // Four types below `object` (block, movable, robot, body), a position, a heading, a distance
+    // and a count of crossings.
+    assert_eq!(graph.node_width, 10);
     assert_eq!(graph.edge_width, 2);
     assert_eq!(graph.n_edges(), 110);
     assert!((0..11).all(|i| graph.edge(i, i).is_none()));
@@ -67,7 +68,13 @@ fn namo_open_has_a_row_per_body_and_an_edge_per_ordered_pair() -> Result {
     assert_eq!((graph.sources[..3].to_vec(), graph.targets[..3].to_vec()), (vec![0, 0, 0], vec![1, 2, 3]));
     assert_eq!(
         names(&signature.node_features),
-        [("(std/one-hot-type ?x)", 4), ("(std/pose ?x)", 3), ("(std/distance ?x robot)", 1)]
+        [
+            ("(std/one-hot-type ?x)", 4),
+            ("(std/position ?x)", 2),
+            ("(std/heading ?x :symmetry 4)", 2),
+            ("(std/distance ?x robot)", 1),
+            ("(std/crossings ?x robot)", 1)
+        ]
     );
     assert_eq!(
         names(&signature.edge_features),
@@ -79,12 +86,14 @@ fn namo_open_has_a_row_per_body_and_an_edge_per_ordered_pair() -> Result {
     let mut one_hot = vec![0.0; 4];
     one_hot[column_of("robot").ok_or("no robot type")?] = 1.0;
     assert_eq!(robot[..4], one_hot[..]);
-    assert_eq!(robot[4..], [0.5, 0.5, 0.0, 0.0]);
+    assert_eq!(robot[4..], [0.5, 0.5, 1.0, 0.0, 0.0, 0.0]);
     let b1 = graph.node_row(1);
     assert_eq!(b1[column_of("block").ok_or("no block type")?], 1.0);
-    assert_eq!(b1[4..7], [0.8, 4.5, 0.0]);
+    assert_eq!(b1[4..8], [0.8, 4.5, 1.0, 0.0]);
     let robot_to_b1 = (0.3f64.hypot(4.0)) as f32;
-    assert!((b1[7] - robot_to_b1).abs() < 1e-6);
+    assert!((b1[8] - robot_to_b1).abs() < 1e-6);
+    // In the open scene every block is in reach: no block to pass.
+    assert!((1..11).all(|i| graph.node_row(i)[9] == 0.0));
     // Edge features: distance both ways, nothing between neighbours along a wall.
     let there = graph.edge_row(graph.edge(0, 1).ok_or("no edge")?);
     let back = graph.edge_row(graph.edge(1, 0).ok_or("no edge")?);
@@ -107,17 +116,23 @@ fn count_between_sees_the_block_between_two_others() -> Result {
 
 #[test]
 fn editing_the_definition_changes_the_widths_and_the_signature() -> Result {
-    let without = NAMO.replace("(std/pose ?x)\n    (std/distance ?x robot))", "(std/pose ?x))");
+    let without = NAMO.replace(
+        "(std/heading ?x :symmetry 4)\n    (std/distance ?x robot)\n    (std/crossings ?x robot))",
+        "(std/heading ?x :symmetry 4))",
+    );
     assert_ne!(without, NAMO);
     let (_, signature, graph) = featurised(&without, OPEN)?;
-    assert_eq!(graph.node_width, 7);
-    assert_eq!(names(&signature.node_features), [("(std/one-hot-type ?x)", 4), ("(std/pose ?x)", 3)]);
-    assert_eq!(graph.node_row(0)[4..], [0.5, 0.5, 0.0]);
+    assert_eq!(graph.node_width, 8);
+    assert_eq!(
+        names(&signature.node_features),
+        [("(std/one-hot-type ?x)", 4), ("(std/position ?x)", 2), ("(std/heading ?x :symmetry 4)", 2)]
+    );
+    assert_eq!(graph.node_row(0)[4..], [0.5, 0.5, 1.0, 0.0]);
 
     let twice = NAMO.replace("(std/distance ?x ?y)", "(std/distance ?x ?y)\n    (std/distance ?x ?y)");
     assert_ne!(twice, NAMO);
     let (_, signature, graph) = featurised(&twice, OPEN)?;
-    assert_eq!((graph.node_width, graph.edge_width, graph.n_edges()), (8, 3, 110));
+    assert_eq!((graph.node_width, graph.edge_width, graph.n_edges()), (10, 3, 110));
     assert_eq!(
         names(&signature.edge_features),
         [
