@@ -61,23 +61,46 @@ pub fn crossings_to_bodies(
     }
     let columns = ((max.x - min.x) / query.resolution).ceil() as i64 + 1;
     let rows = ((max.y - min.y) / query.resolution).ceil() as i64 + 1;
-    let mut cells = Vec::with_capacity((columns * rows) as usize);
-    for r in 0..rows {
-        for c in 0..columns {
-            let at =
-                pose2(min.x + c as f64 * query.resolution, min.y + r as f64 * query.resolution, query.yaw);
-            let touched = world.within(query.probe, &at, TOUCH, |id, _| !ignore(id))?;
-            let mut overlaps = Vec::new();
-            let mut wall = false;
-            for id in touched {
-                match world.body(id)?.mobility {
-                    Mobility::Fixed => wall = true,
-                    Mobility::Movable => overlaps.push(id),
+    // Each body marks the cells whose probe overlaps it: only cells within its bounds (grown by
+    // the probe's own) can, so the grid costs a distance query per nearby cell and body, not a
+    // broad-phase query per cell.
+    let mut walls = vec![false; (columns * rows) as usize];
+    let mut overlaps: Vec<Vec<BodyId>> = vec![Vec::new(); (columns * rows) as usize];
+    let reach = query.probe.bounds(&pose2(0.0, 0.0, query.yaw));
+    let column_of = |x: f64| ((x - min.x) / query.resolution).floor() as i64;
+    let row_of = |y: f64| ((y - min.y) / query.resolution).floor() as i64;
+    for (id, body) in world.bodies() {
+        if ignore(id) {
+            continue;
+        }
+        let bounds = body.probe.bounds(&body.pose);
+        let (c0, c1) = (column_of(bounds.mins.x - reach.maxs.x), column_of(bounds.maxs.x - reach.mins.x) + 1);
+        let (r0, r1) = (row_of(bounds.mins.y - reach.maxs.y), row_of(bounds.maxs.y - reach.mins.y) + 1);
+        for r in r0.max(0)..=r1.min(rows - 1) {
+            for c in c0.max(0)..=c1.min(columns - 1) {
+                let cell = (r * columns + c) as usize;
+                if walls[cell] {
+                    continue;
+                }
+                let at = pose2(
+                    min.x + c as f64 * query.resolution,
+                    min.y + r as f64 * query.resolution,
+                    query.yaw,
+                );
+                if world.distance_to(query.probe, &at, id)? < TOUCH {
+                    match body.mobility {
+                        Mobility::Fixed => walls[cell] = true,
+                        Mobility::Movable => overlaps[cell].push(id),
+                    }
                 }
             }
-            cells.push(if wall { Cell::Wall } else { Cell::Overlaps(overlaps) });
         }
     }
+    let cells: Vec<Cell> = walls
+        .into_iter()
+        .zip(overlaps)
+        .map(|(wall, overlaps)| if wall { Cell::Wall } else { Cell::Overlaps(overlaps) })
+        .collect();
     let start = {
         let c = ((query.from.x - min.x) / query.resolution).round() as i64;
         let r = ((query.from.y - min.y) / query.resolution).round() as i64;
