@@ -7,7 +7,7 @@ TOOLS := $(CURDIR)/.tools
 MDBOOK := $(TOOLS)/bin/mdbook
 ATAMP := target/release/atamp
 
-.PHONY: demo test build torch fixtures book bench fuzz
+.PHONY: demo test build torch fixtures book bench fuzz namo-validation
 
 ## Build atamp, check every shipped domain, plan a classical sample with lama-first, then run
 ## refinement TAMP on NAMO: one blocked task (drawn as namo-wall.svg) and a 20-task sequence in
@@ -49,6 +49,12 @@ bench:
 	cargo bench --locked -p atamp-compiler --bench check_large
 	cargo bench --locked -p atamp-compiler --bench ground_corpus
 	cargo bench --locked --bench startup
+
+## Choose NAMO's featurisation on validation scenes (datagen seed 1, disjoint from the
+## reproduction's): trains each variant and writes domains/namo/results/validation.md, which
+## `atamp eval` includes in RESULTS.md. About 8 minutes on 2 cores.
+namo-validation: build
+	python3 bench/estimator/namo_validation.py
 
 ## Fuzz the parser for ten minutes (needs cargo-fuzz; nightly flags via RUSTC_BOOTSTRAP).
 fuzz:

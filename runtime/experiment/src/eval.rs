@@ -312,6 +312,7 @@ impl Evaluation<'_> {
             .map_err(|m| ExperimentError::internal("atamp::eval::write", m, "this is a bug in atamp"))?;
         let title = format!("{}: average cost of each task", experiment.title);
         let label_check = store.label_check().map_err(results_error)?;
+        let validation = std::fs::read_to_string(paths.out.join("validation.md")).ok();
         let markdown = report::markdown(&report::Sources {
             experiment,
             file: self.experiment_file,
@@ -322,6 +323,7 @@ impl Evaluation<'_> {
             stages: &times,
             plot: &plot_link,
             label_check: label_check.as_ref(),
+            validation: validation.as_deref(),
         });
         let files: Vec<(PathBuf, String)> = vec![
             (paths.out.join("results.ron"), results_text),

@@ -104,6 +104,9 @@ pub struct Sources<'a> {
     pub plot: &'a str,
     /// The label check's finding, if it ran.
     pub label_check: Option<&'a LabelCheck>,
+    /// `validation.md` of the output folder, if there is one: what the domain's settings were
+    /// chosen by (`make namo-validation` writes NAMO's).
+    pub validation: Option<&'a str>,
 }
 
 /// The Markdown report: the headline table, the intervals, the plot, the checks of labels and
@@ -119,6 +122,9 @@ pub fn markdown(sources: &Sources<'_>) -> String {
     checks::exact_labels(&mut text, sources.trials);
     if let Some(check) = sources.label_check {
         checks::label_check(&mut text, check);
+    }
+    if let Some(validation) = sources.validation {
+        let _ = write!(text, "## Choices made on validation scenes\n\n{}\n", validation.trim_end());
     }
     wall_time(&mut text, stages);
     commands(&mut text, file, quick, paths, pipeline);
