@@ -8,7 +8,7 @@ use std::path::Path;
 use atamp_compiler::ir::{self, Program};
 use atamp_estimator::{CompiledEstimator, EstimatorError, FeatureSignature, Graph};
 use atamp_tamp::featurise::{self, FeatureGraph, Signature};
-use atamp_tamp::{Model, Options, Situation, TampError, TampPlan};
+use atamp_tamp::{ContinuousState, Model, Options, Situation, TampError, TampPlan};
 
 /// A featurised situation as `atamp-learn` takes it.
 pub fn learn_graph(graph: FeatureGraph, label: f64) -> Result<Graph, EstimatorError> {
@@ -67,14 +67,28 @@ impl<'p> Anticipation<'p> {
         Ok(Anticipation { estimator, featurisation })
     }
 
-    /// The estimated future cost of each plan's final state.
+    /// The estimated future cost of each plan's final state. Candidates often end in the same
+    /// state (every candidate of a task that moves nothing does): each distinct state is
+    /// featurised and estimated once.
     pub fn estimate(&self, model: &Model, plans: &[TampPlan]) -> Result<Vec<f64>, TampError> {
         let settings = Options::default().settings;
-        let situations = plans
+        let mut distinct: Vec<&ContinuousState> = Vec::new();
+        let mut which = Vec::with_capacity(plans.len());
+        for plan in plans {
+            match distinct.iter().position(|state| **state == plan.end) {
+                Some(index) => which.push(index),
+                None => {
+                    which.push(distinct.len());
+                    distinct.push(&plan.end);
+                }
+            }
+        }
+        let situations = distinct
             .iter()
-            .map(|plan| Situation::new(model, plan.end.clone(), &settings))
+            .map(|state| Situation::new(model, (*state).clone(), &settings))
             .collect::<Result<Vec<_>, _>>()?;
-        self.estimate_situations(model, &situations)
+        let estimates = self.estimate_situations(model, &situations)?;
+        Ok(which.into_iter().map(|index| estimates[index]).collect())
     }
 
     /// The estimated anticipatory cost of each situation.

@@ -159,3 +159,34 @@ fn the_label_check_compares_the_dataset_with_labels_made_as_decisions() -> Resul
     std::fs::remove_dir_all(&out)?;
     Ok(())
 }
+
+/// Candidates that end in one state are estimated once, and get the estimate that state gets on
+/// its own; a candidate ending elsewhere gets its own.
+#[test]
+fn candidates_ending_alike_share_one_estimate() -> Result {
+    use atamp_experiment::estimator::Anticipation;
+    use atamp_tamp::{Options, TampPlan};
+    let program = compile_text(&[("namo.atamp", NAMO)])?;
+    let model = atamp_experiment::datagen::generated_model(&program, "no_scene", "model")?;
+    let path = root().join("domains/namo/results/model.safetensors");
+    let anticipation = Anticipation::load(&program, &model, &path, None)?;
+    let settings = Options::default().settings;
+    let (here, there) = (
+        atamp_tamp::generate::start(&model, 1, &settings)?,
+        atamp_tamp::generate::start(&model, 2, &settings)?,
+    );
+    let plan = |end: &atamp_tamp::Situation| TampPlan {
+        task: "(reach b1)".into(),
+        steps: Vec::new(),
+        cost: 0.0,
+        skeletons: 1,
+        start: here.state.clone(),
+        end: end.state.clone(),
+    };
+    let estimates = anticipation.estimate(&model, &[plan(&here), plan(&there), plan(&here)])?;
+    assert_eq!(estimates[0], estimates[2]);
+    assert_ne!(estimates[0], estimates[1]);
+    assert_eq!(estimates[0], anticipation.estimate_one(&model, &here)?);
+    assert_eq!(estimates[1], anticipation.estimate_one(&model, &there)?);
+    Ok(())
+}
