@@ -123,6 +123,13 @@ pub fn markdown(sources: &Sources<'_>) -> String {
     if let Some(check) = sources.label_check {
         checks::label_check(&mut text, check);
     }
+    if !experiment.deviations.is_empty() {
+        text.push_str("## Deviations from the paper's recipe\n\n");
+        for deviation in &experiment.deviations {
+            let _ = writeln!(text, "- {deviation}");
+        }
+        text.push('\n');
+    }
     if let Some(validation) = sources.validation {
         let _ = write!(text, "## Choices made on validation scenes\n\n{}\n", validation.trim_end());
     }

@@ -17,6 +17,10 @@ pub struct Experiment {
     /// The published average cost per task of each planner, for the report's third column.
     #[serde(default)]
     pub paper: Vec<(String, f64)>,
+    /// Where this reproduction departs from the paper's recipe, one line each, naming where
+    /// the report measures the effect; the report lists them.
+    #[serde(default)]
+    pub deviations: Vec<String>,
     /// The full-size pipeline.
     pub full: Pipeline,
     /// The small pipeline `--quick` runs.
