@@ -9,11 +9,14 @@
 //! ([`ModelConfig`]), the signature, the label scale, the domain and featurisation trained for
 //! ([`Origin`]) and the training run ([`TrainingRecord`]). [`CompiledEstimator::load`] reads one
 //! and computes the network — three TransformerConv layers with leaky ReLU, a mean‖sum readout
-//! and one linear output — in plain Rust, as `atamp-learn`'s libtorch pass does.
+//! and one linear output — in plain Rust, as `atamp-learn`'s libtorch pass does. What training
+//! measures on its held-out graphs (the [`Split`], [`order_accuracy`], the constant baseline) is
+//! here too, as pure functions of a seed.
 
 mod architecture;
 mod error;
 mod graph;
+mod held_out;
 mod inference;
 mod model_file;
 mod record;
@@ -22,6 +25,10 @@ mod signature;
 pub use architecture::{ConvConfig, LabelScale, ModelConfig, NamedParameter, Origin, LEAKY_RELU_SLOPE};
 pub use error::{EstimatorError, ModelFormatProblem};
 pub use graph::{Dataset, Graph};
+pub use held_out::{
+    constant_error, median, order_accuracy, order_accuracy_over, order_pairs, training_stream, OrderAccuracy,
+    Split, ORDER_PAIRS,
+};
 pub use inference::CompiledEstimator;
 pub use model_file::{
     read_header, read_model_file, write_model_file, ModelHeader, HEADER_KEY, MODEL_FORMAT_VERSION, READOUT,
