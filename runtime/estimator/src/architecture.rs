@@ -1,5 +1,5 @@
-//! The estimator's architecture as data: hyperparameters, the label map, the names of what it was
-//! trained for, and the parameters (names and shapes) an architecture has.
+//! The estimator's architecture as data: hyperparameters, the label map and its floor, the names
+//! of what it was trained for, and the parameters (names and shapes) an architecture has.
 //!
 //! These are what a model file records and what both forward passes (libtorch's in
 //! `atamp-learn`, the plain-Rust one in [`crate::CompiledEstimator`]) are built from, so they
@@ -150,7 +150,8 @@ pub struct NamedParameter {
     pub values: Vec<f32>,
 }
 
-/// The affine map from the network's output to a label: `label = offset + scale × output`.
+/// The affine map from the network's output to a label: `label = offset + scale × output`, taken
+/// after the [`OutputFloor`].
 ///
 /// Training sets it to the training labels' mean and standard deviation, so that the network
 /// learns numbers of order one whatever the units of the costs (NAMO's run to hundreds); an
@@ -173,6 +174,71 @@ impl LabelScale {
     /// A label from the network's output.
     pub fn label(&self, output: f64) -> f64 {
         self.offset + self.scale * output
+    }
+}
+
+/// The smooth floor under the estimator's labels: costs are never negative, and a linear output
+/// that goes below zero is one preparation exploits (states estimated at −119).
+///
+/// With `z` the network's standardised output, `f = (label − offset) / scale` the floor in the
+/// same units and `x = β (z − f)`, the network's prediction is `p = f + (√(x² + 1) − 1) / β` and
+/// its label `offset + scale × p`: smooth, never below `label` and equal to it at `z = f`, and
+/// within `1 / (2 β² (z − f))` of `z − 1/β` above the floor (0.03 standard deviations one above
+/// it, for `β = 4`). Below the floor it mirrors what is above, so its slope never fades: the
+/// softplus floor `f + softplus(x) / β`, whose slope falls as `eˣ`, stalled training for good
+/// in one epoch of AdaGrad at 0.05 (its first steps throw the outputs tens of standard
+/// deviations under the floor, where no gradient reaches them), on NAMO's data and on the tests'.
+/// Training minimises its loss on `p`, so the network learns through the floor.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct OutputFloor {
+    /// The lowest label (0: labels are costs).
+    pub label: f64,
+    /// `β`, in inverse standardised units: how sharply the floor bends (over `1/β` standard
+    /// deviations).
+    pub sharpness: f64,
+}
+
+impl Default for OutputFloor {
+    /// A floor at 0 bending with `β = 4`.
+    fn default() -> OutputFloor {
+        OutputFloor { label: 0.0, sharpness: 4.0 }
+    }
+}
+
+impl OutputFloor {
+    /// The floor `f` in the network's standardised units under `labels`.
+    pub fn standardised(&self, labels: LabelScale) -> f64 {
+        (self.label - labels.offset) / labels.scale
+    }
+
+    /// The label of the network's standardised output `z`: `offset + scale × p`, and never
+    /// below the floor (`max` only absorbs the rounding of `offset + scale × f`).
+    pub fn label(&self, labels: LabelScale, z: f64) -> f64 {
+        let floor = self.standardised(labels);
+        let x = self.sharpness * (z - floor);
+        // √(x² + 1) − 1, written as x² / (√(x² + 1) + 1) so that a small x keeps its digits.
+        let bend = x * x / (x.hypot(1.0) + 1.0);
+        labels.label(floor + bend / self.sharpness).max(self.label)
+    }
+
+    /// Checks that the floor and the sharpness are finite and the sharpness positive, with a
+    /// label map of positive scale (else the floor would be a ceiling).
+    pub fn check(&self, labels: LabelScale) -> Result<(), ModelFormatProblem> {
+        let fine = self.label.is_finite()
+            && self.sharpness.is_finite()
+            && self.sharpness > 0.0
+            && labels.offset.is_finite()
+            && labels.scale.is_finite()
+            && labels.scale > 0.0;
+        match fine {
+            true => Ok(()),
+            false => Err(ModelFormatProblem::LabelMap {
+                offset: labels.offset,
+                scale: labels.scale,
+                floor: self.label,
+                sharpness: self.sharpness,
+            }),
+        }
     }
 }
 

@@ -133,6 +133,22 @@ pub enum ModelFormatProblem {
         /// The version this build reads and writes.
         expected: u32,
     },
+    /// The label map or its floor cannot give labels: a non-finite number, or a scale or
+    /// sharpness that is not positive.
+    #[error(
+        "its label map (offset {offset}, scale {scale}) and floor ({floor}, sharpness {sharpness}) \
+         need finite numbers and a positive scale and sharpness"
+    )]
+    LabelMap {
+        /// The label map's offset.
+        offset: f64,
+        /// The label map's scale.
+        scale: f64,
+        /// The lowest label.
+        floor: f64,
+        /// The floor's sharpness.
+        sharpness: f64,
+    },
     /// A parameter the architecture needs is absent.
     #[error("it lacks the parameter `{name}`")]
     MissingParameter {

@@ -5,13 +5,15 @@
 //! operators than computing them, and planning should not link libtorch at all.
 //! [`CompiledEstimator`] holds the parameters of a model file and computes the function
 //! `atamp-learn`'s `Estimator` computes — TransformerConv layers as its `TransformerConv`
-//! computes them, leaky ReLU, mean‖sum readout, linear output, label scale — in single
+//! computes them, leaky ReLU, mean‖sum readout, linear output, output floor and label scale — in single
 //! precision, equal to libtorch's up to the order of floating-point sums (a test of
 //! `atamp-learn` holds them within 1e-5 relative).
 
 use std::path::Path;
 
-use crate::architecture::{ConvConfig, LabelScale, ModelConfig, NamedParameter, Origin, LEAKY_RELU_SLOPE};
+use crate::architecture::{
+    ConvConfig, LabelScale, ModelConfig, NamedParameter, Origin, OutputFloor, LEAKY_RELU_SLOPE,
+};
 use crate::error::{EstimatorError, ModelFormatProblem};
 use crate::graph::Graph;
 use crate::model_file::{read_model_file, ModelHeader};
@@ -114,6 +116,7 @@ impl CompiledEstimator {
     ) -> Result<CompiledEstimator, EstimatorError> {
         let config = header.model;
         config.validate()?;
+        header.output_floor.check(header.labels).map_err(EstimatorError::Parameters)?;
         config.check_parameters(&header.signature, parameters).map_err(EstimatorError::Parameters)?;
         let find = |name: String| -> Result<&NamedParameter, EstimatorError> {
             parameters
@@ -184,6 +187,11 @@ impl CompiledEstimator {
         self.header.labels
     }
 
+    /// The floor under the labels.
+    pub fn output_floor(&self) -> OutputFloor {
+        self.header.output_floor
+    }
+
     /// The domain and featurisation the estimator was trained for, where recorded.
     pub fn origin(&self) -> &Origin {
         &self.header.origin
@@ -236,7 +244,9 @@ impl CompiledEstimator {
         for c in 0..width {
             readout[c] = readout[width + c] / n as f32;
         }
-        self.header.labels.label(f64::from(self.output.apply(&readout)[0]))
+        // The floor is taken in double precision on the single-precision output, as
+        // `atamp-learn`'s `Estimator` takes it, so that the two stay equal within rounding.
+        self.header.output_floor.label(self.header.labels, f64::from(self.output.apply(&readout)[0]))
     }
 }
 

@@ -9,9 +9,9 @@
 //! ([`ModelConfig`]), the signature, the label scale, the domain and featurisation trained for
 //! ([`Origin`]) and the training run ([`TrainingRecord`]). [`CompiledEstimator::load`] reads one
 //! and computes the network — three TransformerConv layers with leaky ReLU, a mean‖sum readout
-//! and one linear output — in plain Rust, as `atamp-learn`'s libtorch pass does. What training
-//! measures on its held-out graphs (the [`Split`], [`order_accuracy`], the constant baseline) is
-//! here too, as pure functions of a seed.
+//! and one linear output under a smooth floor at zero ([`OutputFloor`]) — in plain Rust, as
+//! `atamp-learn`'s libtorch pass does. What training measures on its held-out graphs (the
+//! [`Split`], [`order_accuracy`], the constant baseline) is here too, as pure functions of a seed.
 
 mod architecture;
 mod error;
@@ -22,7 +22,9 @@ mod model_file;
 mod record;
 mod signature;
 
-pub use architecture::{ConvConfig, LabelScale, ModelConfig, NamedParameter, Origin, LEAKY_RELU_SLOPE};
+pub use architecture::{
+    ConvConfig, LabelScale, ModelConfig, NamedParameter, Origin, OutputFloor, LEAKY_RELU_SLOPE,
+};
 pub use error::{EstimatorError, ModelFormatProblem};
 pub use graph::{Dataset, Graph};
 pub use held_out::{

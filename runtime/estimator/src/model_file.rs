@@ -11,13 +11,16 @@ use std::path::Path;
 use safetensors::tensor::{Dtype, SafeTensors, TensorView};
 use serde::{Deserialize, Serialize};
 
-use crate::architecture::{LabelScale, ModelConfig, NamedParameter, Origin, LEAKY_RELU_SLOPE};
+use crate::architecture::{LabelScale, ModelConfig, NamedParameter, Origin, OutputFloor, LEAKY_RELU_SLOPE};
 use crate::error::{EstimatorError, ModelFormatProblem};
 use crate::record::TrainingRecord;
 use crate::signature::FeatureSignature;
 
 /// The version of the model-file format this build reads and writes.
-pub const MODEL_FORMAT_VERSION: u32 = 1;
+///
+/// Version 2 added the output floor ([`OutputFloor`]); a version-1 file, whose network predicts
+/// through no floor, is refused rather than read as a different function.
+pub const MODEL_FORMAT_VERSION: u32 = 2;
 
 /// The metadata key of the JSON header.
 pub const HEADER_KEY: &str = "atamp_estimator";
@@ -41,9 +44,10 @@ pub struct ModelHeader {
     pub readout: String,
     /// The featurisation the parameters were trained for.
     pub signature: FeatureSignature,
-    /// The map from the network's output to labels (files without one have the identity).
-    #[serde(default)]
+    /// The map from the network's output to labels.
     pub labels: LabelScale,
+    /// The floor under the labels, applied before the label map.
+    pub output_floor: OutputFloor,
     /// The domain and featurisation trained for, by name (absent from older files).
     #[serde(default)]
     pub origin: Origin,
@@ -68,6 +72,7 @@ impl ModelHeader {
             readout: READOUT.to_owned(),
             signature,
             labels: LabelScale::default(),
+            output_floor: OutputFloor::default(),
             origin: Origin::default(),
             training: None,
         }
@@ -109,7 +114,7 @@ pub fn write_model_file(
 ///
 /// The checks run in this order, so that each file reports the problem a user can act on first:
 /// the format version (before the rest of the header is parsed), the signature (a mismatch names
-/// the differing feature), the architecture's options, then the parameters (element type,
+/// the differing feature), the architecture's options and the label map, then the parameters (element type,
 /// unknown, misshapen, missing).
 pub fn read_model_file(
     path: &Path,
@@ -119,6 +124,7 @@ pub fn read_model_file(
     let header = parse_header(path, &bytes)?;
     header.signature.check(expected)?;
     header.model.validate()?;
+    header.output_floor.check(header.labels).map_err(|problem| format_error(path, problem))?;
     let tensors = SafeTensors::deserialize(&bytes).map_err(|error| container_error(path, error))?;
     let mut parameters = Vec::with_capacity(tensors.len());
     for (name, view) in tensors.tensors() {

@@ -18,6 +18,7 @@ impl Estimator {
     pub fn header(&self) -> ModelHeader {
         ModelHeader {
             labels: self.label_scale(),
+            output_floor: self.output_floor(),
             origin: self.origin().clone(),
             training: self.training().cloned(),
             ..ModelHeader::new(WRITTEN_BY, *self.config(), self.signature().clone())
@@ -40,6 +41,7 @@ impl Estimator {
             other => other,
         })?;
         estimator.set_label_scale(header.labels);
+        estimator.set_output_floor(header.output_floor);
         estimator.set_origin(header.origin);
         if let Some(training) = header.training {
             estimator.set_training_record(training);

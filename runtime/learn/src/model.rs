@@ -1,8 +1,9 @@
-//! The estimator: TransformerConv layers with leaky ReLU, mean-and-sum readout, one linear output.
+//! The estimator: TransformerConv layers with leaky ReLU, mean-and-sum readout, one linear output
+//! under a smooth floor at zero.
 
 use atamp_estimator::{
     EstimatorError, FeatureSignature, Graph, LabelScale, ModelConfig, ModelFormatProblem, NamedParameter,
-    Origin, TrainingRecord,
+    Origin, OutputFloor, TrainingRecord,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -22,6 +23,7 @@ pub struct Estimator {
     layers: Vec<TransformerConv>,
     output: Linear,
     labels: LabelScale,
+    floor: OutputFloor,
     origin: Origin,
     training: Option<TrainingRecord>,
 }
@@ -56,6 +58,7 @@ impl Estimator {
             layers,
             output,
             labels: LabelScale::default(),
+            floor: OutputFloor::default(),
             origin: Origin::default(),
             training: None,
         })
@@ -85,6 +88,16 @@ impl Estimator {
     /// Sets the map from the network's output to labels.
     pub fn set_label_scale(&mut self, labels: LabelScale) {
         self.labels = labels;
+    }
+
+    /// The floor under the labels.
+    pub fn output_floor(&self) -> OutputFloor {
+        self.floor
+    }
+
+    /// Sets the floor under the labels (a model file's, when loading one).
+    pub fn set_output_floor(&mut self, floor: OutputFloor) {
+        self.floor = floor;
     }
 
     /// The domain and featurisation the estimator was trained for, where recorded.
@@ -127,7 +140,12 @@ impl Estimator {
         }
         let batch = self.batch(graphs)?;
         let predictions = tch::no_grad(|| self.forward(&batch))?;
-        Ok(Vec::<f32>::try_from(&predictions)?.into_iter().map(|x| self.labels.label(f64::from(x))).collect())
+        // The floor is taken in double precision on the single-precision outputs, exactly as
+        // `CompiledEstimator` takes it, so that the two passes differ only by their sums' order.
+        Ok(Vec::<f32>::try_from(&predictions)?
+            .into_iter()
+            .map(|z| self.floor.label(self.labels, f64::from(z)))
+            .collect())
     }
 
     /// Stacks graphs after checking their widths against the signature.
@@ -156,6 +174,19 @@ impl Estimator {
         let means = sums.f_div(&counts.f_unsqueeze(1)?)?;
         let readout = Tensor::f_cat(&[&means, &sums], 1)?;
         Ok(self.output.forward(&readout)?.f_view([-1])?)
+    }
+
+    /// The floored outputs `p = f + (√(x² + 1) − 1) / β`, `x = β (z − f)`, of the outputs `z`, in
+    /// standardised units (what training's loss compares with the standardised labels),
+    /// differentiable.
+    pub(crate) fn floored(&self, outputs: &Tensor) -> Result<Tensor, LearnError> {
+        let floor = self.floor.standardised(self.labels);
+        let beta = self.floor.sharpness;
+        // x² / (√(x² + 1) + 1), as `OutputFloor::label` computes √(x² + 1) − 1.
+        let x = outputs.f_sub_scalar(floor)?.f_mul_scalar(beta)?;
+        let squared = x.f_square()?;
+        let bend = squared.f_div(&squared.f_add_scalar(1.0)?.f_sqrt()?.f_add_scalar(1.0)?)?;
+        Ok(bend.f_div_scalar(beta)?.f_add_scalar(floor)?)
     }
 
     /// Every parameter's values, sorted by name.

@@ -66,7 +66,7 @@ pub fn train(
         train_graphs.shuffle(&mut rng);
         for chunk in train_graphs.chunks(options.batch_size) {
             let batch = estimator.batch(chunk)?;
-            let outputs = estimator.forward(&batch)?;
+            let outputs = estimator.floored(&estimator.forward(&batch)?)?;
             let targets = batch.labels.f_sub_scalar(labels.offset)?.f_div_scalar(labels.scale)?;
             let loss = match options.loss {
                 Loss::Mae => outputs.f_l1_loss(&targets, Reduction::Mean)?,

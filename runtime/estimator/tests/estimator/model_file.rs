@@ -45,12 +45,38 @@ fn another_format_version_is_reported_as_such() -> TestResult {
     assert_eq!(
         error.to_string(),
         format!(
-            "`{}` is not a readable estimator model file: it has format version 2, but this build reads version 1",
+            "`{}` is not a readable estimator model file: it has format version 3, but this build reads version 2",
             path.display()
         )
     );
     let problem = format_problem(read_model_file(&path, &signature()).err().ok_or("read a newer format")?)?;
-    assert!(matches!(problem, ModelFormatProblem::Version { found: 2, expected: 1 }));
+    assert!(matches!(problem, ModelFormatProblem::Version { found: 3, expected: 2 }));
+    Ok(())
+}
+
+/// A model file of format 1 (the NAMO model as committed before the output floor) predicts
+/// through no floor: it is refused by its version, not read as another function.
+#[test]
+fn a_format_1_file_is_refused_by_its_version() -> TestResult {
+    let old = std::path::PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/namo-format-1.safetensors"
+    ));
+    let problem = format_problem(read_header(&old).err().ok_or("read a format-1 header")?)?;
+    assert!(matches!(problem, ModelFormatProblem::Version { found: 1, expected: 2 }), "{problem}");
+    let error =
+        atamp_estimator::CompiledEstimator::load(&old, &signature()).err().ok_or("loaded format 1")?;
+    assert!(matches!(format_problem(error)?, ModelFormatProblem::Version { found: 1, expected: 2 }));
+    Ok(())
+}
+
+#[test]
+fn a_label_map_that_cannot_floor_is_refused() -> TestResult {
+    let mut header = header();
+    header.labels.scale = 0.0;
+    let path = model_file("zero-scale.safetensors", &header, &parameters(&header.model, &header.signature))?;
+    let problem = format_problem(read_model_file(&path, &signature()).err().ok_or("read a zero scale")?)?;
+    assert!(matches!(problem, ModelFormatProblem::LabelMap { .. }), "{problem}");
     Ok(())
 }
 

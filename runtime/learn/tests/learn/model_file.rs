@@ -3,8 +3,8 @@
 
 use atamp_learn::{
     read_header, train, CompiledEstimator, ConvConfig, Estimator, EstimatorError, Feature, FeatureSide,
-    FeatureSignature, LabelScale, LearnError, ModelConfig, ModelFormatProblem, Origin, SignatureMismatch,
-    TrainOptions, MODEL_FORMAT_VERSION,
+    FeatureSignature, LabelScale, LearnError, ModelConfig, ModelFormatProblem, Origin, OutputFloor,
+    SignatureMismatch, TrainOptions, MODEL_FORMAT_VERSION,
 };
 
 use crate::support::{signature, total_mass_dataset, TestResult};
@@ -35,6 +35,10 @@ fn a_saved_model_predicts_the_same_after_loading() -> TestResult {
     // Training standardised the labels; the scale and the names travel with the file.
     assert!(header.labels.scale > 0.0 && header.labels != LabelScale::default(), "{:?}", header.labels);
     assert_eq!(loaded.label_scale(), estimator.label_scale());
+    assert_eq!(
+        (header.output_floor, loaded.output_floor()),
+        (OutputFloor::default(), estimator.output_floor())
+    );
     let mut named = loaded;
     let origin = Origin { domain: Some("namo".into()), featurisation: Some("namo-graph".into()) };
     named.set_origin(origin.clone());
@@ -118,6 +122,28 @@ fn the_committed_model_is_written_again_byte_for_byte() -> TestResult {
     assert!(
         std::fs::read(&path)? == std::fs::read(committed)?,
         "the saved bytes differ from the committed file"
+    );
+    Ok(())
+}
+
+/// A model file of format 1, without the output floor, is refused by its version by libtorch's
+/// loader too, not loaded as a network without a floor.
+#[test]
+fn a_format_1_file_is_refused_by_its_version() -> TestResult {
+    let old = std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../estimator/tests/fixtures/namo-format-1.safetensors"
+    ));
+    let error = Estimator::load(old, &signature()).err().ok_or("loaded a format-1 file")?;
+    assert!(
+        matches!(
+            error,
+            LearnError::Estimator(EstimatorError::ModelFormat {
+                problem: ModelFormatProblem::Version { found: 1, expected: 2 },
+                ..
+            })
+        ),
+        "{error}"
     );
     Ok(())
 }

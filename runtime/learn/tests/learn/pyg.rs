@@ -145,9 +145,15 @@ fn estimator_matches_pyg() -> TestResult {
         to_f32(graphs.iter().map(|graph| estimator.predict(graph)).collect::<Result<Vec<f64>, _>>()?);
     let compiled = estimator.compile()?;
     let plain = to_f32(graphs.iter().map(|graph| compiled.predict(graph)).collect::<Result<Vec<f64>, _>>()?);
-    let batched_error = max_error(&batched, &floats(&case["batched"])?);
-    let single_error = max_error(&single, &floats(&case["single"])?);
-    let plain_error = max_error(&plain, &floats(&case["single"])?);
+    // The fixture holds the network's linear output `z`; both passes floor it in double
+    // precision, under the identity label scale of an untrained estimator.
+    let floored = |values: Vec<f32>| -> Vec<f32> {
+        let (floor, labels) = (estimator.output_floor(), estimator.label_scale());
+        values.into_iter().map(|z| floor.label(labels, f64::from(z)) as f32).collect()
+    };
+    let batched_error = max_error(&batched, &floored(floats(&case["batched"])?));
+    let single_error = max_error(&single, &floored(floats(&case["single"])?));
+    let plain_error = max_error(&plain, &floored(floats(&case["single"])?));
     println!(
         "estimator: max relative error {batched_error:e} batched, {single_error:e} one by one, {plain_error:e} in plain Rust"
     );

@@ -22,12 +22,12 @@ fn training_lowers_the_held_out_error() -> TestResult {
     let held_out = |index: usize| report.epochs[index].held_out_mae.ok_or("no held-out error");
     let (before, after) = (held_out(0)?, held_out(10)?);
     // Labels lie between 0 and 8 (a mean near 2.5). The untrained network, mapped to the
-    // labels' mean and spread, predicts about the mean (2.2 today); MAE under AdaGrad at 0.05 is
-    // noisy from epoch to epoch, and libtorch's CPU kernels differ from processor to processor
-    // (0.95 on one machine of ours, 1.04 on another), so the margins are wide: the trained model
+    // labels' mean and spread through the output floor, is off by 2.4 today; MAE under AdaGrad at
+    // 0.05 is noisy from epoch to epoch (0.42 to 1.0 over the last four today), and libtorch's
+    // CPU kernels differ from processor to processor, so the margins are wide: the trained model
     // must halve that and be within about one unit of mass.
     assert!(after < 0.5 * before && after < 1.25, "held-out MAE went from {before} to {after}");
-    // Without standardised labels the same run learns too (4.1 → 0.32 today).
+    // Without standardised labels the same run learns too.
     let raw = TrainOptions { normalise_labels: false, ..TrainOptions::default() };
     let (_, report) = train(&dataset, &raw, 7, |_| {})?;
     let errors: Vec<f64> = report.epochs.iter().filter_map(|e| e.held_out_mae).collect();
