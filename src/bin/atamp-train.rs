@@ -2,8 +2,8 @@
 //! to a dataset of labelled states. The only executable that links libtorch (through
 //! `atamp-learn`). Each record is featurised into the training set
 //! ([`atamp_experiment::training_set`]), the graphs are trained on with a seeded split, every
-//! epoch's errors are printed, and the model file carries the weights, the featurisation's
-//! signature and the training record.
+//! epoch's errors are printed, and the model file carries the weights (the best held-out
+//! epoch's), the featurisation's signature and the training record.
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -117,13 +117,21 @@ fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
     estimator.set_origin(origin);
     save(&estimator, &arguments.out)?;
     println!(
-        "wrote {}: {} graphs trained on, {} held out, {} epochs in {:.1} s",
+        "wrote {}: {} graphs trained on, {} held out, {} epochs in {:.1} s; kept epoch {}",
         arguments.out.display(),
         report.n_train,
         report.n_held_out,
         options.epochs,
-        started.elapsed().as_secs_f64()
+        started.elapsed().as_secs_f64(),
+        report.best_epoch
     );
+    if let Some(measures) = report.held_out {
+        let order = measures.order.map_or_else(|| "-".to_string(), |o| format!("{:.4}", o.accuracy));
+        println!(
+            "held out: MAE {:.4}, pairwise order accuracy {order}; constant (median label {:.4}) MAE {:.4}",
+            measures.mae, measures.constant_label, measures.constant_mae
+        );
+    }
     Ok(exit::SUCCESS)
 }
 

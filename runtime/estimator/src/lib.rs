@@ -35,5 +35,5 @@ pub use inference::CompiledEstimator;
 pub use model_file::{
     read_header, read_model_file, write_model_file, ModelHeader, HEADER_KEY, MODEL_FORMAT_VERSION, READOUT,
 };
-pub use record::{EpochReport, Loss, Optimiser, TrainOptions, TrainReport, TrainingRecord};
+pub use record::{EpochReport, HeldOutMeasures, Loss, Optimiser, TrainOptions, TrainReport, TrainingRecord};
 pub use signature::{Feature, FeatureSide, FeatureSignature, SignatureMismatch};

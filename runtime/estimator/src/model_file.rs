@@ -18,8 +18,9 @@ use crate::signature::FeatureSignature;
 
 /// The version of the model-file format this build reads and writes.
 ///
-/// Version 2 added the output floor ([`OutputFloor`]); a version-1 file, whose network predicts
-/// through no floor, is refused rather than read as a different function.
+/// Version 2 added the output floor ([`OutputFloor`]) and the best-epoch and held-out measures
+/// of the training record; a version-1 file, whose network predicts through no floor, is refused
+/// rather than read as a different function.
 pub const MODEL_FORMAT_VERSION: u32 = 2;
 
 /// The metadata key of the JSON header.

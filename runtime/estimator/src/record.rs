@@ -1,5 +1,6 @@
 //! How a model was trained, as its file records it: the options (loss, optimiser, learning rate,
-//! batches, epochs, split) and the errors after every epoch.
+//! batches, epochs, split), the errors after every epoch, the epoch kept and its held-out
+//! measures.
 //!
 //! `atamp-learn` trains with these options and fills in the report; they are plain data here so
 //! that reading a model file, and checking options before training, need no libtorch.
@@ -8,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::architecture::ModelConfig;
 use crate::error::EstimatorError;
+use crate::held_out::OrderAccuracy;
 
 /// The loss minimised in training.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -114,6 +116,27 @@ pub struct TrainReport {
     pub n_held_out: usize,
     /// Epoch 0 (before training), then one report per epoch.
     pub epochs: Vec<EpochReport>,
+    /// The epoch whose parameters training kept: the one of the lowest held-out MAE (the
+    /// earliest of equals; epoch 0, untrained, counts), or the last without held-out graphs.
+    pub best_epoch: usize,
+    /// The kept parameters' measures on the held-out graphs, beside the constant baseline's;
+    /// `None` where none were held out or they were not measured.
+    pub held_out: Option<HeldOutMeasures>,
+}
+
+/// How well the kept parameters estimate the held-out graphs, and how well the constant
+/// baseline does.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct HeldOutMeasures {
+    /// The mean absolute error of the kept parameters (the best epoch's).
+    pub mae: f64,
+    /// How often their estimates order pairs of held-out graphs as the labels do
+    /// (`crate::order_accuracy`); `None` where no pair has unequal labels.
+    pub order: Option<OrderAccuracy>,
+    /// The constant baseline: the median training label, predicted for every held-out graph.
+    pub constant_label: f64,
+    /// The baseline's mean absolute error (its order accuracy is 0.5: every pair is a tie).
+    pub constant_mae: f64,
 }
 
 /// The options and outcome of the run that trained a model, kept in its file.

@@ -1,11 +1,11 @@
-//! Training: a seeded split, shuffled mini-batches, per-epoch errors on both halves.
+//! Training: a seeded split, shuffled mini-batches, per-epoch errors on both halves, the best
+//! held-out epoch kept, and its held-out measures beside the constant baseline's.
 
 use atamp_estimator::{
-    Dataset, EpochReport, EstimatorError, Graph, LabelScale, Loss, TrainOptions, TrainReport, TrainingRecord,
+    constant_error, median, order_accuracy, training_stream, Dataset, EpochReport, EstimatorError, Graph,
+    HeldOutMeasures, LabelScale, Loss, NamedParameter, Split, TrainOptions, TrainReport, TrainingRecord,
 };
 use rand::seq::SliceRandom;
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use tch::Reduction;
 
 use crate::error::LearnError;
@@ -16,8 +16,10 @@ use crate::optimiser::OptimiserState;
 const EVALUATION_BATCH: usize = 256;
 
 /// Trains an estimator on `dataset`, calling `progress` after the untrained model's evaluation
-/// and after every epoch. The same dataset, options and seed give the same parameters, bit for
-/// bit, whatever else the process does at the same time.
+/// and after every epoch, and returns it with the parameters of the epoch of the lowest
+/// held-out error (the earliest of equals, epoch 0 included; the last without held-out graphs).
+/// The same dataset, options and seed give the same parameters, bit for bit, whatever else the
+/// process does at the same time.
 pub fn train(
     dataset: &Dataset,
     options: &TrainOptions,
@@ -29,17 +31,16 @@ pub fn train(
         return Err(EstimatorError::DatasetTooSmall { n_graphs: dataset.len() }.into());
     }
     let mut estimator = Estimator::new(options.model, dataset.signature().clone(), seed)?;
-    // The parameters draw from stream 0 of the seed; the split and the shuffles from stream 1.
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    rng.set_stream(1);
-    let (mut train_graphs, held_out_graphs) = split(dataset.graphs(), options.held_out_fraction, &mut rng);
+    // The parameters draw from stream 0 of the seed; the split and the shuffles from stream 1
+    // (`Split::of_training` draws the same split, for the PyTorch Geometric peer's export).
+    let mut rng = training_stream(seed);
+    let split = Split::draw(dataset.len(), options.held_out_fraction, &mut rng);
+    let pick =
+        |indices: &[usize]| indices.iter().filter_map(|&i| dataset.graphs().get(i)).collect::<Vec<_>>();
+    let (mut train_graphs, held_out_graphs) = (pick(&split.train), pick(&split.held_out));
 
-    let mut report = TrainReport {
-        seed,
-        n_train: train_graphs.len(),
-        n_held_out: held_out_graphs.len(),
-        epochs: Vec::with_capacity(options.epochs + 1),
-    };
+    let mut epochs = Vec::with_capacity(options.epochs + 1);
+    let mut best: Option<(usize, f64, Vec<NamedParameter>)> = None;
     let mut record = |estimator: &Estimator, epoch, train_graphs: &[&Graph]| -> Result<(), LearnError> {
         let epoch_report = EpochReport {
             epoch,
@@ -50,7 +51,12 @@ pub fn train(
             },
         };
         progress(&epoch_report);
-        report.epochs.push(epoch_report);
+        epochs.push(epoch_report);
+        // Without held-out graphs every epoch is "best", so the last is kept.
+        let error = epoch_report.held_out_mae.unwrap_or(f64::NEG_INFINITY);
+        if best.as_ref().is_none_or(|(_, lowest, _)| error < *lowest || error == f64::NEG_INFINITY) {
+            best = Some((epoch, error, estimator.parameters()?));
+        }
         Ok(())
     };
     // Epoch 0 is the untrained network, already mapped to the labels' scale.
@@ -78,8 +84,46 @@ pub fn train(
         }
         record(&estimator, epoch, &train_graphs)?;
     }
+    let best_epoch = match best {
+        Some((epoch, _, parameters)) => {
+            estimator.set_parameters(&parameters)?;
+            epoch
+        }
+        None => options.epochs,
+    };
+    let report = TrainReport {
+        seed,
+        n_train: train_graphs.len(),
+        n_held_out: held_out_graphs.len(),
+        epochs,
+        best_epoch,
+        held_out: held_out_measures(&estimator, &train_graphs, &held_out_graphs, seed)?,
+    };
     estimator.set_training_record(TrainingRecord { options: *options, report: report.clone() });
     Ok((estimator, report))
+}
+
+/// The kept parameters' error and order accuracy on the held-out graphs, and the constant
+/// baseline's error; `None` without held-out graphs.
+fn held_out_measures(
+    estimator: &Estimator,
+    train_graphs: &[&Graph],
+    held_out_graphs: &[&Graph],
+    seed: u64,
+) -> Result<Option<HeldOutMeasures>, LearnError> {
+    let train_labels: Vec<f64> = train_graphs.iter().map(|graph| graph.label()).collect();
+    let Some(constant_label) = median(&train_labels).filter(|_| !held_out_graphs.is_empty()) else {
+        return Ok(None);
+    };
+    let labels: Vec<f64> = held_out_graphs.iter().map(|graph| graph.label()).collect();
+    let predictions = predictions(estimator, held_out_graphs)?;
+    Ok(Some(HeldOutMeasures {
+        // Measured as the epochs' errors are, so that it is the best epoch's error bit for bit.
+        mae: mean_absolute_error(estimator, held_out_graphs)?,
+        order: order_accuracy(&predictions, &labels, seed),
+        constant_label,
+        constant_mae: constant_error(constant_label, &labels),
+    }))
 }
 
 /// The scale that standardises the labels of `graphs`: their mean, and their standard
@@ -92,17 +136,13 @@ fn standardising(graphs: &[&Graph]) -> LabelScale {
     LabelScale { offset: mean, scale: if deviation > 1e-9 { deviation } else { 1.0 } }
 }
 
-/// Shuffles the graphs and holds out `fraction` of them (at least one, and never all, where the
-/// fraction is positive).
-fn split<'a>(graphs: &'a [Graph], fraction: f64, rng: &mut ChaCha8Rng) -> (Vec<&'a Graph>, Vec<&'a Graph>) {
-    let mut order: Vec<&Graph> = graphs.iter().collect();
-    order.shuffle(rng);
-    let n_held_out = match fraction > 0.0 {
-        true => ((graphs.len() as f64 * fraction).round() as usize).clamp(1, graphs.len() - 1),
-        false => 0,
-    };
-    let train = order.split_off(n_held_out);
-    (train, order)
+/// The estimator's predictions of `graphs`, in batches of [`EVALUATION_BATCH`].
+fn predictions(estimator: &Estimator, graphs: &[&Graph]) -> Result<Vec<f64>, LearnError> {
+    let mut all = Vec::with_capacity(graphs.len());
+    for chunk in graphs.chunks(EVALUATION_BATCH) {
+        all.extend(estimator.predict_refs(chunk)?);
+    }
+    Ok(all)
 }
 
 /// The mean absolute error of the estimator's predictions over `graphs` (0 for none).
