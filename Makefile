@@ -7,7 +7,7 @@ TOOLS := $(CURDIR)/.tools
 MDBOOK := $(TOOLS)/bin/mdbook
 ATAMP := target/release/atamp
 
-.PHONY: demo test build torch fixtures book bench fuzz
+.PHONY: demo test build torch fixtures book bench fuzz estimator-peer
 
 ## Build atamp, check every shipped domain, plan a classical sample with lama-first, then run
 ## refinement TAMP on NAMO: one blocked task (drawn as namo-wall.svg) and a 20-task sequence in
@@ -33,6 +33,23 @@ torch:
 fixtures:
 	bash scripts/setup-torch.sh --fixtures
 	.venv/bin/python runtime/learn/fixtures/make_transformer_conv_fixture.py
+
+## The estimator's peer: the dataset featurised and split as `atamp train` splits it (JSON under
+## target/), the same architecture trained on it with PyTorch Geometric, and its held-out MAE and
+## pairwise order accuracy written beside the model, for `atamp eval`'s report (rewrite that with
+## `atamp eval domains/namo/experiment.ron --report-only`). The defaults are the full pipeline's
+## dataset, epochs and seed; the model there must have been trained with the same two.
+PEER_DATA ?= domains/namo/results/data
+PEER_EPOCHS ?= 10
+PEER_SEED ?= 0
+PEER_OUT ?= domains/namo/results/estimator-peer.json
+PEER_GRAPHS := target/estimator-peer-graphs.json
+estimator-peer: build
+	bash scripts/setup-torch.sh --fixtures
+	$(ATAMP) train $(PEER_DATA) --domain domains/namo --epochs $(PEER_EPOCHS) --seed $(PEER_SEED) \
+	  --export-graphs $(PEER_GRAPHS)
+	.venv/bin/python bench/estimator/pyg_peer.py $(PEER_GRAPHS) --out $(PEER_OUT) --seed $(PEER_SEED) \
+	  --command "make estimator-peer PEER_DATA=$(PEER_DATA) PEER_EPOCHS=$(PEER_EPOCHS) PEER_SEED=$(PEER_SEED)"
 
 ## Build everything, run every test, lint, and build the book (a broken book fails).
 test: build $(MDBOOK)

@@ -288,3 +288,84 @@ fn prepare_writes_a_scene_that_run_starts_from() {
     assert_eq!(bad.status.code(), Some(30));
     assert!(text(&bad.stderr).contains("error[atamp::prepare::options]"));
 }
+
+/// `--export-graphs` trains nothing and writes, for the PyTorch Geometric peer, every graph, the
+/// split that training with the same seed holds out and the order pairs among its held-out
+/// graphs: the model trained with that seed has, on the exported held-out graphs, the held-out
+/// error its record says.
+#[test]
+fn the_export_holds_the_split_that_training_draws() {
+    let dir = scratch("export");
+    let (json, model) = (dir.join("graphs.json"), dir.join("namo.safetensors"));
+    let (data, domain) = (dataset().display().to_string(), namo());
+    let output = atamp(&[
+        "train",
+        &data,
+        "--domain",
+        &domain,
+        "--epochs",
+        "3",
+        "--seed",
+        "1",
+        "--export-graphs",
+        json.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    assert!(text(&output.stdout).contains("24 graphs, 22 trained on, 2 held out, 10000 order pairs"));
+    let export: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let indices = |key: &str| -> Vec<usize> {
+        export["split"][key].as_array().unwrap().iter().map(|i| i.as_u64().unwrap() as usize).collect()
+    };
+    let (train_indices, held_out) = (indices("train"), indices("held_out"));
+    assert_eq!(
+        atamp_learn::Split::of_training(24, 0.1, 1),
+        atamp_learn::Split { train: train_indices, held_out: held_out.clone() }
+    );
+    let pairs = export["pairs"].as_array().unwrap();
+    assert_eq!(pairs.len(), 10_000);
+    assert!(pairs.iter().all(|pair| pair
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|i| held_out.contains(&(i.as_u64().unwrap() as usize)))));
+
+    assert_eq!(train(&model, "1", &[]).status.code(), Some(0));
+    let estimator =
+        atamp_learn::CompiledEstimator::load(&model, &atamp_learn::read_header(&model).unwrap().signature)
+            .unwrap();
+    let graph = |index: usize| {
+        let g = &export["graphs"][index];
+        let floats = |rows: &serde_json::Value| -> Vec<f32> {
+            rows.as_array()
+                .unwrap()
+                .iter()
+                .flat_map(|row| row.as_array().unwrap().iter().map(|v| v.as_f64().unwrap() as f32))
+                .collect()
+        };
+        let edge_row =
+            |k: usize| g["edge_index"][k].as_array().unwrap().iter().map(|v| v.as_i64().unwrap()).collect();
+        let label = g["label"].as_f64().unwrap();
+        (
+            atamp_learn::Graph::new(
+                8,
+                floats(&g["nodes"]),
+                2,
+                [edge_row(0), edge_row(1)],
+                floats(&g["edge_features"]),
+                label,
+            )
+            .unwrap(),
+            label,
+        )
+    };
+    let mae = held_out
+        .iter()
+        .map(|&i| {
+            let (g, label) = graph(i);
+            (estimator.predict(&g).unwrap() - label).abs()
+        })
+        .sum::<f64>()
+        / held_out.len() as f64;
+    let recorded = estimator.training().unwrap().report.held_out.unwrap().mae;
+    assert!((mae - recorded).abs() <= 1e-4 * recorded.max(1.0), "{mae} ≠ {recorded}");
+}

@@ -3,7 +3,9 @@
 //! `atamp-learn`). Each record is featurised into the training set
 //! ([`atamp_experiment::training_set`]), the graphs are trained on with a seeded split, every
 //! epoch's errors are printed, and the model file carries the weights (the best held-out
-//! epoch's), the featurisation's signature and the training record.
+//! epoch's), the featurisation's signature and the training record. With `--export-graphs` it
+//! trains nothing and writes the featurised graphs, the split and the order pairs as JSON, for
+//! the PyTorch Geometric peer (`bench/estimator/pyg_peer.py`).
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -33,8 +35,12 @@ struct TrainArguments {
     #[arg(long)]
     domain: PathBuf,
     /// Write the model file here (safetensors with a JSON header).
-    #[arg(long)]
-    out: PathBuf,
+    #[arg(long, required_unless_present = "export_graphs")]
+    out: Option<PathBuf>,
+    /// Train nothing: write the featurised graphs, the split this training would draw and the
+    /// order pairs it would measure, as JSON, for `bench/estimator/pyg_peer.py`.
+    #[arg(long, value_name = "FILE.json", conflicts_with = "out")]
+    export_graphs: Option<PathBuf>,
     /// Passes over the training graphs.
     #[arg(long, default_value_t = TrainOptions::default().epochs)]
     epochs: usize,
@@ -102,6 +108,14 @@ fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
         signature.node_width(),
         signature.edge_width()
     );
+    let out = match (&arguments.export_graphs, &arguments.out) {
+        (Some(export), _) => return export_graphs(&dataset, &options, arguments.seed, export),
+        (None, Some(out)) => out,
+        // clap requires one of the two.
+        (None, None) => {
+            return Err(fail("atamp::train::options", "no `--out` given", "give `--out MODEL.safetensors`"))
+        }
+    };
     let bar = progress_bar(options.epochs as u64 + 1, "training");
     let started = std::time::Instant::now();
     let show = |report: &EpochReport| {
@@ -115,10 +129,10 @@ fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
     bar.finish_and_clear();
     let (mut estimator, report) = trained.map_err(training_error)?;
     estimator.set_origin(origin);
-    save(&estimator, &arguments.out)?;
+    save(&estimator, out)?;
     println!(
         "wrote {}: {} graphs trained on, {} held out, {} epochs in {:.1} s; kept epoch {}",
-        arguments.out.display(),
+        out.display(),
         report.n_train,
         report.n_held_out,
         options.epochs,
@@ -132,6 +146,31 @@ fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
             measures.mae, measures.constant_label, measures.constant_mae
         );
     }
+    Ok(exit::SUCCESS)
+}
+
+/// Writes the peer's JSON to `path` (under a temporary name, then renamed, as the model file).
+fn export_graphs(
+    dataset: &atamp_learn::Dataset,
+    options: &TrainOptions,
+    seed: u64,
+    path: &std::path::Path,
+) -> Result<i32, CommandError> {
+    let export = atamp_learn::PeerExport::new(dataset, options, seed);
+    let text = serde_json::to_string(&export)
+        .map_err(|error| fail("atamp::train::write", error, "this is a bug in atamp: report it"))?;
+    let temporary = path.with_extension("partial");
+    std::fs::write(&temporary, text)
+        .and_then(|_| std::fs::rename(&temporary, path))
+        .map_err(|error| fail("atamp::train::write", error, "check the folder exists and is writable"))?;
+    println!(
+        "wrote {}: {} graphs, {} trained on, {} held out, {} order pairs",
+        path.display(),
+        export.graphs.len(),
+        export.split.train.len(),
+        export.split.held_out.len(),
+        export.pairs.len()
+    );
     Ok(exit::SUCCESS)
 }
 

@@ -19,6 +19,7 @@ mod graph;
 mod held_out;
 mod inference;
 mod model_file;
+mod peer_export;
 mod record;
 mod signature;
 
@@ -35,5 +36,6 @@ pub use inference::CompiledEstimator;
 pub use model_file::{
     read_header, read_model_file, write_model_file, ModelHeader, HEADER_KEY, MODEL_FORMAT_VERSION, READOUT,
 };
+pub use peer_export::{ExportedGraph, PeerExport, PEER_EXPORT_VERSION};
 pub use record::{EpochReport, HeldOutMeasures, Loss, Optimiser, TrainOptions, TrainReport, TrainingRecord};
 pub use signature::{Feature, FeatureSide, FeatureSignature, SignatureMismatch};

@@ -9,8 +9,7 @@
 //! [`FeatureSignature`]) and numbers come out ([`Estimator::predict_batch`]). The network is
 //! three [`TransformerConv`] layers (Shi et al. 2021, as PyTorch Geometric computes them), each
 //! followed by a leaky ReLU, a readout concatenating the mean and the sum of the node rows of
-//! each graph, and one linear output under a smooth floor at zero ([`OutputFloor`]). [`train`]
-//! fits it with a seeded split and keeps its best held-out epoch; a model file
+//! each graph, and one linear output. [`train`] fits it with a seeded split; a model file
 //! ([`Estimator::save`], [`Estimator::load`]) is one safetensors file that carries the signature,
 //! and [`CompiledEstimator::load`] reads it back without libtorch.
 
@@ -28,7 +27,7 @@ pub use atamp_estimator::{
     read_header, read_model_file, write_model_file, CompiledEstimator, ConvConfig, Dataset, EpochReport,
     EstimatorError, Feature, FeatureSide, FeatureSignature, Graph, HeldOutMeasures, LabelScale, Loss,
     ModelConfig, ModelFormatProblem, ModelHeader, NamedParameter, Optimiser, OrderAccuracy, Origin,
-    OutputFloor, SignatureMismatch, Split, TrainOptions, TrainReport, TrainingRecord, HEADER_KEY,
+    OutputFloor, PeerExport, SignatureMismatch, Split, TrainOptions, TrainReport, TrainingRecord, HEADER_KEY,
     LEAKY_RELU_SLOPE, MODEL_FORMAT_VERSION, READOUT,
 };
 pub use error::LearnError;
