@@ -21,6 +21,7 @@ use rayon::prelude::*;
 use crate::datagen::{self, generated_model, Shard};
 use crate::error::ExperimentError;
 use crate::estimator::Anticipation;
+use crate::estimator_report;
 use crate::evaluate::{run_trial, TrialRecord, TrialSpec};
 use crate::label::DatasetSpec;
 use crate::plot::plot_by_position;
@@ -267,6 +268,7 @@ impl Evaluation<'_> {
             &summary,
             &times,
             &plot_link,
+            &self.estimator_table()?,
         );
         let files: Vec<(PathBuf, String)> = vec![
             (paths.out.join("results.ron"), results_text),
@@ -287,6 +289,24 @@ impl Evaluation<'_> {
             }
         }
         Ok(Outputs { table: report::table(&summary, experiment), stale })
+    }
+}
+
+impl Evaluation<'_> {
+    /// The report's estimator table, from the model file's training record and the peer's file
+    /// beside it (a model file without a record, or none, shows how to get one).
+    fn estimator_table(&self) -> Result<String, ExperimentError> {
+        let training =
+            atamp_estimator::read_header(&self.paths.model()).ok().and_then(|header| header.training);
+        let peer =
+            estimator_report::read_peer(&self.paths.out.join(estimator_report::PEER_FILE)).map_err(|m| {
+                ExperimentError::bad_input(
+                    "atamp::eval::results",
+                    m,
+                    format!("run `{}` again, or remove the file", estimator_report::PEER_COMMAND),
+                )
+            })?;
+        Ok(estimator_report::estimator_table(training.as_ref(), peer.as_ref()))
     }
 }
 

@@ -13,6 +13,7 @@ pub mod datagen;
 pub mod dataset;
 pub mod error;
 pub mod estimator;
+pub mod estimator_report;
 pub mod eval;
 pub mod evaluate;
 pub mod label;

@@ -82,7 +82,9 @@ pub fn csv(trials: &[&TrialRecord]) -> String {
 }
 
 /// The Markdown report of experiment `file`, with the plot linked at `plot` (relative to the
-/// report): the headline table, the intervals, the plot, the wall time and the commands.
+/// report): the headline table, the intervals, the plot, the estimator's table
+/// ([`crate::estimator_report::estimator_table`]), the wall time and the commands.
+#[allow(clippy::too_many_arguments)]
 pub fn markdown(
     experiment: &Experiment,
     file: &Path,
@@ -91,6 +93,7 @@ pub fn markdown(
     summary: &Summary,
     stages: &StageTimes,
     plot: &str,
+    estimator: &str,
 ) -> String {
     let pipeline = experiment.pipeline(quick);
     let mut text = format!("# {}\n\n", experiment.title);
@@ -98,6 +101,7 @@ pub fn markdown(
     headline(&mut text, experiment, summary);
     intervals(&mut text, pipeline, summary);
     let _ = writeln!(text, "\n![Average cost of each task of the sequence, with 95% intervals]({plot})\n");
+    let _ = writeln!(text, "## Estimator\n\n{estimator}");
     wall_time(&mut text, stages);
     commands(&mut text, file, quick, paths, pipeline);
     text
