@@ -46,6 +46,7 @@ PEER_OUT ?= domains/namo/results/estimator-peer.json
 PEER_GRAPHS := target/estimator-peer-graphs.json
 estimator-peer: build
 	bash scripts/setup-torch.sh --fixtures
+	mkdir -p $(dir $(PEER_GRAPHS))
 	$(ATAMP) train $(PEER_DATA) --domain domains/namo --epochs $(PEER_EPOCHS) --seed $(PEER_SEED) \
 	  --export-graphs $(PEER_GRAPHS)
 	.venv/bin/python bench/estimator/pyg_peer.py $(PEER_GRAPHS) --out $(PEER_OUT) --seed $(PEER_SEED) \
