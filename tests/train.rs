@@ -253,6 +253,23 @@ fn a_model_of_another_featurisation_is_refused_with_the_feature_named() {
     assert!(err.contains("distance"), "the differing feature is named: {err}");
 }
 
+/// A model file of format 1 (before the output floor) is refused with a code and both versions,
+/// by `run --anticipatory` and by `prepare`, rather than estimating through no floor.
+#[test]
+fn a_model_file_of_format_1_is_refused_with_a_code() {
+    let old =
+        concat!(env!("CARGO_MANIFEST_DIR"), "/runtime/estimator/tests/fixtures/namo-format-1.safetensors");
+    let run = atamp(&["run", &namo(), "--task", "(reach b1)", "--anticipatory", old]);
+    assert_eq!(run.status.code(), Some(30));
+    let err = text(&run.stderr);
+    assert!(err.contains("error[atamp::run::model_file]"), "{err}");
+    assert!(err.contains("it has format version 1, but this build reads version 2"), "{err}");
+    let dir = scratch("format_1");
+    let prepared = prepare(Path::new(old), &dir.join("prepared.atamp"), &[]);
+    assert_eq!(prepared.status.code(), Some(30), "{}", text(&prepared.stderr));
+    assert!(text(&prepared.stderr).contains("format version 1"), "{}", text(&prepared.stderr));
+}
+
 /// `atamp prepare` of NAMO's random scene 4, 200 iterations, written to `out`.
 fn prepare(model: &Path, out: &Path, extra: &[&str]) -> Output {
     let (domain, model, out) = (namo(), model.to_str().unwrap(), out.to_str().unwrap());
