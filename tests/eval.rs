@@ -73,8 +73,11 @@ fn the_quick_pipeline_writes_results_plot_and_report() {
     let trials = std::fs::read_to_string(out.join("trials.ron")).unwrap();
     assert!(!out.join("trials").exists());
     let report = std::fs::read_to_string(out.join("RESULTS.md")).unwrap();
+    // The headline table is the first; the estimator's, of as many columns, comes later.
+    let headline =
+        report.split("\n\n").find(|block| block.starts_with("| planner | atamp | paper |")).unwrap();
     let rows: Vec<&str> =
-        report.lines().filter(|l| l.starts_with("| ") && l.matches('|').count() == 4).collect();
+        headline.lines().filter(|l| l.starts_with("| ") && l.matches('|').count() == 4).collect();
     let planners: Vec<&str> = rows.iter().skip(1).map(|r| r.split('|').nth(1).unwrap().trim()).collect();
     assert_eq!(planners, ["Myopic", "AntTAMP", "Prep+Myopic", "Prep+AntTAMP"], "{report}");
     for (row, paper) in rows.iter().skip(1).zip(["56.1", "37.8", "9.5", "9.5"]) {
@@ -84,6 +87,19 @@ fn the_quick_pipeline_writes_results_plot_and_report() {
         assert_eq!(cells[3], paper);
     }
     assert!(report.contains("![Average cost of each task"), "{report}");
+    // The model trained here has held-out measures; no peer was run for it.
+    assert!(report.contains("\n| estimator | held-out MAE | pairwise order accuracy |\n"), "{report}");
+    let atamp_row = report.lines().find(|l| l.starts_with("| atamp (tch) | ")).unwrap();
+    let cells: Vec<&str> = atamp_row.split('|').map(str::trim).collect();
+    let (mae, order): (f64, f64) = (cells[2].parse().unwrap(), cells[3].parse().unwrap());
+    assert!(mae > 0.0 && (0.0..=1.0).contains(&order), "{atamp_row}");
+    assert!(report.contains("| constant (median label) | "), "{report}");
+    assert!(
+        report.contains(
+            "| PyTorch Geometric, same architecture and data | not measured: run `make estimator-peer` |"
+        ),
+        "{report}"
+    );
     assert!(report.contains("| datagen |") && report.contains("atamp datagen "), "{report}");
     let svg = std::fs::read_to_string(out.join("cost-per-task.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 4, "{svg}");
