@@ -21,6 +21,7 @@ use rayon::prelude::*;
 use crate::datagen::{self, generated_model, Shard};
 use crate::error::ExperimentError;
 use crate::estimator::Anticipation;
+use crate::estimator_report;
 use crate::evaluate::{run_trial, ExactLabels, TrialRecord, TrialSpec};
 use crate::label::DatasetSpec;
 use crate::label_check::{self, CheckSpec, LabelCheck};
@@ -311,6 +312,7 @@ impl Evaluation<'_> {
         let results_text = to_ron(&results)
             .map_err(|m| ExperimentError::internal("atamp::eval::write", m, "this is a bug in atamp"))?;
         let title = format!("{}: average cost of each task", experiment.title);
+        let estimator = self.estimator_table()?;
         let label_check = store.label_check().map_err(results_error)?;
         let validation = std::fs::read_to_string(paths.out.join("validation.md")).ok();
         let markdown = report::markdown(&report::Sources {
@@ -324,6 +326,7 @@ impl Evaluation<'_> {
             plot: &plot_link,
             label_check: label_check.as_ref(),
             validation: validation.as_deref(),
+            estimator: &estimator,
         });
         let files: Vec<(PathBuf, String)> = vec![
             (paths.out.join("results.ron"), results_text),
@@ -344,6 +347,24 @@ impl Evaluation<'_> {
             }
         }
         Ok(Outputs { table: report::table(&summary, experiment), stale })
+    }
+}
+
+impl Evaluation<'_> {
+    /// The report's estimator table, from the model file's training record and the peer's file
+    /// beside it (a model file without a record, or none, shows how to get one).
+    fn estimator_table(&self) -> Result<String, ExperimentError> {
+        let training =
+            atamp_estimator::read_header(&self.paths.model()).ok().and_then(|header| header.training);
+        let peer =
+            estimator_report::read_peer(&self.paths.out.join(estimator_report::PEER_FILE)).map_err(|m| {
+                ExperimentError::bad_input(
+                    "atamp::eval::results",
+                    m,
+                    format!("run `{}` again, or remove the file", estimator_report::PEER_COMMAND),
+                )
+            })?;
+        Ok(estimator_report::estimator_table(training.as_ref(), peer.as_ref()))
     }
 }
 

@@ -107,10 +107,12 @@ pub struct Sources<'a> {
     /// `validation.md` of the output folder, if there is one: what the domain's settings were
     /// chosen by (`make namo-validation` writes NAMO's).
     pub validation: Option<&'a str>,
+    /// The estimator's table ([`crate::estimator_report::estimator_table`]).
+    pub estimator: &'a str,
 }
 
-/// The Markdown report: the headline table, the intervals, the plot, the checks of labels and
-/// estimates, the wall time and the commands.
+/// The Markdown report: the headline table, the intervals, the plot, the estimator's table, the
+/// checks of labels and estimates, the wall time and the commands.
 pub fn markdown(sources: &Sources<'_>) -> String {
     let Sources { experiment, file, quick, paths, summary, stages, plot, .. } = *sources;
     let pipeline = experiment.pipeline(quick);
@@ -119,6 +121,7 @@ pub fn markdown(sources: &Sources<'_>) -> String {
     headline(&mut text, experiment, summary);
     intervals(&mut text, pipeline, summary);
     let _ = writeln!(text, "\n![Average cost of each task of the sequence, with 95% intervals]({plot})\n");
+    let _ = writeln!(text, "## Estimator\n\n{}", sources.estimator);
     checks::exact_labels(&mut text, sources.trials);
     if let Some(check) = sources.label_check {
         checks::label_check(&mut text, check);

@@ -25,9 +25,10 @@ mod transformer_conv;
 
 pub use atamp_estimator::{
     read_header, read_model_file, write_model_file, CompiledEstimator, ConvConfig, Dataset, EpochReport,
-    EstimatorError, Feature, FeatureSide, FeatureSignature, Graph, LabelScale, Loss, ModelConfig,
-    ModelFormatProblem, ModelHeader, NamedParameter, Optimiser, Origin, SignatureMismatch, TrainOptions,
-    TrainReport, TrainingRecord, HEADER_KEY, LEAKY_RELU_SLOPE, MODEL_FORMAT_VERSION, READOUT,
+    EstimatorError, Feature, FeatureSide, FeatureSignature, Graph, HeldOutMeasures, LabelScale, Loss,
+    ModelConfig, ModelFormatProblem, ModelHeader, NamedParameter, Optimiser, OrderAccuracy, Origin,
+    OutputFloor, PeerExport, SignatureMismatch, Split, TrainOptions, TrainReport, TrainingRecord, HEADER_KEY,
+    LEAKY_RELU_SLOPE, MODEL_FORMAT_VERSION, READOUT,
 };
 pub use error::LearnError;
 pub use model::Estimator;
