@@ -1,10 +1,12 @@
 //! The builtins, one file per stdlib module, and the argument readers they share.
 
 pub mod base_motion;
+pub mod carry;
 mod drive;
 pub mod features;
 pub mod geometry2d;
 pub mod geometry3d;
+mod grid;
 pub mod key;
 pub mod kinematics;
 pub mod obstruction;

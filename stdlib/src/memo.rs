@@ -47,6 +47,9 @@ pub enum Answer {
     Value(Value),
     /// The bodies an obstruction query found.
     Bodies(Vec<BodyId>),
+    /// The route an obstruction query found, its waypoints and the movable bodies it crosses;
+    /// `None` when fixed bodies allow none.
+    Route(Option<(Vec<Vec<f64>>, Vec<BodyId>)>),
 }
 
 /// Answers of the builtins that are pure functions of their arguments and of the world (drives,

@@ -1,6 +1,8 @@
 //! The registry: every builtin's stdlib name and the function that computes it.
 
-use crate::builtins::{base_motion, features, geometry2d, geometry3d, kinematics, obstruction, samplers};
+use crate::builtins::{
+    base_motion, carry, features, geometry2d, geometry3d, kinematics, obstruction, samplers,
+};
 use crate::context::Context;
 use crate::error::BuiltinError;
 use crate::value::Value;
@@ -39,8 +41,11 @@ const REGISTRY: &[Builtin] = &[
     builtin("std/base-to", "std/geometry2d", base_motion::base_to),
     builtin("std/base-visit", "std/geometry2d", base_motion::base_visit),
     builtin("std/base-path", "std/geometry2d", base_motion::base_path),
+    builtin("std/base-carry", "std/geometry2d", carry::base_carry),
+    builtin("std/carry-spot", "std/geometry2d", carry::carry_spot),
     builtin("std/obstructs-visit", "std/geometry2d", obstruction::obstructs_visit),
     builtin("std/obstructs-reach", "std/geometry2d", obstruction::obstructs_reach),
+    builtin("std/leaves-visit", "std/geometry2d", obstruction::leaves_visit),
     builtin("std/path-length", "std/geometry2d", geometry2d::path_length),
     builtin("std/around", "std/geometry2d", geometry2d::around),
     builtin("std/room-floor", "std/geometry2d", geometry2d::room_floor),
@@ -49,6 +54,7 @@ const REGISTRY: &[Builtin] = &[
     builtin("std/arm-reach", "std/kinematics", kinematics::arm_reach),
     builtin("std/ik-conf", "std/kinematics", kinematics::ik_conf),
     builtin("std/uniform-pose", "std/samplers", samplers::uniform_pose),
+    builtin("std/near-pose", "std/samplers", samplers::near_pose),
     builtin("std/one-hot-type", "std/features", features::one_hot_type),
     builtin("std/one-hot-kind", "std/features", features::one_hot_kind),
     builtin("std/pose", "std/features", features::pose),

@@ -198,9 +198,10 @@ fn obstructions_name_the_bodies_in_the_way() -> Result {
             &[object("robot"), object("goal"), home.clone(), object(obstacle)],
         )
     };
-    // Every straight visit through the doorway crosses the plug and the box before it.
+    // The straight visit through the doorway crosses the plug and the box before it, but the
+    // route crossing the fewest blocks goes round the box.
     assert_eq!(visit("plug")?, Value::Bool(true));
-    assert_eq!(visit("aside")?, Value::Bool(true));
+    assert_eq!(visit("aside")?, Value::Bool(false));
     assert_eq!(visit("goal")?, Value::Bool(false), "the target is not in its own way");
     let reach = |target: &str, obstacle: &str| {
         run(&scene, 0, "std/obstructs-reach", &[object("robot"), object(target), object(obstacle)])

@@ -1,13 +1,15 @@
 //! `std/geometry2d`'s base motions: driving a robot's base to a pose, to just clear of a body,
-//! and on. Every drive tries straight segments first and plans with RRT-Connect only when they
-//! are blocked (see [`super::drive`]); answers are pure functions of the world, memoised.
+//! and on. Every drive tries straight segments first, plans with RRT-Connect when they are
+//! blocked and searches the grid when the plan fails (see [`super::drive`]); answers are pure
+//! functions of the world, memoised.
 
 use atamp_keys::derive_seed;
 use atamp_motion::Obstacles;
 
 use super::drive::{
-    approaches, base_motion, base_space, conf_of, drive, drive_to_any, planner, straight_visit, Conf,
+    approaches, base_motion, base_space, conf_of, drive, drive_to_any, grid_of, planner, straight_visit, Conf,
 };
+use super::grid::{drive_along, grid_route};
 use super::key::memoized;
 use super::{arity, object, wrong};
 use crate::context::Context;
@@ -27,13 +29,13 @@ pub fn base_path(
     memoized(context, NAME, arguments, |context, seed| {
         let scene = context.scene;
         let (space, start) = base_space(scene, robot, Obstacles::all())?;
-        let path = drive(&space, &conf_of(&start), &conf_of(to), &planner(scene, seed))?;
+        let path = drive(&space, grid_of(scene), &conf_of(&start), &conf_of(to), &planner(scene, seed))?;
         Ok(path.map_or(Value::Nothing, base_motion))
     })
 }
 
 /// The drive from the robot's pose to just clear of `target` (the first candidate pose reached
-/// straight, else one RRT-Connect plan), as `(robot, target)` builtins share it.
+/// straight, else one RRT-Connect plan, else the grid's), as `(robot, target)` builtins share it.
 fn drive_beside(
     context: &mut Context<'_>,
     name: &'static str,
@@ -44,7 +46,8 @@ fn drive_beside(
     let scene = context.scene;
     let (space, start) = base_space(scene, robot, Obstacles::all())?;
     let approaches = approaches(scene, robot, target)?;
-    Ok(drive_to_any(&space, &conf_of(&start), &approaches, &planner(scene, seed))?.map(|(path, _)| path))
+    let options = planner(scene, seed);
+    Ok(drive_to_any(&space, grid_of(scene), &conf_of(&start), &approaches, &options)?.map(|(path, _)| path))
 }
 
 /// `(std/base-round-trip ?robot ?target)`: to a free pose facing `?target`, just clear of it,
@@ -84,7 +87,7 @@ pub fn base_to(
 
 /// `(std/base-visit ?robot ?target ?then)`: to a free pose facing `?target`, just clear of it,
 /// then on to the pose `?then`: straight through the first candidate pose that allows it, else
-/// planned leg by leg.
+/// planned leg by leg, else both legs on the grid.
 pub fn base_visit(
     context: &mut Context<'_>,
     arguments: &[Value],
@@ -102,15 +105,21 @@ pub fn base_visit(
         if let Some(path) = straight_visit(&space, &start, &approaches, &then)? {
             return Ok(base_motion(path));
         }
-        let Some((mut path, index)) = drive_to_any(&space, &start, &approaches, &planner(scene, seed))?
+        let grid = grid_of(scene);
+        let Some((mut path, index)) = drive_to_any(&space, grid, &start, &approaches, &planner(scene, seed))?
         else {
             return Ok(Value::Nothing);
         };
-        Ok(match drive(&space, &approaches[index], &then, &planner(scene, derive_seed(seed, 1)))? {
-            Some(onward) => {
-                path.extend(onward.into_iter().skip(1));
-                base_motion(path)
-            }
+        let options = planner(scene, derive_seed(seed, 1));
+        if let Some(onward) = drive(&space, grid, &approaches[index], &then, &options)? {
+            path.extend(onward.into_iter().skip(1));
+            return Ok(base_motion(path));
+        }
+        // The approach the first leg chose may be a dead end for the onward leg: search both
+        // legs together.
+        let route = grid_route(&space, grid, &start, &approaches, Some(&then))?;
+        Ok(match route {
+            Some(route) => drive_along(&space, &route)?.map_or(Value::Nothing, base_motion),
             None => Value::Nothing,
         })
     })

@@ -1,6 +1,7 @@
 //! Driving a robot's base, for the base-motion builtins and the obstruction query: the robot's
-//! SE(2) space, candidate poses beside a target, straight drives first and one RRT-Connect plan
-//! otherwise.
+//! SE(2) space, candidate poses beside a target, straight drives first, one RRT-Connect plan
+//! otherwise, and a grid route when the plan fails, so that a drive fails only when no route
+//! exists at the grid's resolution (a sampling budget running out proves nothing).
 //!
 //! A drive is a pure function of its arguments and the world: the planner's seed is the stable
 //! hash of the question (`key.rs`), not drawn from the caller's stream. So the candidates of one
@@ -12,6 +13,7 @@ use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
 use atamp_motion::{plan, Obstacles, Outcome, PlannerOptions, Se2Space};
 use nalgebra::{Point2, Vector2};
 
+use super::grid::{drive_along, grid_route, Grid};
 use crate::error::BuiltinError;
 use crate::scene::Scene;
 use crate::value::{Motion, MotionKind, Value};
@@ -27,6 +29,13 @@ fn area_bounds(area: &Region2) -> (Point2<f64>, Point2<f64>) {
             (center - Vector2::new(*radius, *radius), center + Vector2::new(*radius, *radius))
         }
     }
+}
+
+/// The grid of the scene's motion area at the motion resolution: the grid a drive falls back to
+/// and the obstruction query searches.
+pub(crate) fn grid_of(scene: &Scene) -> Grid {
+    let (min, max) = area_bounds(&scene.settings.area);
+    Grid { min, max, step: scene.settings.resolution }
 }
 
 /// The planar body called `name`.
@@ -78,22 +87,25 @@ pub(crate) fn planner(scene: &Scene, seed: u64) -> PlannerOptions {
 }
 
 /// A collision-free path from `from` to `to`: the straight segment when it is free, else
-/// RRT-Connect's; `None` when the planner finds none within its budget.
+/// RRT-Connect's, else the grid's; `None` when no grid route exists.
 pub(crate) fn drive(
     space: &Se2Space<'_>,
+    grid: Grid,
     from: &[f64],
     to: &[f64],
     options: &PlannerOptions,
 ) -> Result<Option<Vec<Conf>>, BuiltinError> {
-    Ok(drive_to_any(space, from, std::slice::from_ref(&to.to_vec()), options)?.map(|(path, _)| path))
+    Ok(drive_to_any(space, grid, from, std::slice::from_ref(&to.to_vec()), options)?.map(|(path, _)| path))
 }
 
 /// A collision-free path from `from` to one of `goals`, and which: the straight segment to the
-/// first goal it reaches freely, else RRT-Connect's to the first valid goal. The planner runs
-/// once at most: when it fails within its budget, so would it for the other goals, and a
-/// failing plan is a drive's whole cost.
+/// first goal it reaches freely, else RRT-Connect's to the first valid goal, else the grid's
+/// to the goal it reaches most cheaply. The planner runs once at most: when it fails within
+/// its budget, it would likely fail for the other goals too, and the grid search settles
+/// whether any goal can be reached.
 pub(crate) fn drive_to_any(
     space: &Se2Space<'_>,
+    grid: Grid,
     from: &[f64],
     goals: &[Conf],
     options: &PlannerOptions,
@@ -112,10 +124,11 @@ pub(crate) fn drive_to_any(
         }
     }
     let Some(index) = first_valid else { return Ok(None) };
-    Ok(match plan(space, from, &goals[index], options)? {
-        Outcome::Solved(solution) => Some((solution.path, index)),
-        Outcome::Failed(..) => None,
-    })
+    if let Outcome::Solved(solution) = plan(space, from, &goals[index], options)? {
+        return Ok(Some((solution.path, index)));
+    }
+    let Some(route) = grid_route(space, grid, from, goals, None)? else { return Ok(None) };
+    Ok(drive_along(space, &route)?.map(|path| (path, route.approach)))
 }
 
 /// Candidate poses for reaching `target`: just clear of its bounding circle, facing it. The
@@ -124,14 +137,61 @@ pub(crate) fn drive_to_any(
 /// target and nearest that side first. They depend on the scene alone, so a drive and the
 /// obstruction query that explains its failure consider the same poses.
 pub(crate) fn approaches(scene: &Scene, robot: &str, target: &str) -> Result<Vec<Conf>, BuiltinError> {
+    let pose = scene.planar.body(body_id(scene, robot)?)?.pose;
+    approaches_from(scene, robot, target, Some(&pose))
+}
+
+/// The candidate poses of [`approaches`] for a robot standing at `from`.
+pub(crate) fn approaches_seen_from(
+    scene: &Scene,
+    robot: &str,
+    target: &str,
+    from: &Pose2,
+) -> Result<Vec<Conf>, BuiltinError> {
+    approaches_from(scene, robot, target, Some(from))
+}
+
+/// Candidate poses for holding `target`: as [`approaches`], but evenly spaced from the
+/// target's east side and never where the robot stands, so that they do not depend on the
+/// robot's pose.
+pub(crate) fn holds_around(scene: &Scene, robot: &str, target: &str) -> Result<Vec<Conf>, BuiltinError> {
+    approaches_from(scene, robot, target, None)
+}
+
+/// How far from `target`'s centre the candidate poses beside it stand: just clear of both
+/// bounding circles.
+fn standoff(scene: &Scene, robot: &str, target: &str) -> Result<f64, BuiltinError> {
     let target_body = scene.planar.body(body_id(scene, target)?)?;
     let robot_body = scene.planar.body(body_id(scene, robot)?)?;
     let (_, target_radius) = Planar::bounding_sphere(target_body.probe.collider(), &target_body.pose);
     let (_, robot_radius) = Planar::bounding_sphere(robot_body.probe.collider(), &pose2(0.0, 0.0, 0.0));
-    let centre = target_body.pose.translation.vector;
-    let standoff = target_radius + robot_radius + 2.0 * scene.settings.resolution;
-    let towards_robot = robot_body.pose.translation.vector - centre;
-    let first = towards_robot.y.atan2(towards_robot.x);
+    Ok(target_radius + robot_radius + 2.0 * scene.settings.resolution)
+}
+
+/// Whether the robot at `pose` is already beside `target`: no farther from it than the
+/// candidate poses (and a motion step), so it need not move to reach it.
+pub(crate) fn is_beside(
+    scene: &Scene,
+    robot: &str,
+    target: &str,
+    pose: &Pose2,
+) -> Result<bool, BuiltinError> {
+    let centre = scene.planar.body(body_id(scene, target)?)?.pose.translation.vector;
+    Ok((pose.translation.vector - centre).norm()
+        <= standoff(scene, robot, target)? + scene.settings.resolution)
+}
+
+/// The candidate poses of [`approaches`] for a robot at `from`, or of [`holds_around`].
+fn approaches_from(
+    scene: &Scene,
+    robot: &str,
+    target: &str,
+    from: Option<&Pose2>,
+) -> Result<Vec<Conf>, BuiltinError> {
+    let centre = scene.planar.body(body_id(scene, target)?)?.pose.translation.vector;
+    let standoff = standoff(scene, robot, target)?;
+    let towards_robot = from.map_or_else(nalgebra::Vector2::zeros, |p| p.translation.vector - centre);
+    let first = if from.is_some() { towards_robot.y.atan2(towards_robot.x) } else { 0.0 };
     let count = scene.settings.attempts.max(1);
     let step = std::f64::consts::TAU / count as f64;
     // 0, +1, -1, +2, -2, … steps from the robot's side.
@@ -140,8 +200,10 @@ pub(crate) fn approaches(scene: &Scene, robot: &str, target: &str) -> Result<Vec
         first + offset * step
     });
     // A robot already beside the target need not move to reach it.
-    let here =
-        (towards_robot.norm() <= standoff + scene.settings.resolution).then(|| conf_of(&robot_body.pose));
+    let here = match from {
+        Some(pose) if is_beside(scene, robot, target, pose)? => Some(conf_of(pose)),
+        _ => None,
+    };
     Ok(here
         .into_iter()
         .chain(angles.map(|angle| {

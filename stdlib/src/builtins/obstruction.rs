@@ -1,14 +1,17 @@
 //! `(std/obstructs-visit ?robot ?target ?then ?obstacle)` and `(std/obstructs-reach ?robot
 //! ?target ?obstacle)`: the movable bodies in the way of a base visit or of a drive to a target,
-//! the explanation refinement asserts when a drive fails. The swept set is computed once per
-//! question and world (memoised), so asking it for every obstacle in turn plans once.
+//! the explanation refinement asserts when a drive fails; and `(std/leaves-visit …)`, whether a
+//! spot for a moved body keeps that route free. The route is the grid route (see
+//! [`super::grid`]) that crosses the fewest movable bodies, then is shortest: an exact answer at
+//! the grid's resolution, computed once per question and world (memoised), so asking it for
+//! every obstacle in turn searches once.
 
-use atamp_geometry::{BodyId, Pose2};
-use atamp_keys::derive_seed;
-use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
-use atamp_motion::{discretise, Obstacles, Se2Space};
+use atamp_geometry::{pose2, BodyId, Dimension, Planar, Pose2};
+use atamp_motion::Obstacles;
 
-use super::drive::{approaches, base_space, body_id, conf_of, drive, drive_to_any, planner, travel, Conf};
+use super::drive::{approaches_seen_from, base_space, body_id, conf_of, grid_of, Conf};
+use super::geometry2d::collision_free;
+use super::grid::grid_route;
 use super::key::call_key;
 use super::{arity, object, wrong};
 use crate::context::Context;
@@ -17,10 +20,10 @@ use crate::memo::Answer;
 use crate::value::Value;
 
 /// `(std/obstructs-visit ?robot ?target ?then ?obstacle)`: whether `?obstacle` is one of the
-/// movable bodies the robot's base sweeps driving to just clear of `?target` and on to `?then`,
-/// on routes that avoid fixed bodies (and the target) only: the straight visit crossing the
-/// fewest movable bodies when fixed bodies allow one, else RRT-Connect's. These are the bodies
-/// that would have to move for the drive; refinement asks after a drive has failed.
+/// movable bodies the robot's base touches driving to just clear of `?target` and on to `?then`,
+/// on the grid route that avoids fixed bodies (and the target) and crosses the fewest movable
+/// bodies. These are the bodies that would have to move for the drive; refinement asks after a
+/// drive has failed.
 pub fn obstructs_visit(
     context: &mut Context<'_>,
     arguments: &[Value],
@@ -55,91 +58,81 @@ fn obstructs(
     let scene = context.scene;
     let (robot, target) = (object(name, arguments, 0)?, object(name, arguments, 1)?);
     let obstacle = body_id(scene, object(name, arguments, obstacle)?)?;
-    // One answer for every obstacle asked about: the key leaves the obstacle out.
-    let key = call_key(scene, name, &arguments[..arguments.len() - 1]);
-    let swept = match scene.memo.get(&key) {
-        Some(Answer::Bodies(swept)) => swept,
-        _ => {
-            let swept = swept_on_visit(context, robot, target, then, key.seed())?;
-            context.scene.memo.put(key, Answer::Bodies(swept.clone()));
-            swept
-        }
+    let start = scene.planar.body(body_id(scene, robot)?)?.pose;
+    let crossed = match fewest_crossings(context, robot, &start, target, then)? {
+        Some((_, crossed)) => crossed,
+        None => Vec::new(),
     };
-    Ok(Value::Bool(swept.contains(&obstacle)))
+    Ok(Value::Bool(crossed.contains(&obstacle)))
 }
 
-/// The movable bodies swept on the visit (or the drive, without `then`): of the straight ones
-/// that fixed bodies allow, the one crossing the fewest (sampled along it), then the shortest,
-/// with its blockers found exactly; else the one RRT-Connect plans against fixed bodies; none
-/// when even fixed bodies allow no route.
-fn swept_on_visit(
+/// A route's waypoints at the grid's resolution and the movable bodies it crosses.
+pub(crate) type Crossings = (Vec<Conf>, Vec<BodyId>);
+
+/// The grid route of the robot from `start` to just clear of `target` (and on to `then`) that
+/// avoids fixed bodies and the target and crosses the fewest movable bodies, as its waypoints
+/// at the grid's resolution and the bodies it crosses; `None` when fixed bodies allow no route.
+/// Memoised under a key of the whole question.
+pub(crate) fn fewest_crossings(
     context: &mut Context<'_>,
     robot: &str,
+    start: &Pose2,
     target: &str,
     then: Option<&Pose2>,
-    seed: u64,
-) -> Result<Vec<BodyId>, BuiltinError> {
+) -> Result<Option<Crossings>, BuiltinError> {
     let scene = context.scene;
+    let question = [
+        Value::Object(robot.to_string()),
+        Value::Pose2(*start),
+        Value::Object(target.to_string()),
+        then.map_or(Value::Nothing, |p| Value::Pose2(*p)),
+    ];
+    let key = call_key(scene, "obstruction route", &question);
+    if let Some(Answer::Route(route)) = scene.memo.get(&key) {
+        return Ok(route);
+    }
     let target_id = body_id(scene, target)?;
-    let (space, start) = base_space(scene, robot, Obstacles::fixed_only().including(target_id))?;
-    let start = conf_of(&start);
+    let (space, _) = base_space(scene, robot, Obstacles::fixed_only().including(target_id))?;
+    let approaches = approaches_seen_from(scene, robot, target, start)?;
     let then = then.map(conf_of);
-    let approaches = approaches(scene, robot, target)?;
-    let mut best: Option<((usize, f64), Vec<Conf>)> = None;
-    for approach in &approaches {
-        if !space.is_valid(approach)? || !edge_is_valid(&space, &start, approach)? {
-            continue;
-        }
-        let mut path = vec![start.clone(), approach.clone()];
-        if let Some(then) = &then {
-            if !edge_is_valid(&space, approach, then)? {
-                continue;
-            }
-            path.push(then.clone());
-        }
-        let score = (sampled_sweep(&space, &path)?.len(), travel(&path));
-        if best.as_ref().is_none_or(|(b, _)| score < *b) {
-            best = Some((score, path));
-        }
-    }
-    let path = match best {
-        Some((_, path)) => path,
-        None => {
-            let Some((mut path, index)) = drive_to_any(&space, &start, &approaches, &planner(scene, seed))?
-            else {
-                return Ok(Vec::new());
-            };
-            if let Some(then) = &then {
-                let options = planner(scene, derive_seed(seed, 1));
-                let Some(onward) = drive(&space, &approaches[index], then, &options)? else {
-                    return Ok(Vec::new());
-                };
-                path.extend(onward.into_iter().skip(1));
-            }
-            path
-        }
-    };
-    let mut swept = Vec::new();
-    for edge in path.windows(2) {
-        for id in space.movable_on_edge(&edge[0], &edge[1])? {
-            if !swept.contains(&id) {
-                swept.push(id);
-            }
-        }
-    }
-    Ok(swept)
+    let route = grid_route(&space, grid_of(scene), &conf_of(start), &approaches, then.as_deref())?
+        .map(|route| (route.waypoints, route.crossed));
+    scene.memo.put(key, Answer::Route(route.clone()));
+    Ok(route)
 }
 
-/// The movable bodies the robot overlaps along a path, sampled at the space's resolution: a
-/// cheap score for choosing among visits.
-fn sampled_sweep(space: &Se2Space<'_>, path: &[Conf]) -> Result<Vec<BodyId>, BuiltinError> {
-    let mut swept = Vec::new();
-    for q in discretise(space, path) {
-        for id in space.movable_collisions(&q)? {
-            if !swept.contains(&id) {
-                swept.push(id);
-            }
+/// `(std/leaves-visit ?o ?p ?robot ?target ?home)`: body `?o` placed at `?p` touches no other
+/// body and keeps at least a grid step clear of the robot all along its route from `?home` to
+/// just clear of `?target` and back that crosses the fewest movable bodies: a spot for a block
+/// moved out of that route that does not block it again. True when fixed bodies allow no route.
+pub fn leaves_visit(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    options: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/leaves-visit";
+    arity(NAME, arguments, 5)?;
+    let Value::Pose2(spot) = &arguments[1] else { return Err(wrong(NAME, 1, "a `pose2`", &arguments[1])) };
+    let Value::Pose2(home) = &arguments[4] else { return Err(wrong(NAME, 4, "a `pose2`", &arguments[4])) };
+    if collision_free(context, &arguments[..2], options)? != Value::Bool(true) {
+        return Ok(Value::Bool(false));
+    }
+    let (moved, robot, target) =
+        (object(NAME, arguments, 0)?, object(NAME, arguments, 2)?, object(NAME, arguments, 3)?);
+    let Some((waypoints, _)) = fewest_crossings(context, robot, home, target, Some(home))? else {
+        return Ok(Value::Bool(true));
+    };
+    let scene = context.scene;
+    let block = scene.planar.body(body_id(scene, moved)?)?;
+    let robot_body = scene.planar.body(body_id(scene, robot)?)?;
+    // The robot moves at most a diagonal grid step between waypoints; a grid step of clearance
+    // at each keeps the body off the route between them too, for a robot at least that wide.
+    let margin = scene.settings.resolution;
+    for q in &waypoints {
+        let at = pose2(q[0], q[1], q[2]);
+        if Planar::distance(block.probe.collider(), spot, robot_body.probe.collider(), &at)? < margin {
+            return Ok(Value::Bool(false));
         }
     }
-    Ok(swept)
+    Ok(Value::Bool(true))
 }

@@ -1,6 +1,10 @@
-//! `std/samplers`: poses drawn uniformly from regions.
+//! `std/samplers`: poses drawn uniformly from regions, or near where a body is.
 
-use super::{arity, wrong};
+use atamp_geometry::Pose2;
+use nalgebra::Translation2;
+use rand::RngExt;
+
+use super::{arity, object, wrong};
 use crate::context::Context;
 use crate::error::BuiltinError;
 use crate::value::{Region, Value};
@@ -19,4 +23,41 @@ pub fn uniform_pose(
         Value::Region(Region::Spatial(region)) => Ok(Value::Pose3(region.sample_pose(context.rng)?)),
         other => Err(wrong(NAME, 0, "a region", other)),
     }
+}
+
+/// `(std/near-pose ?o ?radius ?region)`: a planar pose at most `?radius` metres from body
+/// `?o`'s and inside `?region`, uniform over that part of the disk, with the body's own yaw: a
+/// spot to carry the body to without turning it. Drawn by rejection from the disk; where a
+/// thousand draws find none inside the region, the body's own pose.
+pub fn near_pose(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    _: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/near-pose";
+    arity(NAME, arguments, 3)?;
+    let name = object(NAME, arguments, 0)?;
+    let radius = match arguments[1] {
+        Value::Real(r) if r.is_finite() && r >= 0.0 => r,
+        _ => return Err(wrong(NAME, 1, "a distance of at least 0 (m)", &arguments[1])),
+    };
+    let Value::Region(Region::Planar(region)) = &arguments[2] else {
+        return Err(wrong(NAME, 2, "a planar region", &arguments[2]));
+    };
+    let scene = context.scene;
+    let id = scene.planar.find(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))?;
+    let pose = scene.planar.body(id)?.pose;
+    for _ in 0..1000 {
+        // The square root of a uniform draw makes the density uniform over the disk's area.
+        let distance = radius * context.rng.random_range(0.0..=1.0f64).sqrt();
+        let angle = context.rng.random_range(0.0..std::f64::consts::TAU);
+        let at = nalgebra::Point2::new(
+            pose.translation.x + distance * angle.cos(),
+            pose.translation.y + distance * angle.sin(),
+        );
+        if region.contains_point(&at) {
+            return Ok(Value::Pose2(Pose2::from_parts(Translation2::new(at.x, at.y), pose.rotation)));
+        }
+    }
+    Ok(Value::Pose2(pose))
 }

@@ -1,0 +1,334 @@
+//! Grid routes for a robot's base: A* over the grid of positions that
+//! `atamp_geometry::route::route_exists` floods, at the robot's starting heading, with every cell
+//! checked by the same motion checks as a drive. A sampling planner's failure within its budget
+//! proves nothing; a grid search that finds no route proves that none exists at the grid's
+//! resolution. So drives fall back to it when RRT-Connect fails, and the obstruction query uses
+//! it to find the route that crosses the fewest movable bodies.
+//!
+//! A route may go through movable bodies the space lets it pass through (a space that ignores
+//! them): entering a cell where the robot touches a body it did not touch in the cell before
+//! costs [`CROSSING`] metres, so the cheapest route crosses the fewest bodies, then is shortest.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use atamp_geometry::BodyId;
+use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
+use atamp_motion::Se2Space;
+use nalgebra::{Point2, Vector2};
+
+use super::drive::Conf;
+use crate::error::BuiltinError;
+
+/// The metres a route pays for each movable body it enters: more than any route in a room is
+/// long, so that fewer crossings always win.
+const CROSSING: f64 = 1.0e4;
+
+/// The grid: a rectangle and its step (m).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Grid {
+    pub min: Point2<f64>,
+    pub max: Point2<f64>,
+    pub step: f64,
+}
+
+/// A route found on the grid.
+#[derive(Clone, Debug)]
+pub(crate) struct GridRoute {
+    /// The start, the centre of every cell passed, the approach, more cells, and `then` if any:
+    /// the route at the grid's resolution, before smoothing.
+    pub waypoints: Vec<Conf>,
+    /// Where in `waypoints` the approach is.
+    pub approach_at: usize,
+    /// Which approach it is.
+    pub approach: usize,
+    /// The movable bodies the robot touches along it, in the order it meets them.
+    pub crossed: Vec<BodyId>,
+}
+
+/// What a cell holds: not yet checked, blocked, or free with the movable bodies it touches.
+#[derive(Clone, Debug)]
+enum Cell {
+    Unknown,
+    Blocked,
+    Free(Vec<BodyId>),
+}
+
+/// An entry of the open list, ordered by the lowest estimate first, then by state index, so
+/// that the search is the same on every run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Open {
+    estimate: f64,
+    state: usize,
+}
+
+impl Eq for Open {}
+
+impl Ord for Open {
+    fn cmp(&self, other: &Open) -> Ordering {
+        other.estimate.total_cmp(&self.estimate).then_with(|| other.state.cmp(&self.state))
+    }
+}
+
+impl PartialOrd for Open {
+    fn partial_cmp(&self, other: &Open) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// The grid's cells and their checks, filled as the search reaches them.
+struct Cells<'s, 'w> {
+    space: &'s Se2Space<'w>,
+    grid: Grid,
+    yaw: f64,
+    columns: i64,
+    rows: i64,
+    cells: Vec<Cell>,
+}
+
+impl Cells<'_, '_> {
+    fn cell_of(&self, q: &[f64]) -> usize {
+        let c = ((q[0] - self.grid.min.x) / self.grid.step).round() as i64;
+        let r = ((q[1] - self.grid.min.y) / self.grid.step).round() as i64;
+        (r.clamp(0, self.rows - 1) * self.columns + c.clamp(0, self.columns - 1)) as usize
+    }
+
+    fn centre(&self, cell: usize) -> Conf {
+        let (c, r) = (cell as i64 % self.columns, cell as i64 / self.columns);
+        vec![
+            self.grid.min.x + c as f64 * self.grid.step,
+            self.grid.min.y + r as f64 * self.grid.step,
+            self.yaw,
+        ]
+    }
+
+    /// The movable bodies the robot touches in `cell`, `None` when it is blocked.
+    fn touched(&mut self, cell: usize) -> Result<Option<&[BodyId]>, BuiltinError> {
+        if matches!(self.cells[cell], Cell::Unknown) {
+            let q = self.centre(cell);
+            self.cells[cell] = if self.space.is_valid(&q)? {
+                Cell::Free(self.space.movable_collisions(&q)?)
+            } else {
+                Cell::Blocked
+            };
+        }
+        Ok(match &self.cells[cell] {
+            Cell::Free(bodies) => Some(bodies),
+            _ => None,
+        })
+    }
+
+    /// Marks `cell` free with the bodies the exact configuration `q` touches: the start, the
+    /// approaches and the end stand for their cells.
+    fn pin(&mut self, cell: usize, q: &[f64]) -> Result<(), BuiltinError> {
+        self.cells[cell] = Cell::Free(self.space.movable_collisions(q)?);
+        Ok(())
+    }
+
+    fn neighbours(&self, cell: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
+        let (c, r) = (cell as i64 % self.columns, cell as i64 / self.columns);
+        [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)].into_iter().filter_map(
+            move |(dc, dr): (i64, i64)| {
+                let (nc, nr) = (c + dc, r + dr);
+                let inside = nc >= 0 && nr >= 0 && nc < self.columns && nr < self.rows;
+                let length = if dc != 0 && dr != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
+                inside.then_some(((nr * self.columns + nc) as usize, length * self.grid.step))
+            },
+        )
+    }
+}
+
+/// The route from `start` to one of `approaches` (the first valid one of the cheapest), and on
+/// to `then` when given, over the grid; `None` when the space's obstacles allow none at the
+/// grid's resolution. Cells are positions at the start's heading.
+pub(crate) fn grid_route(
+    space: &Se2Space<'_>,
+    grid: Grid,
+    start: &[f64],
+    approaches: &[Conf],
+    then: Option<&[f64]>,
+) -> Result<Option<GridRoute>, BuiltinError> {
+    if grid.step <= 0.0 || grid.max.x <= grid.min.x || grid.max.y <= grid.min.y || start.len() != 3 {
+        return Err(BuiltinError::BadArguments {
+            builtin: "grid route",
+            problem: "needs a non-empty area, a positive step and an SE(2) start".to_string(),
+        });
+    }
+    if !space.is_valid(start)? || then.map(|t| space.is_valid(t)).transpose()? == Some(false) {
+        return Ok(None);
+    }
+    let columns = ((grid.max.x - grid.min.x) / grid.step).ceil() as i64 + 1;
+    let rows = ((grid.max.y - grid.min.y) / grid.step).ceil() as i64 + 1;
+    let mut cells = Cells {
+        space,
+        grid,
+        yaw: start[2],
+        columns,
+        rows,
+        cells: vec![Cell::Unknown; (columns * rows) as usize],
+    };
+    // The valid approaches, by cell; the first approach of a cell stands for it.
+    let mut goals: Vec<(usize, usize)> = Vec::new();
+    for (index, approach) in approaches.iter().enumerate() {
+        let cell = cells.cell_of(approach);
+        if space.is_valid(approach)? && !goals.iter().any(|(c, _)| *c == cell) {
+            goals.push((cell, index));
+        }
+    }
+    if goals.is_empty() {
+        return Ok(None);
+    }
+    let start_cell = cells.cell_of(start);
+    let end_cell = then.map(|t| cells.cell_of(t));
+    let point = |q: &[f64]| Vector2::new(q[0], q[1]);
+    let end_point = then.map(point);
+    let estimate = |cells: &Cells<'_, '_>, state: usize| -> f64 {
+        let (cell, phase) = (state / 2, state % 2);
+        let here = point(&cells.centre(cell));
+        match (phase, end_point) {
+            (1, Some(end)) => (here - end).norm(),
+            _ => goals
+                .iter()
+                .map(|(_, a)| {
+                    let at = point(&approaches[*a]);
+                    (here - at).norm() + end_point.map_or(0.0, |end| (at - end).norm())
+                })
+                .fold(f64::INFINITY, f64::min),
+        }
+    };
+    // States are (cell, phase): phase 0 before the approach, 1 after it.
+    let n = cells.cells.len() * 2;
+    let mut cost = vec![f64::INFINITY; n];
+    let mut parent = vec![usize::MAX; n];
+    let mut open = BinaryHeap::new();
+    // The exact start, approaches and end stand for their cells, which they may not centre.
+    for (cell, approach) in &goals {
+        cells.pin(*cell, &approaches[*approach])?;
+    }
+    if let (Some(cell), Some(then)) = (end_cell, then) {
+        cells.pin(cell, then)?;
+    }
+    cells.pin(start_cell, start)?;
+    cost[start_cell * 2] = 0.0;
+    open.push(Open { estimate: estimate(&cells, start_cell * 2), state: start_cell * 2 });
+    let mut reached = None;
+    while let Some(Open { state, estimate: e }) = open.pop() {
+        let (cell, phase) = (state / 2, state % 2);
+        if e > cost[state] + estimate(&cells, state) + 1e-9 {
+            continue;
+        }
+        let at_approach = goals.iter().any(|(c, _)| *c == cell);
+        if (phase == 0 && at_approach && then.is_none()) || (phase == 1 && Some(cell) == end_cell) {
+            reached = Some(state);
+            break;
+        }
+        if phase == 0 && at_approach {
+            // Passing the approach costs nothing and starts the onward leg.
+            let onward = cell * 2 + 1;
+            if cost[state] < cost[onward] {
+                cost[onward] = cost[state];
+                parent[onward] = state;
+                open.push(Open { estimate: cost[state] + estimate(&cells, onward), state: onward });
+            }
+        }
+        let here: Vec<BodyId> = cells.touched(cell)?.map(<[BodyId]>::to_vec).unwrap_or_default();
+        let next: Vec<(usize, f64)> = cells.neighbours(cell).collect();
+        for (neighbour, length) in next {
+            let Some(touched) = cells.touched(neighbour)? else { continue };
+            let entered = touched.iter().filter(|id| !here.contains(id)).count();
+            let state_next = neighbour * 2 + phase;
+            let through = cost[state] + length + CROSSING * entered as f64;
+            if through < cost[state_next] {
+                cost[state_next] = through;
+                parent[state_next] = state;
+                open.push(Open { estimate: through + estimate(&cells, state_next), state: state_next });
+            }
+        }
+    }
+    let Some(last) = reached else { return Ok(None) };
+    let mut states = vec![last];
+    while let Some(&state) = states.last() {
+        if parent[state] == usize::MAX {
+            break;
+        }
+        states.push(parent[state]);
+    }
+    states.reverse();
+    Ok(Some(route_along(&cells, &states, &goals, approaches, start, then)))
+}
+
+/// The waypoints and crossed bodies of the states a search passed through.
+fn route_along(
+    cells: &Cells<'_, '_>,
+    states: &[usize],
+    goals: &[(usize, usize)],
+    approaches: &[Conf],
+    start: &[f64],
+    then: Option<&[f64]>,
+) -> GridRoute {
+    // The approach is where the phase changes, or the last state of a route with no onward leg.
+    let turn = states.windows(2).position(|w| w[0] % 2 == 0 && w[1] % 2 == 1).unwrap_or(states.len() - 1);
+    let approach_cell = states[turn] / 2;
+    let approach = goals.iter().find(|(c, _)| *c == approach_cell).map_or(0, |(_, a)| *a);
+    let mut waypoints = vec![start.to_vec()];
+    for &state in states.get(1..turn).unwrap_or(&[]) {
+        waypoints.push(cells.centre(state / 2));
+    }
+    let approach_at = waypoints.len();
+    waypoints.push(approaches[approach].clone());
+    if let Some(then) = then {
+        let onward = states.get(turn + 1..).unwrap_or(&[]);
+        for &state in onward.iter().take(onward.len().saturating_sub(1)) {
+            waypoints.push(cells.centre(state / 2));
+        }
+        waypoints.push(then.to_vec());
+    }
+    let mut crossed = Vec::new();
+    for state in states {
+        if let Cell::Free(bodies) = &cells.cells[state / 2] {
+            for id in bodies {
+                if !crossed.contains(id) {
+                    crossed.push(*id);
+                }
+            }
+        }
+    }
+    GridRoute { waypoints, approach_at, approach, crossed }
+}
+
+/// `path` with waypoints dropped where the robot can drive straight past them, every kept edge
+/// checked by the space's exact edge check; `None` when even two neighbouring waypoints are not
+/// joined by a valid edge (a grid step the exact check refuses).
+pub(crate) fn smoothed(space: &Se2Space<'_>, path: &[Conf]) -> Result<Option<Vec<Conf>>, BuiltinError> {
+    let Some(first) = path.first() else { return Ok(Some(Vec::new())) };
+    let mut out = vec![first.clone()];
+    let mut i = 0;
+    while i + 1 < path.len() {
+        if !edge_is_valid(space, &path[i], &path[i + 1])? {
+            return Ok(None);
+        }
+        let mut j = i + 1;
+        while j + 1 < path.len() && edge_is_valid(space, &path[i], &path[j + 1])? {
+            j += 1;
+        }
+        out.push(path[j].clone());
+        i = j;
+    }
+    Ok(Some(out))
+}
+
+/// The route's drive: each leg (to the approach, then on) smoothed, joined at the approach.
+pub(crate) fn drive_along(
+    space: &Se2Space<'_>,
+    route: &GridRoute,
+) -> Result<Option<Vec<Conf>>, BuiltinError> {
+    let (to, on) = route.waypoints.split_at(route.approach_at);
+    let mut first_leg = to.to_vec();
+    first_leg.push(route.waypoints[route.approach_at].clone());
+    let Some(mut path) = smoothed(space, &first_leg)? else { return Ok(None) };
+    if on.len() > 1 {
+        let Some(onward) = smoothed(space, on)? else { return Ok(None) };
+        path.extend(onward.into_iter().skip(1));
+    }
+    Ok(Some(path))
+}
