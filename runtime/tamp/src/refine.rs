@@ -145,6 +145,9 @@ impl<'m> Planner<'m> {
         let mut asserted: Vec<String> = Vec::new();
         let mut skeletons: Vec<SkeletonAttempt> = Vec::new();
         let mut redecisions = 0;
+        // The symbolic state and the facts pending and retracted before the first refined step:
+        // where a failure that no new fact explains starts again.
+        let mut restart: Option<(State, Vec<String>, Vec<String>)> = None;
         let no_plan = |reason, skeletons, asserted| {
             Ok(Solve::NoPlan(NoPlan { task: task_name.clone(), reason, skeletons, asserted }))
         };
@@ -185,6 +188,9 @@ impl<'m> Planner<'m> {
             let actions = operators.iter().map(|o| ground.operators[*o as usize].name.clone()).collect();
             skeletons.push(SkeletonAttempt { actions, failure: None });
             let mut failed = false;
+            if steps.is_empty() {
+                restart = Some((symbolic.clone(), pending.clone(), retracted.clone()));
+            }
             for (index, operator) in operators.iter().enumerate() {
                 let operator = &ground.operators[*operator as usize];
                 match self.refine_step(&ground, operator, index, &situation, &mut rng)? {
@@ -196,6 +202,9 @@ impl<'m> Planner<'m> {
                         steps.push(step);
                     }
                     StepOutcome::Failed(failure, learned) => {
+                        // Facts the state already holds explain nothing new.
+                        let learned: Vec<FactId> =
+                            learned.into_iter().filter(|f| !symbolic.holds(*f)).collect();
                         let explained = !learned.is_empty();
                         for fact in learned {
                             symbolic.set(fact, true);
@@ -208,7 +217,17 @@ impl<'m> Planner<'m> {
                             last.failure = Some(failure);
                         }
                         if !explained {
-                            return no_plan(NoPlanReason::Unexplained, skeletons, asserted);
+                            // No new test explains the failure, but the steps before it sampled
+                            // where blocks went, and this one may fail because of where (a block
+                            // set down in the way of the next one's carry): refine again from
+                            // the start, with fresh samples, knowing what was known there.
+                            let Some((state, facts, gone)) = restart.clone().filter(|_| !steps.is_empty())
+                            else {
+                                return no_plan(NoPlanReason::Unexplained, skeletons, asserted);
+                            };
+                            steps.clear();
+                            (symbolic, pending, retracted) = (state, facts, gone);
+                            situation = start.clone();
                         }
                         failed = true;
                         break;
@@ -290,6 +309,12 @@ impl<'m> Planner<'m> {
                         }
                         _ => {
                             failure.motion_failures += 1;
+                            // A motion to sampled values may fail for the values alone (a carry
+                            // to a spot it cannot reach straight): draw again before the tests
+                            // are asked to explain it.
+                            if !motion_first && failure.attempts < self.options.samples_per_step.max(1) {
+                                continue;
+                            }
                             let Decided { learned, true_tests, false_tests } =
                                 self.decide_tests(ground, &operator.precondition, situation, rng)?;
                             failure.true_tests = true_tests;

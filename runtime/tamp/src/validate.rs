@@ -1,6 +1,7 @@
 //! The independent check of a refined plan, run before any plan is printed: the symbolic replay
 //! of its steps on the ground task (with the test facts it asserted), and the geometric replay:
-//! every motion re-checked for collisions at a fine resolution from where the robot really is,
+//! every motion re-checked for collisions at a fine resolution from where the robot really is
+//! (but for the bodies the step moves, which travel with it),
 //! every sampled value re-certified, every body's pose free of every other body after each
 //! step, every cost recomputed, and the final state compared.
 
@@ -114,8 +115,11 @@ fn check(
                 let Some(body) = model.object(&record.body) else {
                     return invalid(at(format!("moves `{}`, which is no object", record.body)));
                 };
-                check_motion(model, &situation, body, &record.path).map_err(|m| Check::Invalid(at(m)))?;
                 let length = travel(&record.path);
+                let value = Motion { kind: MotionKind::Base, path: record.path.clone(), length };
+                let carried = carried_bodies(&interpreter, action, &binding, &situation, &value, body)?;
+                check_motion(model, &situation, body, &record.path, &carried)
+                    .map_err(|m| Check::Invalid(at(m)))?;
                 if (length - record.length).abs() > TOLERANCE {
                     return invalid(at(format!(
                         "its motion is {length:.6} m long, the plan says {:.6}",
@@ -125,7 +129,7 @@ fn check(
                 if let Some(last) = record.path.last() {
                     situation.assign(model, model.pose, &[body], last.clone())?;
                 }
-                Some(Motion { kind: MotionKind::Base, path: record.path.clone(), length })
+                Some(value)
             }
             (None, None) => None,
             (Some(_), None) => return invalid(at("the action has a motion and the step none".into())),
@@ -158,12 +162,41 @@ fn check(
     Ok(())
 }
 
-/// The motion starts where `body` is and sweeps no other body at the fine resolution.
+/// The bodies other than `robot` whose pose the step's effects change: the bodies the motion
+/// carries along, which its path may sweep where they stood (a robot pushing a block).
+fn carried_bodies(
+    interpreter: &Interpreter<'_>,
+    action: &atamp_compiler::ir::Action,
+    binding: &[Bound],
+    situation: &Situation,
+    motion: &Motion,
+    robot: atamp_compiler::ir::ObjectId,
+) -> Result<Vec<atamp_geometry::BodyId>, TampError> {
+    let mut after = situation.clone();
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    apply_continuous_effects(interpreter, action, binding, &mut after, &mut rng, Some(motion))?;
+    let model = interpreter.model;
+    Ok(after
+        .state
+        .values
+        .iter()
+        .filter(|((function, objects), value)| {
+            *function == model.pose
+                && objects.first() != Some(&robot)
+                && situation.state.values.get(&(*function, objects.clone())) != Some(*value)
+        })
+        .filter_map(|((_, objects), _)| objects.first().and_then(|o| situation.body(*o)))
+        .collect())
+}
+
+/// The motion starts where `body` is and sweeps no other body but the `carried` ones at the
+/// fine resolution.
 fn check_motion(
     model: &Model,
     situation: &Situation,
     body: atamp_compiler::ir::ObjectId,
     path: &[Vec<f64>],
+    carried: &[atamp_geometry::BodyId],
 ) -> Result<(), String> {
     let Some(id) = situation.body(body) else { return Err(format!("`{}` is not a body", model.name(body))) };
     let shape = situation.scene.planar.body(id).map_err(|e| e.to_string())?.shape.clone();
@@ -182,7 +215,7 @@ fn check_motion(
         min,
         max,
         FINE_RESOLUTION,
-        Obstacles::all().ignoring(id),
+        carried.iter().fold(Obstacles::all().ignoring(id), |obstacles, c| obstacles.ignoring(*c)),
     )
     .map_err(|e| e.to_string())?;
     for (k, pair) in path.windows(2).enumerate() {
