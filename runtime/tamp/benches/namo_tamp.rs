@@ -1,21 +1,20 @@
 //! NAMO refinement figures, one core: solves per second on random scenes and tasks, the time of
 //! one `--candidates 100` decision, and how many tasks need a block moved, measured two ways:
-//! by the plans (a plan moves a block) and by geometry alone (no grid route for the robot from
-//! home to any pose beside the target with every block where it is).
+//! by the plans (a plan moves a block) and by geometry alone
+//! (`atamp_tamp::geometric_need::needs_block_moved`: no grid route for the robot from home to
+//! any pose beside the target with every block where it is).
 //!
 //! `cargo bench -p atamp-tamp --bench namo_tamp -- [SCENES]` (default 40 scenes × 10 tasks).
 
 use std::time::Instant;
 
-use atamp_geometry::route::{route_exists, RouteQuery};
-use atamp_geometry::{Dimension, Planar};
 use atamp_tamp::decide::best_of;
 use atamp_tamp::generate::generate;
+use atamp_tamp::geometric_need::needs_block_moved;
 use atamp_tamp::load::compile_text;
 use atamp_tamp::task::{ground_instance, instances};
 use atamp_tamp::validate::validate;
-use atamp_tamp::{Model, Options, Planner, Situation, Solve};
-use nalgebra::{Point2, Vector2};
+use atamp_tamp::{Model, Options, Planner, Solve};
 
 type Result<T = ()> = std::result::Result<T, Box<dyn std::error::Error>>;
 
@@ -38,7 +37,7 @@ fn main() -> Result {
     for scene_seed in 0..scenes {
         let situation = generate(&model, scene_seed, &options.settings)?;
         for (i, (task, _)) in tasks.iter().enumerate() {
-            if !reachable(&model, &situation, task.arguments[0])? {
+            if needs_block_moved(&model, &situation, task.arguments[0])? {
                 geometric_blocked += 1;
             }
             let began = Instant::now();
@@ -100,36 +99,4 @@ fn main() -> Result {
         times[times.len() - 1]
     );
     Ok(())
-}
-
-/// Whether a grid route leads the robot from its pose to some pose just clear of `target`
-/// (16 directions), every other body in place.
-fn reachable(model: &Model, situation: &Situation, target: atamp_compiler::ir::ObjectId) -> Result<bool> {
-    let world = &situation.scene.planar;
-    let (Some(robot_id), Some(target_id)) = (situation.body(model.robot()), situation.body(target)) else {
-        return Err("no robot or target body".into());
-    };
-    let robot = world.body(robot_id)?;
-    let body = world.body(target_id)?;
-    let (_, target_radius) = Planar::bounding_sphere(body.probe.collider(), &body.pose);
-    let (_, robot_radius) =
-        Planar::bounding_sphere(robot.probe.collider(), &atamp_geometry::pose2(0.0, 0.0, 0.0));
-    let centre = body.pose.translation.vector;
-    let area = &situation.scene.settings.area;
-    for k in 0..16 {
-        let angle = k as f64 * std::f64::consts::TAU / 16.0;
-        let at = centre + (target_radius + robot_radius + 0.05) * Vector2::new(angle.cos(), angle.sin());
-        let query = RouteQuery {
-            probe: &robot.probe,
-            yaw: 0.0,
-            from: Point2::from(robot.pose.translation.vector),
-            to: Point2::from(at),
-            area,
-            resolution: 0.05,
-        };
-        if route_exists(world, &query, |id, _| id != robot_id && id != target_id)? {
-            return Ok(true);
-        }
-    }
-    Ok(false)
 }

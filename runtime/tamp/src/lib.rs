@@ -12,6 +12,7 @@ pub mod decide;
 pub mod error;
 pub mod featurise;
 pub mod generate;
+pub mod geometric_need;
 pub mod interpret;
 pub mod load;
 pub mod model;
