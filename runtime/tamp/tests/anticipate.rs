@@ -42,9 +42,8 @@ fn the_label_is_the_weighted_sum_of_its_task_costs_and_a_wall_costs_far_more() -
 
 #[test]
 fn a_task_without_a_plan_is_recorded_as_none_and_counts_at_the_penalty() -> Result {
-    // The floor, where moved blocks go, under the wall itself: b10 cannot be reached.
-    let cramped =
-        NAMO.replace("(:region floor (rect 0.4 0.4 4.6 4.6))", "(:region floor (rect 2.45 0.5 2.55 4.5))");
+    // Blocks moved not at all (every spot where the block stands): b10 cannot be reached.
+    let cramped = NAMO.replace("(std/near-pose ?o 1.5 floor)", "(std/near-pose ?o 0 floor)");
     assert_ne!(cramped, NAMO);
     let model = model(&cramped, WALL)?;
     let low = label(&model, 1, 3, 1000.0)?;

@@ -201,9 +201,9 @@ fn the_validator_rejects_tampered_plans() -> Result {
 
 #[test]
 fn a_scene_with_nowhere_to_put_a_block_reports_why() -> Result {
-    // The same domain with its floor, where moved blocks go, under the wall itself.
-    let cramped =
-        NAMO.replace("(:region floor (rect 0.4 0.4 4.6 4.6))", "(:region floor (rect 2.45 0.5 2.55 4.5))");
+    // The same domain with blocks moved not at all: every spot is where the block stands, in
+    // the way of the route it should open.
+    let cramped = NAMO.replace("(std/near-pose ?o 1.5 floor)", "(std/near-pose ?o 0 floor)");
     assert_ne!(cramped, NAMO);
     let model = model(&cramped, WALL)?;
     let start = fixed_start(&model)?;
