@@ -46,7 +46,8 @@ pub fn base_carry(
         let scene = context.scene;
         let moved_id = body_id(scene, moved)?;
         let (carrying, here) = base_space(scene, robot, Obstacles::all().ignoring(moved_id))?;
-        for (index, hold, end) in holds(scene, robot, moved, spot, &here)? {
+        for (index, hold) in holds(scene, robot, moved, spot, &here)? {
+            let Some(end) = carry_end(scene, robot, moved, spot, &hold)? else { continue };
             let path = if index == BESIDE {
                 Some(vec![hold.clone()])
             } else {
@@ -93,12 +94,14 @@ pub fn carry_spot(
     let scene = context.scene;
     let (carrying, _) = base_space(scene, robot, Obstacles::all().ignoring(body_id(scene, moved)?))?;
     let Value::Pose2(home) = &arguments[4] else { return Err(wrong(NAME, 4, "a `pose2`", &arguments[4])) };
-    for (index, hold, end) in holds(scene, robot, moved, spot, home)? {
-        if (index == BESIDE || reachable_from(context, robot, moved, index, &arguments[4])?)
-            && grid_route(&carrying, grid_of(scene), &hold, std::slice::from_ref(&end), None)?.is_some()
-        {
-            return Ok(Value::Bool(true));
+    for (index, hold) in holds(scene, robot, moved, spot, home)? {
+        if index != BESIDE && !reachable_from(context, robot, moved, index, &arguments[4])? {
+            continue;
         }
+        let Some(end) = carry_end(scene, robot, moved, spot, &hold)? else { continue };
+        // As `base-carry` plans one carry at most, one route on to the spot is searched.
+        let route = grid_route(&carrying, grid_of(scene), &hold, std::slice::from_ref(&end), None)?;
+        return Ok(Value::Bool(route.is_some()));
     }
     Ok(Value::Bool(false))
 }
@@ -106,47 +109,63 @@ pub fn carry_spot(
 /// The index of the hold where the robot already stands.
 const BESIDE: usize = usize::MAX;
 
-/// The holds on `moved` for a carry to `spot` (their index among the candidate poses, the pose,
-/// and where the carry ends): the robot's pose `at` when it is already beside the body (index
-/// [`BESIDE`]; a robot set down in a corner by a block may be nearer it than any candidate),
-/// then the candidates; those where the robot is free, each with the pose its carry ends at:
-/// where it keeps its grip if that is free, else the free candidate pose beside the spot nearest
-/// that (it lets go and steps round); those behind the carry first, so that the robot pushes
-/// from the side it comes from.
+/// The holds on `moved` for a carry to `spot`, with their index among the candidate poses: the
+/// robot's pose `at` when it is already beside the body (index [`BESIDE`]; a robot set down in
+/// a corner by a block may be nearer it than any candidate), then the candidates; those where
+/// the robot is free, those behind the carry first, so that the robot pushes from the side it
+/// comes from.
 fn holds(
     scene: &Scene,
     robot: &str,
     moved: &str,
     spot: &Pose2,
     at: &Pose2,
-) -> Result<Vec<(usize, Conf, Conf)>, BuiltinError> {
-    let moved_id = body_id(scene, moved)?;
-    let from = scene.planar.body(moved_id)?.pose.translation.vector;
+) -> Result<Vec<(usize, Conf)>, BuiltinError> {
+    let from = scene.planar.body(body_id(scene, moved)?)?.pose.translation.vector;
     let delta = spot.translation.vector - from;
     let (standing, _) = base_space(scene, robot, Obstacles::all())?;
-    let (carrying, _) = base_space(scene, robot, Obstacles::all().ignoring(moved_id))?;
-    let mut holds = Vec::new();
-    let around = holds_around(scene, robot, moved)?;
     let beside = is_beside(scene, robot, moved, at)?.then(|| (BESIDE, conf_of(at)));
-    for (index, hold) in beside.into_iter().chain(around.iter().cloned().enumerate()) {
-        if !standing.is_valid(&hold)? {
-            continue;
-        }
-        // Where the robot keeps its grip, else the free pose beside the spot nearest that.
-        let kept = vec![hold[0] + delta.x, hold[1] + delta.y, hold[2]];
-        let mut ends: Vec<Conf> = around.iter().map(|q| vec![q[0] + delta.x, q[1] + delta.y, q[2]]).collect();
-        let off = |q: &Conf| (q[0] - kept[0]).hypot(q[1] - kept[1]);
-        ends.sort_by(|a, b| off(a).total_cmp(&off(b)));
-        for end in std::iter::once(kept.clone()).chain(ends) {
-            if carrying.is_valid(&end)? {
-                holds.push((index, hold, end));
-                break;
-            }
+    let mut holds = Vec::new();
+    for (index, hold) in beside.into_iter().chain(holds_around(scene, robot, moved)?.into_iter().enumerate())
+    {
+        if standing.is_valid(&hold)? {
+            holds.push((index, hold));
         }
     }
     let behind = |q: &Conf| (Vector2::new(q[0], q[1]) - from).normalize().dot(&delta);
-    holds.sort_by(|(i, a, _), (j, b, _)| behind(a).total_cmp(&behind(b)).then(i.cmp(j)));
+    holds.sort_by(|(i, a), (j, b)| behind(a).total_cmp(&behind(b)).then(i.cmp(j)));
     Ok(holds)
+}
+
+/// Where the carry from `hold` to `spot` ends: where the robot keeps its grip if that is free
+/// (the body lifted), else the free candidate pose beside the spot nearest that (it lets go
+/// and steps round); `None` when none is free.
+fn carry_end(
+    scene: &Scene,
+    robot: &str,
+    moved: &str,
+    spot: &Pose2,
+    hold: &Conf,
+) -> Result<Option<Conf>, BuiltinError> {
+    let moved_id = body_id(scene, moved)?;
+    let delta = spot.translation.vector - scene.planar.body(moved_id)?.pose.translation.vector;
+    let (carrying, _) = base_space(scene, robot, Obstacles::all().ignoring(moved_id))?;
+    let kept = vec![hold[0] + delta.x, hold[1] + delta.y, hold[2]];
+    if carrying.is_valid(&kept)? {
+        return Ok(Some(kept));
+    }
+    let mut ends: Vec<Conf> = holds_around(scene, robot, moved)?
+        .iter()
+        .map(|q| vec![q[0] + delta.x, q[1] + delta.y, q[2]])
+        .collect();
+    let off = |q: &Conf| (q[0] - kept[0]).hypot(q[1] - kept[1]);
+    ends.sort_by(|a, b| off(a).total_cmp(&off(b)));
+    for end in ends {
+        if carrying.is_valid(&end)? {
+            return Ok(Some(end));
+        }
+    }
+    Ok(None)
 }
 
 /// Whether a grid route leads the robot from the pose `home` to candidate pose `index` beside
