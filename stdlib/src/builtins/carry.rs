@@ -10,7 +10,7 @@
 //! bodies a step moves travel with its motion in the same way.
 
 use atamp_geometry::Pose2;
-use atamp_motion::space::ConfigurationSpace;
+use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
 use atamp_motion::Obstacles;
 use nalgebra::Vector2;
 
@@ -99,7 +99,11 @@ pub fn carry_spot(
             continue;
         }
         let Some(end) = carry_end(scene, robot, moved, spot, &hold)? else { continue };
-        // As `base-carry` plans one carry at most, one route on to the spot is searched.
+        // As `base-carry` plans one carry at most, one route on to the spot is searched, after
+        // the straight carry most spots allow.
+        if edge_is_valid(&carrying, &hold, &end)? {
+            return Ok(Value::Bool(true));
+        }
         let route = grid_route(&carrying, grid_of(scene), &hold, std::slice::from_ref(&end), None)?;
         return Ok(Value::Bool(route.is_some()));
     }
