@@ -133,3 +133,23 @@ fn the_seed_of_a_fixed_question_is_pinned() {
     assert_eq!(key.seed(), atamp_keys::stable_hash(key.as_bytes()));
     assert_eq!(key.seed(), 4_900_477_472_479_936_235);
 }
+
+#[test]
+fn a_key_without_a_bodys_pose_ignores_only_where_that_body_is() -> Result {
+    let base = scene()?;
+    let unposed = |scene: &Scene| {
+        atamp_stdlib::builtins::key::call_key_unposed(scene, "route", &[object("box")], Some("fetch"))
+    };
+    let mut moved_robot = scene()?;
+    let fetch = body(&moved_robot, "fetch")?;
+    moved_robot.planar.set_pose(fetch, pose2(1.0, 0.5, 0.3))?;
+    assert_eq!(unposed(&base), unposed(&moved_robot), "the robot's pose is left out");
+    assert_ne!(key(&base), key(&moved_robot), "the full key keeps it");
+    let mut moved_box = scene()?;
+    let the_box = body(&moved_box, "box")?;
+    moved_box.planar.set_pose(the_box, pose2(2.0, 1.5, 0.0))?;
+    assert_ne!(unposed(&base), unposed(&moved_box), "every other body's pose is in");
+    // Leaving a pose out is not the same question as keeping it.
+    assert_ne!(unposed(&base), call_key(&base, "route", &[object("box")]));
+    Ok(())
+}

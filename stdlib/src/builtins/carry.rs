@@ -19,7 +19,7 @@ use super::drive::{
     base_motion, base_space, body_id, conf_of, drive, grid_of, holds_around, is_beside, planner, Conf,
 };
 use super::grid::grid_route;
-use super::key::memoized;
+use super::key::{memoized, memoized_unposed};
 use super::obstruction::leaves_visit;
 use super::{arity, object, wrong};
 use crate::context::Context;
@@ -188,16 +188,24 @@ fn reachable_from(
         Value::Real(index as f64),
         home.clone(),
     ];
-    let reachable = memoized(context, "std/carry-spot reach", &question, |context, _| {
-        let scene = context.scene;
-        let (space, _) = base_space(scene, robot, Obstacles::all())?;
-        let Some(approach) = holds_around(scene, robot, moved)?.into_iter().nth(index) else {
-            return Ok(Value::Bool(false));
-        };
-        let route =
-            grid_route(&space, grid_of(scene), &conf_of(home_pose), std::slice::from_ref(&approach), None)?;
-        Ok(Value::Bool(route.is_some()))
-    })?;
+    // A route from `home` on which the robot's own body is no obstacle: where the robot stands
+    // is not part of the question.
+    let reachable =
+        memoized_unposed(context, "std/carry-spot reach", &question, Some(robot), |context, _| {
+            let scene = context.scene;
+            let (space, _) = base_space(scene, robot, Obstacles::all())?;
+            let Some(approach) = holds_around(scene, robot, moved)?.into_iter().nth(index) else {
+                return Ok(Value::Bool(false));
+            };
+            let route = grid_route(
+                &space,
+                grid_of(scene),
+                &conf_of(home_pose),
+                std::slice::from_ref(&approach),
+                None,
+            )?;
+            Ok(Value::Bool(route.is_some()))
+        })?;
     Ok(reachable == Value::Bool(true))
 }
 

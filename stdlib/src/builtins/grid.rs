@@ -59,6 +59,7 @@ enum Cell {
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Open {
     estimate: f64,
+    cost: f64,
     state: usize,
 }
 
@@ -94,12 +95,13 @@ impl Cells<'_, '_> {
     }
 
     fn centre(&self, cell: usize) -> Conf {
+        let p = self.point(cell);
+        vec![p.x, p.y, self.yaw]
+    }
+
+    fn point(&self, cell: usize) -> Vector2<f64> {
         let (c, r) = (cell as i64 % self.columns, cell as i64 / self.columns);
-        vec![
-            self.grid.min.x + c as f64 * self.grid.step,
-            self.grid.min.y + r as f64 * self.grid.step,
-            self.yaw,
-        ]
+        Vector2::new(self.grid.min.x + c as f64 * self.grid.step, self.grid.min.y + r as f64 * self.grid.step)
     }
 
     /// The movable bodies the robot touches in `cell`, `None` when it is blocked.
@@ -125,16 +127,15 @@ impl Cells<'_, '_> {
         Ok(())
     }
 
-    fn neighbours(&self, cell: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
+    /// The cells around `cell` and the step to each; `None` beyond the grid.
+    fn neighbours(&self, cell: usize) -> [Option<(usize, f64)>; 8] {
         let (c, r) = (cell as i64 % self.columns, cell as i64 / self.columns);
-        [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)].into_iter().filter_map(
-            move |(dc, dr): (i64, i64)| {
-                let (nc, nr) = (c + dc, r + dr);
-                let inside = nc >= 0 && nr >= 0 && nc < self.columns && nr < self.rows;
-                let length = if dc != 0 && dr != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
-                inside.then_some(((nr * self.columns + nc) as usize, length * self.grid.step))
-            },
-        )
+        [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)].map(|(dc, dr): (i64, i64)| {
+            let (nc, nr) = (c + dc, r + dr);
+            let inside = nc >= 0 && nr >= 0 && nc < self.columns && nr < self.rows;
+            let length = if dc != 0 && dr != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
+            inside.then_some(((nr * self.columns + nc) as usize, length * self.grid.step))
+        })
     }
 }
 
@@ -182,42 +183,47 @@ pub(crate) fn grid_route(
     let end_cell = then.map(|t| cells.cell_of(t));
     let point = |q: &[f64]| Vector2::new(q[0], q[1]);
     let end_point = then.map(point);
+    // Each approach's position and the rest of the way from it, for the estimate.
+    let via: Vec<(Vector2<f64>, f64)> = goals
+        .iter()
+        .map(|(_, a)| {
+            let at = point(&approaches[*a]);
+            (at, end_point.map_or(0.0, |end| (at - end).norm()))
+        })
+        .collect();
     let estimate = |cells: &Cells<'_, '_>, state: usize| -> f64 {
         let (cell, phase) = (state / 2, state % 2);
-        let here = point(&cells.centre(cell));
+        let here = cells.point(cell);
         match (phase, end_point) {
             (1, Some(end)) => (here - end).norm(),
-            _ => goals
-                .iter()
-                .map(|(_, a)| {
-                    let at = point(&approaches[*a]);
-                    (here - at).norm() + end_point.map_or(0.0, |end| (at - end).norm())
-                })
-                .fold(f64::INFINITY, f64::min),
+            _ => via.iter().map(|(at, rest)| (here - at).norm() + rest).fold(f64::INFINITY, f64::min),
         }
     };
     // States are (cell, phase): phase 0 before the approach, 1 after it.
     let n = cells.cells.len() * 2;
     let mut cost = vec![f64::INFINITY; n];
     let mut parent = vec![usize::MAX; n];
+    let mut is_approach = vec![false; cells.cells.len()];
     let mut open = BinaryHeap::new();
     // The exact start, approaches and end stand for their cells, which they may not centre.
     for (cell, approach) in &goals {
         cells.pin(*cell, &approaches[*approach])?;
+        is_approach[*cell] = true;
     }
     if let (Some(cell), Some(then)) = (end_cell, then) {
         cells.pin(cell, then)?;
     }
     cells.pin(start_cell, start)?;
     cost[start_cell * 2] = 0.0;
-    open.push(Open { estimate: estimate(&cells, start_cell * 2), state: start_cell * 2 });
+    open.push(Open { estimate: estimate(&cells, start_cell * 2), cost: 0.0, state: start_cell * 2 });
     let mut reached = None;
-    while let Some(Open { state, estimate: e }) = open.pop() {
+    while let Some(Open { state, cost: g, .. }) = open.pop() {
         let (cell, phase) = (state / 2, state % 2);
-        if e > cost[state] + estimate(&cells, state) + 1e-9 {
+        // A state pushed again more cheaply was expanded then.
+        if g > cost[state] {
             continue;
         }
-        let at_approach = goals.iter().any(|(c, _)| *c == cell);
+        let at_approach = is_approach[cell];
         if (phase == 0 && at_approach && then.is_none()) || (phase == 1 && Some(cell) == end_cell) {
             reached = Some(state);
             break;
@@ -225,23 +231,26 @@ pub(crate) fn grid_route(
         if phase == 0 && at_approach {
             // Passing the approach costs nothing and starts the onward leg.
             let onward = cell * 2 + 1;
-            if cost[state] < cost[onward] {
-                cost[onward] = cost[state];
+            if g < cost[onward] {
+                cost[onward] = g;
                 parent[onward] = state;
-                open.push(Open { estimate: cost[state] + estimate(&cells, onward), state: onward });
+                open.push(Open { estimate: g + estimate(&cells, onward), cost: g, state: onward });
             }
         }
         let here: Vec<BodyId> = cells.touched(cell)?.map(<[BodyId]>::to_vec).unwrap_or_default();
-        let next: Vec<(usize, f64)> = cells.neighbours(cell).collect();
-        for (neighbour, length) in next {
+        for (neighbour, length) in cells.neighbours(cell).into_iter().flatten() {
             let Some(touched) = cells.touched(neighbour)? else { continue };
             let entered = touched.iter().filter(|id| !here.contains(id)).count();
             let state_next = neighbour * 2 + phase;
-            let through = cost[state] + length + CROSSING * entered as f64;
+            let through = g + length + CROSSING * entered as f64;
             if through < cost[state_next] {
                 cost[state_next] = through;
                 parent[state_next] = state;
-                open.push(Open { estimate: through + estimate(&cells, state_next), state: state_next });
+                open.push(Open {
+                    estimate: through + estimate(&cells, state_next),
+                    cost: through,
+                    state: state_next,
+                });
             }
         }
     }

@@ -19,11 +19,20 @@ use crate::value::{MotionKind, Region, Value};
 /// and, with an arm, its configuration and mount) and the settings. Everything a pure builtin's
 /// answer depends on but the scene's shapes and regions, which copies of a scene share.
 pub fn call_key(scene: &Scene, name: &str, arguments: &[Value]) -> CallKey {
+    call_key_unposed(scene, name, arguments, None)
+}
+
+/// As [`call_key`], but without the pose of the planar body called `unposed` (its name and
+/// class stay in): the key of a question whose answer does not depend on where that body is,
+/// such as a route of the robot from a pose the arguments give, on which the robot's own body
+/// is never an obstacle. Such answers are then shared by every world that differs only there
+/// (each candidate's robot, wherever its last motion left it).
+pub fn call_key_unposed(scene: &Scene, name: &str, arguments: &[Value], unposed: Option<&str>) -> CallKey {
     let mut key = KeyBytes::new();
     key.write_str(name);
     key.write_usize(arguments.len());
     arguments.iter().for_each(|argument| write_value(&mut key, argument));
-    write_world(&mut key, scene);
+    write_world(&mut key, scene, unposed);
     write_settings(&mut key, &scene.settings);
     CallKey::new(key)
 }
@@ -36,7 +45,19 @@ pub(crate) fn memoized(
     arguments: &[Value],
     compute: impl FnOnce(&mut Context<'_>, u64) -> Result<Value, BuiltinError>,
 ) -> Result<Value, BuiltinError> {
-    let key = call_key(context.scene, name, arguments);
+    memoized_unposed(context, name, arguments, None, compute)
+}
+
+/// As [`memoized`], keyed by [`call_key_unposed`]: for answers that do not depend on where the
+/// body `unposed` is.
+pub(crate) fn memoized_unposed(
+    context: &mut Context<'_>,
+    name: &str,
+    arguments: &[Value],
+    unposed: Option<&str>,
+    compute: impl FnOnce(&mut Context<'_>, u64) -> Result<Value, BuiltinError>,
+) -> Result<Value, BuiltinError> {
+    let key = call_key_unposed(context.scene, name, arguments, unposed);
     if let Some(Answer::Value(value)) = context.scene.memo.get(&key) {
         return Ok(value);
     }
@@ -152,14 +173,19 @@ fn write_mobility(key: &mut KeyBytes, mobility: Mobility) {
     });
 }
 
-/// Every body of both worlds and every robot's arm, each list after its length.
-fn write_world(key: &mut KeyBytes, scene: &Scene) {
+/// Every body of both worlds and every robot's arm, each list after its length; the planar
+/// body `unposed` without its pose (a tag says whether a pose follows).
+fn write_world(key: &mut KeyBytes, scene: &Scene, unposed: Option<&str>) {
     key.write_usize(scene.planar.len());
     for (_, body) in scene.planar.bodies() {
         key.write_str(&body.name);
         key.write_str(&body.class);
         write_mobility(key, body.mobility);
-        write_pose2(key, &body.pose);
+        let posed = unposed != Some(body.name.as_str());
+        key.write_bool(posed);
+        if posed {
+            write_pose2(key, &body.pose);
+        }
     }
     key.write_usize(scene.spatial.len());
     for (_, body) in scene.spatial.bodies() {

@@ -12,7 +12,7 @@ use atamp_motion::Obstacles;
 use super::drive::{approaches_seen_from, base_space, body_id, conf_of, grid_of, Conf};
 use super::geometry2d::collision_free;
 use super::grid::grid_route;
-use super::key::call_key;
+use super::key::call_key_unposed;
 use super::{arity, object, wrong};
 use crate::context::Context;
 use crate::error::BuiltinError;
@@ -87,7 +87,9 @@ pub(crate) fn fewest_crossings(
         Value::Object(target.to_string()),
         then.map_or(Value::Nothing, |p| Value::Pose2(*p)),
     ];
-    let key = call_key(scene, "obstruction route", &question);
+    // The robot's own body is no obstacle of its routes, and where they start is in the
+    // question: the answer does not depend on where the robot stands.
+    let key = call_key_unposed(scene, "obstruction route", &question, Some(robot));
     if let Some(Answer::Route(route)) = scene.memo.get(&key) {
         return Ok(route);
     }
