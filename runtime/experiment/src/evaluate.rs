@@ -7,6 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use atamp_tamp::decide::{myopic, run_sequence, Estimator};
+use atamp_tamp::geometric_need::needs_block_moved;
 use atamp_tamp::prepare::{prepare, AnnealOptions};
 use atamp_tamp::refine::Planner;
 use atamp_tamp::state::Situation;
@@ -79,6 +80,12 @@ pub struct PlannerRecord {
     pub costs: Vec<Option<f64>>,
     /// Each task's number of bodies the chosen plan moved.
     pub moved: Vec<usize>,
+    /// Whether geometry alone demanded a block moved for each task, from where the sequence
+    /// stood before it (`atamp_tamp::geometric_need::needs_block_moved`); `None` where the
+    /// question does not apply (a task without a planar target). Empty in trials recorded
+    /// before it was.
+    #[serde(default)]
+    pub needs_move: Vec<Option<bool>>,
 }
 
 /// Runs the four planners of one trial from `start` (the trial's random scene): AntTAMP decides
@@ -121,8 +128,25 @@ pub fn run_trial(
             estimate,
             |_, _| {},
         )?;
-        let mut run = PlannerRecord { planner: name.to_string(), costs: Vec::new(), moved: Vec::new() };
+        let mut run = PlannerRecord {
+            planner: name.to_string(),
+            costs: Vec::new(),
+            moved: Vec::new(),
+            needs_move: Vec::new(),
+        };
+        // Where the sequence stood before each task: the last plan's end, as `run_sequence` went.
+        let mut before = from.clone();
         for task in &tasks {
+            let target = task.task.arguments.first().copied();
+            run.needs_move.push(match target {
+                Some(target) if before.body(target).is_some() => {
+                    Some(needs_block_moved(model, &before, target)?)
+                }
+                _ => None,
+            });
+            if let Some(plan) = &task.decision.best {
+                before = Situation::new(model, plan.end.clone(), &planner.options().settings)?;
+            }
             if let Some(plan) = &task.decision.best {
                 validate_solved(planner, plan).map_err(|problem| {
                     TampError::model(

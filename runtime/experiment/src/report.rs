@@ -117,8 +117,9 @@ fn headline(text: &mut String, experiment: &Experiment, summary: &Summary) {
     }
 }
 
-/// What the averages are over, each planner's interval, reduction, moves and failures, and the
-/// share of prepared states' tasks that moved no block.
+/// What the averages are over, each planner's interval, reduction, moves (and the share of tasks
+/// geometry alone demanded a move for) and failures, and the share of prepared states' tasks
+/// that moved no block.
 fn intervals(text: &mut String, pipeline: &Pipeline, summary: &Summary) {
     let _ = write!(
         text,
@@ -126,21 +127,24 @@ fn intervals(text: &mut String, pipeline: &Pipeline, summary: &Summary) {
          Prep planners start from a state prepared by {} iterations of annealing, one per trial and shared by both.\n\n",
         summary.trials, pipeline.eval.tasks, pipeline.eval.candidates, pipeline.eval.iterations
     );
-    text.push_str("| planner | average cost per task | 95% interval | below Myopic | tasks with no block moved | tasks without a plan |\n|---|---|---|---|---|---|\n");
+    text.push_str("| planner | average cost per task | 95% interval | below Myopic | tasks with no block moved | tasks whose plan moves a block | tasks that need one (geometry) | tasks without a plan |\n|---|---|---|---|---|---|---|---|\n");
     for planner in &summary.planners {
         let reduction = summary
             .reduction(&planner.planner, "Myopic")
             .filter(|_| planner.planner != "Myopic")
             .map_or("—".to_string(), |r| format!("{:.1}%", 100.0 * r));
+        let needs = planner.needs_move_fraction.map_or("—".to_string(), |f| format!("{:.1}%", 100.0 * f));
         let _ = writeln!(
             text,
-            "| {} | {:.2} | {:.2} – {:.2} | {} | {:.1}% | {} of {} |",
+            "| {} | {:.2} | {:.2} – {:.2} | {} | {:.1}% | {:.1}% | {} | {} of {} |",
             planner.planner,
             planner.cost.mean,
             planner.cost.low,
             planner.cost.high,
             reduction,
             100.0 * planner.no_move_fraction,
+            100.0 * (1.0 - planner.no_move_fraction),
+            needs,
             planner.unsolved,
             planner.tasks
         );

@@ -31,6 +31,10 @@ pub struct PlannerSummary {
     pub by_position: Vec<Interval>,
     /// The share of solved tasks whose plan moved no body.
     pub no_move_fraction: f64,
+    /// The share of tasks that geometry alone demanded a block moved for, over the tasks the
+    /// question applies to; `None` where none was recorded (trials from before it was).
+    #[serde(default)]
+    pub needs_move_fraction: Option<f64>,
     /// Tasks no candidate found a plan for, over every trial.
     pub unsolved: usize,
     /// Tasks run, over every trial.
@@ -94,6 +98,10 @@ pub fn summarise(trials: &[&TrialRecord]) -> Summary {
                 })
                 .collect();
             let tasks: usize = runs.iter().map(|run| run.costs.len()).sum();
+            let needs: Vec<bool> =
+                runs.iter().flat_map(|run| run.needs_move.iter().flatten().copied()).collect();
+            let needs_move_fraction =
+                (!needs.is_empty()).then(|| needs.iter().filter(|n| **n).count() as f64 / needs.len() as f64);
             PlannerSummary {
                 planner: name.to_string(),
                 cost: interval(&averages),
@@ -102,6 +110,7 @@ pub fn summarise(trials: &[&TrialRecord]) -> Summary {
                     0 => 0.0,
                     n => solved.iter().filter(|m| **m == 0).count() as f64 / n as f64,
                 },
+                needs_move_fraction,
                 unsolved: tasks - solved.len(),
                 tasks,
             }

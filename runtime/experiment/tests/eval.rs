@@ -69,6 +69,8 @@ fn trials_are_the_same_for_any_thread_count_and_the_report_is_checked() -> Resul
     let trials_two = run(&tiny_experiment(&two)?, 2)?;
     assert_eq!(trials_one, trials_two);
     assert!(trials_one.contains("Prep+AntTAMP"), "{trials_one}");
+    // Each task records whether geometry demanded a move: NAMO's targets are all planar.
+    assert!(trials_one.contains("needs_move: [Some("), "{trials_one}");
     for file in ["results.ron", "results.csv", "cost-per-task.svg", "RESULTS.md"] {
         assert!(one.join(file).exists(), "{file}");
     }
