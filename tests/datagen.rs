@@ -180,3 +180,18 @@ fn bad_arguments_and_foreign_folders_exit_30_with_a_code_and_help() {
     assert_eq!(output.status.code(), Some(30));
     assert!(text(&output.stderr).contains("error[atamp::datagen::manifest]"));
 }
+
+/// `datagen` overrides the shared `--candidates` default with the library's, written out as
+/// clap takes a default: the two are held equal here.
+#[test]
+fn datagen_labels_with_the_library_default_candidates() {
+    use clap::Parser;
+    #[derive(clap::Parser)]
+    struct Datagen {
+        #[command(flatten)]
+        arguments: atamp::cli::datagen::DatagenArguments,
+    }
+    let parsed = Datagen::try_parse_from(["datagen", "domains/namo", "--states", "1", "--out", "d"]);
+    let candidates = parsed.map(|d| d.arguments.sampling.candidates).ok();
+    assert_eq!(candidates, Some(atamp_tamp::anticipate::DEFAULT_CANDIDATES));
+}

@@ -1,7 +1,8 @@
 //! `atamp train` end to end: a small NAMO dataset labelled by the planner, per-epoch errors, a
 //! model file whose signature is the featurisation's and whose bytes the seed decides, and the
-//! exit codes of a dataset that is missing or corrupt. The one test binary of the CLI that
-//! links libtorch (through `atamp-learn`).
+//! exit codes of a dataset that is missing or corrupt. It runs `atamp train`, which runs the
+//! `atamp-train` executable the workspace builds beside `atamp` (`trainer/`); it reads model files
+//! with `atamp-estimator` and links no libtorch itself.
 
 mod support;
 
@@ -103,10 +104,10 @@ fn training_prints_every_epoch_and_writes_the_featurisations_signature() {
     assert!(stdout.contains(", held-out MAE "), "{stdout}");
     assert!(stdout.contains("22 graphs trained on, 2 held out, 3 epochs"), "{stdout}");
 
-    let header = atamp_learn::read_header(&model).unwrap();
+    let header = atamp_estimator::read_header(&model).unwrap();
     let program = compile_text(&[("namo.atamp", NAMO)]).unwrap();
     let expected = featurise::signature(&program.domains[0], &program.featurisations[0]);
-    let names = |features: &[atamp_learn::Feature]| -> Vec<(String, usize)> {
+    let names = |features: &[atamp_estimator::Feature]| -> Vec<(String, usize)> {
         features.iter().map(|f| (f.name.clone(), f.width)).collect()
     };
     let columns = |columns: &[featurise::Column]| -> Vec<(String, usize)> {
@@ -335,8 +336,8 @@ fn the_export_holds_the_split_that_training_draws() {
     };
     let (train_indices, held_out) = (indices("train"), indices("held_out"));
     assert_eq!(
-        atamp_learn::Split::of_training(24, 0.1, 1),
-        atamp_learn::Split { train: train_indices, held_out: held_out.clone() }
+        atamp_estimator::Split::of_training(24, 0.1, 1),
+        atamp_estimator::Split { train: train_indices, held_out: held_out.clone() }
     );
     let pairs = export["pairs"].as_array().unwrap();
     assert_eq!(pairs.len(), 10_000);
@@ -347,9 +348,11 @@ fn the_export_holds_the_split_that_training_draws() {
         .all(|i| held_out.contains(&(i.as_u64().unwrap() as usize)))));
 
     assert_eq!(train(&model, "1", &[]).status.code(), Some(0));
-    let estimator =
-        atamp_learn::CompiledEstimator::load(&model, &atamp_learn::read_header(&model).unwrap().signature)
-            .unwrap();
+    let estimator = atamp_estimator::CompiledEstimator::load(
+        &model,
+        &atamp_estimator::read_header(&model).unwrap().signature,
+    )
+    .unwrap();
     let graph = |index: usize| {
         let g = &export["graphs"][index];
         let floats = |rows: &serde_json::Value| -> Vec<f32> {
@@ -363,7 +366,7 @@ fn the_export_holds_the_split_that_training_draws() {
             |k: usize| g["edge_index"][k].as_array().unwrap().iter().map(|v| v.as_i64().unwrap()).collect();
         let label = g["label"].as_f64().unwrap();
         (
-            atamp_learn::Graph::new(
+            atamp_estimator::Graph::new(
                 8,
                 floats(&g["nodes"]),
                 2,

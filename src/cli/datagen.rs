@@ -16,7 +16,7 @@ use super::inputs::compile_domain;
 use super::sampling::SamplingArguments;
 
 /// `datagen`'s default `--candidates`, as clap takes a default: `atamp_tamp::anticipate::DEFAULT_CANDIDATES` written
-/// out (a test holds the two equal).
+/// out (`tests/datagen.rs` holds the two equal).
 const DEFAULT_CANDIDATES_TEXT: &str = "10";
 
 /// Arguments of `atamp datagen`.
@@ -119,24 +119,4 @@ pub fn run(arguments: &DatagenArguments) -> Result<i32, CommandError> {
         );
     }
     Ok(exit::SUCCESS)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use atamp_tamp::anticipate::DEFAULT_CANDIDATES;
-    use clap::Parser;
-
-    #[derive(clap::Parser)]
-    struct Command {
-        #[command(flatten)]
-        datagen: DatagenArguments,
-    }
-
-    #[test]
-    fn datagen_labels_with_the_library_default_candidates() {
-        assert_eq!(DEFAULT_CANDIDATES_TEXT.parse::<usize>(), Ok(DEFAULT_CANDIDATES));
-        let parsed = Command::try_parse_from(["datagen", "domains/namo", "--states", "1", "--out", "d"]);
-        assert_eq!(parsed.map(|c| c.datagen.sampling.candidates).ok(), Some(DEFAULT_CANDIDATES));
-    }
 }

@@ -75,6 +75,14 @@ impl PeerExport {
             pairs,
         }
     }
+
+    /// Writes the export to `path` as JSON, whole: under a temporary name, then renamed.
+    pub fn write(&self, path: &std::path::Path) -> Result<(), crate::EstimatorError> {
+        let io = |source| crate::EstimatorError::Io { action: "write", path: path.to_path_buf(), source };
+        let text = serde_json::to_string(self).map_err(|error| io(std::io::Error::other(error)))?;
+        let temporary = path.with_extension("partial");
+        std::fs::write(&temporary, text).and_then(|_| std::fs::rename(&temporary, path)).map_err(io)
+    }
 }
 
 fn exported(graph: &Graph) -> ExportedGraph {

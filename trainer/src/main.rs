@@ -157,11 +157,8 @@ fn export_graphs(
     path: &std::path::Path,
 ) -> Result<i32, CommandError> {
     let export = atamp_learn::PeerExport::new(dataset, options, seed);
-    let text = serde_json::to_string(&export)
-        .map_err(|error| fail("atamp::train::write", error, "this is a bug in atamp: report it"))?;
-    let temporary = path.with_extension("partial");
-    std::fs::write(&temporary, text)
-        .and_then(|_| std::fs::rename(&temporary, path))
+    export
+        .write(path)
         .map_err(|error| fail("atamp::train::write", error, "check the folder exists and is writable"))?;
     println!(
         "wrote {}: {} graphs, {} trained on, {} held out, {} order pairs",

@@ -1,4 +1,4 @@
-//! Gives the `atamp` binaries an absolute run path to libtorch once they link `atamp-learn`.
+//! Gives `atamp-train` an absolute run path to libtorch, which it links through `atamp-learn`.
 //!
 //! Link arguments from a library's build script reach only that library's own targets, so
 //! `atamp-learn` hands the folder of libtorch's shared libraries on as
