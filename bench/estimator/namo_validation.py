@@ -6,8 +6,8 @@ on a dataset of its own: `atamp datagen` with seed 1 (scene seeds derive_seed(1,
 from the reproduction's dataset (seed 0: derive_seed(0, 2i)) and from its trials (scene seeds
 1000000 + t). Each variant is the shipped domain with one featurisation in place of
 `namo-graph`; each is trained as `atamp eval` trains (10 epochs, seed 0, the defaults otherwise)
-and read back from its model file's training record: the held-out MAE of the best epoch and of
-the last, and the pairwise order accuracy where the record has one.
+and read back from its model file's training record: the held-out MAE of the best epoch (the
+one kept) and of the last, and the kept epoch's pairwise order accuracy.
 
 Writes `domains/namo/results/validation.md`, which `atamp eval` includes in RESULTS.md.
 
@@ -60,21 +60,10 @@ def header(model):
     return json.loads(json.loads(data[8:8 + length])["__metadata__"]["atamp_estimator"])
 
 
-def find(record, word):
-    """The first number under a key containing `word`, searching the record depth first."""
-    if isinstance(record, dict):
-        for key, value in record.items():
-            if word in key and isinstance(value, (int, float)):
-                return value
-            found = find(value, word)
-            if found is not None:
-                return found
-    if isinstance(record, list):
-        for value in record:
-            found = find(value, word)
-            if found is not None:
-                return found
-    return None
+def order_accuracy(training):
+    """The pairwise order accuracy the training record holds for the kept epoch, if any."""
+    order = (training["report"].get("held_out") or {}).get("order") or {}
+    return order.get("accuracy")
 
 
 def labels(data):
@@ -107,7 +96,7 @@ def main():
             "--out", model)
         training = header(model)["training"]
         errors = [e["held_out_mae"] for e in training["report"]["epochs"] if e.get("held_out_mae") is not None]
-        pairwise = find(training, "pairwise")
+        pairwise = order_accuracy(training)
         rows.append((name, what, min(errors), errors[-1], pairwise))
     values = labels(data)
     median = statistics.median(values)
@@ -123,7 +112,7 @@ def main():
         "|---|---|---|---|",
     ]
     for name, what, best, last, pairwise in rows:
-        accuracy = "—" if pairwise is None else f"{100 * pairwise:.1f}%"
+        accuracy = "—" if pairwise is None else f"{pairwise:.3f}"
         lines.append(f"| `{name}`: {what} | {best:.1f} | {last:.1f} | {accuracy} |")
     OUT.write_text("\n".join(lines) + "\n")
     print(OUT.read_text())
