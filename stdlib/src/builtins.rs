@@ -31,6 +31,27 @@ pub(crate) fn arity(builtin: &'static str, arguments: &[Value], expected: usize)
     }
 }
 
+/// The number option `key` of a call: `default` when the call does not give it; when it gives
+/// something `valid` refuses, an error saying it must be `expected` ("a distance of at least 0
+/// (m)").
+pub(crate) fn number_option(
+    builtin: &'static str,
+    options: &[(String, Value)],
+    key: &str,
+    default: f64,
+    valid: impl Fn(f64) -> bool,
+    expected: &str,
+) -> Result<f64, BuiltinError> {
+    match options.iter().find(|(name, _)| name == key) {
+        None => Ok(default),
+        Some((_, Value::Real(x))) if valid(*x) => Ok(*x),
+        Some((_, other)) => Err(BuiltinError::BadArguments {
+            builtin,
+            problem: format!("`:{key}` must be {expected}, not {}", other.kind_word()),
+        }),
+    }
+}
+
 /// The error for an argument of the wrong kind.
 pub(crate) fn wrong(builtin: &'static str, index: usize, expected: &str, got: &Value) -> BuiltinError {
     BuiltinError::BadArguments {

@@ -8,12 +8,13 @@
 //! estimator's feature: all bodies' counts come from one grid of overlaps and one cheap search
 //! per body.
 
-use nalgebra::{Point2, Vector2};
+use nalgebra::Point2;
 
 use crate::dimension::Planar;
 use crate::error::GeometryError;
 use crate::pose::pose2;
 use crate::region::Region2;
+use crate::route::grid_corners;
 use crate::world::{BodyId, Mobility, Probe, World2};
 
 /// The question: a shape at a yaw starting from a point, the area to grid and its step.
@@ -50,15 +51,7 @@ pub fn crossings_to_bodies(
     query: &CrossingQuery<'_>,
     ignore: impl Fn(BodyId) -> bool,
 ) -> Result<Vec<(BodyId, Option<u32>)>, GeometryError> {
-    let (min, max) = match query.area {
-        Region2::Rect { min, max } => (*min, *max),
-        Region2::Disk { center, radius } => {
-            (center - Vector2::new(*radius, *radius), center + Vector2::new(*radius, *radius))
-        }
-    };
-    if query.resolution <= 0.0 || max.x <= min.x || max.y <= min.y {
-        return Err(GeometryError::EmptyRegion);
-    }
+    let (min, max) = grid_corners(query.area, query.resolution)?;
     let columns = ((max.x - min.x) / query.resolution).ceil() as i64 + 1;
     let rows = ((max.y - min.y) / query.resolution).ceil() as i64 + 1;
     // Each body marks the cells whose probe overlaps it: only cells within its bounds (grown by

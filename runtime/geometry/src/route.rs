@@ -34,6 +34,24 @@ pub struct RouteQuery<'a> {
     pub resolution: f64,
 }
 
+/// The corners of the rectangle a grid over `area` spans (a disk's bounding square), refusing an
+/// empty area or a step that is not positive.
+pub(crate) fn grid_corners(
+    area: &Region2,
+    resolution: f64,
+) -> Result<(Point2<f64>, Point2<f64>), GeometryError> {
+    let (min, max) = match area {
+        Region2::Rect { min, max } => (*min, *max),
+        Region2::Disk { center, radius } => {
+            (center - Vector2::new(*radius, *radius), center + Vector2::new(*radius, *radius))
+        }
+    };
+    if resolution <= 0.0 || max.x <= min.x || max.y <= min.y {
+        return Err(GeometryError::EmptyRegion);
+    }
+    Ok((min, max))
+}
+
 /// Whether the shape can move from `from` to `to` through positions free of every body `keep`
 /// accepts. The start and goal poses themselves must be free.
 pub fn route_exists(
@@ -41,15 +59,7 @@ pub fn route_exists(
     query: &RouteQuery<'_>,
     keep: impl Fn(BodyId, &Body<Planar>) -> bool,
 ) -> Result<bool, GeometryError> {
-    let (min, max) = match query.area {
-        Region2::Rect { min, max } => (*min, *max),
-        Region2::Disk { center, radius } => {
-            (center - Vector2::new(*radius, *radius), center + Vector2::new(*radius, *radius))
-        }
-    };
-    if query.resolution <= 0.0 || max.x <= min.x || max.y <= min.y {
-        return Err(GeometryError::EmptyRegion);
-    }
+    let (min, max) = grid_corners(query.area, query.resolution)?;
     let free_at = |p: Point2<f64>| world.is_free(query.probe, &pose2(p.x, p.y, query.yaw), &keep);
     if !free_at(query.from)? || !free_at(query.to)? {
         return Ok(false);

@@ -10,7 +10,7 @@ use atamp_geometry::{yaw_of, Mobility};
 use nalgebra::Point2;
 
 use super::key::call_key;
-use super::{arity, object};
+use super::{arity, number_option, object};
 use crate::context::Context;
 use crate::error::BuiltinError;
 use crate::memo::Answer;
@@ -28,19 +28,15 @@ pub fn crossings(
 ) -> Result<Value, BuiltinError> {
     const NAME: &str = "std/crossings";
     arity(NAME, arguments, 2)?;
-    let resolution = match options.iter().find(|(key, _)| key == "resolution") {
-        None => DEFAULT_RESOLUTION,
-        Some((_, Value::Real(r))) if r.is_finite() && *r >= 0.01 => *r,
-        Some((_, other)) => {
-            return Err(BuiltinError::BadArguments {
-                builtin: NAME,
-                problem: format!(
-                    "`:resolution` must be a distance of at least 0.01 (m), not {}",
-                    other.kind_word()
-                ),
-            })
-        }
-    };
+    let at_least = |r: f64| r.is_finite() && r >= 0.01;
+    let resolution = number_option(
+        NAME,
+        options,
+        "resolution",
+        DEFAULT_RESOLUTION,
+        at_least,
+        "a distance of at least 0.01 (m)",
+    )?;
     let scene = context.scene;
     let world = &scene.planar;
     let target = object(NAME, arguments, 0)?;

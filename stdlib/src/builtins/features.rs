@@ -2,7 +2,7 @@
 
 use atamp_geometry::yaw_of;
 
-use super::{arity, object};
+use super::{arity, number_option, object};
 use crate::context::Context;
 use crate::error::BuiltinError;
 use crate::scene::Placement;
@@ -95,19 +95,9 @@ pub fn heading(
 ) -> Result<Value, BuiltinError> {
     const NAME: &str = "std/heading";
     arity(NAME, arguments, 1)?;
-    let symmetry = match options.iter().find(|(key, _)| key == "symmetry") {
-        None => 1.0,
-        Some((_, Value::Real(k))) if k.fract() == 0.0 && (1.0..=MAX_SYMMETRY).contains(k) => *k,
-        Some((_, other)) => {
-            return Err(BuiltinError::BadArguments {
-                builtin: NAME,
-                problem: format!(
-                    "`:symmetry` must be a whole number from 1 to {MAX_SYMMETRY}, not {}",
-                    other.kind_word()
-                ),
-            })
-        }
-    };
+    let whole = |k: f64| k.fract() == 0.0 && (1.0..=MAX_SYMMETRY).contains(&k);
+    let expected = format!("a whole number from 1 to {MAX_SYMMETRY}");
+    let symmetry = number_option(NAME, options, "symmetry", 1.0, whole, &expected)?;
     let scene = context.scene;
     let yaw = match scene.placement(object(NAME, arguments, 0)?)? {
         Placement::Planar(id) => yaw_of(&scene.planar.body(id)?.pose),

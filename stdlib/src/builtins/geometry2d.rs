@@ -6,7 +6,7 @@ use atamp_geometry::sweep::count_between as count_bodies_between;
 use atamp_geometry::{yaw_of, BodyId, Dimension, Planar, Region2};
 use nalgebra::Point2;
 
-use super::{arity, object, reference_point, wrong};
+use super::{arity, number_option, object, reference_point, wrong};
 use crate::context::Context;
 use crate::error::BuiltinError;
 use crate::scene::{Placement, Scene};
@@ -151,19 +151,8 @@ pub fn count_between(
     let same_class = options.iter().any(|(key, value)| {
         key == "ignore" && matches!(value, Value::Word(w) | Value::Type(w) if w == "same-class")
     });
-    let clearance = match options.iter().find(|(key, _)| key == "clearance") {
-        None => 0.0,
-        Some((_, Value::Real(r))) if r.is_finite() && *r >= 0.0 => *r,
-        Some((_, other)) => {
-            return Err(BuiltinError::BadArguments {
-                builtin: NAME,
-                problem: format!(
-                    "`:clearance` must be a distance of at least 0 (m), not {}",
-                    other.kind_word()
-                ),
-            })
-        }
-    };
+    let at_least = |r: f64| r.is_finite() && r >= 0.0;
+    let clearance = number_option(NAME, options, "clearance", 0.0, at_least, "a distance of at least 0 (m)")?;
     let (a, b) =
         (scene.placement(object(NAME, arguments, 0)?)?, scene.placement(object(NAME, arguments, 1)?)?);
     let count = match (a, b) {
