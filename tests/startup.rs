@@ -3,11 +3,13 @@
 //! that one), and `atamp train` reaches the trainer with its arguments as given.
 
 mod support;
+#[path = "support/elf.rs"]
+mod elf;
 
 use std::path::Path;
 
 use support::cli::{atamp, text};
-use support::elf::{is_libtorch, needed_libraries};
+use elf::{is_libtorch, needed_libraries};
 
 #[test]
 fn atamp_needs_no_libtorch() {

@@ -21,7 +21,7 @@ fn trial(needs_move: Vec<Option<bool>>) -> TrialRecord {
         sequence_seed: 2,
         prepare_seed: 3,
         tasks: vec!["(reach b1)".to_string(); tasks],
-        prepared: PreparedRecord { start_estimate: 1.0, estimate: 0.5, accepted: 0 },
+        prepared: PreparedRecord { start_estimate: 1.0, estimate: 0.5, accepted: 0, exact: None },
         planners: ["Myopic", "AntTAMP", "Prep+Myopic", "Prep+AntTAMP"].map(record).to_vec(),
     }
 }
