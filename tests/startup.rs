@@ -2,14 +2,14 @@
 //! (only `atamp-train`, its own package in `trainer/`, links it; `trainer/tests/links.rs` checks
 //! that one), and `atamp train` reaches the trainer with its arguments as given.
 
-mod support;
 #[path = "support/elf.rs"]
 mod elf;
+mod support;
 
 use std::path::Path;
 
-use support::cli::{atamp, text};
 use elf::{is_libtorch, needed_libraries};
+use support::cli::{atamp, text};
 
 #[test]
 fn atamp_needs_no_libtorch() {

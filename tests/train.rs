@@ -96,7 +96,10 @@ fn training_prints_every_epoch_and_writes_the_featurisations_signature() {
     let output = train(&model, "1", &[]);
     let stdout = text(&output.stdout);
     assert_eq!(output.status.code(), Some(0), "{}\n{stdout}", text(&output.stderr));
-    assert!(stdout.starts_with("24 graphs of 11 nodes, 110 edges; node width 8, edge width 2\n"), "{stdout}");
+    assert!(
+        stdout.starts_with("24 graphs of 11 nodes, 110 edges; node width 10, edge width 2\n"),
+        "{stdout}"
+    );
     for epoch in 0..=3 {
         let line = format!("epoch {epoch:>3}: train MAE ");
         assert!(stdout.contains(&line), "no `{line}` in\n{stdout}");
@@ -115,7 +118,7 @@ fn training_prints_every_epoch_and_writes_the_featurisations_signature() {
     };
     assert_eq!(names(&header.signature.node_features), columns(&expected.node_features));
     assert_eq!(names(&header.signature.edge_features), columns(&expected.edge_features));
-    assert_eq!(header.signature.node_features[2].name, "(std/distance ?x robot)");
+    assert_eq!(header.signature.node_features[3].name, "(std/distance ?x robot)");
     let training = header.training.unwrap();
     assert_eq!((training.report.seed, training.report.epochs.len()), (1, 4));
     assert_eq!(training.options.epochs, 3);
@@ -230,7 +233,7 @@ fn anticipatory_run_chooses_by_cost_plus_the_models_estimate() {
 fn a_model_of_another_featurisation_is_refused_with_the_feature_named() {
     let dir = scratch("mismatch");
     // The domain with one node feature fewer, trained on the same records.
-    let edited = NAMO.replace("\n    (std/distance ?x robot))", ")");
+    let edited = NAMO.replace("\n    (std/crossings ?x robot))", ")");
     assert_ne!(edited, NAMO);
     std::fs::create_dir_all(dir.join("namo")).unwrap();
     std::fs::write(dir.join("namo/namo.atamp"), &edited).unwrap();
@@ -251,7 +254,7 @@ fn a_model_of_another_featurisation_is_refused_with_the_feature_named() {
     assert_eq!(run.status.code(), Some(30));
     let err = text(&run.stderr);
     assert!(err.contains("error[atamp::run::model_file]") && err.contains("help: "), "{err}");
-    assert!(err.contains("distance"), "the differing feature is named: {err}");
+    assert!(err.contains("crossings"), "the differing feature is named: {err}");
 }
 
 /// A model file of format 1 (before the output floor) is refused with a code and both versions,
@@ -367,7 +370,7 @@ fn the_export_holds_the_split_that_training_draws() {
         let label = g["label"].as_f64().unwrap();
         (
             atamp_estimator::Graph::new(
-                8,
+                10,
                 floats(&g["nodes"]),
                 2,
                 [edge_row(0), edge_row(1)],

@@ -97,13 +97,24 @@ fn continuous_parameters_stay_slots_and_deferred_costs_keep_their_expression() {
         &fixture("domains/namo/namo.atamp"),
         "(define (problem two) (:domain namo) (:objects b1 b2 - block) (:goal (and (reached b1) (reached b2))))",
     ]);
-    // reach × 2 blocks, move-aside × 2 blocks (its pose is a slot, not grounded).
-    assert_eq!(operator_names(&task), ["move-aside b1", "move-aside b2", "reach b1", "reach b2"]);
+    // reach × 2 blocks, move-aside × (block moved × block it is moved for); the pose it is
+    // carried to is a slot, not grounded.
+    assert_eq!(
+        operator_names(&task),
+        [
+            "move-aside b1 b1",
+            "move-aside b1 b2",
+            "move-aside b2 b1",
+            "move-aside b2 b2",
+            "reach b1",
+            "reach b2"
+        ]
+    );
     let move_aside = &task.operators[0];
     assert_eq!(move_aside.continuous.len(), 1);
     assert!(move_aside.deferred_cost.is_some(), "the path length is known only after refinement");
     // The test `in-way` stays a fact, to be set when refinement fails.
-    let reach = &task.operators[2];
+    let reach = &task.operators[4];
     assert_eq!(reach.precondition.as_literals().unwrap().len(), 2);
 }
 
