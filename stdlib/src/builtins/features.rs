@@ -84,6 +84,10 @@ pub fn position(
 /// than this is as good as round.
 const MAX_SYMMETRY: f64 = 12.0;
 
+/// What `:symmetry` must be, for its error: written out once rather than formatted on every
+/// call (featurisation calls this for every node of every state preparation tries).
+const SYMMETRY_RANGE: &str = "a whole number from 1 to 12";
+
 /// `(std/heading ?x :symmetry K)`: (cos K·yaw, sin K·yaw) of the body's yaw about the vertical.
 /// A body that looks the same turned by 360°/K (a square block: K = 4) gets the same columns in
 /// every such pose, and nearby headings get nearby columns: raw yaw is neither (a square at
@@ -96,12 +100,19 @@ pub fn heading(
     const NAME: &str = "std/heading";
     arity(NAME, arguments, 1)?;
     let whole = |k: f64| k.fract() == 0.0 && (1.0..=MAX_SYMMETRY).contains(&k);
-    let expected = format!("a whole number from 1 to {MAX_SYMMETRY}");
-    let symmetry = number_option(NAME, options, "symmetry", 1.0, whole, &expected)?;
+    let symmetry = number_option(NAME, options, "symmetry", 1.0, whole, SYMMETRY_RANGE)?;
     let scene = context.scene;
     let yaw = match scene.placement(object(NAME, arguments, 0)?)? {
         Placement::Planar(id) => yaw_of(&scene.planar.body(id)?.pose),
         Placement::Spatial(id) => scene.spatial.body(id)?.pose.rotation.euler_angles().2,
     };
     Ok(Value::Vector(vec![(symmetry * yaw).cos(), (symmetry * yaw).sin()]))
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_symmetry_range_names_the_largest_symmetry() {
+        assert!(super::SYMMETRY_RANGE.ends_with(&format!("to {}", super::MAX_SYMMETRY)));
+    }
 }
