@@ -8,6 +8,7 @@ pub mod eval;
 pub mod exit;
 pub mod fmt;
 pub mod inputs;
+pub mod lsp;
 pub mod output;
 pub mod plan;
 pub mod prepare;

@@ -61,6 +61,13 @@ enum Command {
     /// Resumable: a killed run keeps its finished trials. Exits 0 with the report written, 1
     /// when `--report-only --check` finds a stale file, 30 on bad input.
     Eval(cli::eval::EvalArguments),
+    /// Serve editors over the Language Server Protocol on standard input and output: the
+    /// diagnostics of `atamp check` as you type, hover, go to definition, references, rename,
+    /// completion, signature help, formatting, outline, semantic tokens and quick fixes.
+    ///
+    /// Editors start it themselves; see the book's "Editor setup" for VS Code, Neovim, Emacs and
+    /// Helix. Exits 0 when the editor shuts it down.
+    Lsp(cli::lsp::LspArguments),
 }
 
 fn main() -> ExitCode {
@@ -76,6 +83,7 @@ fn main() -> ExitCode {
         Command::Train(train) => cli::train::run(&train),
         Command::Prepare(prepare) => cli::prepare::run(&prepare),
         Command::Eval(eval) => cli::eval::run(&eval),
+        Command::Lsp(lsp) => cli::lsp::run(&lsp),
     };
     let code = outcome.unwrap_or_else(|error| {
         eprint!("{}", error.render());
