@@ -7,7 +7,7 @@ TOOLS := $(CURDIR)/.tools
 MDBOOK := $(TOOLS)/bin/mdbook
 ATAMP := target/release/atamp
 
-.PHONY: demo test build torch fixtures book bench fuzz namo-validation estimator-peer
+.PHONY: demo test build torch fixtures book bench fuzz namo-validation estimator-peer editors-test
 
 ## Build atamp, check every shipped domain, plan a classical sample with lama-first, then run
 ## refinement TAMP on NAMO: one blocked task (drawn as namo-wall.svg) and a 20-task sequence in
@@ -61,6 +61,12 @@ test: build $(MDBOOK)
 
 book: $(MDBOOK)
 	$(MDBOOK) build book
+
+## Run Neovim and Emacs headless with the setups under editors/ and check that each shows the
+## diagnostic `atamp lsp` publishes for a broken domain; Helix's languages.toml is checked as
+## TOML. Needs nvim, emacs and Eglot (Debian: neovim emacs-nox elpa-eglot); CI installs them.
+editors-test: build
+	ATAMP=$(ATAMP) bash scripts/editors-test.sh
 
 bench:
 	cargo bench --locked -p atamp-lang --bench parse_corpus
