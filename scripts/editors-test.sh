@@ -40,7 +40,7 @@ cp domains/namo/*.atamp "$domain_dir/"
 broken_file=$domain_dir/namo.atamp
 sed -i 's/(not (in-way ?o ?b))/(not (in-wya ?o ?b))/' "$broken_file"
 if [ "$(grep -c 'in-wya' "$broken_file")" != 1 ]; then
-  echo "editors-test: breaking $broken_file did not change exactly one line; update the sed above" >&2
+  echo "editors-test: the sed above no longer breaks exactly one line of $broken_file" >&2
   exit 1
 fi
 expected_line=$(grep -n 'in-wya' "$broken_file" | cut -d: -f1)
@@ -93,7 +93,8 @@ end, 100)
 local lines = {}
 for _, diagnostic in ipairs(vim.diagnostic.get(0)) do
   local message = diagnostic.message:gsub('\n', ' | ')
-  table.insert(lines, string.format('%d [%s] %s', diagnostic.lnum + 1, diagnostic.code or '', message))
+  local code = diagnostic.code or ''
+  table.insert(lines, string.format('%d [%s] %s', diagnostic.lnum + 1, code, message))
 end
 vim.fn.writefile(lines, vim.env.REPORT_FILE)
 vim.cmd(arrived and 'qall!' or 'cquit!')
@@ -118,7 +119,7 @@ fi
 
 # --- Emacs: editors/emacs/atamp-eglot.el loaded as its commentary says, Eglot from the system.
 cat >"$work_dir/emacs-report.el" <<'ELISP'
-;;; emacs-report.el --- Waits for Eglot's diagnostics on the broken file and writes them  -*- lexical-binding: t; -*-
+;;; emacs-report.el --- Writes Eglot's diagnostics for the broken file  -*- lexical-binding: t; -*-
 
 ;; `emacs -Q' skips Debian's site start-up, which is what activates elpa-eglot; Emacs 29 and
 ;; later have Eglot built in, and there the folder is absent.

@@ -1,4 +1,4 @@
-;;; atamp-eglot.el --- Emacs setup for atamp: `atamp-mode' for .atamp files, served by `atamp lsp' through Eglot  -*- lexical-binding: t; -*-
+;;; atamp-eglot.el --- Emacs setup for atamp: atamp-mode and Eglot  -*- lexical-binding: t; -*-
 
 ;; Package-Requires: ((emacs "28.1") (eglot "1.9"))
 
