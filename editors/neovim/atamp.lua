@@ -51,18 +51,20 @@ local function find_root_dir(file_path)
 end
 
 -- Neovim 0.7 only: the client started for each root folder, so that every buffer under one
--- root shares a server, as `vim.lsp.start` arranges by itself from 0.8 on.
-local client_id_by_root_dir = {}
+-- root shares a server, as `vim.lsp.start` arranges by itself from 0.8 on. Remembered in a
+-- global because a client is not among `vim.lsp.get_active_clients()` until it has finished
+-- initializing, and so that sourcing this file again keeps the clients it started.
+_G.atamp_client_id_by_root_dir = _G.atamp_client_id_by_root_dir or {}
 
 local function start_or_reuse_client_0_7(config, bufnr)
-  local client_id = client_id_by_root_dir[config.root_dir]
+  local client_id = _G.atamp_client_id_by_root_dir[config.root_dir]
   local client = client_id and vim.lsp.get_client_by_id(client_id)
   if not client or client.is_stopped() then
     client_id = vim.lsp.start_client(config)
     if not client_id then
       return -- start_client has already reported why, e.g. `atamp` not on $PATH.
     end
-    client_id_by_root_dir[config.root_dir] = client_id
+    _G.atamp_client_id_by_root_dir[config.root_dir] = client_id
   end
   vim.lsp.buf_attach_client(bufnr, client_id)
 end
