@@ -166,6 +166,8 @@ if command -v emacs >/dev/null; then
       REPORT_FILE=$work_dir/emacs.report DIAGNOSTICS_WAIT_MS=$diagnostics_wait_ms \
       timeout "$editor_timeout_s" emacs --batch -Q -l "$work_dir/emacs-report.el"
   ) </dev/null >"$work_dir/emacs.log" 2>&1 || true
+  # Eglot 1.9 deletes the server's process right after the `exit` notification, so the log's
+  # "Server exited with status 9" is no sign of a crash.
   judge_report emacs "$work_dir/emacs.report" "$work_dir/emacs.log"
 else
   fail_missing emacs emacs "apt-get install emacs-nox elpa-eglot"
