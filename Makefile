@@ -64,7 +64,7 @@ book: $(MDBOOK)
 
 ## Run Neovim and Emacs headless with the setups under editors/ and check that each shows the
 ## diagnostic `atamp lsp` publishes for a broken domain; Helix's languages.toml is checked as
-## TOML. Needs nvim, emacs and Eglot (Debian: neovim emacs-nox elpa-eglot); CI installs them.
+## TOML. Needs nvim, emacs and Eglot: `bash scripts/install-editors.sh` installs them on Debian.
 editors-test: build
 	ATAMP=$(ATAMP) bash scripts/editors-test.sh
 
