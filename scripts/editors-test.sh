@@ -7,6 +7,9 @@
 # neovim, 0.7 or later), emacs with Eglot (emacs-nox and elpa-eglot on Emacs 28) and python3
 # 3.11 or later (tomllib). Prints one PASS or FAIL line per editor and exits 1 on any failure.
 set -euo pipefail
+# A relative $ATAMP is taken from where the script was called, as a shell user would expect; the
+# default from the repository's root.
+caller_dir=$PWD
 cd "$(dirname "$0")/.."
 repo_root=$PWD
 
@@ -15,10 +18,10 @@ repo_root=$PWD
 diagnostics_wait_ms=10000
 editor_timeout_s=60
 
-ATAMP=${ATAMP:-target/release/atamp}
+ATAMP=${ATAMP:-$repo_root/target/release/atamp}
 case "$ATAMP" in
   /*) ;;
-  *) ATAMP=$repo_root/$ATAMP ;;
+  *) ATAMP=$caller_dir/$ATAMP ;;
 esac
 export ATAMP
 if ! "$ATAMP" lsp --help >/dev/null 2>&1; then
