@@ -37,9 +37,7 @@ fn included_files(fragment: &Path) -> Vec<PathBuf> {
             // mdBook allows `PATH:ANCHOR` and `PATH:START:END`; the file is what is checked here.
             let path = directive.trim().split(':').next().unwrap();
             let resolved = fragment_dir.join(path);
-            resolved
-                .canonicalize()
-                .unwrap_or_else(|error| panic!("{BOOK_FRAGMENT} includes {path}: {error}"))
+            resolved.canonicalize().unwrap_or_else(|error| panic!("{BOOK_FRAGMENT} includes {path}: {error}"))
         })
         .collect()
 }
@@ -69,9 +67,6 @@ fn the_editors_test_runs_each_setup_file() {
 fn each_setup_file_starts_atamp_lsp() {
     for (setup, server_command) in SETUPS {
         let text = read(&repo_root().join(setup));
-        assert!(
-            text.contains(server_command),
-            "{setup} does not start the server as `{server_command}`"
-        );
+        assert!(text.contains(server_command), "{setup} does not start the server as `{server_command}`");
     }
 }
