@@ -301,3 +301,91 @@ fn utf8_positions_are_used_when_the_client_offers_them() {
     assert!(diagnostics.iter().any(|d| d["range"]["start"]["character"] == byte_column), "{diagnostics:?}");
     assert_eq!(client.shutdown(), Some(0));
 }
+
+#[test]
+fn an_imported_module_changed_in_the_editor_rechecks_the_domain_that_imports_it() {
+    let root = support::cli::scratch("lsp", "imports");
+    std::fs::create_dir_all(root.join("lib")).unwrap();
+    std::fs::create_dir_all(root.join("dom")).unwrap();
+    let module = "(define (module my/tools)\n  (:builtin (near ?x - object ?y - object) - bool\n    :doc \"Whether ?x is near ?y.\"))\n";
+    let domain = "(define (domain d)\n  (:requirements :typing)\n  (:import \"../lib/m.atamp\")\n  (:types thing)\n  (:test (close ?a - thing ?b - thing) (my/near ?a ?b))\n  (:predicates (done))\n  (:action a :parameters (?a - thing ?b - thing) :precondition (close ?a ?b) :effect (done)))\n";
+    std::fs::write(root.join("lib/m.atamp"), module).unwrap();
+    std::fs::write(root.join("dom/dom.atamp"), domain).unwrap();
+    let (module_uri, domain_uri) = (uri(&root.join("lib/m.atamp")), uri(&root.join("dom/dom.atamp")));
+    let mut client = start();
+    client.open(&domain_uri, domain);
+    assert_eq!(client.diagnostics(&domain_uri), Vec::<Value>::new());
+    // The user's own builtin: its signature and `:doc` on hover, its declaration on definition.
+    let hover = client.request("textDocument/hover", at(&domain_uri, position(domain, "(my/near", 3)));
+    let shown = hover["contents"]["value"].as_str().unwrap();
+    assert!(
+        shown.contains("(my/near ?x - object ?y - object) - bool")
+            && shown.contains("Whether ?x is near ?y."),
+        "{shown}"
+    );
+    let definition =
+        client.request("textDocument/definition", at(&domain_uri, position(domain, "(my/near", 3)));
+    assert_eq!(definition[0]["uri"], module_uri);
+    // Renaming the builtin in the module, in the editor, breaks the domain that imports it.
+    client.open(&module_uri, module);
+    let renamed = module.replace("(near ", "(nearby ");
+    client.notify(
+        "textDocument/didChange",
+        json!({"textDocument": {"uri": module_uri, "version": 2}, "contentChanges": [{"text": renamed}]}),
+    );
+    // (Opening the module re-published the domain's clean diagnostics; the change's come after.)
+    let diagnostics = loop {
+        let diagnostics = client.diagnostics(&domain_uri);
+        if !diagnostics.is_empty() {
+            break diagnostics;
+        }
+    };
+    assert_eq!(codes(&diagnostics), ["atamp::resolve::unknown_builtin"]);
+    assert_eq!(diagnostics[0]["relatedInformation"][0]["message"], "help: did you mean `my/nearby`?");
+    assert_eq!(client.shutdown(), Some(0));
+}
+
+#[test]
+fn formatting_and_syntax_fixes_edit_a_messy_file() {
+    let folder = support::cli::scratch("lsp", "format");
+    let path = folder.join("d.atamp");
+    let messy = "(define (domain d)\n(:predicates (p) (q))\n   (:action a :parameters () :precondition (p) :effect (q)))\n";
+    std::fs::write(&path, messy).unwrap();
+    let uri = uri(&path);
+    let mut client = start();
+    client.open(&uri, messy);
+    assert_eq!(client.diagnostics(&uri), Vec::<Value>::new());
+    let options = json!({"tabSize": 2, "insertSpaces": true});
+    let edits =
+        client.request("textDocument/formatting", json!({"textDocument": {"uri": uri}, "options": options}));
+    let formatted = atamp_lang::fmt::format(messy).unwrap();
+    assert_ne!(formatted, messy);
+    assert_eq!(edits.as_array().unwrap().len(), 1);
+    assert_eq!(edits[0]["newText"], formatted);
+    assert_eq!(edits[0]["range"]["start"], json!({"line": 0, "character": 0}));
+    // A stray `)`: diagnosed at the parenthesis, and its fix removes it.
+    let stray = messy.replacen("(q))", "(q)))", 1);
+    client.notify(
+        "textDocument/didChange",
+        json!({"textDocument": {"uri": uri, "version": 2}, "contentChanges": [{"text": stray}]}),
+    );
+    let diagnostics = client.diagnostics(&uri);
+    assert!(
+        codes(&diagnostics).contains(&"atamp::parse::unexpected_close_paren".to_string()),
+        "{diagnostics:?}"
+    );
+    let stray_at = diagnostics.iter().find(|d| d["code"] == "atamp::parse::unexpected_close_paren").unwrap()
+        ["range"]
+        .clone();
+    let actions = client.request(
+        "textDocument/codeAction",
+        json!({"textDocument": {"uri": uri}, "range": stray_at, "context": {"diagnostics": []}}),
+    );
+    let fix = actions.as_array().unwrap().iter().find(|a| a["title"] == "Remove this `)`").unwrap();
+    assert_eq!(fix["edit"]["changes"][uri.as_str()][0]["newText"], "");
+    // Formatting a file that does not parse changes nothing.
+    let edits =
+        client.request("textDocument/formatting", json!({"textDocument": {"uri": uri}, "options": options}));
+    assert_eq!(edits, Value::Null);
+    assert_eq!(client.shutdown(), Some(0));
+}

@@ -1,7 +1,7 @@
 //! Quick fixes: for every diagnostic whose help names an edit, the edit. A misspelt name,
 //! section, definition kind or flag becomes the name it was close to; a missing requirement is
-//! added to `(:requirements …)`, an unused one removed, and a builtin's module added to the
-//! domain's `(:import …)`.
+//! added to `(:requirements …)`, an unused one removed, a builtin's module added to the
+//! domain's `(:import …)`, a stray `)` removed and an unterminated string closed.
 
 use std::collections::HashMap;
 
@@ -62,6 +62,15 @@ fn fix(source: &SourceFile, diagnostic: &Diagnostic, span: Span) -> Option<(Stri
             ParseErrorKind::UnknownSection { suggestion: Some(s), .. }
             | ParseErrorKind::UnknownDefinitionKind { suggestion: Some(s), .. }
             | ParseErrorKind::UnknownRequirement { suggestion: Some(s), .. } => replace(s),
+            ParseErrorKind::UnexpectedCloseParen => {
+                Some(("Remove this `)`".into(), vec![(span, String::new())]))
+            }
+            ParseErrorKind::UnterminatedString => {
+                let line_end =
+                    source.text[span.start..].find('\n').map_or(source.text.len(), |n| span.start + n);
+                let line_end = source.text[..line_end].trim_end_matches('\r').len();
+                Some(("Close the string".into(), vec![(Span::new(line_end, line_end), "\"".into())]))
+            }
             _ => None,
         },
         Diagnostic::Compile(error) => match &error.kind {

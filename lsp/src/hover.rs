@@ -52,11 +52,8 @@ pub fn describe(analysis: &Analysis, declaration: &Declaration, count: usize) ->
     text
 }
 
-/// A builtin's `:doc` line, from the embedded stdlib (the docs live there and only there).
+/// A builtin's `:doc` line, from the module that declares it (the docs live there and only
+/// there: the stdlib's in `stdlib/std/*.atamp`).
 pub fn documentation(declaration: &Declaration) -> Option<String> {
-    if declaration.kind != Kind::Builtin {
-        return None;
-    }
-    let signature = atamp_compiler::stdlib::stdlib().builtins.get(&declaration.name.to_ascii_lowercase())?;
-    (!signature.doc.is_empty()).then(|| signature.doc.clone())
+    declaration.documentation.clone().filter(|doc| !doc.is_empty())
 }

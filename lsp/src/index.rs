@@ -111,6 +111,8 @@ pub struct Declaration {
     pub parameter_types: Vec<Option<String>>,
     /// The types a type or object derives from (for types: its parents; objects: its type).
     pub types: Vec<String>,
+    /// A builtin's `:doc` line, as its module declares it.
+    pub documentation: Option<String>,
 }
 
 /// Everything the walk found, over every file of a unit.
@@ -241,6 +243,7 @@ impl Walker<'_> {
             signature,
             parameter_types: detail.parameter_types,
             types: detail.types,
+            documentation: detail.documentation,
         };
         self.index.globals.entry((kind, name.key().to_string())).or_default().push(declaration);
     }
@@ -402,7 +405,7 @@ impl Walker<'_> {
                     Kind::Region,
                     &region.name,
                     signature,
-                    Detail { parameter_types, types: Vec::new() },
+                    Detail { parameter_types, ..Detail::default() },
                 );
                 for argument in &region.parameters {
                     match argument {
@@ -432,7 +435,7 @@ impl Walker<'_> {
                     Kind::Sampler,
                     &sampler.name,
                     signature,
-                    Detail { parameter_types, types: Vec::new() },
+                    Detail { parameter_types, ..Detail::default() },
                 );
                 self.bind(&sampler.inputs);
                 self.bind(&sampler.outputs);
@@ -499,7 +502,7 @@ impl Walker<'_> {
             parameter_types.extend(group.variables.iter().map(|_| simple.clone()));
         }
         let signature = format!("(:task ({} {}))", task.name.text, parts.join(" ")).replace(" ))", "))");
-        self.declare(Kind::Task, &task.name, signature, Detail { parameter_types, types: Vec::new() });
+        self.declare(Kind::Task, &task.name, signature, Detail { parameter_types, ..Detail::default() });
         for group in &task.parameters {
             let type_ = match &group.type_ {
                 Some(TaskParameterType::Type(type_)) => Some(type_ref_text(type_)),
@@ -532,7 +535,7 @@ impl Walker<'_> {
             typed_variables_text(&action.parameters)
         );
         let parameter_types = parameter_types(&action.parameters);
-        self.declare(Kind::Action, &action.name, signature, Detail { parameter_types, types: Vec::new() });
+        self.declare(Kind::Action, &action.name, signature, Detail { parameter_types, ..Detail::default() });
         self.bind(&action.parameters);
         for sample in &action.samples {
             for output in &sample.outputs {
@@ -566,7 +569,13 @@ impl Walker<'_> {
             format!("({} {}){result}", called.text, typed_variables_text(&builtin.signature.parameters))
                 .replace(" )", ")");
         let parameter_types = parameter_types(&builtin.signature.parameters);
-        self.declare(Kind::Builtin, &called, signature, Detail { parameter_types, types: Vec::new() });
+        let documentation = builtin.doc.as_ref().map(|doc| doc.value.clone());
+        self.declare(
+            Kind::Builtin,
+            &called,
+            signature,
+            Detail { parameter_types, types: Vec::new(), documentation },
+        );
         self.bind(&builtin.signature.parameters);
         self.scopes.truncate(depth);
     }
@@ -599,12 +608,7 @@ impl Walker<'_> {
                     Some(type_) => format!("{} - {type_}", item.text),
                     None => item.text.clone(),
                 };
-                self.declare(
-                    kind,
-                    item,
-                    signature,
-                    Detail { parameter_types: Vec::new(), types: types.clone() },
-                );
+                self.declare(kind, item, signature, Detail { types: types.clone(), ..Detail::default() });
             }
             if let Some(type_) = &group.type_ {
                 self.type_ref(type_);
@@ -626,7 +630,7 @@ impl Walker<'_> {
             None => head,
         };
         let parameter_types = parameter_types(&skeleton.parameters);
-        self.declare(kind, &skeleton.name, signature, Detail { parameter_types, types: Vec::new() });
+        self.declare(kind, &skeleton.name, signature, Detail { parameter_types, ..Detail::default() });
         self.bind(&skeleton.parameters);
         self.scopes.truncate(depth);
     }
@@ -691,6 +695,7 @@ impl Walker<'_> {
             signature,
             parameter_types: Vec::new(),
             types: type_.map(|t| vec![t.to_ascii_lowercase()]).unwrap_or_default(),
+            documentation: None,
         };
         self.index.variables.insert(symbol, declaration);
         self.scopes.push((variable.key().to_string(), variable.span));
@@ -834,6 +839,7 @@ impl Walker<'_> {
 struct Detail {
     parameter_types: Vec<Option<String>>,
     types: Vec<String>,
+    documentation: Option<String>,
 }
 
 fn type_ref_text(type_: &TypeRef) -> String {
