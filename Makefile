@@ -7,7 +7,8 @@ TOOLS := $(CURDIR)/.tools
 MDBOOK := $(TOOLS)/bin/mdbook
 ATAMP := target/release/atamp
 
-.PHONY: demo test build torch fixtures book bench fuzz namo-validation estimator-peer editors-test
+.PHONY: demo test build torch fixtures book bench fuzz namo-validation estimator-peer editors-test \
+  vscode-test vscode-package
 
 ## Build atamp, check every shipped domain, plan a classical sample with lama-first, then run
 ## refinement TAMP on NAMO: one blocked task (drawn as namo-wall.svg) and a 20-task sequence in
@@ -52,8 +53,9 @@ estimator-peer: build
 	.venv/bin/python bench/estimator/pyg_peer.py $(PEER_GRAPHS) --out $(PEER_OUT) --seed $(PEER_SEED) \
 	  --command "make estimator-peer PEER_DATA=$(PEER_DATA) PEER_EPOCHS=$(PEER_EPOCHS) PEER_SEED=$(PEER_SEED)"
 
-## Build everything, run every test, lint, and build the book (a broken book fails).
-test: build $(MDBOOK)
+## Build everything, run every test (the VS Code extension's too), lint, and build the book (a
+## broken book fails).
+test: build $(MDBOOK) vscode-test
 	cargo test --workspace --locked
 	cargo clippy --workspace --locked --lib --bins -- -D warnings
 	$(ATAMP) fmt --check domains stdlib tests/fixtures/pddl
@@ -67,6 +69,17 @@ book: $(MDBOOK)
 ## TOML. Needs nvim, emacs and Eglot: `bash scripts/install-editors.sh` installs them on Debian.
 editors-test: build
 	ATAMP=$(ATAMP) bash scripts/editors-test.sh
+
+## The VS Code extension's tests (editors/vscode): its grammar's assertion files, the grammar
+## over every shipped file, book snippet and IPC file, and the client. npm installs the pinned
+## tools from the lockfile first, so a fresh machine needs only Node and npm.
+vscode-test:
+	cd editors/vscode && npm ci --no-audit --no-fund && npm test
+
+## Package the VS Code extension as editors/vscode/atamp-VERSION.vsix, for
+## `code --install-extension`. There is no public repository to name in its manifest yet.
+vscode-package:
+	cd editors/vscode && npm ci --no-audit --no-fund && npm run package
 
 bench:
 	cargo bench --locked -p atamp-lang --bench parse_corpus
