@@ -54,12 +54,14 @@ estimator-peer: build
 	  --command "make estimator-peer PEER_DATA=$(PEER_DATA) PEER_EPOCHS=$(PEER_EPOCHS) PEER_SEED=$(PEER_SEED)"
 
 ## Build everything, run every test (the VS Code extension's too), lint, and build the book (a
-## broken book fails).
+## broken book fails); then check that the book's highlighter colours its atamp snippets with the
+## highlight.js that mdBook ships.
 test: build $(MDBOOK) vscode-test
 	cargo test --workspace --locked
 	cargo clippy --workspace --locked --lib --bins -- -D warnings
 	$(ATAMP) fmt --check domains stdlib tests/fixtures/pddl
 	$(MDBOOK) build book
+	node --test book/highlight-atamp.test.js
 
 book: $(MDBOOK)
 	$(MDBOOK) build book
