@@ -213,6 +213,12 @@ pub enum ParseErrorKind {
         /// The expected shape of the innermost form around the error, when atamp knows it.
         form_shape: Option<&'static str>,
     },
+    /// A number literal too large for a 64-bit float (`1e400`): it would silently become
+    /// infinity.
+    NumberOutOfRange {
+        /// The literal as written.
+        found: String,
+    },
     /// So many errors that the rest of the file was not read.
     TooManyErrors {
         /// The number of errors reported.
@@ -259,6 +265,7 @@ impl ParseError {
             ParseErrorKind::MissingKey { .. } => "atamp::parse::missing_key",
             ParseErrorKind::EmptyFile => "atamp::parse::empty_file",
             ParseErrorKind::Syntax { .. } => "atamp::parse::syntax",
+            ParseErrorKind::NumberOutOfRange { .. } => "atamp::parse::number_out_of_range",
             ParseErrorKind::TooManyErrors { .. } => "atamp::parse::too_many_errors",
         }
     }
@@ -311,6 +318,9 @@ impl ParseError {
             ParseErrorKind::EmptyFile => "the file holds no definition".into(),
             ParseErrorKind::Syntax { expected, found, .. } => {
                 format!("expected {}, found {found}", list_alternatives(expected))
+            }
+            ParseErrorKind::NumberOutOfRange { found } => {
+                format!("the number `{found}` is too large to represent")
             }
             ParseErrorKind::TooManyErrors { limit } => {
                 format!("stopped after {limit} errors; the rest of the file was not read")
@@ -378,6 +388,9 @@ impl ParseError {
                 format!("expected `{shape}`")
             }
             ParseErrorKind::Syntax { form_shape: None, .. } => return None,
+            ParseErrorKind::NumberOutOfRange { .. } => {
+                "write a number whose magnitude is below 1.7e308 (a 64-bit float's largest)".into()
+            }
             ParseErrorKind::TooManyErrors { .. } => "fix these and run again".into(),
         };
         Some(help)
@@ -402,6 +415,7 @@ impl ParseError {
             ParseErrorKind::MissingKey { .. } => "in this form",
             ParseErrorKind::EmptyFile => "empty",
             ParseErrorKind::Syntax { .. } => "unexpected",
+            ParseErrorKind::NumberOutOfRange { .. } => "too large",
             ParseErrorKind::TooManyErrors { .. } => "last error",
         }
     }

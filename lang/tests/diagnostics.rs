@@ -31,6 +31,7 @@ macro_rules! cases {
 }
 
 cases! {
+    number_out_of_range: "(define (domain d) (:types block) (:shape block (disk 1e400)))\n";
     unclosed_define: "(define (domain d)\n  (:predicates (p))\n";
     missing_paren_found_by_indentation: "(define (domain d)\n  (:action a\n    :precondition (and (p)\n    :effect (q)))\n";
     unclosed_form_before_next_define: "(define (domain d)\n  (:predicates (p)\n(define (problem q) (:domain d) (:init) (:goal (p)))\n";

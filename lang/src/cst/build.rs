@@ -22,7 +22,7 @@ pub(crate) fn build(src: &str, errors: &mut Vec<ParseError>) -> Tree {
         recovery: MissingParen::default(),
     };
     while let Some(token) = cursor.next() {
-        builder.token(token, &cursor);
+        builder.token(token, &cursor, src.as_bytes());
         if let Some(depth) = builder.skip_depth.as_mut() {
             // Runs of parentheses (10 MB of `(`, say) are skipped without a token each.
             if cursor.skip_parentheses(depth) {
@@ -33,6 +33,18 @@ pub(crate) fn build(src: &str, errors: &mut Vec<ParseError>) -> Tree {
     }
     builder.report_unclosed();
     Tree { items: builder.top }
+}
+
+/// Whether an atom is a number literal too large for a 64-bit float (`1e400`, or 400 digits),
+/// which would silently become infinity. Only atoms that start like a number and are long or
+/// have an exponent are parsed, so the scan stays one cheap pass.
+fn overflows(atom: &[u8]) -> bool {
+    let digits = atom.strip_prefix(b"-").unwrap_or(atom);
+    let starts_like_a_number = digits.first().is_some_and(|b| b.is_ascii_digit() || *b == b'.');
+    let could_overflow = digits.len() > 300 || digits.iter().any(|b| matches!(b, b'e' | b'E'));
+    starts_like_a_number
+        && could_overflow
+        && std::str::from_utf8(atom).ok().and_then(|t| t.parse::<f64>().ok()).is_some_and(f64::is_infinite)
 }
 
 /// Where the scan is in the layout of the file.
@@ -76,7 +88,7 @@ struct Builder<'e> {
 
 impl Builder<'_> {
     #[inline]
-    fn token(&mut self, token: Token, cursor: &Cursor<'_>) {
+    fn token(&mut self, token: Token, cursor: &Cursor<'_>, src: &[u8]) {
         if self.layout_or_nul(token) || self.skipped(token) {
             return;
         }
@@ -103,7 +115,14 @@ impl Builder<'_> {
                 }
                 Item { kind: ItemKind::Str, span: span(token), blank_before }
             }
-            _ => Item { kind: ItemKind::Atom, span: span(token), blank_before },
+            _ => {
+                if overflows(&src[token.start..token.end]) {
+                    let found = String::from_utf8_lossy(&src[token.start..token.end]).into_owned();
+                    self.errors
+                        .push(ParseError::new(ParseErrorKind::NumberOutOfRange { found }, span(token)));
+                }
+                Item { kind: ItemKind::Atom, span: span(token), blank_before }
+            }
         };
         self.layout.newlines = 0;
         self.layout.at_file_start = false;
