@@ -229,6 +229,24 @@ pub enum CompileErrorKind {
         /// The argument as written.
         argument: String,
     },
+    /// A shape size (a radius, a side, a height) that is zero or negative.
+    NonPositiveSize {
+        /// What the number sizes, e.g. "a disk's radius".
+        what: &'static str,
+        /// The number as written.
+        size: String,
+    },
+    /// A rectangle or box region whose corners are swapped or equal on some axis: it holds no
+    /// point, and sampling in it cannot succeed.
+    EmptyRegion {
+        /// The region's name, or `the workspace`.
+        region: String,
+    },
+    /// A body whose pose in a scene's or problem's `:init` lies outside the domain's workspace.
+    OutsideWorkspace {
+        /// The body.
+        body: String,
+    },
     /// A task weight that is not positive.
     NonPositiveWeight {
         /// The weight as written.
@@ -372,6 +390,9 @@ impl CompileError {
             K::MissingGoal { .. } => "atamp::check::missing_goal",
             K::DuplicateSection { .. } => "atamp::check::duplicate_section",
             K::NonPositiveWeight { .. } => "atamp::tasks::non_positive_weight",
+            K::NonPositiveSize { .. } => "atamp::types::non_positive_size",
+            K::EmptyRegion { .. } => "atamp::types::empty_region",
+            K::OutsideWorkspace { .. } => "atamp::scene::outside_workspace",
             K::NotASubset { .. } => "atamp::tasks::not_a_subset",
             K::MissingRequirement { .. } => "atamp::requirements::missing",
             K::UnusedRequirement { .. } => "atamp::requirements::unused",
@@ -451,6 +472,13 @@ impl CompileError {
             }
             K::MissingGoal { .. } => "add `(:goal CONDITION)`".to_string(),
             K::DuplicateSection { section } => format!("merge the two `{section}` sections"),
+            K::NonPositiveSize { .. } => "sizes are lengths in metres: give a number above 0".to_string(),
+            K::EmptyRegion { .. } => {
+                "write the corner of smallest coordinates first: `(rect X-MIN Y-MIN X-MAX Y-MAX)`".to_string()
+            }
+            K::OutsideWorkspace { .. } => {
+                "move the body inside the domain's `(:workspace …)`, or make the workspace larger".to_string()
+            }
             K::NonPositiveWeight { .. } => {
                 "weights are relative frequencies: give a number above 0".to_string()
             }
@@ -526,6 +554,11 @@ impl fmt::Display for CompileError {
             K::MissingGoal { problem } => write!(f, "the problem `{problem}` has no goal"),
             K::DuplicateSection { section } => write!(f, "`{section}` is given twice"),
             K::NonPositiveWeight { weight } => write!(f, "task weight `{weight}` is not positive"),
+            K::NonPositiveSize { what, size } => write!(f, "{what} `{size}` is not positive"),
+            K::EmptyRegion { region } => {
+                write!(f, "{region} holds no point: its corners are swapped or equal")
+            }
+            K::OutsideWorkspace { body } => write!(f, "`{body}` starts outside the workspace"),
             K::NotASubset { argument } => write!(f, "`{argument}` is not a `(subset-of …)` task parameter"),
             K::MissingRequirement { flag, used_by } => {
                 write!(f, "{used_by} needs `{flag}`, which is not declared")

@@ -33,6 +33,11 @@ macro_rules! cases {
 const D: &str = "(define (domain d) (:types block room) (:constants home - room) (:predicates (at ?b - block ?r - room) (clear ?b - block) (free)) (:functions (total-cost) - number (weight ?b - block) - number)";
 
 cases! {
+    non_positive_shape_sizes: "(define (domain d) (:import std/geometry2d) (:types block wheel) (:shape block (box 0.5 -0.2)) (:shape wheel (compound (at (pose2 0 0 0) (disk 0)))))";
+    swapped_region_corners: "(define (domain d) (:import std/geometry2d) (:workspace (rect 0 0 5 5)) (:region floor (rect 4.6 4.6 0.4 0.4)))";
+    flat_workspace: "(define (domain d) (:import std/geometry2d) (:workspace (rect 0 3 5 3)))";
+    body_outside_the_workspace: "(define (domain d) (:import std/geometry2d) (:types block) (:state (pose ?b - block) - pose2) (:workspace (rect 0 0 5 5))) (define (scene s) (:domain d) (:objects b1 - block) (:init (= (pose b1) (pose2 9.5 0.5 0))))";
+    a_pose_part_that_is_not_a_number: "(define (domain d) (:import std/geometry2d) (:types block) (:state (pose ?b - block) - pose2)) (define (scene s) (:domain d) (:objects b1 - block) (:init (= (pose b1) (pose2 NaN 0.5 0))))";
     unknown_type_typo: "(define (domain d) (:types block) (:predicates (clear ?b - blok)))";
     unknown_type_far: "(define (domain d) (:types block) (:predicates (clear ?b - vehicle)))";
     unknown_parent_is_declared_implicitly_but_cycle_is_not: "(define (domain d) (:types a - b b - a))";

@@ -129,7 +129,10 @@ fn check_section(
         DomainSection::Shape(shape) => {
             out.shapes.extend(check_shape(shape, context.symbols, context.reporter))
         }
-        DomainSection::Workspace(body, _) => *out.workspace = Some(region_spec(body, context)),
+        DomainSection::Workspace(body, _) => {
+            check_extent(body, "the workspace".to_string(), context.reporter);
+            *out.workspace = Some(region_spec(body, context));
+        }
         DomainSection::Region(region) => check_region(region, context, out.regions),
         DomainSection::Derived(derived) => {
             context.usage.derived = true;
@@ -148,6 +151,7 @@ fn check_region(region: &ast::RegionDecl, context: &mut Context<'_, '_>, regions
             context.scope.declare(&vec![group.clone()], &context.symbols.types, context.reporter);
         }
     }
+    check_extent(&region.body, format!("region `{}`", region.name.text), context.reporter);
     let body = region_spec(&region.body, context);
     let name = region.name.key().to_string();
     if !regions.iter().any(|r| r.name == name) {
@@ -450,7 +454,48 @@ fn check_shape(
         );
         return None;
     };
+    check_sizes(&shape.shape, reporter);
     Some(ir::ShapeDef { target, shape: shape_spec(&shape.shape) })
+}
+
+/// Reports every size of a shape literal that is zero or negative (a compound's parts too): a
+/// body of no extent cannot be checked for collisions.
+fn check_sizes(shape: &ast::Shape, reporter: &mut Reporter<'_>) {
+    let mut positive = |what: &'static str, n: &ast::Number| {
+        if n.value <= 0.0 || n.value.is_nan() {
+            reporter.error(CompileErrorKind::NonPositiveSize { what, size: n.text.clone() }, n.span);
+        }
+    };
+    match shape {
+        ast::Shape::Disk(r, _) => positive("a disk's radius", r),
+        ast::Shape::Box(sizes, _) => sizes.iter().for_each(|s| positive("a box's side", s)),
+        ast::Shape::Cylinder(r, h, _) => {
+            positive("a cylinder's radius", r);
+            positive("a cylinder's height", h);
+        }
+        ast::Shape::Capsule(r, h, _) => {
+            positive("a capsule's radius", r);
+            positive("a capsule's height", h);
+        }
+        ast::Shape::Compound(parts, _) => parts.iter().for_each(|(_, part)| check_sizes(part, reporter)),
+        ast::Shape::Hull(..) | ast::Shape::Link(..) => {}
+    }
+}
+
+/// Reports a literal rectangle or box whose corners are swapped or equal on an axis.
+fn check_extent(body: &ast::RegionBody, region: String, reporter: &mut Reporter<'_>) {
+    let (numbers, span, axes): (&[ast::Number], _, usize) = match body {
+        ast::RegionBody::Rect(ns, span) => (ns, *span, 2),
+        ast::RegionBody::Box(ns, span) => (ns, *span, 3),
+        ast::RegionBody::Call(_) => return,
+    };
+    // Not `min < max` on some axis, NaN included.
+    let empty = (0..axes).any(|axis| {
+        numbers[axis].value.partial_cmp(&numbers[axis + axes].value) != Some(std::cmp::Ordering::Less)
+    });
+    if empty {
+        reporter.error(CompileErrorKind::EmptyRegion { region }, span);
+    }
 }
 
 /// The IR of a shape literal (the parser has checked its arity).

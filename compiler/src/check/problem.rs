@@ -131,9 +131,11 @@ fn objects_of(
     (objects, by_name, types)
 }
 
-/// Checks an `:init` list; returns its facts and values.
+/// Checks an `:init` list; returns its facts and values. A body's pose outside the domain's
+/// literal `workspace` is reported there, where the file shows it.
 fn check_init(
     elements: &[InitElement],
+    workspace: Option<&ir::RegionSpec>,
     context: &mut Context<'_, '_>,
 ) -> (Vec<ir::GroundAtom>, Vec<ir::GroundValue>) {
     let mut facts = Vec::new();
@@ -155,6 +157,7 @@ fn check_init(
             }
             InitElement::Value(target, value, span) => {
                 if let Some(checked) = check_value(target, value, *span, context) {
+                    check_inside(&checked, target, workspace, value.span(), context);
                     values.push(checked);
                 }
             }
@@ -163,6 +166,36 @@ fn check_init(
     facts.sort();
     facts.dedup();
     (facts, values)
+}
+
+/// Reports a pose of continuous state (a body's, a robot's home) whose position lies outside a
+/// literal rectangle or box workspace.
+fn check_inside(
+    checked: &ir::GroundValue,
+    target: &ast::FunctionTerm,
+    workspace: Option<&ir::RegionSpec>,
+    span: atamp_lang::Span,
+    context: &mut Context<'_, '_>,
+) {
+    let Some(function) = context.functions.get(checked.function.0 as usize) else { return };
+    let ir::Value::Vector(coordinates) = &checked.value else { return };
+    let (lower, upper): (&[f64], &[f64]) = match (workspace, &function.value) {
+        (Some(ir::RegionSpec::Rect(r)), ir::ValueType::Pose2) => (&r[..2], &r[2..]),
+        (Some(ir::RegionSpec::Box(b)), ir::ValueType::Pose3) => (&b[..3], &b[3..]),
+        _ => return,
+    };
+    if !function.continuous || target.arguments.is_empty() {
+        return;
+    }
+    let inside = lower.iter().zip(upper).zip(coordinates).all(|((lo, hi), x)| lo <= x && x <= hi);
+    if !inside {
+        let body = target.arguments.first().map(|a| match a {
+            ast::Term::Name(n) => n.text.clone(),
+            ast::Term::Variable(v) => format!("?{}", v.text),
+        });
+        let body = body.unwrap_or_default();
+        context.reporter.error(CompileErrorKind::OutsideWorkspace { body }, span);
+    }
 }
 
 fn ground(arguments: &[ir::Argument]) -> Vec<ObjectId> {
@@ -216,6 +249,12 @@ fn check_value(
             ExpressionType::Unknown => "not a constant".to_string(),
             other => other.words(),
         };
+        // A literal of the right kind with a part that is not a number (`(pose2 NaN 0 0)`):
+        // that part has its own error already, and "a `pose2` is not a `pose2`" would only
+        // confuse.
+        if matches!((&expected, &found), (ExpressionType::Value(a), ExpressionType::Value(b)) if a == b) {
+            return None;
+        }
         let (expected, found) = (describe(&expected), describe(&found));
         context.reporter.error(
             CompileErrorKind::ValueType { function: target.function.text.clone(), expected, found },
@@ -302,7 +341,7 @@ fn check_problem(
                     reporter,
                     Some("the initial state"),
                 );
-                init = check_init(elements, &mut c);
+                init = check_init(elements, domain.workspace.as_ref(), &mut c);
             }
             ProblemSection::Goal(condition, span) => {
                 once(&mut seen, ":goal", *span, reporter);
@@ -384,7 +423,7 @@ fn check_scene(
             SceneSection::Init(elements, _) => {
                 let mut c =
                     context(table, domain, &by_name, &object_types, &mut usage, reporter, Some("a scene"));
-                let (facts, values) = check_init(elements, &mut c);
+                let (facts, values) = check_init(elements, domain.workspace.as_ref(), &mut c);
                 checked.init.extend(facts);
                 checked.values.extend(values);
             }

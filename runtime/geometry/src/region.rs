@@ -43,7 +43,9 @@ impl Region2 {
     /// The region's area (m²).
     pub fn area(&self) -> f64 {
         match self {
-            Region2::Rect { min, max } => ((max.x - min.x) * (max.y - min.y)).max(0.0),
+            // Each side clamped on its own: swapped corners on both axes hold no point, though
+            // the product of their two negative sides is positive.
+            Region2::Rect { min, max } => (max.x - min.x).max(0.0) * (max.y - min.y).max(0.0),
             Region2::Disk { radius, .. } => std::f64::consts::PI * radius * radius,
         }
     }
@@ -103,7 +105,7 @@ impl Region3 {
         match self {
             Region3::Box { min, max } => {
                 let size: Vector3<f64> = max - min;
-                (size.x * size.y * size.z).max(0.0)
+                size.x.max(0.0) * size.y.max(0.0) * size.z.max(0.0)
             }
         }
     }
@@ -145,5 +147,21 @@ impl Region3 {
                 (0..3).all(|i| lo[i] >= min[i] && hi[i] <= max[i])
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    #[test]
+    fn swapped_corners_hold_no_point_and_sampling_them_is_an_error_not_a_panic() {
+        let swapped = Region2::Rect { min: Point2::new(4.6, 4.6), max: Point2::new(0.4, 0.4) };
+        assert_eq!(swapped.area(), 0.0);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+        assert!(matches!(swapped.sample_point(&mut rng), Err(GeometryError::EmptyRegion)));
+        let flat = Region3::Box { min: Point3::new(1.0, 1.0, 1.0), max: Point3::new(0.0, 0.0, 2.0) };
+        assert_eq!(flat.volume(), 0.0);
     }
 }
