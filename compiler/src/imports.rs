@@ -50,6 +50,18 @@ pub fn resolve_imports(
     let mut imported = ImportedBuiltins::new();
     for (file, parsed) in files {
         for definition in &parsed.definitions {
+            // A module given as a root is read as an importer would read it, so that a cycle
+            // through its imports is found when it is checked alone.
+            if let Definition::Module(module) = definition {
+                importer.stack.push(*file);
+                for import in &module.imports {
+                    if let ModulePath::File(path) = import {
+                        importer.load(*file, path, diagnostics);
+                    }
+                }
+                importer.stack.pop();
+                continue;
+            }
             let Definition::Domain(domain) = definition else { continue };
             let mut builtins = BTreeMap::new();
             for section in &domain.sections {

@@ -134,3 +134,18 @@ fn imported_and_root_modules_are_checked_alike() {
     );
     assert!(imported.iter().all(|(file, _)| *file == 1), "{imported:?}");
 }
+
+#[test]
+fn a_cycle_through_a_module_checked_on_its_own_is_reported() {
+    let mut sources = MemorySources::new();
+    let a = sources.add(
+        "lab/a.atamp",
+        r#"(define (module lab/a) (:import "b.atamp") (:builtin (fa ?x - object) - real :doc "a"))"#,
+    );
+    sources.add(
+        "lab/b.atamp",
+        r#"(define (module lab/b) (:import "a.atamp") (:builtin (fb ?x - object) - real :doc "b"))"#,
+    );
+    let compiled = compile(&[a], &mut sources);
+    assert_eq!(codes(&compiled), [(1, "atamp::resolve::import_cycle".to_string())]);
+}
