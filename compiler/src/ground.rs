@@ -343,10 +343,12 @@ impl<'a> Grounder<'a> {
                     [] => None,
                 }
             }
+            // IEEE division: `(/ 1 0)` is infinite, which `plan` and `run` then refuse as a cost,
+            // rather than taking it for a cost refinement computes.
             E::Divide(parts) => {
                 let values = all(parts)?;
                 match values.as_slice() {
-                    [a, b] if *b != 0.0 => Some(a / b),
+                    [a, b] => Some(a / b),
                     _ => None,
                 }
             }

@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use atamp_search::{Exceeded, Limits, Outcome, Plan, SearchSpec, Statistics};
 
-use super::error::{CommandError, Snippet};
+use super::error::{fail, CommandError, Snippet};
 use super::exit;
 use super::task::{load_task, LoadedTask};
 
@@ -79,6 +79,7 @@ pub fn run(arguments: &PlanArguments) -> Result<i32, CommandError> {
         atamp_search::parse_search(&arguments.search).map_err(|e| search_error(&arguments.search, &e))?;
     let start = Instant::now();
     let LoadedTask { task, domain: lifted_domain, problem: lifted_problem } = load_task(domain, problem)?;
+    check_costs(&task)?;
     let grounded = start.elapsed();
     let mut report = Report {
         status: "unsolvable",
@@ -150,6 +151,19 @@ pub fn run(arguments: &PlanArguments) -> Result<i32, CommandError> {
 }
 
 /// A bad `--search` string, shown with the offending span underlined.
+/// Refuses a task with an operator whose cost is negative or not a finite number: search would
+/// return plans of cost −3, `NaN` or `inf` (a cost a user's function values or `(/ 1 0)` give).
+fn check_costs(task: &atamp_compiler::ground::GroundTask) -> Result<(), CommandError> {
+    let Some(operator) = task.operators.iter().find(|o| !o.cost.is_finite() || o.cost < 0.0) else {
+        return Ok(());
+    };
+    Err(fail(
+        "atamp::plan::bad_cost",
+        format!("`{}` costs {}: a cost must be a finite number, zero or more", operator.name, operator.cost),
+        "check the action's cost expression and the initial values of the functions it reads",
+    ))
+}
+
 pub fn search_error(text: &str, error: &atamp_search::SpecError) -> CommandError {
     CommandError::bad_input(error.code, &error.message, &error.help).about(Snippet {
         origin: "--search".into(),

@@ -64,7 +64,11 @@ pub struct RunArguments {
 }
 
 fn model_error(error: TampError) -> CommandError {
-    fail("atamp::run::model", &error, error.help().unwrap_or("check the domain and scene with `atamp check`"))
+    let code = match error {
+        TampError::BadCost { .. } => "atamp::run::bad_cost",
+        _ => "atamp::run::model",
+    };
+    fail(code, &error, error.help().unwrap_or("check the domain and scene with `atamp check`"))
 }
 
 /// Runs `atamp run`, returning the exit code.

@@ -23,6 +23,14 @@ pub enum TampError {
     /// A plan file could not be written or read.
     #[error("plan file: {0}")]
     PlanFile(String),
+    /// An action's cost came out negative or not a finite number once refinement computed it.
+    #[error("`{action}` costs {cost}: a cost must be a finite number, zero or more")]
+    BadCost {
+        /// The ground action, as a plan writes it.
+        action: String,
+        /// The value computed.
+        cost: f64,
+    },
 }
 
 impl TampError {
@@ -35,6 +43,9 @@ impl TampError {
     pub fn help(&self) -> Option<&str> {
         match self {
             TampError::Model { help, .. } => Some(help),
+            TampError::BadCost { .. } => {
+                Some("check the action's `:cost`: what it computes from the motion and the state must not go below 0")
+            }
             _ => None,
         }
     }

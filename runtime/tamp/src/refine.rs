@@ -346,6 +346,9 @@ impl<'m> Planner<'m> {
                 Some(cost) => self.interpreter.number(cost, &attempt, situation, rng, motion_value)?,
                 None => operator.cost,
             };
+            if !cost.is_finite() || cost < 0.0 {
+                return Err(TampError::BadCost { action: operator.name.clone(), cost });
+            }
             let values = action
                 .variables
                 .iter()
