@@ -302,6 +302,12 @@ fn validate_rejects_a_bad_plan_with_its_line() {
     ]);
     assert_eq!(output.status.code(), Some(31));
     assert!(stderr(&output).contains(":2:1: error[atamp::plan::invalid]: step 2"), "{}", stderr(&output));
+    // The message names the literal that fails: the truck holds no `p1`.
+    assert!(
+        stderr(&output).contains("its precondition fails: `(in p1 t1)` does not hold"),
+        "{}",
+        stderr(&output)
+    );
 }
 
 #[test]

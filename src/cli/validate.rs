@@ -69,11 +69,12 @@ pub fn run(arguments: &ValidateArguments) -> Result<i32, CommandError> {
                         step.operator_name()
                     ),
                 ),
-                atamp_validate::Invalid::PreconditionFails { step, index } => (
+                atamp_validate::Invalid::PreconditionFails { step, index, unmet } => (
                     step.line,
                     format!(
-                        "step {index}, `({})`, is not applicable: its precondition fails",
-                        step.operator_name()
+                        "step {index}, `({})`, is not applicable: {}",
+                        step.operator_name(),
+                        unmet_words(unmet, &task, &domain, &problem)
                     ),
                 ),
                 atamp_validate::Invalid::Continuous { step } => (
@@ -92,4 +93,39 @@ pub fn run(arguments: &ValidateArguments) -> Result<i32, CommandError> {
             exit::INVALID_PLAN
         }
     })
+}
+
+/// The failing literals of a precondition, in words: "`(road a c)` does not hold".
+fn unmet_words(
+    unmet: &[(atamp_compiler::ground::FactId, bool)],
+    task: &atamp_compiler::ground::GroundTask,
+    domain: &atamp_compiler::ir::Domain,
+    problem: &atamp_compiler::ir::Problem,
+) -> String {
+    let fact = |id: atamp_compiler::ground::FactId| {
+        let Some(fact) = task.facts.get(id.0 as usize) else { return "?".to_string() };
+        let mut text =
+            domain.predicates.get(fact.predicate.0 as usize).map_or("?".into(), |p| p.name.clone());
+        for argument in &fact.arguments {
+            text.push(' ');
+            text.push_str(problem.objects.get(argument.0 as usize).map_or("?", |o| o.name.as_str()));
+        }
+        format!("`({text})`")
+    };
+    let parts: Vec<String> =
+        unmet
+            .iter()
+            .map(|(id, wanted)| {
+                if *wanted {
+                    format!("{} does not hold", fact(*id))
+                } else {
+                    format!("{} holds", fact(*id))
+                }
+            })
+            .collect();
+    if parts.is_empty() {
+        "its precondition fails".to_string()
+    } else {
+        format!("its precondition fails: {}", parts.join(", "))
+    }
 }

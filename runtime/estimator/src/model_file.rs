@@ -186,5 +186,25 @@ fn format_error(path: &Path, problem: ModelFormatProblem) -> EstimatorError {
 }
 
 fn container_error(path: &Path, error: safetensors::SafeTensorError) -> EstimatorError {
-    format_error(path, ModelFormatProblem::Container(format!("{error:?}")))
+    format_error(path, ModelFormatProblem::Container(container_problem(&error)))
+}
+
+/// What a damaged safetensors container's error means, in words a user knows rather than the
+/// library's variant names.
+fn container_problem(error: &safetensors::SafeTensorError) -> String {
+    use safetensors::SafeTensorError as E;
+    match error {
+        E::HeaderTooLarge | E::HeaderTooSmall | E::InvalidHeaderLength | E::InvalidHeaderStart => {
+            "its first bytes are not a model file's header (is it a model file, and whole?)".into()
+        }
+        E::InvalidHeader | E::InvalidHeaderDeserialization | E::JsonError(_) => {
+            "its header is damaged (the file may be truncated or overwritten)".into()
+        }
+        E::MetadataIncompleteBuffer | E::InvalidOffset(_) | E::TensorInvalidInfo | E::ValidationOverflow => {
+            "it is shorter than its header says: the file is truncated".into()
+        }
+        E::TensorNotFound(name) => format!("it lacks the tensor `{name}`"),
+        E::IoError(error) => format!("reading it failed: {error}"),
+        other => format!("its tensors do not match its header ({other})"),
+    }
 }

@@ -50,7 +50,8 @@ impl<'p> Anticipation<'p> {
         let expected = learn_signature(&featurise::signature(&model.domain, featurisation));
         let estimator = CompiledEstimator::load(path, &expected).map_err(|error| {
             TampError::model(
-                format!("model file {}: {error}", path.display()),
+                // The estimator's error names the file already.
+                error.to_string(),
                 "train a model on this domain's featurisation: `atamp train DATA --domain DOMAIN --out MODEL`",
             )
         })?;

@@ -300,7 +300,11 @@ pub fn validate_lifted(domain: &Domain, problem: &Problem, steps: &[PlanStep]) -
             env[*slot as usize] = Some(object);
         }
         if !world.holds(&action.precondition, &action.variables, &mut env) {
-            return Err(Invalid::PreconditionFails { step: step.clone(), index: index + 1 });
+            return Err(Invalid::PreconditionFails {
+                step: step.clone(),
+                index: index + 1,
+                unmet: Vec::new(),
+            });
         }
         cost += match &action.cost {
             Some(expression) => {
@@ -388,7 +392,10 @@ mod tests {
         }
         let (ground, lifted) = both("(walk kitchen hall)\n");
         assert!(matches!(lifted, Err(Invalid::PreconditionFails { index: 1, .. })), "{lifted:?}");
-        assert_eq!(ground, lifted);
+        // The same failure; only the ground replay names the literals that fail.
+        let Err(Invalid::PreconditionFails { step, index, unmet }) = ground else { panic!("{ground:?}") };
+        assert_eq!(unmet.len(), 1);
+        assert_eq!(Err(Invalid::PreconditionFails { step, index, unmet: Vec::new() }), lifted);
     }
 
     #[test]

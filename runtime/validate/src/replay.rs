@@ -2,7 +2,7 @@
 
 use std::collections::{BTreeSet, HashMap};
 
-use atamp_compiler::ground::{GroundCondition, GroundTask};
+use atamp_compiler::ground::{FactId, GroundCondition, GroundTask};
 
 use crate::plan_file::PlanStep;
 
@@ -29,6 +29,9 @@ pub enum Invalid {
         step: PlanStep,
         /// Its position, from 1.
         index: usize,
+        /// The literals of the precondition that fail (a fact and whether it must hold); empty
+        /// where the replay does not say (the lifted one).
+        unmet: Vec<(FactId, bool)>,
     },
     /// A step needs continuous values, which a symbolic plan cannot give.
     Continuous {
@@ -46,6 +49,25 @@ fn holds(condition: &GroundCondition, state: &BTreeSet<u32>) -> bool {
         GroundCondition::Literal(fact, value) => state.contains(&fact.0) == *value,
         GroundCondition::And(parts) => parts.iter().all(|p| holds(p, state)),
         GroundCondition::Or(parts) => parts.iter().any(|p| holds(p, state)),
+    }
+}
+
+/// The literals of `condition` that fail in `state`: every failing literal of a conjunction,
+/// and of a disjunction none of whose parts holds, those of all its parts.
+fn unmet(condition: &GroundCondition, state: &BTreeSet<u32>, out: &mut Vec<(FactId, bool)>) {
+    match condition {
+        GroundCondition::True | GroundCondition::False => {}
+        GroundCondition::Literal(fact, value) => {
+            if state.contains(&fact.0) != *value {
+                out.push((*fact, *value));
+            }
+        }
+        GroundCondition::And(parts) => parts.iter().for_each(|p| unmet(p, state, out)),
+        GroundCondition::Or(parts) => {
+            if !parts.iter().any(|p| holds(p, state)) {
+                parts.iter().for_each(|p| unmet(p, state, out));
+            }
+        }
     }
 }
 
@@ -83,7 +105,9 @@ pub fn validate(task: &GroundTask, steps: &[PlanStep]) -> Result<Valid, Invalid>
             return Err(Invalid::Continuous { step: step.clone() });
         }
         if !holds(&operator.precondition, &state) {
-            return Err(Invalid::PreconditionFails { step: step.clone(), index: index + 1 });
+            let mut failing = Vec::new();
+            unmet(&operator.precondition, &state, &mut failing);
+            return Err(Invalid::PreconditionFails { step: step.clone(), index: index + 1, unmet: failing });
         }
         let firing: Vec<(u32, bool)> = operator
             .effects

@@ -181,3 +181,22 @@ fn the_committed_model_is_written_again_byte_for_byte() -> TestResult {
     );
     Ok(())
 }
+
+#[test]
+fn a_damaged_file_is_described_in_words_not_by_the_library_variant() -> TestResult {
+    let folder = scratch("damaged");
+    std::fs::create_dir_all(&folder)?;
+    for (name, bytes, meaning) in [
+        ("garbage.safetensors", b"garbage\n".to_vec(), "its first bytes are not a model file's header"),
+        ("huge-header.safetensors", vec![0xff; 8], "its first bytes are not a model file's header"),
+    ] {
+        let path = folder.join(name);
+        std::fs::write(&path, bytes)?;
+        let message = read_header(&path).err().ok_or("read a damaged file")?.to_string();
+        assert!(message.contains(meaning), "{message}");
+        assert!(!message.contains("HeaderTooLarge") && !message.contains("HeaderTooSmall"), "{message}");
+        // The path is named once.
+        assert_eq!(message.matches(name).count(), 1, "{message}");
+    }
+    Ok(())
+}
