@@ -108,6 +108,9 @@ pub fn run(arguments: &DatagenArguments) -> Result<i32, CommandError> {
     let generated = generate(&model, &spec, shard, folder, threads, &on_state);
     bar.finish_and_clear();
     let generated = generated?;
+    for (index, problem) in &generated.damaged {
+        eprintln!("warning: part {index} of {} was damaged ({problem}): labelled again", folder.display());
+    }
     if !arguments.quiet {
         println!(
             "labelled {} states in {} parts into {} ({} of {} parts of this shard were already there)",

@@ -12,7 +12,7 @@ use atamp_tamp::scene_choice::choose_scene;
 use atamp_tamp::{Model, Options, Planner, TampError};
 use rayon::prelude::*;
 
-use crate::dataset::{is_part_file, part_path, Manifest, DATASET_VERSION};
+use crate::dataset::{is_part_file, part_path, DatasetPart, Manifest, DATASET_VERSION};
 use crate::error::ExperimentError;
 use crate::label::{label_part, DatasetSpec};
 
@@ -60,7 +60,7 @@ pub fn generated_model(program: &Program, no_scene: &str, model: &str) -> Result
 }
 
 /// What a run of [`generate`] did.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Generated {
     /// States labelled by this run.
     pub states: u64,
@@ -70,6 +70,9 @@ pub struct Generated {
     pub already_there: u64,
     /// Parts in the shard.
     pub shard_parts: u64,
+    /// Parts that were there but damaged (unreadable, of another index, or short of records),
+    /// labelled again by this run: index and what was wrong.
+    pub damaged: Vec<(u64, String)>,
 }
 
 const CODE_WRITE: &str = "atamp::datagen::write";
@@ -80,10 +83,62 @@ pub fn pending_states(folder: &Path, spec: &DatasetSpec, shard: Shard) -> u64 {
     pending_parts(folder, spec, shard).1.iter().map(|&i| spec.part_states(i).count() as u64).sum()
 }
 
-fn pending_parts(folder: &Path, spec: &DatasetSpec, shard: Shard) -> (Vec<u64>, Vec<u64>) {
+/// The shard's parts, those still to label, and the damaged ones among them (with why).
+fn pending_parts(folder: &Path, spec: &DatasetSpec, shard: Shard) -> (Vec<u64>, Vec<u64>, Vec<(u64, String)>) {
     let mine: Vec<u64> = (0..spec.parts()).filter(|i| i % shard.count == shard.index).collect();
-    let pending = mine.iter().copied().filter(|&i| !part_path(folder, i).exists()).collect();
-    (mine, pending)
+    let mut pending = Vec::new();
+    let mut damaged = Vec::new();
+    for &index in &mine {
+        let path = part_path(folder, index);
+        if !path.exists() {
+            pending.push(index);
+        } else if let Some(problem) = damage(&path, spec, index) {
+            pending.push(index);
+            damaged.push((index, problem));
+        }
+    }
+    (mine, pending, damaged)
+}
+
+/// What is wrong with the part file at `path`, if anything: parts are written whole, so a part
+/// that does not read back as part `index` with all its records was damaged after it was written
+/// (a truncated copy, a disk error), and is labelled again rather than taken as done.
+fn damage(path: &Path, spec: &DatasetSpec, index: u64) -> Option<String> {
+    let part = match DatasetPart::read(path) {
+        Ok(part) => part,
+        Err(error) => return Some(error.to_string()),
+    };
+    let expected: Vec<u64> = spec.part_states(index).collect();
+    let found: Vec<u64> = part.records.iter().map(|r| r.state).collect();
+    if part.index != index {
+        Some(format!("it holds part {} instead", part.index))
+    } else if found != expected {
+        Some(format!("it holds {} of its {} states", found.len(), expected.len()))
+    } else {
+        None
+    }
+}
+
+/// Removes the temporary files that a killed run of this machine left in `folder` (hidden,
+/// named after the process that wrote them, `.part-00003.ron.PID.tmp`): a live process's, such as
+/// another shard's writing into the same folder, is left alone.
+fn remove_stale_temporaries(folder: &Path) {
+    let Ok(entries) = std::fs::read_dir(folder) else { return };
+    for entry in entries.flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let Some(pid) = name
+            .strip_prefix('.')
+            .and_then(|rest| rest.strip_suffix(".tmp"))
+            .and_then(|rest| rest.rsplit_once('.'))
+            .and_then(|(_, pid)| pid.parse::<u32>().ok())
+        else {
+            continue;
+        };
+        let alive = pid == std::process::id() || Path::new(&format!("/proc/{pid}")).exists();
+        if !alive {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
 }
 
 /// Labels the parts of `shard` still missing from `folder` on `threads` threads, calling
@@ -110,7 +165,8 @@ pub fn generate(
         penalty: spec.penalty,
     };
     prepare_folder(folder, &manifest)?;
-    let (mine, pending) = pending_parts(folder, spec, shard);
+    remove_stale_temporaries(folder);
+    let (mine, pending, damaged) = pending_parts(folder, spec, shard);
     let states: u64 = pending.iter().map(|&i| spec.part_states(i).count() as u64).sum();
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|error| {
         ExperimentError::internal(
@@ -136,6 +192,7 @@ pub fn generate(
         written: written.load(Ordering::Relaxed),
         already_there: (mine.len() - pending.len()) as u64,
         shard_parts: mine.len() as u64,
+        damaged,
     })
 }
 
