@@ -33,7 +33,9 @@ pub fn generate(model: &Model, seed: u64, settings: &Settings) -> Result<Situati
         for binding in bindings(model, &placement.variables) {
             let objects = interpreter.objects(arguments, &binding)?;
             let mut placed = false;
-            for _ in 0..placement.attempts.max(1) {
+            // `:attempts 0` still draws once: a placement never leaves a body without a value.
+            let attempts = placement.attempts.max(1);
+            for _ in 0..attempts {
                 let drawn = interpreter.evaluate(&placement.draw, &binding, &situation, &mut rng, None)?;
                 let value = coordinates(&drawn).ok_or_else(|| {
                     TampError::model(
@@ -55,10 +57,10 @@ pub fn generate(model: &Model, seed: u64, settings: &Settings) -> Result<Situati
                 let names: Vec<&str> = objects.iter().map(|o| model.name(*o)).collect();
                 return Err(TampError::model(
                     format!(
-                        "scene `{}`: no draw for {} certified in {} attempts",
+                        "scene `{}`: no draw for {} certified in {attempts} attempt{}",
                         model.scene.name,
                         names.join(" "),
-                        placement.attempts
+                        if attempts == 1 { "" } else { "s" }
                     ),
                     "give the placement more `:attempts`, a larger region, or fewer or smaller bodies",
                 ));

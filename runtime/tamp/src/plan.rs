@@ -152,10 +152,11 @@ impl NoPlan {
             lines.push(format!("skeleton {}: {}", i + 1, skeleton.actions.join("; ")));
             if let Some(f) = &skeleton.failure {
                 lines.push(format!(
-                    "  step {} `{}` failed after {} attempts ({} without a motion, {} with samples the motion invalidated)",
+                    "  step {} `{}` failed after {} attempt{} ({} without a motion, {} with samples the motion invalidated)",
                     f.index + 1,
                     f.step,
                     f.attempts,
+                    if f.attempts == 1 { "" } else { "s" },
                     f.motion_failures,
                     f.uncertified_after_motion
                 ));
