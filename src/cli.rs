@@ -12,6 +12,7 @@ pub mod lsp;
 pub mod output;
 pub mod plan;
 pub mod prepare;
+pub mod read;
 pub mod run;
 pub mod sampling;
 pub mod scene;

@@ -6,6 +6,7 @@ use super::error::CommandError;
 use super::exit;
 use super::inputs;
 use super::output::{Format, Reporter};
+use super::read::InputArguments;
 use super::sources::FileSources;
 
 /// Arguments of `atamp check`.
@@ -23,6 +24,9 @@ pub struct CheckArguments {
     /// Ground every problem and print its ground facts, operators, axioms and grounding time.
     #[arg(long)]
     pub stats: bool,
+    /// The largest file read.
+    #[command(flatten)]
+    pub input: InputArguments,
 }
 
 /// What `--emit` prints.
@@ -35,7 +39,7 @@ pub enum Emit {
 /// Runs `atamp check`, returning the exit code.
 pub fn run(arguments: &CheckArguments) -> Result<i32, CommandError> {
     let mut reporter = Reporter::new(arguments.format);
-    let mut sources = FileSources::default();
+    let mut sources = FileSources::new(arguments.input.limit());
     let mut files = 0usize;
     let mut programs = Vec::new();
     for unit in inputs::units(&arguments.paths) {

@@ -13,6 +13,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use super::error::CommandError;
 use super::exit;
 use super::inputs::compile_domain;
+use super::read::{InputArguments, InputLimit};
 use super::sampling::SamplingArguments;
 
 /// `datagen`'s default `--candidates`, as clap takes a default: `atamp_tamp::anticipate::DEFAULT_CANDIDATES` written
@@ -50,6 +51,9 @@ pub struct DatagenArguments {
     /// Draw no progress bar and print no summary.
     #[arg(long)]
     pub quiet: bool,
+    /// The largest file read.
+    #[command(flatten)]
+    pub input: InputArguments,
 }
 
 /// The arguments, checked: the numbers by [`DatasetSpec::check`], the shard by [`Shard::parse`].
@@ -76,8 +80,8 @@ fn checked_arguments(arguments: &DatagenArguments) -> Result<(DatasetSpec, Shard
 }
 
 /// Compiles the domain and reads its scene, which must be generated.
-fn load(domain: &Path) -> Result<Model, CommandError> {
-    let program = compile_domain(domain, &[])?;
+fn load(domain: &Path, limit: InputLimit) -> Result<Model, CommandError> {
+    let program = compile_domain(domain, &[], limit)?;
     Ok(generated_model(&program, "atamp::datagen::no_scene", "atamp::datagen::model")?)
 }
 
@@ -98,7 +102,7 @@ fn progress_bar(states: u64, quiet: bool) -> ProgressBar {
 /// Runs `atamp datagen`, returning the exit code.
 pub fn run(arguments: &DatagenArguments) -> Result<i32, CommandError> {
     let (spec, shard) = checked_arguments(arguments)?;
-    let model = load(&arguments.domain)?;
+    let model = load(&arguments.domain, arguments.input.limit())?;
     let threads = arguments
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get));

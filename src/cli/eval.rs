@@ -11,6 +11,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use super::error::{fail, CommandError};
 use super::inputs::compile_domain;
+use super::read::{read_text, InputArguments};
 use super::{exit, train};
 
 /// Arguments of `atamp eval`.
@@ -34,11 +35,17 @@ pub struct EvalArguments {
     /// what the trials give.
     #[arg(long, requires = "report_only")]
     pub check: bool,
+    /// The largest file read.
+    #[command(flatten)]
+    pub input: InputArguments,
 }
 
 /// Runs `atamp eval`, returning the exit code.
 pub fn run(arguments: &EvalArguments) -> Result<i32, CommandError> {
-    let experiment = Experiment::read(&arguments.experiment).map_err(|message| {
+    let limit = arguments.input.limit();
+    let text = read_text(&arguments.experiment, limit)
+        .map_err(|error| error.command_error(&arguments.experiment))?;
+    let experiment = Experiment::parse(&text, &arguments.experiment).map_err(|message| {
         fail(
             "atamp::eval::experiment",
             message,
@@ -71,7 +78,7 @@ pub fn run(arguments: &EvalArguments) -> Result<i32, CommandError> {
                 "leave it out to use every core",
             ));
         }
-        let program = compile_domain(&paths.domain, &[])?;
+        let program = compile_domain(&paths.domain, &[], limit)?;
         let bar = ProgressBar::new(0);
         restart(&bar, pipeline.datagen.states, "states");
         let events = |event: Event| match event {

@@ -9,6 +9,7 @@ use super::error::CommandError;
 use super::exit;
 use super::inputs;
 use super::output::{Format, Reporter};
+use super::read::{read_source, InputArguments};
 
 /// Arguments of `atamp fmt`.
 #[derive(clap::Args)]
@@ -19,6 +20,9 @@ pub struct FmtArguments {
     /// Change nothing; exit 1 if a file would change.
     #[arg(long)]
     pub check: bool,
+    /// The largest file read.
+    #[command(flatten)]
+    pub input: InputArguments,
 }
 
 /// Runs `atamp fmt`, returning the exit code.
@@ -29,7 +33,7 @@ pub fn run(arguments: &FmtArguments) -> Result<i32, CommandError> {
     let mut internal = false;
     for path in &files {
         let name = path.display().to_string();
-        let bytes = match std::fs::read(path) {
+        let bytes = match read_source(path, arguments.input.limit()) {
             Ok(bytes) => bytes,
             Err(error) => {
                 reporter.unreadable(&name, &error);

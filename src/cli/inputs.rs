@@ -5,26 +5,34 @@
 use std::path::{Path, PathBuf};
 
 use super::error::CommandError;
+use super::read::InputLimit;
 
 /// A domain's entry file: `FOLDER/FOLDER-NAME.atamp` for a folder (as `domains/namo`), or the
-/// file itself.
+/// file itself. The folder's name is that of its canonical path, so `.` and `..` name the folder
+/// they stand for.
 pub fn entry_file(domain: &Path) -> PathBuf {
     if domain.is_dir() {
-        let name = domain.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+        let canonical = std::fs::canonicalize(domain).unwrap_or_else(|_| domain.to_path_buf());
+        let name = canonical.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
         domain.join(format!("{name}.atamp"))
     } else {
         domain.to_path_buf()
     }
 }
 
-/// Compiles a domain (its entry file, then `more` files such as a scene) as one unit, showing
-/// every diagnostic; the IR, or an error (already shown) when a file cannot be read or has errors.
-pub fn compile_domain(domain: &Path, more: &[PathBuf]) -> Result<atamp_compiler::ir::Program, CommandError> {
+/// Compiles a domain (its entry file, then `more` files such as a scene) as one unit, each file
+/// read within `limit`, showing every diagnostic; the IR, or an error (already shown) when a file
+/// cannot be read or has errors.
+pub fn compile_domain(
+    domain: &Path,
+    more: &[PathBuf],
+    limit: InputLimit,
+) -> Result<atamp_compiler::ir::Program, CommandError> {
     let entry = entry_file(domain);
     let mut paths = vec![entry.clone()];
     paths.extend(more.iter().cloned());
     let mut reporter = super::output::Reporter::new(super::output::Format::Human);
-    let mut sources = super::sources::FileSources::default();
+    let mut sources = super::sources::FileSources::new(limit);
     let (read, compiled) = sources.compile_unit(&paths, &mut reporter);
     if read < paths.len() || reporter.errors > 0 {
         if read < paths.len() && !entry.exists() {

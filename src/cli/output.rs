@@ -6,6 +6,8 @@ use std::io::IsTerminal;
 use atamp_lang::report::{self, Record, SourceFile, Style};
 use clap::ValueEnum;
 
+use super::read::ReadError;
+
 /// The `--format` option.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
 pub enum Format {
@@ -58,9 +60,9 @@ impl Reporter {
     }
 
     /// Reports a file that could not be read.
-    pub fn unreadable(&mut self, file: &str, error: &std::io::Error) {
+    pub fn unreadable(&mut self, file: &str, error: &ReadError) {
         self.errors += 1;
-        let message = format!("cannot read `{file}`: {error}");
+        let message = error.message(file);
         if self.format == Format::Json {
             self.records.push(Record {
                 file: file.to_string(),
@@ -69,12 +71,13 @@ impl Reporter {
                 end_line: 1,
                 end_column: 1,
                 severity: "error",
-                code: "atamp::io::unreadable".into(),
+                code: error.code().into(),
                 message,
-                help: Some("check the path and its permissions".into()),
+                help: Some(error.help()),
             });
         } else {
-            eprintln!("{file}:1:1: error[atamp::io::unreadable]: {message}");
+            eprintln!("{file}:1:1: error[{}]: {message}", error.code());
+            eprintln!("  help: {}", error.help());
         }
     }
 

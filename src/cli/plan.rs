@@ -9,6 +9,7 @@ use atamp_search::{Exceeded, Limits, Outcome, Plan, SearchSpec, Statistics};
 
 use super::error::{CommandError, Snippet};
 use super::exit;
+use super::read::InputArguments;
 use super::task::{load_task, LoadedTask};
 
 /// The search when `--search` is not given.
@@ -51,6 +52,9 @@ pub struct PlanArguments {
     /// How to report: `human`, or `json` for tools.
     #[arg(long, value_enum, default_value_t)]
     pub format: PlanFormat,
+    /// The largest file read.
+    #[command(flatten)]
+    pub input: InputArguments,
 }
 
 /// What one run measured, for the report.
@@ -78,7 +82,8 @@ pub fn run(arguments: &PlanArguments) -> Result<i32, CommandError> {
     let spec =
         atamp_search::parse_search(&arguments.search).map_err(|e| search_error(&arguments.search, &e))?;
     let start = Instant::now();
-    let LoadedTask { task, domain: lifted_domain, problem: lifted_problem } = load_task(domain, problem)?;
+    let LoadedTask { task, domain: lifted_domain, problem: lifted_problem } =
+        load_task(domain, problem, arguments.input.limit())?;
     let grounded = start.elapsed();
     let mut report = Report {
         status: "unsolvable",

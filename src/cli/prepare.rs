@@ -13,6 +13,7 @@ use atamp_experiment::estimator::Anticipation;
 
 use super::error::{fail, CommandError};
 use super::exit;
+use super::read::{check_input, InputArguments};
 use super::scene::SceneArguments;
 
 /// Arguments of `atamp prepare`.
@@ -50,6 +51,9 @@ pub struct PrepareArguments {
     /// The featurisation the model was trained with, when the domain has several.
     #[arg(long)]
     pub features: Option<String>,
+    /// The largest file read.
+    #[command(flatten)]
+    pub input: InputArguments,
 }
 
 fn model_error(error: TampError) -> CommandError {
@@ -75,7 +79,11 @@ pub fn run(arguments: &PrepareArguments) -> Result<i32, CommandError> {
             "the defaults are --temperature 1000 --cooling 0.95 --step 0.5",
         ));
     }
-    let (program, scene) = arguments.scene.compile(&arguments.domain, "atamp::prepare::no_scene")?;
+    // The estimator reads the model file itself: refuse a device or a pipe before it does.
+    check_input(&arguments.model, arguments.input.limit())
+        .map_err(|error| error.command_error(&arguments.model))?;
+    let (program, scene) =
+        arguments.scene.compile(&arguments.domain, "atamp::prepare::no_scene", arguments.input.limit())?;
     let model = Model::new(&program, scene).map_err(model_error)?;
     let settings = Options::default().settings;
     let generated = !model.scene.placements.is_empty();

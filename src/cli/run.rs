@@ -17,6 +17,7 @@ use atamp_experiment::estimator::Anticipation;
 
 use super::error::{fail, CommandError};
 use super::exit;
+use super::read::{check_input, InputArguments};
 use super::sampling::SamplingArguments;
 use super::scene::SceneArguments;
 
@@ -61,6 +62,9 @@ pub struct RunArguments {
     /// The featurisation the model was trained with, when the domain has several.
     #[arg(long, requires = "anticipatory")]
     pub features: Option<String>,
+    /// The largest file read.
+    #[command(flatten)]
+    pub input: InputArguments,
 }
 
 fn model_error(error: TampError) -> CommandError {
@@ -69,7 +73,12 @@ fn model_error(error: TampError) -> CommandError {
 
 /// Runs `atamp run`, returning the exit code.
 pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
-    let (program, scene) = arguments.scene.compile(&arguments.domain, "atamp::run::no_scene")?;
+    if let Some(path) = &arguments.anticipatory {
+        // The estimator reads the model file itself: refuse a device or a pipe before it does.
+        check_input(path, arguments.input.limit()).map_err(|error| error.command_error(path))?;
+    }
+    let (program, scene) =
+        arguments.scene.compile(&arguments.domain, "atamp::run::no_scene", arguments.input.limit())?;
     let model = Model::new(&program, scene).map_err(model_error)?;
     let defaults = Options::default();
     let options = Options {

@@ -9,6 +9,7 @@ use atamp_tamp::scene_choice::{choose_scene, SceneFile};
 
 use super::error::CommandError;
 use super::inputs::compile_domain;
+use super::read::{read_text, InputLimit};
 
 /// Which scene a command starts from.
 #[derive(clap::Args, Clone, Debug)]
@@ -22,20 +23,19 @@ pub struct SceneArguments {
 }
 
 impl SceneArguments {
-    /// Compiles `domain` with the scene file, if any, and chooses the scene; `code` names the
-    /// command's error (`atamp::run::no_scene`).
-    pub fn compile(&self, domain: &Path, code: &str) -> Result<(Program, usize), CommandError> {
+    /// Compiles `domain` with the scene file, if any (each file read within `limit`), and
+    /// chooses the scene; `code` names the command's error (`atamp::run::no_scene`).
+    pub fn compile(
+        &self,
+        domain: &Path,
+        code: &str,
+        limit: InputLimit,
+    ) -> Result<(Program, usize), CommandError> {
         let more: Vec<PathBuf> = self.scene.iter().cloned().collect();
-        let program = compile_domain(domain, &more)?;
+        let program = compile_domain(domain, &more, limit)?;
         // The file compiled, so it reads; its text names the scenes it defines.
         let text = match &self.scene {
-            Some(path) => Some(std::fs::read_to_string(path).map_err(|error| {
-                CommandError::bad_input(
-                    code,
-                    format!("cannot read {}: {error}", path.display()),
-                    "check the path",
-                )
-            })?),
+            Some(path) => Some(read_text(path, limit).map_err(|error| error.command_error(path))?),
             None => None,
         };
         let name = self.scene.as_ref().map(|p| p.display().to_string()).unwrap_or_default();

@@ -1,5 +1,6 @@
 //! The CLI's source provider: files on disk, with imports resolved relative to the importing
-//! file's folder. The compiler reads every file through it and does no IO itself.
+//! file's folder, each read by [`read_source`] (regular files only, within the input limit).
+//! The compiler reads every file through it and does no IO itself.
 
 use std::path::PathBuf;
 
@@ -7,17 +8,24 @@ use atamp_compiler::{Compiled, FileId, SourceProvider};
 use atamp_lang::report::SourceFile;
 
 use super::output::Reporter;
+use super::read::{read_source, InputLimit};
 
 /// Files read from disk, by id: what `atamp check` was given, then what they import.
-#[derive(Default)]
 pub struct FileSources {
     files: Vec<(String, PathBuf, Vec<u8>)>,
     /// Each file's canonical path (once, when it is added), so an import can find a file
     /// already read without touching the disk for every known file.
     canonical: Vec<Option<PathBuf>>,
+    /// The largest file read, imports included.
+    limit: InputLimit,
 }
 
 impl FileSources {
+    /// No files yet; every file is read within `limit`.
+    pub fn new(limit: InputLimit) -> FileSources {
+        FileSources { files: Vec::new(), canonical: Vec::new(), limit }
+    }
+
     /// Adds a file the user named, already read.
     pub fn add(&mut self, name: String, path: PathBuf, bytes: Vec<u8>) -> FileId {
         self.canonical.push(std::fs::canonicalize(&path).ok());
@@ -41,7 +49,7 @@ impl FileSources {
         let mut roots = Vec::new();
         for path in paths {
             let name = path.display().to_string();
-            match std::fs::read(path) {
+            match read_source(path, self.limit) {
                 Ok(bytes) => roots.push(self.add(name, path.clone(), bytes)),
                 Err(error) => reporter.unreadable(&name, &error),
             }
@@ -73,7 +81,8 @@ impl SourceProvider for FileSources {
         if let Some(index) = known {
             return Ok(FileId(index));
         }
-        let bytes = std::fs::read(&canonical).map_err(|e| format!("{}: {e}", wanted.display()))?;
+        let bytes = read_source(&canonical, self.limit)
+            .map_err(|e| format!("{}: {}", wanted.display(), e.reason()))?;
         Ok(self.add(wanted.display().to_string(), wanted, bytes))
     }
 }

@@ -8,6 +8,7 @@ use atamp_compiler::ground::GroundTask;
 use super::error::CommandError;
 use super::exit;
 use super::output::{Format, Reporter};
+use super::read::InputLimit;
 use super::sources::FileSources;
 
 /// A grounded problem, with the lifted domain and problem it came from.
@@ -20,11 +21,11 @@ pub struct LoadedTask {
     pub problem: atamp_compiler::ir::Problem,
 }
 
-/// Compiles `domain` and `problem` and grounds the problem; bad input is an error (the files'
-/// diagnostics already shown).
-pub fn load_task(domain: &Path, problem: &Path) -> Result<LoadedTask, CommandError> {
+/// Compiles `domain` and `problem` (each read within `limit`) and grounds the problem; bad
+/// input is an error (the files' diagnostics already shown).
+pub fn load_task(domain: &Path, problem: &Path, limit: InputLimit) -> Result<LoadedTask, CommandError> {
     let mut reporter = Reporter::new(Format::Human);
-    let mut sources = FileSources::default();
+    let mut sources = FileSources::new(limit);
     let paths = [domain.to_path_buf(), problem.to_path_buf()];
     let (read, compiled) = sources.compile_unit(&paths, &mut reporter);
     if read < 2 || reporter.errors > 0 {

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use super::error::CommandError;
 use super::exit;
+use super::read::{read_text, InputArguments};
 use super::task::{load_task, LoadedTask};
 
 /// Arguments of `atamp validate`.
@@ -16,16 +17,21 @@ pub struct ValidateArguments {
     pub problem: PathBuf,
     /// The plan file, in IPC format.
     pub plan: PathBuf,
+    /// The largest file read.
+    #[command(flatten)]
+    pub input: InputArguments,
 }
 
 /// Runs `atamp validate`, returning the exit code.
 pub fn run(arguments: &ValidateArguments) -> Result<i32, CommandError> {
-    let LoadedTask { task, domain, problem } = load_task(&arguments.domain, &arguments.problem)?;
+    let LoadedTask { task, domain, problem } =
+        load_task(&arguments.domain, &arguments.problem, arguments.input.limit())?;
     let name = arguments.plan.display().to_string();
-    let text = match std::fs::read_to_string(&arguments.plan) {
+    let text = match read_text(&arguments.plan, arguments.input.limit()) {
         Ok(text) => text,
         Err(error) => {
-            eprintln!("{name}:1:1: error[atamp::io::unreadable]: cannot read `{name}`: {error}");
+            eprintln!("{name}:1:1: error[{}]: {}", error.code(), error.message(&name));
+            eprintln!("  help: {}", error.help());
             return Ok(exit::BAD_INPUT);
         }
     };

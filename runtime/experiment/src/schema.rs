@@ -131,7 +131,13 @@ impl Experiment {
     pub fn read(path: &Path) -> Result<Experiment, String> {
         let text = std::fs::read_to_string(path)
             .map_err(|error| format!("cannot read {}: {error}", path.display()))?;
-        ron::from_str(&text).map_err(|error| format!("{}:{error}", path.display()))
+        Experiment::parse(&text, path)
+    }
+
+    /// The experiment file `path` holding `text` (read by the caller, as the CLI reads every
+    /// input: regular files only, within a size limit); the error is a message for a diagnostic.
+    pub fn parse(text: &str, path: &Path) -> Result<Experiment, String> {
+        ron::from_str(text).map_err(|error| format!("{}:{error}", path.display()))
     }
 
     /// The pipeline asked for.
