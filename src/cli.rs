@@ -20,3 +20,4 @@ pub mod sources;
 pub mod task;
 pub mod train;
 pub mod validate;
+pub mod values;

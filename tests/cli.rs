@@ -325,7 +325,8 @@ fn plan_exit_codes_for_unsolvable_problems() {
 fn plan_exit_codes_for_limits() {
     let domain = fixture("tests/fixtures/pddl/delivery/domain.pddl");
     let problem = fixture("tests/fixtures/pddl/delivery/p01.pddl");
-    let output = atamp(&["plan", &domain, &problem, "--time-limit", "0"]);
+    // A nanosecond is used up by grounding (a limit of 0 is a usage error: see tests/inputs.rs).
+    let output = atamp(&["plan", &domain, &problem, "--time-limit", "1e-9"]);
     assert_eq!(output.status.code(), Some(20), "{}", stderr(&output));
     assert!(stderr(&output).contains("time limit"), "{}", stderr(&output));
     // Any process takes more than one megabyte.

@@ -1,5 +1,7 @@
 //! Input that must never crash atamp or mislead it: devices, pipes and folders where a file is
-//! expected, files above the input limit, imports of either, and a domain folder named `.`.
+//! expected, files above the input limit, imports of either, counts of zero, time limits that
+//! are not a positive number of seconds, drawings in formats atamp does not write, and a domain
+//! folder named `.`.
 
 mod support;
 
@@ -156,6 +158,65 @@ fn a_file_above_the_input_limit_is_refused_and_the_flag_raises_it() {
     assert!(text(&output.stderr).contains("error[atamp::io::too_large]"), "{}", text(&output.stderr));
     let output = atamp_quickly(&["fmt", "--check", "--max-input-size", "1", &large]);
     assert!(text(&output.stderr).contains("error[atamp::io::too_large]"), "{}", text(&output.stderr));
+}
+
+#[test]
+fn counts_of_zero_are_usage_errors() {
+    let task = ["run", &namo(), "--task", "(reach b1)"].map(String::from);
+    for flag in ["--candidates", "--samples-per-step", "--skeletons"] {
+        let mut arguments: Vec<&str> = task.iter().map(String::as_str).collect();
+        arguments.extend([flag, "0"]);
+        assert_usage_error(&atamp(&arguments), flag, "must be at least 1");
+    }
+    assert_usage_error(&atamp(&["run", &namo(), "--sequence", "0"]), "--sequence", "must be at least 1");
+    let dir = scratch("counts");
+    let out = dir.join("data").display().to_string();
+    let output = atamp(&["datagen", &namo(), "--states", "4", "--out", &out, "--candidates", "0"]);
+    assert_usage_error(&output, "--candidates", "must be at least 1");
+}
+
+#[test]
+fn time_limits_are_positive_seconds_and_inf_means_none() {
+    let dir = scratch("time_limits");
+    let domain = write(&dir, "domain.pddl", DOMAIN);
+    let problem = write(&dir, "p01.pddl", PROBLEM);
+    for (value, reason) in [
+        ("0", "a limit of 0 s ends every run at once"),
+        ("-1", "cannot be negative"),
+        ("NaN", "give a positive number of seconds, or `inf`"),
+        ("soon", "is not a number of seconds"),
+    ] {
+        let output = atamp(&["plan", &domain, &problem, "--time-limit", value]);
+        assert_usage_error(&output, "--time-limit", reason);
+        let output = atamp(&["run", &namo(), "--task", "(reach b1)", "--time-limit", value]);
+        assert_usage_error(&output, "--time-limit", reason);
+    }
+    // `inf`, and limits too long for any run, mean none; they used to panic.
+    for value in ["inf", "1e20", "1e300"] {
+        let output = atamp(&["plan", &domain, &problem, "--time-limit", value]);
+        assert_eq!(output.status.code(), Some(0), "{value}: {}", text(&output.stderr));
+    }
+    let open = Path::new(&namo()).join("open.atamp").display().to_string();
+    let output = atamp(&["run", &namo(), "--task", "(reach b1)", "--scene", &open, "--time-limit", "inf"]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    let help = text(&atamp(&["run", "--help"]).stdout);
+    assert!(help.contains("`inf`") && help.contains("for none"), "{help}");
+}
+
+#[test]
+fn render_takes_only_svg() {
+    let dir = scratch("render");
+    let model = dir.join("model.safetensors").display().to_string();
+    for (path, reason) in [
+        ("plan.png", "atamp draws only SVG, not `.png`"),
+        ("plan", "give a path ending in `.svg`"),
+        ("plan.html", "an HTML viewer is not written yet"),
+    ] {
+        let output = atamp(&["run", &namo(), "--task", "(reach b1)", "--render", path]);
+        assert_usage_error(&output, "--render", reason);
+        let output = atamp(&["prepare", &namo(), "--model", &model, "--render", path]);
+        assert_usage_error(&output, "--render", reason);
+    }
 }
 
 #[test]

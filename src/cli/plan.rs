@@ -11,6 +11,7 @@ use super::error::{CommandError, Snippet};
 use super::exit;
 use super::read::InputArguments;
 use super::task::{load_task, LoadedTask};
+use super::values::{self, TimeLimit};
 
 /// The search when `--search` is not given.
 pub const DEFAULT_SEARCH: &str = "lama-first";
@@ -43,9 +44,16 @@ pub struct PlanArguments {
     /// Write the plan here instead of to stdout.
     #[arg(long)]
     pub plan_file: Option<PathBuf>,
-    /// Give up after this many seconds (grounding included).
-    #[arg(long, default_value_t = 1800.0)]
-    pub time_limit: f64,
+    /// Give up after this many seconds (grounding included): a positive number, or `inf` (as any
+    /// limit above 1e9 s) for none.
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        default_value = "1800",
+        value_parser = values::time_limit,
+        allow_negative_numbers = true
+    )]
+    pub time_limit: TimeLimit,
     /// Give up when the process's resident memory passes this many megabytes.
     #[arg(long)]
     pub memory_limit: Option<u64>,
@@ -104,7 +112,7 @@ pub fn run(arguments: &PlanArguments) -> Result<i32, CommandError> {
         ));
     }
     // The limit covers the whole run: grounding has already used part of it.
-    let time = Duration::from_secs_f64(arguments.time_limit.max(0.0)).saturating_sub(start.elapsed());
+    let time = arguments.time_limit.duration().saturating_sub(start.elapsed());
     let limits = Limits {
         deadline: Instant::now() + time,
         memory_bytes: arguments.memory_limit.map(|mb| mb.saturating_mul(1 << 20)),

@@ -15,6 +15,7 @@ use super::error::{fail, CommandError};
 use super::exit;
 use super::read::{check_input, InputArguments};
 use super::scene::SceneArguments;
+use super::values;
 
 /// Arguments of `atamp prepare`.
 #[derive(clap::Args)]
@@ -45,8 +46,8 @@ pub struct PrepareArguments {
     /// Write the prepared state here, as a scene file.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Draw the scene before and after as SVG here.
-    #[arg(long)]
+    /// Draw the scene before and after as SVG here (a path ending in `.svg`).
+    #[arg(long, value_name = "FILE.svg", value_parser = values::svg_path)]
     pub render: Option<PathBuf>,
     /// The featurisation the model was trained with, when the domain has several.
     #[arg(long)]

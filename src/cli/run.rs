@@ -4,7 +4,6 @@
 //! (symbolic replay, motions re-checked at 1 cm) before it is printed or written.
 
 use std::path::PathBuf;
-use std::time::Duration;
 
 use atamp_tamp::decide::{decide, myopic, run_sequence, Decision, Estimator};
 use atamp_tamp::generate::start;
@@ -20,6 +19,7 @@ use super::exit;
 use super::read::{check_input, InputArguments};
 use super::sampling::SamplingArguments;
 use super::scene::SceneArguments;
+use super::values::{self, TimeLimit};
 
 /// Arguments of `atamp run`.
 #[derive(clap::Args)]
@@ -32,7 +32,7 @@ pub struct RunArguments {
     pub task: Option<String>,
     /// Run this many tasks drawn from the domain's task distribution, each from where the last
     /// one left the scene.
-    #[arg(long)]
+    #[arg(long, value_parser = values::count)]
     pub sequence: Option<usize>,
     /// Which scene to start from.
     #[command(flatten)]
@@ -43,18 +43,24 @@ pub struct RunArguments {
     /// Write the plans here, as versioned RON.
     #[arg(long)]
     pub plan_file: Option<PathBuf>,
-    /// Draw the scene before and after, and the robot's path, as SVG here.
-    #[arg(long)]
+    /// Draw the scene before and after, and the robot's path, as SVG here (a path ending in `.svg`).
+    #[arg(long, value_name = "FILE.svg", value_parser = values::svg_path)]
     pub render: Option<PathBuf>,
-    /// Skeletons the classical planner may propose per solve.
-    #[arg(long, default_value_t = Options::default().max_skeletons)]
+    /// Skeletons the classical planner may propose per solve (at least 1).
+    #[arg(long, default_value_t = Options::default().max_skeletons, value_parser = values::count)]
     pub skeletons: usize,
-    /// Refinement attempts per step.
-    #[arg(long, default_value_t = Options::default().samples_per_step)]
+    /// Refinement attempts per step (at least 1).
+    #[arg(long, default_value_t = Options::default().samples_per_step, value_parser = values::count)]
     pub samples_per_step: usize,
-    /// Seconds one solve may take.
-    #[arg(long, default_value_t = 10.0)]
-    pub time_limit: f64,
+    /// Seconds one solve may take: a positive number, or `inf` (as any limit above 1e9 s) for none.
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        default_value = "10",
+        value_parser = values::time_limit,
+        allow_negative_numbers = true
+    )]
+    pub time_limit: TimeLimit,
     /// Choose among the candidates by cost plus the future cost this model file (from `atamp
     /// train`) estimates from each plan's final state: Algorithm 1. Without it, the cheapest.
     #[arg(long)]
@@ -84,7 +90,7 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
     let options = Options {
         max_skeletons: arguments.skeletons,
         samples_per_step: arguments.samples_per_step,
-        time_limit: Duration::from_secs_f64(arguments.time_limit.max(0.0)),
+        time_limit: arguments.time_limit.duration(),
         ..defaults
     };
     let settings = options.settings.clone();

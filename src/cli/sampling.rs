@@ -9,7 +9,7 @@ pub struct SamplingArguments {
     /// state i's scene and planner seeds derive from it and i).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Sample this many candidate plans per task and keep the cheapest.
-    #[arg(long, default_value_t = 1)]
+    /// Sample this many candidate plans per task and keep the cheapest (at least 1).
+    #[arg(long, default_value_t = 1, value_parser = super::values::count)]
     pub candidates: usize,
 }
