@@ -1,7 +1,7 @@
 //! Input that must never crash atamp or mislead it: devices, pipes and folders where a file is
 //! expected, files above the input limit, imports of either, counts of zero, time limits that
-//! are not a positive number of seconds, drawings in formats atamp does not write, and a domain
-//! folder named `.`.
+//! are not a positive number of seconds, drawings in formats atamp does not write, a problem of
+//! another domain, and a domain folder named `.`.
 
 mod support;
 
@@ -217,6 +217,32 @@ fn render_takes_only_svg() {
         let output = atamp(&["prepare", &namo(), "--model", &model, "--render", path]);
         assert_usage_error(&output, "--render", reason);
     }
+}
+
+#[test]
+fn a_problem_of_another_domain_is_refused_at_its_domain_name() {
+    let dir = scratch("other_domain");
+    let domain = write(&dir, "domain.pddl", DOMAIN);
+    let problem = write(&dir, "p01.pddl", "(define (problem q) (:domain e) (:init) (:goal (p)))\n");
+    let plan = write(&dir, "plan.txt", "(a)\n");
+    for arguments in [vec!["plan", &domain, &problem], vec!["validate", &domain, &problem, &plan]] {
+        let output = atamp(&arguments);
+        let err = text(&output.stderr);
+        assert_eq!(output.status.code(), Some(30), "{err}");
+        assert!(
+            err.contains(&format!(
+                "{problem}:1:30: error[atamp::plan::other_domain]: this problem is of domain `e`, but the domain file defines `d`"
+            )),
+            "{err}"
+        );
+        assert!(err.contains("help: give the file that defines domain `e`, or write `(:domain d)`"), "{err}");
+        // The error replaces `check`'s warning, which would say the problem was checked on its own.
+        assert!(!err.contains("atamp::link::missing_domain") && !err.contains("no_problem"), "{err}");
+    }
+    // `check` still only warns.
+    let output = atamp(&["check", &domain, &problem]);
+    assert_eq!(output.status.code(), Some(0));
+    assert!(text(&output.stderr).contains("warning[atamp::link::missing_domain]"));
 }
 
 #[test]

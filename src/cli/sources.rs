@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use atamp_compiler::{Compiled, FileId, SourceProvider};
+use atamp_compiler::{Compiled, Diagnostic, FileId, SourceProvider};
 use atamp_lang::report::SourceFile;
 
 use super::output::Reporter;
@@ -19,6 +19,10 @@ pub struct FileSources {
     /// The largest file read, imports included.
     limit: InputLimit,
 }
+
+/// A diagnostic shown in place of one of the compiler's: the planning commands make a problem
+/// of another domain an error where `check` only warns.
+pub type Replacement = Box<dyn miette::Diagnostic + Send + Sync>;
 
 impl FileSources {
     /// No files yet; every file is read within `limit`.
@@ -46,6 +50,17 @@ impl FileSources {
     /// Reads `paths` and compiles them as one unit; a file that cannot be read is reported and
     /// left out. Returns how many files were read, and what compiling them gave.
     pub fn compile_unit(&mut self, paths: &[PathBuf], reporter: &mut Reporter) -> (usize, Compiled) {
+        self.compile_unit_with(paths, reporter, &|_, _| None)
+    }
+
+    /// As [`FileSources::compile_unit`], showing `replace`'s diagnostic instead of each one of
+    /// the compiler's for which it gives one (it is also given what compiling gave).
+    pub fn compile_unit_with(
+        &mut self,
+        paths: &[PathBuf],
+        reporter: &mut Reporter,
+        replace: &dyn Fn(&Diagnostic, &Compiled) -> Option<Replacement>,
+    ) -> (usize, Compiled) {
         let mut roots = Vec::new();
         for path in paths {
             let name = path.display().to_string();
@@ -61,7 +76,10 @@ impl FileSources {
             let file = FileId(index);
             let source = SourceFile::new(self.name(file), self.bytes(file));
             for diagnostic in compiled.diagnostics.iter().filter(|d| d.file() == file) {
-                reporter.report(diagnostic.as_miette(), &source);
+                match replace(diagnostic, &compiled) {
+                    Some(replacement) => reporter.report(replacement.as_ref(), &source),
+                    None => reporter.report(diagnostic.as_miette(), &source),
+                }
             }
         }
         (roots.len(), compiled)
