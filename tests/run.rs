@@ -119,7 +119,8 @@ fn a_scene_is_chosen_by_one_rule_with_no_silent_fallback() {
         "{err}"
     );
     assert!(
-        err.contains("`namo-open`, `namo-wall`") && err.contains("help: keep one scene per file"),
+        err.contains("`namo-open`, `namo-wall`")
+            && err.contains("help: choose one with `--scene-name namo-open`, or keep one scene per file"),
         "{err}"
     );
     // A file with no scene of the domain says what it holds.
@@ -143,4 +144,132 @@ fn a_scene_is_chosen_by_one_rule_with_no_silent_fallback() {
     assert_eq!(output.status.code(), Some(30), "{}", text(&output.stderr));
     let err = text(&output.stderr);
     assert!(err.contains("2 fixed scenes and no generated one"), "{err}");
+    assert!(err.contains("help: choose one with `--scene-name namo-open`"), "{err}");
+    // `--scene-name` chooses among them.
+    let output = atamp(&[
+        "run",
+        dir.join("namo").to_str().unwrap(),
+        "--task",
+        "(reach b99)",
+        "--scene-name",
+        "NAMO-WALL",
+    ]);
+    let err = text(&output.stderr);
+    assert!(err.contains("error[atamp::run::task]") && err.contains("no object `b99`"), "{err}");
+}
+
+/// The scene a plan file says the run started from, and its scene seed.
+fn planned_scene(arguments: &[&str], plan: &Path) -> (String, String) {
+    let mut all = arguments.to_vec();
+    all.extend(["--task", "(reach b1)", "--plan-file", plan.to_str().unwrap()]);
+    let output = atamp(&all);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    let file = std::fs::read_to_string(plan).unwrap();
+    let field = |name: &str| {
+        let line = file.lines().find(|l| l.trim_start().starts_with(name)).unwrap();
+        line.trim().trim_start_matches(name).trim_end_matches(',').trim().to_string()
+    };
+    (field("scene:"), field("scene_seed:"))
+}
+
+#[test]
+fn scene_name_picks_a_scene_of_the_file_or_of_the_domain() {
+    let dir = scratch("scene_name");
+    let open = std::fs::read_to_string(Path::new(&namo()).join("open.atamp")).unwrap();
+    let wall = std::fs::read_to_string(namo_wall()).unwrap();
+    let two = dir.join("two.atamp");
+    std::fs::write(&two, format!("{open}\n{wall}")).unwrap();
+    let two = two.to_str().unwrap();
+    let plan = dir.join("plan.ron");
+    let scene = planned_scene(&["run", &namo(), "--scene", two, "--scene-name", "namo-open"], &plan);
+    assert_eq!(scene, ("\"namo-open\"".into(), "None".into()));
+    // Without `--scene`, among the domain's own scenes.
+    let scene = planned_scene(&["run", &namo(), "--scene-name", "namo-random", "--scene-seed", "3"], &plan);
+    assert_eq!(scene, ("\"namo-random\"".into(), "Some(3)".into()));
+    // An unknown name lists the scenes there, with the nearest.
+    for (arguments, listed, nearest) in [
+        (vec!["--scene", two, "--scene-name", "namo-wal"], "`namo-open`, `namo-wall`", "namo-wall"),
+        (vec!["--scene-name", "namo-randon"], "`namo-random`", "namo-random"),
+    ] {
+        let domain = namo();
+        let mut all = vec!["run", domain.as_str(), "--task", "(reach b1)"];
+        all.extend(arguments);
+        let output = atamp(&all);
+        let err = text(&output.stderr);
+        assert_eq!(output.status.code(), Some(30), "{err}");
+        assert!(err.contains("error[atamp::run::unknown_scene]") && err.contains(listed), "{err}");
+        assert!(err.contains(&format!("help: did you mean `{nearest}`?")), "{err}");
+    }
+    // A name far from every scene's gets one to copy.
+    let output = atamp(&["run", &namo(), "--task", "(reach b1)", "--scene", two, "--scene-name", "kitchen"]);
+    let err = text(&output.stderr);
+    assert!(
+        err.contains("has no scene `kitchen`")
+            && err.contains("help: give one of them: `--scene-name namo-open`"),
+        "{err}"
+    );
+    // `prepare` chooses its scene the same way, before it reads the model.
+    let model = dir.join("empty.safetensors");
+    std::fs::write(&model, "").unwrap();
+    let output = atamp(&[
+        "prepare",
+        &namo(),
+        "--model",
+        model.to_str().unwrap(),
+        "--scene",
+        two,
+        "--scene-name",
+        "namo-wal",
+    ]);
+    let err = text(&output.stderr);
+    assert_eq!(output.status.code(), Some(30), "{err}");
+    assert!(
+        err.contains("error[atamp::prepare::unknown_scene]") && err.contains("did you mean `namo-wall`?"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_scene_file_never_stands_for_the_domains_scene_of_the_same_name() {
+    let dir = scratch("same_name");
+    let open = std::fs::read_to_string(Path::new(&namo()).join("open.atamp")).unwrap();
+    // Another domain's scene named like the domain's own generated one: no scene of the domain.
+    let other = dir.join("other.atamp");
+    std::fs::write(
+        &other,
+        open.replace("namo-open", "namo-random").replace("(:domain namo)", "(:domain cabinet)"),
+    )
+    .unwrap();
+    let output = atamp(&["run", &namo(), "--task", "(reach b1)", "--scene", other.to_str().unwrap()]);
+    let err = text(&output.stderr);
+    assert_eq!(output.status.code(), Some(30), "{err}");
+    assert!(
+        err.contains("error[atamp::run::no_scene]")
+            && err.contains("holds no scene of domain `namo`: it defines scene `namo-random`"),
+        "{err}"
+    );
+    // A fixed scene of the domain named like its generated one: the file's is the one started from.
+    let fixed = dir.join("fixed.atamp");
+    std::fs::write(&fixed, open.replace("namo-open", "namo-random")).unwrap();
+    let scene = planned_scene(&["run", &namo(), "--scene", fixed.to_str().unwrap()], &dir.join("plan.ron"));
+    assert_eq!(scene, ("\"namo-random\"".into(), "None".into()));
+}
+
+#[test]
+fn a_placement_of_zero_attempts_draws_once_and_says_so() {
+    let dir = scratch("attempts");
+    let scene = dir.join("stacked.atamp");
+    // Every draw puts the block on the robot, so no draw certifies.
+    std::fs::write(
+        &scene,
+        "(define (scene stacked) (:domain namo) (:objects b1 - block)\n  (:init (= (pose robot) (pose2 0.5 0.5 0)) (= (home robot) (pose2 0.5 0.5 0)))\n  (:place (?b - block) :state (pose ?b) :draw (pose2 0.5 0.5 0)\n    :certifies (std/collision-free ?b (pose ?b)) :attempts 0))\n",
+    )
+    .unwrap();
+    let output = atamp(&["run", &namo(), "--task", "(reach b1)", "--scene", scene.to_str().unwrap()]);
+    let err = text(&output.stderr);
+    assert_eq!(output.status.code(), Some(30), "{err}");
+    assert!(
+        err.contains("error[atamp::run::model]: scene `stacked`: no draw for b1 certified in 1 attempt\n"),
+        "{err}"
+    );
 }

@@ -14,7 +14,7 @@ use atamp_experiment::estimator::Anticipation;
 use super::error::{fail, CommandError};
 use super::exit;
 use super::read::{check_input, InputArguments};
-use super::scene::SceneArguments;
+use super::scene::{SceneArguments, SceneCodes};
 use super::values;
 
 /// Arguments of `atamp prepare`.
@@ -80,11 +80,12 @@ pub fn run(arguments: &PrepareArguments) -> Result<i32, CommandError> {
             "the defaults are --temperature 1000 --cooling 0.95 --step 0.5",
         ));
     }
+    let codes =
+        SceneCodes { no_scene: "atamp::prepare::no_scene", unknown_scene: "atamp::prepare::unknown_scene" };
     // The estimator reads the model file itself: refuse a device or a pipe before it does.
     check_input(&arguments.model, arguments.input.limit())
         .map_err(|error| error.command_error(&arguments.model))?;
-    let (program, scene) =
-        arguments.scene.compile(&arguments.domain, "atamp::prepare::no_scene", arguments.input.limit())?;
+    let (program, scene) = arguments.scene.compile(&arguments.domain, codes, arguments.input.limit())?;
     let model = Model::new(&program, scene).map_err(model_error)?;
     let settings = Options::default().settings;
     let generated = !model.scene.placements.is_empty();

@@ -18,7 +18,7 @@ use super::error::{fail, CommandError};
 use super::exit;
 use super::read::{check_input, InputArguments};
 use super::sampling::SamplingArguments;
-use super::scene::SceneArguments;
+use super::scene::{SceneArguments, SceneCodes};
 use super::values::{self, TimeLimit};
 
 /// Arguments of `atamp run`.
@@ -83,8 +83,8 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
         // The estimator reads the model file itself: refuse a device or a pipe before it does.
         check_input(path, arguments.input.limit()).map_err(|error| error.command_error(path))?;
     }
-    let (program, scene) =
-        arguments.scene.compile(&arguments.domain, "atamp::run::no_scene", arguments.input.limit())?;
+    let codes = SceneCodes { no_scene: "atamp::run::no_scene", unknown_scene: "atamp::run::unknown_scene" };
+    let (program, scene) = arguments.scene.compile(&arguments.domain, codes, arguments.input.limit())?;
     let model = Model::new(&program, scene).map_err(model_error)?;
     let defaults = Options::default();
     let options = Options {

@@ -45,7 +45,7 @@ impl Shard {
 /// trials draw random states from it. `no_scene` codes a missing or fixed scene, `model` a scene
 /// refinement cannot read.
 pub fn generated_model(program: &Program, no_scene: &str, model: &str) -> Result<Model, ExperimentError> {
-    let scene = choose_scene(program, None).map_err(|e| ExperimentError::tamp(no_scene, &e))?;
+    let scene = choose_scene(program, None, None).map_err(|e| ExperimentError::tamp(no_scene, &e.into()))?;
     if program.scenes[scene].placements.is_empty() {
         return Err(ExperimentError::bad_input(
             no_scene,
