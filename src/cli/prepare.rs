@@ -13,7 +13,9 @@ use atamp_experiment::estimator::Anticipation;
 
 use super::error::{fail, CommandError};
 use super::exit;
-use super::scene::SceneArguments;
+use super::read::{check_input, InputArguments};
+use super::scene::{SceneArguments, SceneCodes};
+use super::values;
 
 /// Arguments of `atamp prepare`.
 #[derive(clap::Args)]
@@ -44,12 +46,15 @@ pub struct PrepareArguments {
     /// Write the prepared state here, as a scene file.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Draw the scene before and after as SVG here.
-    #[arg(long)]
+    /// Draw the scene before and after as SVG here (a path ending in `.svg`).
+    #[arg(long, value_name = "FILE.svg", value_parser = values::svg_path)]
     pub render: Option<PathBuf>,
     /// The featurisation the model was trained with, when the domain has several.
     #[arg(long)]
     pub features: Option<String>,
+    /// The largest file read.
+    #[command(flatten)]
+    pub input: InputArguments,
 }
 
 fn model_error(error: TampError) -> CommandError {
@@ -75,7 +80,12 @@ pub fn run(arguments: &PrepareArguments) -> Result<i32, CommandError> {
             "the defaults are --temperature 1000 --cooling 0.95 --step 0.5",
         ));
     }
-    let (program, scene) = arguments.scene.compile(&arguments.domain, "atamp::prepare::no_scene")?;
+    let codes =
+        SceneCodes { no_scene: "atamp::prepare::no_scene", unknown_scene: "atamp::prepare::unknown_scene" };
+    // The estimator reads the model file itself: refuse a device or a pipe before it does.
+    check_input(&arguments.model, arguments.input.limit())
+        .map_err(|error| error.command_error(&arguments.model))?;
+    let (program, scene) = arguments.scene.compile(&arguments.domain, codes, arguments.input.limit())?;
     let model = Model::new(&program, scene).map_err(model_error)?;
     let settings = Options::default().settings;
     let generated = !model.scene.placements.is_empty();
