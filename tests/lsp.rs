@@ -389,3 +389,18 @@ fn formatting_and_syntax_fixes_edit_a_messy_file() {
     assert_eq!(edits, Value::Null);
     assert_eq!(client.shutdown(), Some(0));
 }
+
+#[test]
+fn an_import_of_a_device_is_diagnosed_without_reading_it() {
+    let folder = support::cli::scratch("lsp", "device");
+    let path = folder.join("d.atamp");
+    let text = "(define (domain d) (:import \"/dev/zero\") (:predicates (p)))\n";
+    std::fs::write(&path, text).unwrap();
+    let uri = uri(&path);
+    let mut client = start();
+    client.open(&uri, text);
+    let diagnostics = client.diagnostics(&uri);
+    assert_eq!(codes(&diagnostics), ["atamp::resolve::unresolved_import"]);
+    assert!(diagnostics[0]["message"].as_str().unwrap().contains("not a regular file"), "{diagnostics:?}");
+    assert_eq!(client.shutdown(), Some(0));
+}

@@ -147,7 +147,7 @@ fn analyse(
     let mut sources = Overlay { documents, files: Vec::new() };
     let mut roots = Vec::new();
     for path in unit_paths(folder, open, documents) {
-        if let Some(bytes) = sources.read(&path) {
+        if let Ok(bytes) = sources.read(&path) {
             sources.files.push((path, bytes));
             roots.push(FileId(sources.files.len() - 1));
         }
@@ -182,12 +182,31 @@ struct Overlay<'d> {
     files: Vec<(PathBuf, Vec<u8>)>,
 }
 
+/// The largest file the server reads from disk, as the CLI's default `--max-input-size`.
+const MAX_FILE_BYTES: u64 = 256 << 20;
+
 impl Overlay<'_> {
-    fn read(&self, path: &Path) -> Option<Vec<u8>> {
-        match self.documents.get(path) {
-            Some(document) => Some(document.text.as_bytes().to_vec()),
-            None => std::fs::read(path).ok(),
+    /// The document's text, or the file's bytes: only a regular file within the size limit, so
+    /// an import of `/dev/zero` or of a pipe can neither fill memory nor block the server.
+    fn read(&self, path: &Path) -> Result<Vec<u8>, String> {
+        if let Some(document) = self.documents.get(path) {
+            return Ok(document.text.as_bytes().to_vec());
         }
+        let metadata = std::fs::metadata(path).map_err(|e| e.to_string())?;
+        if !metadata.is_file() {
+            return Err("not a regular file".to_string());
+        }
+        if metadata.len() > MAX_FILE_BYTES {
+            return Err(format!("larger than {} MiB", MAX_FILE_BYTES >> 20));
+        }
+        let mut bytes = Vec::new();
+        let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+        std::io::Read::read_to_end(&mut std::io::Read::take(file, MAX_FILE_BYTES + 1), &mut bytes)
+            .map_err(|e| e.to_string())?;
+        if bytes.len() as u64 > MAX_FILE_BYTES {
+            return Err(format!("larger than {} MiB", MAX_FILE_BYTES >> 20));
+        }
+        Ok(bytes)
     }
 }
 
@@ -203,7 +222,7 @@ impl SourceProvider for Overlay<'_> {
         if let Some(known) = self.files.iter().position(|(p, _)| *p == wanted) {
             return Ok(FileId(known));
         }
-        let bytes = self.read(&wanted).ok_or_else(|| format!("{}: no such file", wanted.display()))?;
+        let bytes = self.read(&wanted).map_err(|reason| format!("{}: {reason}", wanted.display()))?;
         self.files.push((wanted, bytes));
         Ok(FileId(self.files.len() - 1))
     }

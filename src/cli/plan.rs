@@ -159,7 +159,8 @@ pub fn run(arguments: &PlanArguments) -> Result<i32, CommandError> {
     }
     let names = plan.operators.iter().map(|o| task.operators[*o as usize].name.clone()).collect();
     (report.status, report.code, report.plan) = ("solved", exit::SUCCESS, Some((&plan, names)));
-    let message = format!("solved: {} steps, cost {}", plan.operators.len(), plan.cost);
+    let steps = plan.operators.len();
+    let message = format!("solved: {steps} step{}, cost {}", if steps == 1 { "" } else { "s" }, plan.cost);
     Ok(finish(arguments, &report, &message))
 }
 

@@ -63,7 +63,8 @@ pub fn run(arguments: &ValidateArguments) -> Result<i32, CommandError> {
     }
     Ok(match ground {
         Ok(valid) => {
-            println!("plan valid: {} steps, cost {}", valid.steps, valid.cost);
+            let plural = if valid.steps == 1 { "" } else { "s" };
+            println!("plan valid: {} step{plural}, cost {}", valid.steps, valid.cost);
             exit::SUCCESS
         }
         Err(invalid) => {

@@ -164,12 +164,14 @@ impl Decision {
     /// values, its cost, and what refinement found true or no longer true.
     pub fn describe(&self, plan: &TampPlan) -> String {
         let solved = self.costs.iter().filter(|c| c.is_some()).count();
+        let plural = |n: usize| if n == 1 { "" } else { "s" };
+        let (steps, replans) = (plan.steps.len(), plan.replans());
         let mut out = format!(
-            "{}: cost {:.2}, {} steps, {} replans; {} of {} candidates found a plan\n",
+            "{}: cost {:.2}, {steps} step{}, {replans} replan{}; {} of {} candidates found a plan\n",
             plan.task,
             plan.cost,
-            plan.steps.len(),
-            plan.replans(),
+            plural(steps),
+            plural(replans),
             solved,
             self.costs.len()
         );
