@@ -291,6 +291,22 @@ fn plan_writes_a_validated_ipc_plan_and_validate_accepts_it() {
 }
 
 #[test]
+fn one_file_holding_the_domain_and_its_problem_plans() {
+    let dir = scratch("one_file_holding_the_domain_and_its_problem_plans");
+    let domain = std::fs::read_to_string(fixture("tests/fixtures/pddl/delivery/domain.pddl")).unwrap();
+    let problem = std::fs::read_to_string(fixture("tests/fixtures/pddl/delivery/p01.pddl")).unwrap();
+    let both = write(&dir, "both.pddl", format!("{domain}\n{problem}"));
+    let output = atamp(&["plan", both.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    assert!(String::from_utf8_lossy(&output.stdout).starts_with("(drive t1 "));
+    // A domain alone has nothing to plan: a coded error, not a usage message.
+    let alone = write(&dir, "domain.pddl", domain);
+    let output = atamp(&["plan", alone.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(30));
+    assert!(stderr(&output).contains("error[atamp::plan::no_problem]: expected one problem in the file, found 0"));
+}
+
+#[test]
 fn validate_rejects_a_bad_plan_with_its_line() {
     let dir = scratch("validate_rejects_a_bad_plan_with_its_line");
     let plan = write(&dir, "plan", "(drive t1 hq a)\n(unload p1 t1 a)\n");

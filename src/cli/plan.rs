@@ -29,11 +29,10 @@ pub enum PlanFormat {
 /// Arguments of `atamp plan`.
 #[derive(clap::Args)]
 pub struct PlanArguments {
-    /// The domain file.
+    /// The domain file (or one file holding the domain and one problem of it).
     #[arg(required_unless_present = "help_search")]
     pub domain: Option<PathBuf>,
-    /// The problem file.
-    #[arg(required_unless_present = "help_search")]
+    /// The problem file; left out when the domain file holds the problem too.
     pub problem: Option<PathBuf>,
     /// The search: a component expression such as `astar(lmcut())` or an alias.
     #[arg(long, default_value = DEFAULT_SEARCH)]
@@ -84,9 +83,10 @@ pub fn run(arguments: &PlanArguments) -> Result<i32, CommandError> {
         print!("{}", atamp_search::describe_components());
         return Ok(exit::SUCCESS);
     }
-    let (Some(domain), Some(problem)) = (&arguments.domain, &arguments.problem) else {
+    let Some(domain) = &arguments.domain else {
         return Ok(exit::BAD_INPUT);
     };
+    let problem = arguments.problem.as_deref();
     let spec =
         atamp_search::parse_search(&arguments.search).map_err(|e| search_error(&arguments.search, &e))?;
     let start = Instant::now();

@@ -26,21 +26,31 @@ pub struct LoadedTask {
 }
 
 /// Compiles `domain` and `problem` (each read within `limit`) and grounds the problem; bad
-/// input is an error (the files' diagnostics already shown).
-pub fn load_task(domain: &Path, problem: &Path, limit: InputLimit) -> Result<LoadedTask, CommandError> {
+/// input is an error (the files' diagnostics already shown). Without `problem`, the one file
+/// must hold both the domain and one problem of it.
+pub fn load_task(
+    domain: &Path,
+    problem: Option<&Path>,
+    limit: InputLimit,
+) -> Result<LoadedTask, CommandError> {
     let mut reporter = Reporter::new(Format::Human);
     let mut sources = FileSources::new(limit);
-    let paths = [domain.to_path_buf(), problem.to_path_buf()];
+    let mut paths = vec![domain.to_path_buf()];
+    paths.extend(problem.map(Path::to_path_buf));
     let (read, compiled) = sources.compile_unit_with(&paths, &mut reporter, &other_domain);
-    if read < 2 || reporter.errors > 0 {
+    if read < paths.len() || reporter.errors > 0 {
         return Err(CommandError::already_shown(exit::BAD_INPUT));
     }
     let program = &compiled.program;
     let (Some(problem), true) = (program.problems.first(), program.problems.len() == 1) else {
+        let (files, help) = match paths.len() {
+            1 => ("the file", "give a file holding a domain and one problem of it, or the domain file, then one problem file"),
+            _ => ("the two files", "give the domain file, then one problem file of that domain"),
+        };
         return Err(CommandError::bad_input(
             "atamp::plan::no_problem",
-            format!("expected one problem in the two files, found {}", program.problems.len()),
-            "give the domain file, then one problem file of that domain",
+            format!("expected one problem in {files}, found {}", program.problems.len()),
+            help,
         ));
     };
     let domain = &program.domains[problem.domain as usize];

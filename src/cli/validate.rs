@@ -25,7 +25,7 @@ pub struct ValidateArguments {
 /// Runs `atamp validate`, returning the exit code.
 pub fn run(arguments: &ValidateArguments) -> Result<i32, CommandError> {
     let LoadedTask { task, domain, problem } =
-        load_task(&arguments.domain, &arguments.problem, arguments.input.limit())?;
+        load_task(&arguments.domain, Some(arguments.problem.as_path()), arguments.input.limit())?;
     let name = arguments.plan.display().to_string();
     let text = match read_text(&arguments.plan, arguments.input.limit()) {
         Ok(text) => text,
