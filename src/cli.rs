@@ -20,4 +20,5 @@ pub mod sources;
 pub mod task;
 pub mod train;
 pub mod validate;
+pub mod validate_plans;
 pub mod values;

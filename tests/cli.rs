@@ -303,7 +303,9 @@ fn one_file_holding_the_domain_and_its_problem_plans() {
     let alone = write(&dir, "domain.pddl", domain);
     let output = atamp(&["plan", alone.to_str().unwrap()]);
     assert_eq!(output.status.code(), Some(30));
-    assert!(stderr(&output).contains("error[atamp::plan::no_problem]: expected one problem in the file, found 0"));
+    assert!(
+        stderr(&output).contains("error[atamp::plan::no_problem]: expected one problem in the file, found 0")
+    );
 }
 
 #[test]

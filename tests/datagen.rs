@@ -154,7 +154,10 @@ fn a_damaged_part_is_labelled_again_and_stale_temporaries_are_removed() {
     succeeded(&again);
     let warnings = text(&again.stderr);
     assert!(warnings.contains("warning: part 0 of") && warnings.contains("was damaged"), "{warnings}");
-    assert!(warnings.contains("warning: part 1 of") && warnings.contains("it holds part 7 instead"), "{warnings}");
+    assert!(
+        warnings.contains("warning: part 1 of") && warnings.contains("it holds part 7 instead"),
+        "{warnings}"
+    );
     assert!(text(&again.stdout).contains("labelled 3 states in 2 parts"), "{}", text(&again.stdout));
     assert!(!stale.exists(), "the stale temporary file stayed");
     assert_eq!(files(&dir), whole, "the parts labelled again differ from the first run's");

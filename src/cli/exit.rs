@@ -7,6 +7,8 @@ pub const SUCCESS: i32 = 0;
 /// `atamp fmt --check` found at least one file that would change (and `atamp eval --report-only
 /// --check` a results file or report that the trials would change).
 pub const WOULD_REFORMAT: i32 = 1;
+/// The command line is malformed (clap's own usage errors exit with it too).
+pub const USAGE: i32 = 2;
 /// The goal cannot be reached even ignoring deletes: unsolvable before search.
 pub const UNSOLVABLE: i32 = 10;
 /// The search expanded every reachable state without reaching the goal.

@@ -135,6 +135,7 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
         version: PLAN_FILE_VERSION,
         domain: model.domain.name.clone(),
         scene: model.scene.name.clone(),
+        scene_file: arguments.scene.scene.as_ref().map(|path| path.display().to_string()),
         scene_seed: generated.then_some(arguments.scene.scene_seed),
         seed: arguments.sampling.seed,
         candidates: arguments.sampling.candidates,

@@ -1,5 +1,6 @@
 //! `atamp validate DOMAIN PROBLEM PLAN`: replay an IPC plan file on the ground task and on the
-//! lifted domain; the two replays must agree.
+//! lifted domain; the two replays must agree. `atamp validate DOMAIN PLAN.ron`: a plan file of
+//! `atamp run`, re-checked symbolically and geometrically (`validate_plans.rs`).
 
 use std::path::PathBuf;
 
@@ -11,12 +12,10 @@ use super::task::{load_task, LoadedTask};
 /// Arguments of `atamp validate`.
 #[derive(clap::Args)]
 pub struct ValidateArguments {
-    /// The domain file.
-    pub domain: PathBuf,
-    /// The problem file.
-    pub problem: PathBuf,
-    /// The plan file, in IPC format.
-    pub plan: PathBuf,
+    /// `DOMAIN PROBLEM PLAN` for a classical plan in IPC format, or `DOMAIN PLAN.ron` for a plan
+    /// file of `atamp run --plan-file` (the domain a file or a folder, as for `run`).
+    #[arg(num_args = 2..=3, required = true, value_name = "FILES")]
+    pub files: Vec<PathBuf>,
     /// The largest file read.
     #[command(flatten)]
     pub input: InputArguments,
@@ -24,10 +23,30 @@ pub struct ValidateArguments {
 
 /// Runs `atamp validate`, returning the exit code.
 pub fn run(arguments: &ValidateArguments) -> Result<i32, CommandError> {
-    let LoadedTask { task, domain, problem } =
-        load_task(&arguments.domain, Some(arguments.problem.as_path()), arguments.input.limit())?;
-    let name = arguments.plan.display().to_string();
-    let text = match read_text(&arguments.plan, arguments.input.limit()) {
+    match arguments.files.as_slice() {
+        [domain, problem, plan] => validate_ipc(domain, problem, plan, arguments.input),
+        [domain, plan] if plan.extension().is_some_and(|e| e == "ron") => {
+            super::validate_plans::run(domain, plan, arguments.input.limit())
+        }
+        _ => Err(CommandError::new(
+            "atamp::validate::arguments",
+            "`atamp validate` takes DOMAIN PROBLEM PLAN, or DOMAIN PLAN.ron",
+            "give a classical plan with its domain and problem, or a `.ron` plan file of `atamp run` with its domain",
+            exit::USAGE,
+        )),
+    }
+}
+
+/// Replays an IPC plan on the ground task and the lifted domain.
+fn validate_ipc(
+    domain: &std::path::Path,
+    problem: &std::path::Path,
+    plan: &std::path::Path,
+    input: InputArguments,
+) -> Result<i32, CommandError> {
+    let LoadedTask { task, domain, problem } = load_task(domain, Some(problem), input.limit())?;
+    let name = plan.display().to_string();
+    let text = match read_text(plan, input.limit()) {
         Ok(text) => text,
         Err(error) => {
             eprintln!("{name}:1:1: error[{}]: {}", error.code(), error.message(&name));

@@ -1,5 +1,7 @@
 //! Plan files: refined plans as versioned RON, byte-identical for the same inputs and seeds (no
-//! timestamps, timings or paths in them), read back by `atamp run --validate` and the tests.
+//! timestamps or timings in them, and no path but the scene file as the command named it), read
+//! back by `atamp validate DOMAIN PLAN.ron`, which rebuilds the scene they record and re-checks
+//! every task, and by the tests.
 
 use serde::{Deserialize, Serialize};
 
@@ -9,7 +11,7 @@ use crate::plan::{Step, TampPlan};
 use crate::state::{ContinuousState, NamedValue};
 
 /// The plan file format's version; bump it on any change a reader would notice.
-pub const PLAN_FILE_VERSION: u32 = 1;
+pub const PLAN_FILE_VERSION: u32 = 2;
 
 /// A plan file: one or more tasks planned in sequence in one scene.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -20,6 +22,9 @@ pub struct PlanFile {
     pub domain: String,
     /// The scene's name.
     pub scene: String,
+    /// The file the scene was read from (`--scene`), as the command line gave it; `None` for the
+    /// domain's own scene.
+    pub scene_file: Option<String>,
     /// The seed of the random scene, if it was generated.
     pub scene_seed: Option<u64>,
     /// The planner's seed.

@@ -110,6 +110,7 @@ fn the_same_seed_gives_the_same_plan_file_bytes() -> Result {
             version: PLAN_FILE_VERSION,
             domain: model.domain.name.clone(),
             scene: model.scene.name.clone(),
+            scene_file: None,
             scene_seed: Some(7),
             seed,
             candidates: 5,
@@ -119,7 +120,7 @@ fn the_same_seed_gives_the_same_plan_file_bytes() -> Result {
     };
     let (a, b) = (file(3)?, file(3)?);
     assert_eq!(a, b);
-    assert!(!a.contains("time") && !a.contains('/'), "no timings or paths in a plan file");
+    assert!(!a.contains("time") && !a.contains('/'), "no timings, and no paths but a scene file's");
     // The file reads back into a plan the validator accepts.
     let read = PlanFile::from_ron(&a)?;
     assert_eq!(read.tasks.len(), 1);
