@@ -15,6 +15,7 @@ use std::time::Duration;
 use atamp::cli::error::{fail, CommandError};
 use atamp::cli::exit;
 use atamp::cli::inputs::compile_domain;
+use atamp::cli::read::InputLimit;
 use atamp_experiment::training_set::{read_parts, training_set, TrainingSet};
 use atamp_learn::{EpochReport, EstimatorError, Graph, LearnError, TrainOptions};
 use clap::Parser;
@@ -80,7 +81,8 @@ fn main() -> ExitCode {
 /// Featurises the dataset, trains, and writes the model file; the exit code.
 fn train(arguments: &TrainArguments) -> Result<i32, CommandError> {
     atamp_learn::init_threads();
-    let program = compile_domain(&arguments.domain, &[])?;
+    // `atamp train` takes no `--max-input-size`: the domain is read within the default limit.
+    let program = compile_domain(&arguments.domain, &[], InputLimit::default())?;
     let parts = read_parts(&arguments.data)?;
     let options = TrainOptions {
         epochs: arguments.epochs,

@@ -84,7 +84,11 @@ pub fn pending_states(folder: &Path, spec: &DatasetSpec, shard: Shard) -> u64 {
 }
 
 /// The shard's parts, those still to label, and the damaged ones among them (with why).
-fn pending_parts(folder: &Path, spec: &DatasetSpec, shard: Shard) -> (Vec<u64>, Vec<u64>, Vec<(u64, String)>) {
+fn pending_parts(
+    folder: &Path,
+    spec: &DatasetSpec,
+    shard: Shard,
+) -> (Vec<u64>, Vec<u64>, Vec<(u64, String)>) {
     let mine: Vec<u64> = (0..spec.parts()).filter(|i| i % shard.count == shard.index).collect();
     let mut pending = Vec::new();
     let mut damaged = Vec::new();
