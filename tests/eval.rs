@@ -152,10 +152,16 @@ fn a_killed_evaluation_resumes_to_the_same_trials() {
     child.kill().unwrap();
     child.wait().unwrap();
     assert!(!killed.join("trials.ron").exists(), "the run finished before it was killed");
+    // The finished trial's file damaged after it was written (a truncated copy): it is removed
+    // and its trial run again, to the same record.
+    let first = killed.join("trials/trial-00000.ron");
+    let bytes = std::fs::read(&first).unwrap();
+    std::fs::write(&first, &bytes[..bytes.len() / 2]).unwrap();
     let output = eval(&file, &["--threads", "1"]);
     assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
     let stdout = text(&output.stdout);
-    assert!(!stdout.contains("(0 finished"), "{stdout}");
+    let all = stdout.clone() + &text(&output.stderr);
+    assert!(all.contains("warning: a damaged trial file was removed, to run again"), "{all}");
     assert_eq!(
         std::fs::read(killed.join("trials.ron")).unwrap(),
         std::fs::read(whole.join("trials.ron")).unwrap()

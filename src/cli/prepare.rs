@@ -135,12 +135,9 @@ pub fn run(arguments: &PrepareArguments) -> Result<i32, CommandError> {
     Ok(exit::SUCCESS)
 }
 
+/// Writes an output whole (to a temporary name, then renamed): a prepare killed at any point
+/// leaves the file as it was or complete, never half written.
 fn write(path: &std::path::Path, text: &str) -> Result<(), CommandError> {
-    std::fs::write(path, text).map_err(|error| {
-        fail(
-            "atamp::prepare::write",
-            format!("cannot write {}: {error}", path.display()),
-            "check the folder exists and is writable",
-        )
-    })
+    atamp_experiment::store::write_atomically(path, text)
+        .map_err(|message| fail("atamp::prepare::write", message, "check the folder exists and is writable"))
 }

@@ -141,17 +141,22 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
         candidates: arguments.sampling.candidates,
         tasks: plans.iter().map(|p| PlannedTask::of(&model, p)).collect(),
     };
+    // Each output is written whole (a temporary file, then renamed): a run killed at any point
+    // leaves a file as it was or complete.
     if let Some(path) = &arguments.plan_file {
-        let written = file
-            .to_ron()
-            .and_then(|text| std::fs::write(path, text).map_err(|e| TampError::PlanFile(e.to_string())));
-        written.map_err(|error| write_error(path, error))?;
+        let text = file.to_ron().map_err(|error| write_error(path, error))?;
+        atamp_experiment::store::write_atomically(path, &text).map_err(|message| write_failed(&message))?;
     }
     if let Some(path) = &arguments.render {
-        std::fs::write(path, atamp_tamp::render::render(&model, &plans))
-            .map_err(|error| write_error(path, error))?;
+        atamp_experiment::store::write_atomically(path, &atamp_tamp::render::render(&model, &plans))
+            .map_err(|message| write_failed(&message))?;
     }
     Ok(exit::SUCCESS)
+}
+
+/// A failed write, whose message names the file already.
+fn write_failed(message: &str) -> CommandError {
+    fail("atamp::run::write", message, "check the folder exists and is writable")
 }
 
 fn write_error(path: &std::path::Path, error: impl std::fmt::Display) -> CommandError {

@@ -123,28 +123,6 @@ fn damage(path: &Path, spec: &DatasetSpec, index: u64) -> Option<String> {
     }
 }
 
-/// Removes the temporary files that a killed run of this machine left in `folder` (hidden,
-/// named after the process that wrote them, `.part-00003.ron.PID.tmp`): a live process's, such as
-/// another shard's writing into the same folder, is left alone.
-fn remove_stale_temporaries(folder: &Path) {
-    let Ok(entries) = std::fs::read_dir(folder) else { return };
-    for entry in entries.flatten() {
-        let name = entry.file_name().to_string_lossy().into_owned();
-        let Some(pid) = name
-            .strip_prefix('.')
-            .and_then(|rest| rest.strip_suffix(".tmp"))
-            .and_then(|rest| rest.rsplit_once('.'))
-            .and_then(|(_, pid)| pid.parse::<u32>().ok())
-        else {
-            continue;
-        };
-        let alive = pid == std::process::id() || Path::new(&format!("/proc/{pid}")).exists();
-        if !alive {
-            let _ = std::fs::remove_file(entry.path());
-        }
-    }
-}
-
 /// Labels the parts of `shard` still missing from `folder` on `threads` threads, calling
 /// `on_state` after every state. The folder is created, and its manifest written or compared.
 pub fn generate(
@@ -169,7 +147,7 @@ pub fn generate(
         penalty: spec.penalty,
     };
     prepare_folder(folder, &manifest)?;
-    remove_stale_temporaries(folder);
+    crate::store::remove_stale_temporaries(folder, None);
     let (mine, pending, damaged) = pending_parts(folder, spec, shard);
     let states: u64 = pending.iter().map(|&i| spec.part_states(i).count() as u64).sum();
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|error| {

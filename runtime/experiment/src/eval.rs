@@ -228,13 +228,18 @@ impl Evaluation<'_> {
         let anticipation = Anticipation::load(program, &model, &model_path, None).map_err(|e| {
             ExperimentError::bad_input("atamp::eval::model_file", &e, "train the model again")
         })?;
-        let done = store.read().map_err(|m| {
+        let (done, damaged) = store.read_resuming().map_err(|m| {
             ExperimentError::bad_input(
                 "atamp::eval::results",
                 m,
                 "remove the damaged trial file to run that trial again",
             )
         })?;
+        for problem in damaged {
+            events(Event::Stage(format!(
+                "warning: a damaged trial file was removed, to run again: {problem}"
+            )));
+        }
         let pending: Vec<u64> = (0..eval.trials).filter(|t| !done.contains_key(t)).collect();
         events(Event::Stage(format!(
             "== eval: {} trials × {} tasks × 4 planners at {} candidates, {} preparation iterations ({} finished, {} to run)",

@@ -87,6 +87,18 @@ impl Store {
 
     /// Every finished trial, gathered or not, by index.
     pub fn read(&self) -> Result<BTreeMap<u64, TrialRecord>, String> {
+        self.read_with(false).map(|(trials, _)| trials)
+    }
+
+    /// [`Store::read`] for resuming: a single trial file that does not read back as its trial
+    /// (damaged after it was written: truncated, overwritten) is removed, to be run again, and
+    /// named in the list returned beside the trials, with what was wrong.
+    pub fn read_resuming(&self) -> Result<(BTreeMap<u64, TrialRecord>, Vec<String>), String> {
+        self.read_with(true)
+    }
+
+    fn read_with(&self, redo_damaged: bool) -> Result<(BTreeMap<u64, TrialRecord>, Vec<String>), String> {
+        let mut damaged = Vec::new();
         let mut trials = BTreeMap::new();
         let gathered = self.folder.join("trials.ron");
         if gathered.exists() {
@@ -102,11 +114,28 @@ impl Store {
                 .collect();
             paths.sort();
             for path in paths {
-                let record: TrialRecord = read_ron(&path)?;
-                trials.insert(record.trial, record);
+                let named = path
+                    .file_stem()
+                    .and_then(|s| s.to_str())
+                    .and_then(|s| s.strip_prefix("trial-"))
+                    .and_then(|s| s.parse::<u64>().ok());
+                let record = read_ron::<TrialRecord>(&path).and_then(|record| match named {
+                    Some(index) if index == record.trial => Ok(record),
+                    _ => Err(format!("{} holds trial {}", path.display(), record.trial)),
+                });
+                match record {
+                    Ok(record) => {
+                        trials.insert(record.trial, record);
+                    }
+                    Err(problem) if redo_damaged => {
+                        let _ = std::fs::remove_file(&path);
+                        damaged.push(problem);
+                    }
+                    Err(problem) => return Err(problem),
+                }
             }
         }
-        Ok(trials)
+        Ok((trials, damaged))
     }
 
     /// Writes one finished trial, whole.
@@ -233,11 +262,39 @@ fn check_version(path: &Path, version: u32) -> Result<(), String> {
 
 /// Writes `text` to a temporary file beside `path`, then renames it: `path` is whole or absent.
 /// The temporary file is hidden and named after this process, so shards in other processes
-/// writing the same file (a dataset's manifest) never write into each other's.
+/// writing the same file (a dataset's manifest) never write into each other's. Temporary files
+/// of `path` that a killed process left are removed first.
 pub fn write_atomically(path: &Path, text: &str) -> Result<(), String> {
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let folder = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    remove_stale_temporaries(folder, Some(&name));
     let temporary = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
     std::fs::write(&temporary, text)
         .and_then(|_| std::fs::rename(&temporary, path))
         .map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+/// Removes the temporary files [`write_atomically`] names (`.NAME.PID.tmp`) in `folder` — those
+/// of the file `of`, or all — whose process no longer runs on this machine: a killed run's. A
+/// live process's, such as another shard's writing into the same folder, is left alone.
+pub fn remove_stale_temporaries(folder: &Path, of: Option<&str>) {
+    let Ok(entries) = std::fs::read_dir(folder) else { return };
+    for entry in entries.flatten() {
+        let file = entry.file_name().to_string_lossy().into_owned();
+        let Some((name, pid)) = file
+            .strip_prefix('.')
+            .and_then(|rest| rest.strip_suffix(".tmp"))
+            .and_then(|rest| rest.rsplit_once('.'))
+            .and_then(|(name, pid)| Some((name, pid.parse::<u32>().ok()?)))
+        else {
+            continue;
+        };
+        if of.is_some_and(|of| of != name) {
+            continue;
+        }
+        let alive = pid == std::process::id() || Path::new(&format!("/proc/{pid}")).exists();
+        if !alive {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
 }
