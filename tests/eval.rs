@@ -247,3 +247,59 @@ fn the_books_experiment_file_is_one() {
         "{stderr}"
     );
 }
+
+#[test]
+fn stages_run_one_by_one_and_sharded_give_the_results_of_one_run() {
+    let (whole, staged) = (scratch("unstaged"), scratch("staged"));
+    let experiment = format!(
+        r#"(
+    title: "staged",
+    domain: "{}",
+    paper: [("Myopic", 56.1)],
+    full: (out: "full", report: "full/RESULTS.md",
+        datagen: (states: 10, candidates: 1, seed: 0), train: (epochs: 1, seed: 0),
+        eval: (trials: 1, tasks: 1, candidates: 1, iterations: 1, scene_seed: 500, seed: 0)),
+    quick: (out: "quick", report: "quick/RESULTS.md",
+        datagen: (states: 150, candidates: 1, seed: 0, check: Some((states: 4, candidates: 2))),
+        train: (epochs: 1, seed: 0),
+        eval: (trials: 3, tasks: 2, candidates: 2, iterations: 20, scene_seed: 500, seed: 0)),
+)"#,
+        root().join("domains/namo").display()
+    );
+    let file = whole.join("experiment.ron");
+    std::fs::write(&file, experiment).unwrap();
+    let (a, b) = (whole.join("a").display().to_string(), staged.join("b").display().to_string());
+    let run = |extra: &[&str]| {
+        let mut arguments = vec!["--quick", "--threads", "1"];
+        arguments.extend_from_slice(extra);
+        let output = eval(&file, &arguments);
+        assert_eq!(output.status.code(), Some(0), "{extra:?}: {}", text(&output.stderr));
+        output
+    };
+    run(&["--out", &a]);
+    // Training refuses a dataset with a shard missing, and the report trials with one missing.
+    run(&["--out", &b, "--stage", "datagen", "--shard", "1/2"]);
+    let early = eval(&file, &["--quick", "--out", &b, "--stage", "train"]);
+    assert_eq!(early.status.code(), Some(30));
+    assert!(text(&early.stderr).contains("error[atamp::eval::stage]"), "{}", text(&early.stderr));
+    run(&["--out", &b, "--stage", "datagen", "--shard", "2/2"]);
+    run(&["--out", &b, "--stage", "train"]);
+    run(&["--out", &b, "--stage", "trials", "--shard", "2/2"]);
+    let early = eval(&file, &["--quick", "--out", &b, "--stage", "report"]);
+    assert_eq!(early.status.code(), Some(30));
+    assert!(
+        text(&early.stderr).contains("2 of 3 trials are not finished (trials 0, 2)"),
+        "{}",
+        text(&early.stderr)
+    );
+    run(&["--out", &b, "--stage", "trials", "--shard", "1/2"]);
+    let report = run(&["--out", &b, "--stage", "report"]);
+    assert!(text(&report.stdout).contains("wrote "), "{}", text(&report.stdout));
+    for name in ["trials.ron", "results.csv", "label-check.ron", "model.safetensors"] {
+        let (left, right) = (whole.join("a").join(name), staged.join("b").join(name));
+        assert_eq!(std::fs::read(&left).unwrap(), std::fs::read(&right).unwrap(), "{name} differs");
+    }
+    // `--shard` splits only datagen and trials.
+    let usage = eval(&file, &["--quick", "--out", &b, "--stage", "train", "--shard", "1/2"]);
+    assert_eq!(usage.status.code(), Some(2));
+}

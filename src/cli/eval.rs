@@ -4,7 +4,8 @@
 
 use std::path::PathBuf;
 
-use atamp_experiment::eval::{Evaluation, Event, TrainRequest};
+use atamp_experiment::datagen::Shard;
+use atamp_experiment::eval::{Evaluation, Event, Stage, TrainRequest};
 use atamp_experiment::schema::Experiment;
 use atamp_experiment::ExperimentError;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -35,9 +36,48 @@ pub struct EvalArguments {
     /// what the trials give.
     #[arg(long, requires = "report_only")]
     pub check: bool,
+    /// Run one stage only, for a cluster: `datagen` (label the dataset, or `--shard` of it),
+    /// `train` (train and check labels: needs the whole dataset), `trials` (run the trials, or
+    /// `--shard` of them, into the results folder's `trials/`), `report` (gather every trial and
+    /// write the results and the report). Without it, every stage runs in turn.
+    #[arg(long, value_enum, conflicts_with = "report_only")]
+    pub stage: Option<StageArgument>,
+    /// With `--stage datagen` or `--stage trials`: run shard K of N (from 1), the parts or
+    /// trials whose index is K − 1 modulo N, so that N machines share one results folder.
+    #[arg(long, value_name = "K/N", requires = "stage", value_parser = shard)]
+    pub shard: Option<Shard>,
     /// The largest file read.
     #[command(flatten)]
     pub input: InputArguments,
+}
+
+/// The stages `--stage` names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum StageArgument {
+    /// Label the dataset.
+    Datagen,
+    /// Train the estimator (and run the label check).
+    Train,
+    /// Run the trials.
+    Trials,
+    /// Gather the trials, write the results and the report.
+    Report,
+}
+
+impl StageArgument {
+    fn stage(self) -> Stage {
+        match self {
+            StageArgument::Datagen => Stage::Datagen,
+            StageArgument::Train => Stage::Train,
+            StageArgument::Trials => Stage::Trials,
+            StageArgument::Report => Stage::Report,
+        }
+    }
+}
+
+/// `K/N`, `1 ≤ K ≤ N`.
+fn shard(text: &str) -> Result<Shard, String> {
+    Shard::parse(text).ok_or_else(|| format!("`{text}` is not K/N with 1 <= K <= N, e.g. `2/4`"))
 }
 
 /// Runs `atamp eval`, returning the exit code.
@@ -86,9 +126,24 @@ pub fn run(arguments: &EvalArguments) -> Result<i32, CommandError> {
             Event::TrialsStarting(trials) => restart(&bar, trials, "trials"),
             Event::StateLabelled | Event::TrialFinished => bar.inc(1),
         };
-        let outcome = evaluation.run_stages(&program, threads, &trainer, &events);
+        let stage = arguments.stage.map(StageArgument::stage);
+        let shard = arguments.shard.unwrap_or(Shard::ALL);
+        if shard != Shard::ALL && !matches!(stage, Some(Stage::Datagen | Stage::Trials)) {
+            return Err(CommandError::new(
+                "atamp::eval::shard",
+                "`--shard` splits only the datagen and trials stages",
+                "give `--stage datagen` or `--stage trials` with it; train and report run once",
+                exit::USAGE,
+            ));
+        }
+        let outcome = evaluation.run_stage(stage, shard, &program, threads, &trainer, &events);
         bar.finish_and_clear();
         outcome?;
+    }
+    // The datagen, train and trials stages leave the report to the report stage.
+    if matches!(arguments.stage, Some(StageArgument::Datagen | StageArgument::Train | StageArgument::Trials))
+    {
+        return Ok(exit::SUCCESS);
     }
     let outputs = evaluation.outputs(arguments.check)?;
     print!("{}", outputs.table);

@@ -72,10 +72,40 @@ pub struct Evaluation<'a> {
     pub paths: &'a Paths,
 }
 
+/// One stage of the pipeline, run on its own (`atamp eval --stage`), so that a cluster can run
+/// each where it fits: the sharded ones as job arrays over a shared results folder.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// Label the dataset (or one shard of its parts).
+    Datagen,
+    /// Train the estimator on the whole dataset, and run the label check if the experiment has
+    /// one.
+    Train,
+    /// Run the trials (or one shard of them) that are not finished.
+    Trials,
+    /// Gather every trial; the caller then writes the results and the report.
+    Report,
+}
+
 impl Evaluation<'_> {
     /// Labels, trains and runs the trials still missing, on `threads` threads.
     pub fn run_stages(
         &self,
+        program: &Program,
+        threads: usize,
+        trainer: &Trainer<'_>,
+        events: &(dyn Fn(Event) + Sync),
+    ) -> Result<(), ExperimentError> {
+        self.run_stage(None, Shard::ALL, program, threads, trainer, events)
+    }
+
+    /// Runs `stage` alone (every stage when `None`), over `shard` of its parts or trials for the
+    /// datagen and trials stages. A sharded run writes no wall times (each machine would
+    /// overwrite the others') and leaves the trials for the report stage to gather.
+    pub fn run_stage(
+        &self,
+        stage: Option<Stage>,
+        shard: Shard,
         program: &Program,
         threads: usize,
         trainer: &Trainer<'_>,
@@ -86,20 +116,40 @@ impl Evaluation<'_> {
         let mut times = store.stage_times().map_err(|m| {
             ExperimentError::bad_input("atamp::eval::results", m, "remove the results folder's `stages.ron`")
         })?;
-        times.threads = threads;
-        times.cores = std::thread::available_parallelism().map_or(0, std::num::NonZeroUsize::get);
+        let timed = shard == Shard::ALL;
+        let save = |times: &StageTimes| if timed { save_times(&store, times) } else { Ok(()) };
+        if stage != Some(Stage::Report) {
+            times.threads = threads;
+            times.cores = std::thread::available_parallelism().map_or(0, std::num::NonZeroUsize::get);
+        }
+        let runs = |wanted: Stage| stage.is_none() || stage == Some(wanted);
         let model_path = paths.model();
-        if !model_path.exists() {
+        let model_missing = !model_path.exists();
+        if stage == Some(Stage::Datagen) || (stage.is_none() && model_missing) {
             events(Event::Stage(format!(
-                "== datagen: {} states into {}",
+                "== datagen: {} states into {}{}",
                 pipeline.datagen.states,
-                paths.data().display()
+                paths.data().display(),
+                shard_words(shard)
             )));
             let started = Instant::now();
-            let labelled = self.datagen(program, threads, events);
+            let labelled = self.datagen(program, shard, threads, events);
             times.datagen_s += started.elapsed().as_secs_f64();
-            save_times(&store, &times)?;
+            save(&times)?;
             labelled?;
+        }
+        if runs(Stage::Train) && model_missing {
+            let missing = datagen::pending_states(&paths.data(), &self.dataset_spec(), Shard::ALL);
+            if missing > 0 {
+                return Err(ExperimentError::bad_input(
+                    "atamp::eval::stage",
+                    format!(
+                        "the dataset in {} lacks {missing} states: training needs it whole",
+                        paths.data().display()
+                    ),
+                    "run `--stage datagen` (every shard of it) first",
+                ));
+            }
             events(Event::Stage(format!(
                 "== train: {} epochs into {}",
                 pipeline.train.epochs,
@@ -115,35 +165,67 @@ impl Evaluation<'_> {
             });
             // Training does not resume, so its time is that of the run that made the model.
             times.train_s = started.elapsed().as_secs_f64();
-            save_times(&store, &times)?;
+            save(&times)?;
             trained?;
-        } else {
+        } else if runs(Stage::Train) || runs(Stage::Trials) {
             check_training(&model_path, &pipeline.train)?;
-            events(Event::Stage(format!(
-                "== {} exists: datagen and train skipped (remove it to train again)",
-                model_path.display()
-            )));
-        }
-        if let Some(check) = &pipeline.datagen.check {
-            if store.label_check().map_err(results_error)?.is_none() {
+            if stage.is_none() {
                 events(Event::Stage(format!(
-                    "== label check: the first {} states again at {} candidates into {}",
-                    check.states,
-                    check.candidates,
-                    store.label_check_data().display()
+                    "== {} exists: datagen and train skipped (remove it to train again)",
+                    model_path.display()
                 )));
-                let started = Instant::now();
-                let checked = self.label_check(program, &store, threads, events);
-                times.label_check_s += started.elapsed().as_secs_f64();
-                save_times(&store, &times)?;
-                store.write_label_check(&checked?).map_err(write_error)?;
             }
         }
-        let started = Instant::now();
-        let outcome = self.run_trials(program, &store, threads, events);
-        times.eval_s += started.elapsed().as_secs_f64();
-        save_times(&store, &times)?;
-        outcome
+        if runs(Stage::Train) {
+            if let Some(check) = &pipeline.datagen.check {
+                if store.label_check().map_err(results_error)?.is_none() {
+                    events(Event::Stage(format!(
+                        "== label check: the first {} states again at {} candidates into {}",
+                        check.states,
+                        check.candidates,
+                        store.label_check_data().display()
+                    )));
+                    let started = Instant::now();
+                    let checked = self.label_check(program, &store, threads, events);
+                    times.label_check_s += started.elapsed().as_secs_f64();
+                    save(&times)?;
+                    store.write_label_check(&checked?).map_err(write_error)?;
+                }
+            }
+        }
+        if runs(Stage::Trials) {
+            let started = Instant::now();
+            let outcome = self.run_trials(program, &store, shard, threads, events);
+            times.eval_s += started.elapsed().as_secs_f64();
+            save(&times)?;
+            outcome?;
+        }
+        if stage == Some(Stage::Report) {
+            self.gather(&store)?;
+        }
+        Ok(())
+    }
+
+    /// Gathers every trial of the experiment into `trials.ron`; an error names those missing.
+    fn gather(&self, store: &Store) -> Result<(), ExperimentError> {
+        let wanted = self.experiment.pipeline(self.quick).eval.trials;
+        let (finished, damaged) = store.read_resuming().map_err(results_error)?;
+        let missing: Vec<String> =
+            (0..wanted).filter(|t| !finished.contains_key(t)).map(|t| t.to_string()).collect();
+        if !missing.is_empty() || !damaged.is_empty() {
+            let shown: Vec<String> = missing.iter().take(10).cloned().collect();
+            return Err(ExperimentError::bad_input(
+                "atamp::eval::stage",
+                format!(
+                    "{} of {wanted} trials are not finished (trials {}{})",
+                    missing.len(),
+                    shown.join(", "),
+                    if missing.len() > shown.len() { ", …" } else { "" }
+                ),
+                "run `--stage trials` (every shard of it) first",
+            ));
+        }
+        store.gather(&finished).map_err(write_error)
     }
 
     /// The dataset the pipeline labels.
@@ -161,12 +243,13 @@ impl Evaluation<'_> {
     fn datagen(
         &self,
         program: &Program,
+        shard: Shard,
         threads: usize,
         events: &(dyn Fn(Event) + Sync),
     ) -> Result<(), ExperimentError> {
         let model = generated_model(program, "atamp::datagen::no_scene", "atamp::datagen::model")?;
         let on_state = || events(Event::StateLabelled);
-        datagen::generate(&model, &self.dataset_spec(), Shard::ALL, &self.paths.data(), threads, &on_state)
+        datagen::generate(&model, &self.dataset_spec(), shard, &self.paths.data(), threads, &on_state)
             .map(|_| ())
     }
 
@@ -198,11 +281,13 @@ impl Evaluation<'_> {
         label_check::run(&model, &spec, threads, &on_state)
     }
 
-    /// Runs the trials that are not finished yet, then gathers them all.
+    /// Runs the trials of `shard` that are not finished yet; for every shard at once, then
+    /// gathers them all.
     fn run_trials(
         &self,
         program: &Program,
         store: &Store,
+        shard: Shard,
         threads: usize,
         events: &(dyn Fn(Event) + Sync),
     ) -> Result<(), ExperimentError> {
@@ -240,7 +325,8 @@ impl Evaluation<'_> {
                 "warning: a damaged trial file was removed, to run again: {problem}"
             )));
         }
-        let pending: Vec<u64> = (0..eval.trials).filter(|t| !done.contains_key(t)).collect();
+        let pending: Vec<u64> =
+            (0..eval.trials).filter(|t| t % shard.count == shard.index && !done.contains_key(t)).collect();
         events(Event::Stage(format!(
             "== eval: {} trials × {} tasks × 4 planners at {} candidates, {} preparation iterations ({} finished, {} to run)",
             eval.trials,
@@ -278,6 +364,10 @@ impl Evaluation<'_> {
                 "fix the cause and run again: finished trials are kept",
             )
         })?;
+        if shard != Shard::ALL {
+            // The report stage gathers, once every shard has run.
+            return Ok(());
+        }
         let finished = finished.into_inner().unwrap_or_default();
         store
             .gather(&finished)
@@ -383,6 +473,15 @@ pub struct Outputs {
 
 fn wanted_trials(trials: &BTreeMap<u64, TrialRecord>, wanted: u64) -> Vec<&TrialRecord> {
     trials.values().filter(|t| t.trial < wanted).collect()
+}
+
+/// `, shard 2 of 4` for a shard, nothing for the whole.
+fn shard_words(shard: Shard) -> String {
+    if shard == Shard::ALL {
+        String::new()
+    } else {
+        format!(", shard {} of {}", shard.index + 1, shard.count)
+    }
 }
 
 /// Refuses a results folder of other settings; writes the manifest of a new one.
