@@ -140,13 +140,14 @@ fn a_damaged_part_is_labelled_again_and_stale_temporaries_are_removed() {
     let arguments = ["--states", "3", "--part-size", "2"];
     succeeded(&datagen(&dir, &arguments));
     let whole = files(&dir);
-    // A truncated copy of part 0, part 1 of another index, and a killed run's temporary file (of
-    // a process that no longer runs: pid 4194304 is above Linux's largest).
+    // A truncated copy of part 0, part 1 with one number changed (still RON: its checksum finds
+    // it), and a killed run's temporary file (of a process that no longer runs: pid 4194304 is
+    // above Linux's largest).
     let part0 = dir.join("part-00000.ron");
     let bytes = std::fs::read(&part0).unwrap();
     std::fs::write(&part0, &bytes[..bytes.len() / 2]).unwrap();
     let part1 = dir.join("part-00001.ron");
-    let other = std::fs::read_to_string(&part1).unwrap().replacen("index: 1", "index: 7", 1);
+    let other = std::fs::read_to_string(&part1).unwrap().replacen("v_ap: ", "v_ap: 1", 1);
     std::fs::write(&part1, other).unwrap();
     let stale = dir.join(".part-00001.ron.4194304.tmp");
     std::fs::write(&stale, "half a part").unwrap();
@@ -154,10 +155,7 @@ fn a_damaged_part_is_labelled_again_and_stale_temporaries_are_removed() {
     succeeded(&again);
     let warnings = text(&again.stderr);
     assert!(warnings.contains("warning: part 0 of") && warnings.contains("was damaged"), "{warnings}");
-    assert!(
-        warnings.contains("warning: part 1 of") && warnings.contains("it holds part 7 instead"),
-        "{warnings}"
-    );
+    assert!(warnings.contains("warning: part 1 of") && warnings.contains("its checksum is"), "{warnings}");
     assert!(text(&again.stdout).contains("labelled 3 states in 2 parts"), "{}", text(&again.stdout));
     assert!(!stale.exists(), "the stale temporary file stayed");
     assert_eq!(files(&dir), whole, "the parts labelled again differ from the first run's");

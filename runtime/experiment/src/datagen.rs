@@ -110,6 +110,7 @@ fn pending_parts(
 fn damage(path: &Path, spec: &DatasetSpec, index: u64) -> Option<String> {
     let part = match DatasetPart::read(path) {
         Ok(part) => part,
+        Err(TampError::PlanFile(message)) => return Some(message),
         Err(error) => return Some(error.to_string()),
     };
     let expected: Vec<u64> = spec.part_states(index).collect();

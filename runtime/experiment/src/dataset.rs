@@ -1,7 +1,8 @@
 //! Labelled states for learning the anticipatory cost: the file format `atamp datagen` writes and
 //! `atamp train` reads. A dataset is a folder of parts, `part-00000.ron` …, each a versioned RON
-//! document of consecutive records, written whole (to a temporary name, then renamed), so a part
-//! that exists is complete and a killed run resumes at the first missing one. Beside the parts,
+//! document of consecutive records, written whole (to a temporary name, then renamed) and ending
+//! in a checksum of itself, so a part that exists is complete, one damaged since is found, and a
+//! killed run resumes at the first missing one. Beside the parts,
 //! `dataset.ron` records what the dataset is (domain, scene, states, part size, seed, candidates,
 //! penalty), so that a resumed run can refuse to mix parts of different datasets.
 
@@ -76,7 +77,7 @@ impl Manifest {
     /// Writes the manifest whole ([`store::write_atomically`]).
     pub fn write(&self, folder: &Path) -> Result<PathBuf, TampError> {
         let path = folder.join(MANIFEST_FILE);
-        store::write_atomically(&path, &to_ron(self)?).map_err(TampError::PlanFile)?;
+        store::write_atomically(&path, &store::with_digest(&to_ron(self)?)).map_err(TampError::PlanFile)?;
         Ok(path)
     }
 
@@ -132,7 +133,7 @@ impl DatasetPart {
     /// Writes the part whole ([`store::write_atomically`]).
     pub fn write(&self, folder: &Path) -> Result<PathBuf, TampError> {
         let path = part_path(folder, self.index);
-        store::write_atomically(&path, &to_ron(self)?).map_err(TampError::PlanFile)?;
+        store::write_atomically(&path, &store::with_digest(&to_ron(self)?)).map_err(TampError::PlanFile)?;
         Ok(path)
     }
 
@@ -140,6 +141,7 @@ impl DatasetPart {
     pub fn read(path: &Path) -> Result<DatasetPart, TampError> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| TampError::PlanFile(format!("{}: {e}", path.display())))?;
+        store::verify_digest(&text).map_err(|problem| TampError::PlanFile(format!("{}: {problem}", path.display())))?;
         let part: DatasetPart =
             ron::from_str(&text).map_err(|e| TampError::PlanFile(format!("{}: {e}", path.display())))?;
         if part.version != DATASET_VERSION {

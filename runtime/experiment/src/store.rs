@@ -119,7 +119,7 @@ impl Store {
                     .and_then(|s| s.to_str())
                     .and_then(|s| s.strip_prefix("trial-"))
                     .and_then(|s| s.parse::<u64>().ok());
-                let record = read_ron::<TrialRecord>(&path).and_then(|record| match named {
+                let record = read_checked::<TrialRecord>(&path).and_then(|record| match named {
                     Some(index) if index == record.trial => Ok(record),
                     _ => Err(format!("{} holds trial {}", path.display(), record.trial)),
                 });
@@ -142,7 +142,7 @@ impl Store {
     pub fn write_trial(&self, record: &TrialRecord) -> Result<(), String> {
         std::fs::create_dir_all(self.pending())
             .map_err(|e| format!("cannot create {}: {e}", self.pending().display()))?;
-        write_atomically(&self.trial_path(record.trial), &to_ron(record)?)
+        write_atomically(&self.trial_path(record.trial), &with_digest(&to_ron(record)?))
     }
 
     /// Gathers every trial into `trials.ron` and removes the single files.
@@ -250,6 +250,37 @@ fn read_ron<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, String> {
     ron::from_str(&text).map_err(|e| format!("{}:{e}", path.display()))
 }
 
+/// The line a checksummed file ends with: a RON comment, so the file still reads as RON.
+const DIGEST_PREFIX: &str = "// digest: ";
+
+/// `text` with a last line holding the digest of everything before it: a part or trial file
+/// carries its own checksum, which needs no manifest that shards would have to share.
+pub fn with_digest(text: &str) -> String {
+    format!("{text}{DIGEST_PREFIX}{}\n", atamp_keys::digest_hex(text.as_bytes()))
+}
+
+/// Checks the digest line [`with_digest`] wrote, if the file has one (files written before
+/// there were digests have none, and read as they are): a file damaged after it was written,
+/// even where it still reads as RON, fails.
+pub fn verify_digest(text: &str) -> Result<(), String> {
+    let body = text.strip_suffix('\n').unwrap_or(text);
+    let Some((before, last)) = body.rsplit_once('\n') else { return Ok(()) };
+    let Some(written) = last.strip_prefix(DIGEST_PREFIX) else { return Ok(()) };
+    let content = &text[..before.len() + 1];
+    let actual = atamp_keys::digest_hex(content.as_bytes());
+    match actual == written.trim() {
+        true => Ok(()),
+        false => Err(format!("its checksum is {written}, but its contents give {actual}")),
+    }
+}
+
+/// Reads a checksummed RON file: its digest checked, then parsed.
+fn read_checked<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    verify_digest(&text).map_err(|problem| format!("{}: {problem}", path.display()))?;
+    ron::from_str(&text).map_err(|e| format!("{}:{e}", path.display()))
+}
+
 fn check_version(path: &Path, version: u32) -> Result<(), String> {
     match version == TRIALS_VERSION {
         true => Ok(()),
@@ -296,5 +327,21 @@ pub fn remove_stale_temporaries(folder: &Path, of: Option<&str>) {
         if !alive {
             let _ = std::fs::remove_file(entry.path());
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_digest_line_finds_any_change_and_files_without_one_still_read() {
+        let text = with_digest("(\n  trial: 3,\n  cost: 12.5,\n)\n");
+        assert_eq!(verify_digest(&text), Ok(()));
+        let changed = text.replace("12.5", "13.5");
+        assert!(verify_digest(&changed).is_err_and(|e| e.contains("checksum")));
+        assert_eq!(verify_digest("(\n  trial: 3,\n)\n"), Ok(()));
+        let value: BTreeMap<String, f64> = ron::from_str(&with_digest("{\"a\": 1.0}\n")).unwrap_or_default();
+        assert_eq!(value.get("a"), Some(&1.0), "a checksummed file still reads as RON");
     }
 }
