@@ -23,6 +23,19 @@ fn namo_copy(test: &str) -> PathBuf {
     folder
 }
 
+/// A server with a copy of NAMO's domain open, its clean diagnostics taken: the client, the
+/// folder, the domain's text and its URI.
+fn open_namo(test: &str) -> (Client, PathBuf, String, String) {
+    let folder = namo_copy(test);
+    let path = folder.join("namo.atamp");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let uri = uri(&path);
+    let mut client = start();
+    client.open(&uri, &text);
+    assert_eq!(client.diagnostics(&uri), Vec::<Value>::new());
+    (client, folder, text, uri)
+}
+
 fn start() -> Client {
     let capabilities = json!({
         "general": {"positionEncodings": ["utf-16"]},
@@ -110,13 +123,7 @@ fn a_clean_domain_has_no_diagnostics_and_every_feature_answers() {
 
 #[test]
 fn completion_offers_what_fits_the_context() {
-    let folder = namo_copy("completion");
-    let path = folder.join("namo.atamp");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let uri = uri(&path);
-    let mut client = start();
-    client.open(&uri, &text);
-    client.diagnostics(&uri);
+    let (mut client, _folder, text, uri) = open_namo("completion");
     let labels = |client: &mut Client, position: Value| -> Vec<String> {
         let items = client.request("textDocument/completion", at(&uri, position));
         items.as_array().unwrap().iter().map(|i| i["label"].as_str().unwrap().to_string()).collect()
@@ -158,13 +165,8 @@ fn completion_offers_what_fits_the_context() {
 
 #[test]
 fn a_broken_name_is_diagnosed_as_check_does_and_its_quick_fix_repairs_it() {
-    let folder = namo_copy("broken");
+    let (mut client, folder, text, uri) = open_namo("broken");
     let path = folder.join("namo.atamp");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let uri = uri(&path);
-    let mut client = start();
-    client.open(&uri, &text);
-    assert_eq!(client.diagnostics(&uri), Vec::<Value>::new());
     // Misspell the predicate of `reach`'s effect, as an edit of that range.
     let start = position(&text, ":effect (reached ?b)", 9);
     let end = position(&text, ":effect (reached ?b)", 16);
@@ -223,13 +225,7 @@ fn a_broken_name_is_diagnosed_as_check_does_and_its_quick_fix_repairs_it() {
 
 #[test]
 fn rename_rewrites_every_file_of_the_unit_ignoring_case() {
-    let folder = namo_copy("rename");
-    let path = folder.join("namo.atamp");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let uri = uri(&path);
-    let mut client = start();
-    client.open(&uri, &text);
-    client.diagnostics(&uri);
+    let (mut client, folder, text, uri) = open_namo("rename");
     // `block` is the type of every parameter, and the wall scene's objects are blocks too.
     let prepared =
         client.request("textDocument/prepareRename", at(&uri, position(&text, "block - movable", 1)));

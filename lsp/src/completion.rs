@@ -25,27 +25,9 @@ const FORM_KEYS: &[(&str, &[&str])] = &[
     (":builtin", &[":width", ":options", ":doc"]),
 ];
 
-/// Heads of conditions and effects that are not declared names.
-const OPERATORS: &[&str] = &[
-    "and",
-    "or",
-    "not",
-    "imply",
-    "exists",
-    "forall",
-    "when",
-    "=",
-    "<",
-    "<=",
-    ">",
-    ">=",
-    "increase",
-    "decrease",
-    "assign",
-    "scale-up",
-    "scale-down",
-    "either",
-];
+/// Heads of lists in conditions and effects that are not declared names, besides the grammar's
+/// connectives (`and`, `forall`, `increase`, …).
+const COMPARISONS: &[&str] = &["=", "<", "<=", ">", ">=", "either"];
 
 /// atamp's value types, offered after `-` beside the declared types.
 const VALUE_TYPES: &[&str] = &["number", "pose2", "pose3", "conf", "real", "region"];
@@ -134,7 +116,8 @@ fn candidates(analysis: &Analysis, text: &str, cursor: &Cursor) -> Vec<Completio
             .filter(|d| !analysis.files[d.file].embedded)
             .map(declared)
             .collect();
-        items.extend(OPERATORS.iter().map(|op| {
+        let operators = atamp_lang::grammar::CONNECTIVES.iter().chain(COMPARISONS);
+        items.extend(operators.map(|op| {
             item(op, CompletionItemKind::KEYWORD, atamp_lang::shapes::shape_of(op).map(str::to_string), None)
         }));
         items.extend(analysis.index.of_kind(Kind::Builtin).map(declared));

@@ -39,7 +39,8 @@ pub fn legend() -> SemanticTokensLegend {
     }
 }
 
-/// Words that are the language's own rather than declared names.
+/// Words that are the language's own rather than declared names, besides the grammar's
+/// connectives (`and`, `forall`, `increase`, …).
 const KEYWORDS: &[&str] = &[
     "define",
     "domain",
@@ -48,19 +49,7 @@ const KEYWORDS: &[&str] = &[
     "features",
     "scene",
     "module",
-    "and",
-    "or",
-    "not",
-    "imply",
-    "exists",
-    "forall",
-    "when",
     "either",
-    "increase",
-    "decrease",
-    "assign",
-    "scale-up",
-    "scale-down",
     "minimize",
     "maximize",
     "subset-of",
@@ -133,7 +122,9 @@ fn classify(word: &str, occurrence: Option<&Occurrence>) -> Option<(u32, u32)> {
         };
         return Some((token, declaration));
     }
-    if word.starts_with(':') || KEYWORDS.iter().any(|k| k.eq_ignore_ascii_case(word)) {
+    let keyword =
+        KEYWORDS.iter().chain(atamp_lang::grammar::CONNECTIVES).any(|k| k.eq_ignore_ascii_case(word));
+    if word.starts_with(':') || keyword {
         Some((0, 0))
     } else if word.starts_with('?') {
         Some((9, 0))

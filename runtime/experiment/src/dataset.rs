@@ -141,7 +141,8 @@ impl DatasetPart {
     pub fn read(path: &Path) -> Result<DatasetPart, TampError> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| TampError::PlanFile(format!("{}: {e}", path.display())))?;
-        store::verify_digest(&text).map_err(|problem| TampError::PlanFile(format!("{}: {problem}", path.display())))?;
+        store::verify_digest(&text)
+            .map_err(|problem| TampError::PlanFile(format!("{}: {problem}", path.display())))?;
         let part: DatasetPart =
             ron::from_str(&text).map_err(|e| TampError::PlanFile(format!("{}: {e}", path.display())))?;
         if part.version != DATASET_VERSION {
