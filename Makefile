@@ -8,7 +8,7 @@ MDBOOK := $(TOOLS)/bin/mdbook
 ATAMP := target/release/atamp
 
 .PHONY: demo test build torch fixtures book bench fuzz namo-validation estimator-peer editors-test \
-  vscode-test vscode-package
+  vscode-test vscode-package slurm-test
 
 ## Build atamp, check every shipped domain, plan a classical sample with lama-first, then run
 ## refinement TAMP on NAMO: one blocked task (drawn as namo-wall.svg) and a 20-task sequence in
@@ -71,6 +71,13 @@ book: $(MDBOOK)
 ## TOML. Needs nvim, emacs and Eglot: `bash scripts/install-editors.sh` installs them on Debian.
 editors-test: build
 	ATAMP=$(ATAMP) bash scripts/editors-test.sh
+
+## Bring up a one-node Slurm cluster here (munged, slurmctld, slurmd in a temporary folder), run
+## the quick NAMO pipeline through it with scripts/slurm/submit.sh in two shards, and check that
+## it writes the bytes of one `atamp eval` (stage wall times aside). Needs root: it installs
+## Debian's slurm-wlm and munge when they are missing. About 2 minutes on 2 cores.
+slurm-test: build
+	ATAMP=$(ATAMP) bash scripts/slurm/test.sh
 
 ## The VS Code extension's tests (editors/vscode): its grammar's assertion files, the grammar
 ## over every shipped file, book snippet and IPC file, and the client. npm installs the pinned
