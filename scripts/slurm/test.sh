@@ -258,7 +258,6 @@ compare_folder() {
   fi
 }
 
-started=$SECONDS
 if start_cluster; then
   pass "one-node cluster up (sinfo: localhost idle)"
 else
@@ -309,5 +308,5 @@ compare_file "RESULTS.md (without Wall time)" "$work_dir/normalised/slurm/RESULT
   "$work_dir/normalised/local/RESULTS.md"
 compare_folder data "$slurm_results/data" "$local_results/data"
 compare_folder label-check "$slurm_results/label-check" "$local_results/label-check"
-echo "slurm-test: took $((SECONDS - started)) s"
+echo "slurm-test: took $SECONDS s in all"
 finish
