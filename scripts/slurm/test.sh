@@ -5,8 +5,9 @@
 # two results folders agree byte for byte in everything but the stage wall times.
 #
 # Runs as root (it installs Debian's slurm-wlm and munge when they are missing, and starts the
-# daemons). The atamp binary comes from $ATAMP (default target/release/atamp); the wait for the
-# cluster's jobs is capped at $SLURM_TEST_TIMEOUT_S seconds (default 1200). Prints one PASS or
+# daemons); python3 picks free ports. The atamp binary comes from $ATAMP (default
+# target/release/atamp); the wait for the cluster's jobs is capped at $SLURM_TEST_TIMEOUT_S
+# seconds (default 1200). Prints one PASS or
 # FAIL line per check, then `slurm-test: N passed, N failed`, and exits 1 on any failure. The
 # daemons are stopped and the temporary folder removed on exit, whatever happened (kept, for a
 # look, when $SLURM_TEST_KEEP is set).
