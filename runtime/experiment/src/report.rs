@@ -202,13 +202,24 @@ fn intervals(text: &mut String, pipeline: &Pipeline, summary: &Summary) {
 /// Each stage's wall time, their sum, and the threads and cores they ran on.
 fn wall_time(text: &mut String, stages: &StageTimes) {
     text.push_str("## Wall time\n\n| stage | seconds |\n|---|---|\n");
+    let mut untimed = false;
     for (stage, seconds) in [
         ("datagen", stages.datagen_s),
         ("label check", stages.label_check_s),
         ("train", stages.train_s),
         ("eval", stages.eval_s),
     ] {
-        let _ = writeln!(text, "| {stage} | {seconds:.0} |");
+        // No time is recorded for a stage that did not run on this machine: one run in shards
+        // on a cluster, or a label check the experiment does not ask for.
+        match seconds > 0.0 {
+            true => {
+                let _ = writeln!(text, "| {stage} | {seconds:.0} |");
+            }
+            false => {
+                untimed = true;
+                let _ = writeln!(text, "| {stage} | — |");
+            }
+        }
     }
     let machine = match stages.cores {
         0 => String::new(),
@@ -216,9 +227,10 @@ fn wall_time(text: &mut String, stages: &StageTimes) {
     };
     let _ = writeln!(
         text,
-        "| all | {:.0} |\n\nOn {} worker threads{machine}.\n",
+        "| all | {:.0} |\n\nOn {} worker threads{machine}.{}\n",
         stages.datagen_s + stages.label_check_s + stages.train_s + stages.eval_s,
-        stages.threads
+        stages.threads,
+        if untimed { " — marks a stage not timed here: run in shards on other machines, or not run." } else { "" }
     );
 }
 
