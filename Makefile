@@ -23,8 +23,10 @@ demo: build
 	rm -rf domains/namo/quick
 	$(ATAMP) eval domains/namo/experiment.ron --quick
 
+## Build `atamp` and `atamp-train` (its own package, the one that links libtorch), which
+## `atamp train` and `atamp eval` run from beside `atamp`.
 build: torch
-	cargo build --release --locked
+	cargo build --release --locked -p atamp -p atamp-train
 
 ## Install PyTorch 2.13.0 into .venv (once; later runs only check it) for tch to link.
 torch:
