@@ -7,7 +7,7 @@ TOOLS := $(CURDIR)/.tools
 MDBOOK := $(TOOLS)/bin/mdbook
 ATAMP := target/release/atamp
 
-.PHONY: demo test build torch fixtures book bench fuzz namo-validation estimator-peer editors-test \
+.PHONY: demo test build torch fixtures book bench fuzz fuzz-ci namo-validation estimator-peer editors-test \
   vscode-test vscode-package
 
 ## Build atamp, check every shipped domain, plan a classical sample with lama-first, then run
@@ -95,9 +95,15 @@ bench:
 namo-validation: build
 	python3 bench/estimator/namo_validation.py
 
-## Fuzz the parser for ten minutes (needs cargo-fuzz; nightly flags via RUSTC_BOOTSTRAP).
+## Fuzz every target under fuzz/fuzz_targets/ for FUZZ_SECONDS each (default half an hour),
+## from corpora fuzz/seed.sh seeds; installs cargo-fuzz 0.13.2 if missing (nightly flags via
+## RUSTC_BOOTSTRAP). `make fuzz-ci` is the same for 30 s a target.
+FUZZ_SECONDS ?= 1800
 fuzz:
-	cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run parse -- -max_total_time=600
+	FUZZ_SECONDS=$(FUZZ_SECONDS) bash scripts/fuzz-ci.sh
+
+fuzz-ci:
+	FUZZ_SECONDS=30 bash scripts/fuzz-ci.sh
 
 $(MDBOOK):
 	cargo install mdbook --version $(MDBOOK_VERSION) --locked --root $(TOOLS)
