@@ -108,8 +108,49 @@ seed plan_file namo-sequence.ron < "$work/sequence.ron"
 seed dataset_part part-00000.ron < "$work/dataset/part-00000.ron"
 seed dataset_part dataset.ron < "$work/dataset/dataset.ron"
 
-# The committed model.
+# The committed model; where python3 is found, also its header alone (no tensors) and a model of
+# the smallest architecture (one layer, one head one wide) for the same features, whose headers are
+# a larger share of their bytes, so that mutations reach the header's checks more often.
 seed model_file namo-model.safetensors < domains/namo/results/model.safetensors
+if command -v python3 >/dev/null; then
+  python3 - domains/namo/results/model.safetensors "$work" <<'PY'
+import json, struct, sys
+model, out = sys.argv[1], sys.argv[2]
+data = open(model, "rb").read()
+length = struct.unpack("<Q", data[:8])[0]
+header = json.loads(data[8:8 + length])["__metadata__"]["atamp_estimator"]
+
+def write(path, metadata, tensors):
+    table, offset, body = {"__metadata__": {"atamp_estimator": metadata}}, 0, b""
+    for name, shape in sorted(tensors.items()):
+        count = 1
+        for dim in shape:
+            count *= dim
+        table[name] = {"dtype": "F32", "shape": shape, "data_offsets": [offset, offset + 4 * count]}
+        body += struct.pack("<%df" % count, *[0.5] * count)
+        offset += 4 * count
+    text = json.dumps(table, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 8)
+    open(path, "wb").write(struct.pack("<Q", len(text)) + text + body)
+
+write(out + "/header-only.safetensors", header, {})
+small = json.loads(header)
+small["model"] = {"layers": 1, "conv": {"out_channels": 1, "heads": 1, "concat": True, "beta": False, "root_weight": True}}
+small["training"] = None
+node = sum(f["width"] for f in small["signature"]["node_features"])
+edge = sum(f["width"] for f in small["signature"]["edge_features"])
+tensors = {"output.weight": [1, 2], "output.bias": [1],
+           "layers.0.lin_skip.weight": [1, node], "layers.0.lin_skip.bias": [1]}
+for projection in ["lin_key", "lin_query", "lin_value"]:
+    tensors["layers.0.%s.weight" % projection] = [1, node]
+    tensors["layers.0.%s.bias" % projection] = [1]
+if edge:
+    tensors["layers.0.lin_edge.weight"] = [1, edge]
+write(out + "/small.safetensors", json.dumps(small), tensors)
+PY
+  seed model_file header-only.safetensors < "$work/header-only.safetensors"
+  seed model_file small.safetensors < "$work/small.safetensors"
+fi
 
 for target in parse check search_string plan_file dataset_part model_file; do
   echo "seed: $target: $(find "$corpus/$target" -type f -name 'seed-*' | wc -l) seeds"
