@@ -29,8 +29,16 @@ impl Default for ModelConfig {
     }
 }
 
+/// The most layers a model may have: far more than any estimator trained here.
+pub const MAX_LAYERS: usize = 1024;
+
+/// The widest a layer's projections may be (`heads × out_channels`): far wider than any
+/// estimator trained here.
+pub const MAX_LAYER_WIDTH: usize = 1 << 16;
+
 impl ModelConfig {
-    /// Checks that every width is positive.
+    /// Checks that every width is positive, that there are at most [`MAX_LAYERS`] layers and
+    /// that `heads × out_channels` is at most [`MAX_LAYER_WIDTH`].
     pub fn validate(&self) -> Result<(), EstimatorError> {
         let positive = |name, value: usize| match value {
             0 => Err(EstimatorError::InvalidOption {
@@ -42,7 +50,25 @@ impl ModelConfig {
         };
         positive("layers", self.layers)?;
         positive("heads", self.conv.heads)?;
-        positive("out_channels", self.conv.out_channels)
+        positive("out_channels", self.conv.out_channels)?;
+        // A model file's header is untrusted: the parameter shapes are computed from it before
+        // any tensor is compared, so a header claiming 10^11 layers allocated until out of
+        // memory, and 2^62 heads overflowed the widths (found by fuzz/fuzz_targets/model_file.rs).
+        if self.layers > MAX_LAYERS {
+            return Err(EstimatorError::InvalidOption {
+                name: "layers",
+                value: self.layers.to_string(),
+                requirement: "it must be at most 1024",
+            });
+        }
+        match self.conv.heads.checked_mul(self.conv.out_channels) {
+            Some(width) if width <= MAX_LAYER_WIDTH => Ok(()),
+            _ => Err(EstimatorError::InvalidOption {
+                name: "heads",
+                value: self.conv.heads.to_string(),
+                requirement: "heads × out_channels must be at most 65536",
+            }),
+        }
     }
 
     /// Every parameter the architecture has for graphs of `signature`, with its shape, sorted

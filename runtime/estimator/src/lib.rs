@@ -24,7 +24,8 @@ mod record;
 mod signature;
 
 pub use architecture::{
-    ConvConfig, LabelScale, ModelConfig, NamedParameter, Origin, OutputFloor, LEAKY_RELU_SLOPE,
+    ConvConfig, LabelScale, ModelConfig, NamedParameter, Origin, OutputFloor, LEAKY_RELU_SLOPE, MAX_LAYERS,
+    MAX_LAYER_WIDTH,
 };
 pub use error::{EstimatorError, ModelFormatProblem};
 pub use graph::{Dataset, Graph};

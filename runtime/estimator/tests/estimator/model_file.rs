@@ -2,10 +2,12 @@
 //! signature, architecture, parameters), and the committed NAMO model still reads byte for byte.
 
 use std::collections::HashMap;
+use std::path::PathBuf;
 
 use atamp_estimator::{
-    read_header, read_model_file, write_model_file, EstimatorError, Feature, FeatureSide, ModelFormatProblem,
-    Origin, SignatureMismatch, HEADER_KEY, MODEL_FORMAT_VERSION,
+    read_header, read_model_file, write_model_file, CompiledEstimator, EstimatorError, Feature, FeatureSide,
+    ModelFormatProblem, Origin, SignatureMismatch, HEADER_KEY, MAX_LAYERS, MAX_LAYER_WIDTH,
+    MODEL_FORMAT_VERSION,
 };
 use safetensors::tensor::{Dtype, TensorView};
 
@@ -198,5 +200,38 @@ fn a_damaged_file_is_described_in_words_not_by_the_library_variant() -> TestResu
         // The path is named once.
         assert_eq!(message.matches(name).count(), 1, "{message}");
     }
+    Ok(())
+}
+
+/// Two inputs of `fuzz/fuzz_targets/model_file.rs`, byte for byte: the one-layer NAMO model's
+/// header claiming 10^11 layers (reading it allocated until out of memory) and 2^62 heads (its
+/// widths overflowed). Both are refused by the architecture's bounds, before any shape is computed.
+#[test]
+fn fuzzed_headers_claiming_huge_architectures_are_refused() -> TestResult {
+    let fixtures = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures"));
+    for (name, option, value, requirement) in [
+        ("fuzz-too-many-layers.safetensors", "layers", "100000000000", "it must be at most 1024"),
+        (
+            "fuzz-too-many-heads.safetensors",
+            "heads",
+            "4611686018427387904",
+            "heads × out_channels must be at most 65536",
+        ),
+    ] {
+        let path = fixtures.join(name);
+        let header = read_header(&path)?;
+        for error in [
+            read_model_file(&path, &header.signature).err().ok_or("read a huge architecture")?,
+            CompiledEstimator::load(&path, &header.signature).err().ok_or("loaded a huge architecture")?,
+        ] {
+            match error {
+                EstimatorError::InvalidOption { name, value: found, requirement: why } => {
+                    assert_eq!((name, found.as_str(), why), (option, value, requirement), "{name}");
+                }
+                other => return Err(format!("{name}: expected an invalid option, got: {other}").into()),
+            }
+        }
+    }
+    assert_eq!((MAX_LAYERS, MAX_LAYER_WIDTH), (1024, 65536), "the bounds the messages name");
     Ok(())
 }
