@@ -230,7 +230,11 @@ fn wall_time(text: &mut String, stages: &StageTimes) {
         "| all | {:.0} |\n\nOn {} worker threads{machine}.{}\n",
         stages.datagen_s + stages.label_check_s + stages.train_s + stages.eval_s,
         stages.threads,
-        if untimed { " — marks a stage not timed here: run in shards on other machines, or not run." } else { "" }
+        if untimed {
+            " — marks a stage not timed here: run in shards on other machines, or not run."
+        } else {
+            ""
+        }
     );
 }
 
