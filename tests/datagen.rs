@@ -199,6 +199,18 @@ fn bad_arguments_and_foreign_folders_exit_30_with_a_code_and_help() {
         "{stderr}"
     );
     assert!(stderr.contains("help: "), "{stderr}");
+    // A manifest changed since it was written (still RON: its checksum finds it) is refused, not
+    // taken for what it now says.
+    let manifest = other.join("dataset.ron");
+    let changed = std::fs::read_to_string(&manifest).unwrap().replacen("seed: 3", "seed: 4", 1);
+    std::fs::write(&manifest, changed).unwrap();
+    let output = datagen(&other, &["--states", "2", "--part-size", "2", "--quiet"]);
+    let stderr = text(&output.stderr);
+    assert_eq!(output.status.code(), Some(30), "{stderr}");
+    assert!(
+        stderr.contains("error[atamp::datagen::manifest]") && stderr.contains("its checksum is"),
+        "{stderr}"
+    );
     // Parts without a manifest are someone else's.
     let foreign = dir.join("foreign");
     std::fs::create_dir_all(&foreign).unwrap();

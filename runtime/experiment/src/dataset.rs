@@ -89,6 +89,8 @@ impl Manifest {
             Err(error) if error.kind() == std::io::ErrorKind::NotFound => return Ok(None),
             Err(error) => return Err(TampError::PlanFile(format!("{}: {error}", path.display()))),
         };
+        store::verify_digest(&text)
+            .map_err(|problem| TampError::PlanFile(format!("{}: {problem}", path.display())))?;
         let manifest: Manifest =
             ron::from_str(&text).map_err(|e| TampError::PlanFile(format!("{}: {e}", path.display())))?;
         Ok(Some(manifest))
