@@ -163,7 +163,7 @@ pub fn run_trial(
         // Where the sequence stood before each task: the last plan's end, as `run_sequence` went.
         let mut before = from.clone();
         for task in &tasks {
-            let target = task.task.arguments.first().copied();
+            let target = task.task.first_object();
             run.needs_move.push(match target {
                 Some(target) if before.body(target).is_some() => {
                     Some(needs_block_moved(model, &before, target)?)

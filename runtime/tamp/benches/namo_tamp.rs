@@ -37,8 +37,10 @@ fn main() -> Result {
     for scene_seed in 0..scenes {
         let situation = generate(&model, scene_seed, &options.settings)?;
         for (i, (task, _)) in tasks.iter().enumerate() {
-            if needs_block_moved(&model, &situation, task.arguments[0])? {
-                geometric_blocked += 1;
+            if let Some(target) = task.first_object() {
+                if needs_block_moved(&model, &situation, target)? {
+                    geometric_blocked += 1;
+                }
             }
             let began = Instant::now();
             let outcome = planner.solve(&situation, task, scene_seed * 1000 + i as u64)?;
