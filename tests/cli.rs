@@ -248,6 +248,13 @@ fn stats_prints_ground_figures() {
         text.starts_with("delivery/delivery-p01: 11 facts, 18 operators, 0 axioms, grounded in "),
         "{text}"
     );
+    // The finite-domain variables: each parcel is at a place or in the truck (4 values), the
+    // truck at one of three places.
+    let second = text.lines().nth(1).unwrap_or_default();
+    assert_eq!(
+        second,
+        "  3 variables (3 the goal depends on) from 3 mutex groups of 1 invariant; sizes 4×2 3"
+    );
 }
 
 #[test]

@@ -11,25 +11,15 @@ use std::path::Path;
 use std::time::Instant;
 
 /// FD's lama-first rows by (domain folder, problem): (sas_vars, sas_ops, translate_s).
-fn fd_rows(tsv: &Path) -> BTreeMap<(String, String), (String, String, f64)> {
-    let Ok(text) = std::fs::read_to_string(tsv) else { return BTreeMap::new() };
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().unwrap_or_default().split('\t').collect();
-    let column = |name: &str| header.iter().position(|h| *h == name);
-    let (Some(d), Some(p), Some(v), Some(o), Some(t)) =
-        (column("domain"), column("problem"), column("sas_vars"), column("sas_ops"), column("translate_s"))
-    else {
-        return BTreeMap::new();
-    };
-    lines
-        .map(|line| line.split('\t').collect::<Vec<_>>())
-        .filter(|cells| cells.len() > t)
-        .map(|cells| {
-            let translate = cells[t].parse().unwrap_or(f64::NAN);
-            (
-                (cells[d].to_string(), cells[p].to_string()),
-                (cells[v].to_string(), cells[o].to_string(), translate),
-            )
+fn fd_rows(tier: &Path) -> BTreeMap<(String, String), (String, String, f64)> {
+    let vars = corpus::fd_column(tier, "sas_vars");
+    let ops = corpus::fd_column(tier, "sas_ops");
+    let translate = corpus::fd_column(tier, "translate_s");
+    vars.into_iter()
+        .map(|(key, v)| {
+            let o = ops.get(&key).cloned().unwrap_or_default();
+            let t = translate.get(&key).and_then(|t| t.parse().ok()).unwrap_or(f64::NAN);
+            (key, (v, o, t))
         })
         .collect()
 }
@@ -42,7 +32,7 @@ fn main() {
     );
     let (mut ours_total, mut fd_total) = (0.0f64, 0.0f64);
     for tier in ["ipc", "ipc-tier2"] {
-        let fd = fd_rows(&root.join(tier).join("fd-lama-first.tsv"));
+        let fd = fd_rows(&root.join(tier));
         for dir in corpus::domain_folders(&root.join(tier)) {
             let folder = dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
             let domain_text = std::fs::read_to_string(dir.join("domain.pddl")).unwrap_or_default();

@@ -6,6 +6,7 @@
 pub mod check;
 pub mod compile;
 pub mod diagnostic;
+pub mod fdr;
 pub mod ground;
 pub mod imports;
 pub mod ir;

@@ -68,7 +68,8 @@ pub fn run(arguments: &CheckArguments) -> Result<i32, CommandError> {
     Ok(if reporter.errors > 0 { exit::BAD_INPUT } else { exit::SUCCESS })
 }
 
-/// Grounds every problem and prints one line of figures for each.
+/// Grounds every problem and prints one line of figures for each, then its finite-domain
+/// variables ([`atamp_compiler::fdr`]) with their sizes.
 fn print_stats(program: &atamp_compiler::ir::Program) {
     for problem in &program.problems {
         let domain = &program.domains[problem.domain as usize];
@@ -85,5 +86,45 @@ fn print_stats(program: &atamp_compiler::ir::Program) {
             elapsed.as_secs_f64() * 1e3,
             if task.goal_relaxed_reachable { "" } else { " (goal unreachable: unsolvable)" }
         );
+        let fdr = atamp_compiler::fdr::finite_domain(domain, &task);
+        let sizes: Vec<usize> = fdr.variables.iter().map(|v| v.size()).collect();
+        println!(
+            "  {} ({} the goal depends on) from {} of {}; sizes {}",
+            counted(fdr.variables.len(), "variable"),
+            fdr.relevant_count(),
+            counted(fdr.groups.len(), "mutex group"),
+            counted(fdr.invariants, "invariant"),
+            run_lengths(&sizes)
+        );
+    }
+}
+
+/// `1 invariant`, `3 invariants`.
+fn counted(count: usize, noun: &str) -> String {
+    match count {
+        1 => format!("1 {noun}"),
+        _ => format!("{count} {noun}s"),
+    }
+}
+
+/// Sizes as runs: `5 3×4 2×2` for 5 3 3 3 3 2 2.
+fn run_lengths(sizes: &[usize]) -> String {
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    for size in sizes {
+        match runs.last_mut() {
+            Some((last, count)) if last == size => *count += 1,
+            _ => runs.push((*size, 1)),
+        }
+    }
+    let words: Vec<String> = runs
+        .iter()
+        .map(|(size, count)| match count {
+            1 => size.to_string(),
+            _ => format!("{size}×{count}"),
+        })
+        .collect();
+    match words.is_empty() {
+        true => "(none)".to_string(),
+        false => words.join(" "),
     }
 }

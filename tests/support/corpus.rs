@@ -86,3 +86,20 @@ pub fn all(root: &Path) -> Vec<PathBuf> {
     files.extend(pddl_files(&root.join("ipc-tier2")));
     files
 }
+
+/// One column of a tier's Fast Downward results (`fd-lama-first.tsv`), by (domain folder,
+/// problem); empty when the file or the column is missing.
+pub fn fd_column(tier: &Path, column: &str) -> std::collections::BTreeMap<(String, String), String> {
+    let Ok(text) = std::fs::read_to_string(tier.join("fd-lama-first.tsv")) else { return Default::default() };
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap_or_default().split('\t').collect();
+    let position = |name: &str| header.iter().position(|h| *h == name);
+    let (Some(d), Some(p), Some(c)) = (position("domain"), position("problem"), position(column)) else {
+        return Default::default();
+    };
+    lines
+        .map(|line| line.split('\t').collect::<Vec<_>>())
+        .filter(|cells| cells.len() > d.max(p).max(c))
+        .map(|cells| ((cells[d].to_string(), cells[p].to_string()), cells[c].to_string()))
+        .collect()
+}
