@@ -5,6 +5,8 @@
 
 #[path = "../../tests/support/corpus.rs"]
 mod corpus;
+#[path = "support/tier.rs"]
+mod tier;
 
 use std::time::Instant;
 
@@ -17,47 +19,35 @@ fn main() {
     for tier in ["ipc", "ipc-tier2", "ipc-wide"] {
         let fd = corpus::fd_column(&root.join(tier), "sas_vars");
         let (mut problems, mut equal, mut fewer, mut more, mut seconds) = (0, 0, 0, 0, 0.0);
-        for dir in corpus::domain_folders(&root.join(tier)) {
-            let folder = dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-            let domain_text = std::fs::read_to_string(dir.join("domain.pddl")).unwrap_or_default();
-            for problem_path in corpus::pddl_files(&dir).into_iter().filter(|p| !p.ends_with("domain.pddl")) {
-                let problem_text = std::fs::read_to_string(&problem_path).unwrap_or_default();
-                let domain = atamp_lang::parse(&domain_text);
-                let problem = atamp_lang::parse(&problem_text);
-                let checked = atamp_compiler::check_files(&[
-                    (atamp_compiler::FileId(0), &domain.file),
-                    (atamp_compiler::FileId(1), &problem.file),
-                ]);
-                let program = &checked.program;
-                let Some(ir_problem) = program.problems.first() else { continue };
-                let ir_domain = &program.domains[ir_problem.domain as usize];
-                let task = atamp_compiler::ground::ground(ir_domain, ir_problem);
-                let start = Instant::now();
-                let fdr = atamp_compiler::fdr::finite_domain(ir_domain, &task);
-                let elapsed = start.elapsed().as_secs_f64();
-                seconds += elapsed;
-                let stem =
-                    problem_path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-                let theirs = fd.get(&(folder.clone(), stem.clone())).and_then(|v| v.parse::<usize>().ok());
-                let ours = fdr.relevant_count();
-                problems += 1;
-                match theirs {
-                    Some(theirs) if ours == theirs => equal += 1,
-                    Some(theirs) if ours < theirs => fewer += 1,
-                    Some(_) => more += 1,
-                    None => {}
-                }
-                println!(
-                    "{:<36} {:<5} {:>7} {:>6} {:>8} {:>8} {:>9.2}",
-                    format!("{tier}/{folder}"),
-                    stem,
-                    task.facts.len(),
-                    fdr.variables.len(),
-                    ours,
-                    theirs.map_or("-".to_string(), |t| t.to_string()),
-                    elapsed * 1e3
-                );
+        for problem in tier::problems(&root.join(tier)) {
+            let program = tier::compile(&problem);
+            let Some(ir_problem) = program.problems.first() else { continue };
+            let ir_domain = &program.domains[ir_problem.domain as usize];
+            let task = atamp_compiler::ground::ground(ir_domain, ir_problem);
+            let start = Instant::now();
+            let fdr = atamp_compiler::fdr::finite_domain(ir_domain, &task);
+            let elapsed = start.elapsed().as_secs_f64();
+            seconds += elapsed;
+            let (folder, stem) = (&problem.folder, &problem.stem);
+            let theirs = fd.get(&(folder.clone(), stem.clone())).and_then(|v| v.parse::<usize>().ok());
+            let ours = fdr.relevant_count();
+            problems += 1;
+            match theirs {
+                Some(theirs) if ours == theirs => equal += 1,
+                Some(theirs) if ours < theirs => fewer += 1,
+                Some(_) => more += 1,
+                None => {}
             }
+            println!(
+                "{:<36} {:<5} {:>7} {:>6} {:>8} {:>8} {:>9.2}",
+                format!("{tier}/{folder}"),
+                stem,
+                task.facts.len(),
+                fdr.variables.len(),
+                ours,
+                theirs.map_or("-".to_string(), |t| t.to_string()),
+                elapsed * 1e3
+            );
         }
         println!(
             "{tier}: {problems} problems; variables as FD's {equal}, fewer {fewer}, more {more}; \

@@ -5,6 +5,8 @@
 
 #[path = "../../tests/support/corpus.rs"]
 mod corpus;
+#[path = "support/tier.rs"]
+mod tier;
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -33,50 +35,38 @@ fn main() {
     let (mut ours_total, mut fd_total) = (0.0f64, 0.0f64);
     for tier in ["ipc", "ipc-tier2"] {
         let fd = fd_rows(&root.join(tier));
-        for dir in corpus::domain_folders(&root.join(tier)) {
-            let folder = dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-            let domain_text = std::fs::read_to_string(dir.join("domain.pddl")).unwrap_or_default();
-            for problem_path in corpus::pddl_files(&dir).into_iter().filter(|p| !p.ends_with("domain.pddl")) {
-                let problem_text = std::fs::read_to_string(&problem_path).unwrap_or_default();
-                let start = Instant::now();
-                let domain = atamp_lang::parse(&domain_text);
-                let problem = atamp_lang::parse(&problem_text);
-                let checked = atamp_compiler::check_files(&[
-                    (atamp_compiler::FileId(0), &domain.file),
-                    (atamp_compiler::FileId(1), &problem.file),
-                ]);
-                let program = &checked.program;
-                let Some(ir_problem) = program.problems.first() else {
-                    println!("{folder}: {} did not compile", problem_path.display());
-                    continue;
-                };
-                let task =
-                    atamp_compiler::ground::ground(&program.domains[ir_problem.domain as usize], ir_problem);
-                let seconds = start.elapsed().as_secs_f64();
-                let stem =
-                    problem_path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-                let (vars, ops, translate) = fd.get(&(folder.clone(), stem.clone())).cloned().unwrap_or((
-                    "-".into(),
-                    "-".into(),
-                    f64::NAN,
-                ));
-                ours_total += seconds;
-                if translate.is_finite() {
-                    fd_total += translate;
-                }
-                println!(
-                    "{:<28} {:<5} {:>8} {:>9} {:>8.4} | {:>8} {:>9} {:>9.3} | {:>7.3}",
-                    format!("{tier}/{folder}"),
-                    stem,
-                    task.facts.len(),
-                    task.operators.len(),
-                    seconds,
-                    vars,
-                    ops,
-                    translate,
-                    seconds / translate
-                );
+        for problem in tier::problems(&root.join(tier)) {
+            let start = Instant::now();
+            let program = tier::compile(&problem);
+            let Some(ir_problem) = program.problems.first() else {
+                println!("{}: {} did not compile", problem.folder, problem.path.display());
+                continue;
+            };
+            let task =
+                atamp_compiler::ground::ground(&program.domains[ir_problem.domain as usize], ir_problem);
+            let seconds = start.elapsed().as_secs_f64();
+            let (folder, stem) = (&problem.folder, &problem.stem);
+            let (vars, ops, translate) = fd.get(&(folder.clone(), stem.clone())).cloned().unwrap_or((
+                "-".into(),
+                "-".into(),
+                f64::NAN,
+            ));
+            ours_total += seconds;
+            if translate.is_finite() {
+                fd_total += translate;
             }
+            println!(
+                "{:<28} {:<5} {:>8} {:>9} {:>8.4} | {:>8} {:>9} {:>9.3} | {:>7.3}",
+                format!("{tier}/{folder}"),
+                stem,
+                task.facts.len(),
+                task.operators.len(),
+                seconds,
+                vars,
+                ops,
+                translate,
+                seconds / translate
+            );
         }
     }
     println!(

@@ -6,12 +6,13 @@
 
 #[path = "../../tests/support/corpus.rs"]
 mod corpus;
+mod support;
 
 use std::collections::{HashSet, VecDeque};
 
 use atamp_compiler::fdr::finite_domain;
-use atamp_compiler::ground::{ground, FactId, GroundCondition, GroundTask};
-use atamp_compiler::{check_files, FileId};
+use atamp_compiler::ground::{FactId, GroundCondition, GroundTask};
+use support::{compile_and_ground as compile, fixture};
 
 const GRIPPER: &str = "(define (domain gripper)
   (:requirements :strips)
@@ -32,21 +33,6 @@ const GRIPPER_P01: &str = "(define (problem p01) (:domain gripper)
     (gripper left) (gripper right) (at-robby rooma) (free left) (free right)
     (at ball1 rooma) (at ball2 rooma) (at ball3 rooma) (at ball4 rooma))
   (:goal (and (at ball1 roomb) (at ball2 roomb) (at ball3 roomb) (at ball4 roomb))))";
-
-fn compile(sources: &[&str]) -> (atamp_compiler::ir::Program, GroundTask) {
-    let parsed: Vec<_> = sources.iter().map(|s| atamp_lang::parse(s)).collect();
-    let files: Vec<_> = parsed.iter().enumerate().map(|(i, p)| (FileId(i), &p.file)).collect();
-    let checked = check_files(&files);
-    assert!(!checked.has_errors(), "{:#?}", checked.errors);
-    let program = checked.program;
-    let task = ground(&program.domains[0], &program.problems[0]);
-    (program, task)
-}
-
-fn fixture(path: &str) -> String {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/pddl");
-    std::fs::read_to_string(root.join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
-}
 
 fn describe(program: &atamp_compiler::ir::Program, task: &GroundTask, fact: FactId) -> String {
     let fact = &task.facts[fact.0 as usize];
@@ -160,8 +146,14 @@ fn reachable_states(task: &GroundTask, limit: usize) -> Vec<Vec<bool>> {
 fn no_reachable_state_breaks_a_group_or_empties_a_variable_without_none() {
     let fixtures = [
         (GRIPPER.to_string(), GRIPPER_P01.to_string()),
-        (fixture("delivery/domain.pddl"), fixture("delivery/p01.pddl")),
-        (fixture("elevator-adl/domain.pddl"), fixture("elevator-adl/p01.pddl")),
+        (
+            fixture("tests/fixtures/pddl/delivery/domain.pddl"),
+            fixture("tests/fixtures/pddl/delivery/p01.pddl"),
+        ),
+        (
+            fixture("tests/fixtures/pddl/elevator-adl/domain.pddl"),
+            fixture("tests/fixtures/pddl/elevator-adl/p01.pddl"),
+        ),
     ];
     for (domain, problem) in &fixtures {
         let (program, task) = compile(&[domain, problem]);

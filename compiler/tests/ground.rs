@@ -1,25 +1,10 @@
 //! Grounding: exact counts on the fixtures (worked out by hand in the comments), static facts
 //! folded, conditional effects and quantifiers expanded, axioms, continuous slots and costs.
 
-use atamp_compiler::ground::{ground, GroundCondition, GroundTask};
-use atamp_compiler::{check_files, FileId};
+mod support;
 
-fn compile_and_ground(sources: &[&str]) -> (atamp_compiler::ir::Program, GroundTask) {
-    let parsed: Vec<_> = sources.iter().map(|s| atamp_lang::parse(s)).collect();
-    for p in &parsed {
-        assert!(!p.has_errors(), "{:?}", p.errors);
-    }
-    let files: Vec<_> = parsed.iter().enumerate().map(|(i, p)| (FileId(i), &p.file)).collect();
-    let checked = check_files(&files);
-    assert!(!checked.has_errors(), "{:#?}", checked.errors);
-    let program = checked.program;
-    let task = ground(&program.domains[0], &program.problems[0]);
-    (program, task)
-}
-
-fn fixture(path: &str) -> String {
-    std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(path)).unwrap()
-}
+use atamp_compiler::ground::{GroundCondition, GroundTask};
+use support::{compile_and_ground, fixture};
 
 fn operator_names(task: &GroundTask) -> Vec<&str> {
     task.operators.iter().map(|o| o.name.as_str()).collect()
