@@ -4,11 +4,14 @@
 For each problem, atamp and FD run one after the other (interleaved, so machine load hits both
 alike), each as a whole process under the same wall-clock limit. Both plans are checked with
 VAL when it is given. Prints one row per problem (solved, cost, expansions, wall time for both,
-and the ratios), then a summary: coverage, median wall-time ratio, median cost ratio, and for
-optimal configurations the expansion ratio on rows where FD ran LM-cut.
+FD's landmark count, and the ratios), then a summary per tier: coverage (solved or proved
+unsolvable), median and worst expansion ratio, the problems FD solves in under 10,000 expansions
+that take atamp more than ten times as many, median wall-time ratio, median cost ratio, and FD's
+median landmark count.
 
   python3 bench/classical/peer.py --fd FAST_DOWNWARD_PY [--val VALIDATE] [--config lama-first|lmcut]
-        [--tier ipc] [--tier ipc-tier2] [--time-limit 60] [--domain NAME] [--tsv OUT.tsv]
+        [--tier ipc] [--tier ipc-tier2] [--tier ipc-wide] [--time-limit 60] [--domain NAME]
+        [--tsv OUT.tsv]
 
 The corpus is read from $ATAMP_BENCHMARKS (default ../shared/benchmarks beside the checkout).
 """
@@ -69,8 +72,10 @@ def run_atamp(binary, search, domain, problem, limit, val):
         code, wall, out, _ = run_timed(command, work, limit + 5)
         expanded = re.search(r'"expanded": (\d+)', out)
         valid, _ = validate(val, domain, problem, plan)
+        # atamp's exit codes 10 and 11: unsolvable before search, every reachable state expanded.
         return {"solved": code == 0, "code": code, "cost": plan_cost(plan), "wall": wall,
-                "expanded": int(expanded.group(1)) if expanded else None, "valid": valid}
+                "expanded": int(expanded.group(1)) if expanded else None, "valid": valid,
+                "unsolvable": code in (10, 11)}
 
 
 def run_fd(fd, config, domain, problem, limit, val):
@@ -81,11 +86,14 @@ def run_fd(fd, config, domain, problem, limit, val):
         command += ["--plan-file", plan] + before + [domain, problem] + after
         code, wall, out, _ = run_timed(command, work, limit)
         expanded = re.findall(r"Expanded (\d+) state", out)
+        landmarks = re.findall(r"Discovered (\d+) landmarks", out)
         unsupported = code == 34 or "not supported" in out
         valid, _ = validate(val, domain, problem, plan)
+        # FD's exit codes 10 and 11: unsolvable found by the translator, or by a complete search.
         return {"solved": code == 0 and os.path.exists(plan), "code": code, "cost": plan_cost(plan),
                 "wall": wall, "expanded": int(expanded[-1]) if expanded else None, "valid": valid,
-                "unsupported": unsupported}
+                "unsupported": unsupported, "unsolvable": code in (10, 11),
+                "landmarks": int(landmarks[-1]) if landmarks else None}
 
 
 def problems(corpus, tiers, only):
@@ -95,7 +103,7 @@ def problems(corpus, tiers, only):
             folder = os.path.join(base, domain)
             if not os.path.isdir(folder) or (only and domain not in only):
                 continue
-            names = sorted(f for f in os.listdir(folder) if re.fullmatch(r"[pq]\d+\.pddl", f))
+            names = sorted(f for f in os.listdir(folder) if re.fullmatch(r"[pqw]\d+\.pddl", f))
             for name in names:
                 yield tier, domain, os.path.join(folder, "domain.pddl"), os.path.join(folder, name)
 
@@ -114,17 +122,18 @@ def main():
     parser.add_argument("--val", help="VAL's Validate binary")
     parser.add_argument("--atamp", default=os.path.join(ROOT, "target", "release", "atamp"))
     parser.add_argument("--config", choices=sorted(CONFIGS), default="lama-first")
-    parser.add_argument("--tier", action="append", help="ipc, ipc-tier2 (default both)")
+    parser.add_argument("--tier", action="append", help="ipc, ipc-tier2, ipc-wide (default all three)")
     parser.add_argument("--time-limit", type=float, default=60.0)
     parser.add_argument("--domain", action="append", help="only these domain folders")
     parser.add_argument("--tsv", help="also write the rows here")
     args = parser.parse_args()
     corpus = os.environ.get("ATAMP_BENCHMARKS", os.path.join(ROOT, "..", "shared", "benchmarks"))
-    tiers = args.tier or ["ipc", "ipc-tier2"]
+    tiers = args.tier or ["ipc", "ipc-tier2", "ipc-wide"]
     search = CONFIGS[args.config][0]
 
     header = ["tier", "domain", "problem", "atamp", "cost", "expanded", "wall_s", "val",
-              "fd", "fd_cost", "fd_expanded", "fd_wall_s", "fd_val", "wall_ratio", "cost_ratio", "exp_ratio"]
+              "fd", "fd_cost", "fd_expanded", "fd_wall_s", "fd_val", "fd_landmarks", "wall_ratio", "cost_ratio",
+              "exp_ratio"]
     rows = []
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
@@ -140,7 +149,8 @@ def main():
         row = [tier, domain, os.path.basename(problem_path)[:-5],
                "solved" if ours["solved"] else f"rc{ours['code']}", fmt(ours["cost"], 0), fmt(ours["expanded"]),
                fmt(ours["wall"]), ours["valid"], fd_status, fmt(theirs["cost"], 0), fmt(theirs["expanded"]),
-               fmt(theirs["wall"]), theirs["valid"], fmt(wall_ratio), fmt(cost_ratio), fmt(exp_ratio)]
+               fmt(theirs["wall"]), theirs["valid"], fmt(theirs["landmarks"]), fmt(wall_ratio), fmt(cost_ratio),
+               fmt(exp_ratio)]
         rows.append((tier, ours, theirs, wall_ratio, cost_ratio, exp_ratio, fd_status))
         print("| " + " | ".join(row) + " |", flush=True)
         if args.tsv:
@@ -154,11 +164,26 @@ def main():
             continue
         ours_solved = sum(r[1]["solved"] for r in tier_rows)
         fd_solved = sum(r[2]["solved"] for r in tier_rows)
+        ours_covered = sum(r[1]["solved"] or r[1]["unsolvable"] for r in tier_rows)
+        fd_covered = sum(r[2]["solved"] or r[2]["unsolvable"] for r in tier_rows)
         invalid = sum(r[1]["valid"] == "no" for r in tier_rows)
         walls = [r[3] for r in tier_rows if r[3] is not None]
         costs = [r[4] for r in tier_rows if r[4] is not None]
-        print(f"{tier}: atamp solved {ours_solved}/{len(tier_rows)}, FD {fd_solved}/{len(tier_rows)}; "
+        print(f"{tier}: coverage (solved or proved unsolvable) atamp {ours_covered}/{len(tier_rows)}, "
+              f"FD {fd_covered}/{len(tier_rows)}; solved atamp {ours_solved}, FD {fd_solved}; "
               f"VAL rejected {invalid} of atamp's plans")
+        exps = [r[5] for r in tier_rows if r[5] is not None]
+        if exps:
+            print(f"  expansion ratio atamp/FD: median {statistics.median(exps):.3f}, worst {max(exps):.3f} "
+                  f"over {len(exps)} problems")
+        small = [r for r in tier_rows if r[2]["solved"] and r[2]["expanded"] is not None and r[2]["expanded"] < 10_000]
+        blown = [r for r in small if not r[1]["solved"] or (r[5] is not None and r[5] > 10)]
+        print(f"  FD solves {len(small)} in under 10,000 expansions; atamp takes over 10x as many "
+              f"(or fails) on {len(blown)}")
+        fd_landmarks = [r[2]["landmarks"] for r in tier_rows if r[2]["landmarks"] is not None]
+        if fd_landmarks:
+            print(f"  FD's landmarks: median {statistics.median(fd_landmarks)} over {len(fd_landmarks)} problems "
+                  f"(atamp does not report its count yet)")
         if walls:
             print(f"  median wall ratio atamp/FD {statistics.median(walls):.3f} over {len(walls)} problems "
                   f"(atamp median {statistics.median(r[1]['wall'] for r in tier_rows if r[3]):.3f} s, "
