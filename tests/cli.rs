@@ -255,6 +255,7 @@ fn stats_prints_ground_figures() {
         second,
         "  3 variables (3 the goal depends on) from 3 mutex groups of 1 invariant; sizes 4×2 3"
     );
+    assert_eq!(text.lines().nth(2), Some("  9 landmarks (lama-first's generator)"));
 }
 
 #[test]

@@ -3,11 +3,12 @@
 
 For each problem, atamp and FD run one after the other (interleaved, so machine load hits both
 alike), each as a whole process under the same wall-clock limit. Both plans are checked with
-VAL when it is given. Prints one row per problem (solved, cost, expansions, wall time for both,
-FD's landmark count, and the ratios), then a summary per tier: coverage (solved or proved
+VAL when it is given. Prints one row per problem (solved, cost, expansions, wall time and
+landmark count for both, and the ratios), then a summary per tier: coverage (solved or proved
 unsolvable), median and worst expansion ratio, the problems FD solves in under 10,000 expansions
-that take atamp more than ten times as many, median wall-time ratio, median cost ratio, and FD's
-median landmark count.
+that take atamp more than ten times as many, median wall-time ratio, median cost ratio, and on
+how many problems atamp finds at least as many landmarks as FD (atamp's count comes from
+`atamp check --stats`, run apart from the timed run).
 
   python3 bench/classical/peer.py --fd FAST_DOWNWARD_PY [--val VALIDATE] [--config lama-first|lmcut]
         [--tier ipc] [--tier ipc-tier2] [--tier ipc-wide] [--time-limit 60] [--domain NAME]
@@ -78,6 +79,13 @@ def run_atamp(binary, search, domain, problem, limit, val):
                 "unsolvable": code in (10, 11)}
 
 
+def atamp_landmarks(binary, domain, problem):
+    """The landmark count `atamp check --stats` prints (untimed: a run of its own)."""
+    done = subprocess.run([binary, "check", "--stats", domain, problem], capture_output=True, text=True)
+    match = re.search(r"^  (\d+) landmarks? ", done.stdout, re.MULTILINE)
+    return int(match.group(1)) if match else None
+
+
 def run_fd(fd, config, domain, problem, limit, val):
     _, before, after = CONFIGS[config]
     with tempfile.TemporaryDirectory() as work:
@@ -132,13 +140,14 @@ def main():
     search = CONFIGS[args.config][0]
 
     header = ["tier", "domain", "problem", "atamp", "cost", "expanded", "wall_s", "val",
-              "fd", "fd_cost", "fd_expanded", "fd_wall_s", "fd_val", "fd_landmarks", "wall_ratio", "cost_ratio",
-              "exp_ratio"]
+              "fd", "fd_cost", "fd_expanded", "fd_wall_s", "fd_val", "landmarks", "fd_landmarks", "wall_ratio",
+              "cost_ratio", "exp_ratio"]
     rows = []
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     for tier, domain, domain_path, problem_path in problems(corpus, tiers, args.domain):
         ours = run_atamp(args.atamp, search, domain_path, problem_path, args.time_limit, args.val)
+        ours["landmarks"] = atamp_landmarks(args.atamp, domain_path, problem_path)
         theirs = run_fd(args.fd, args.config, domain_path, problem_path, args.time_limit, args.val)
         both = ours["solved"] and theirs["solved"]
         wall_ratio = ours["wall"] / theirs["wall"] if both else None
@@ -149,7 +158,8 @@ def main():
         row = [tier, domain, os.path.basename(problem_path)[:-5],
                "solved" if ours["solved"] else f"rc{ours['code']}", fmt(ours["cost"], 0), fmt(ours["expanded"]),
                fmt(ours["wall"]), ours["valid"], fd_status, fmt(theirs["cost"], 0), fmt(theirs["expanded"]),
-               fmt(theirs["wall"]), theirs["valid"], fmt(theirs["landmarks"]), fmt(wall_ratio), fmt(cost_ratio),
+               fmt(theirs["wall"]), theirs["valid"], fmt(ours["landmarks"]), fmt(theirs["landmarks"]), fmt(wall_ratio),
+               fmt(cost_ratio),
                fmt(exp_ratio)]
         rows.append((tier, ours, theirs, wall_ratio, cost_ratio, exp_ratio, fd_status))
         print("| " + " | ".join(row) + " |", flush=True)
@@ -180,10 +190,13 @@ def main():
         blown = [r for r in small if not r[1]["solved"] or (r[5] is not None and r[5] > 10)]
         print(f"  FD solves {len(small)} in under 10,000 expansions; atamp takes over 10x as many "
               f"(or fails) on {len(blown)}")
-        fd_landmarks = [r[2]["landmarks"] for r in tier_rows if r[2]["landmarks"] is not None]
-        if fd_landmarks:
-            print(f"  FD's landmarks: median {statistics.median(fd_landmarks)} over {len(fd_landmarks)} problems "
-                  f"(atamp does not report its count yet)")
+        counted = [(r[1]["landmarks"], r[2]["landmarks"]) for r in tier_rows
+                   if r[1]["landmarks"] is not None and r[2]["landmarks"] is not None]
+        if counted:
+            as_many = sum(ours >= theirs for ours, theirs in counted)
+            print(f"  landmarks: atamp finds at least as many as FD on {as_many} of {len(counted)} problems "
+                  f"(median atamp {statistics.median(o for o, _ in counted)}, "
+                  f"FD {statistics.median(t for _, t in counted)})")
         if walls:
             print(f"  median wall ratio atamp/FD {statistics.median(walls):.3f} over {len(walls)} problems "
                   f"(atamp median {statistics.median(r[1]['wall'] for r in tier_rows if r[3]):.3f} s, "

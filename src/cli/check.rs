@@ -69,7 +69,8 @@ pub fn run(arguments: &CheckArguments) -> Result<i32, CommandError> {
 }
 
 /// Grounds every problem and prints one line of figures for each, then its finite-domain
-/// variables ([`atamp_compiler::fdr`]) with their sizes.
+/// variables ([`atamp_compiler::fdr`]) with their sizes, and the landmarks the `lama-first`
+/// search would use.
 fn print_stats(program: &atamp_compiler::ir::Program) {
     for problem in &program.problems {
         let domain = &program.domains[problem.domain as usize];
@@ -95,6 +96,12 @@ fn print_stats(program: &atamp_compiler::ir::Program) {
             counted(fdr.groups.len(), "mutex group"),
             counted(fdr.invariants, "invariant"),
             run_lengths(&sizes)
+        );
+        let landmarks = atamp_search::heuristic::landmarks::LandmarkGraph::generate(&task, &task.initial);
+        println!(
+            "  {} (lama-first's generator){}",
+            counted(landmarks.landmarks.len(), "landmark"),
+            if landmarks.truncated { ", stopped at its work limit" } else { "" }
         );
     }
 }
