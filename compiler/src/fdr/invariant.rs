@@ -59,6 +59,8 @@ impl Invariant {
 struct EffectView<'a> {
     forall: &'a [u32],
     condition: &'a Condition,
+    /// The positive atoms of the condition's top-level conjunction, collected once.
+    condition_atoms: Vec<&'a Atom>,
     atom: &'a Atom,
     add: bool,
 }
@@ -126,7 +128,15 @@ impl<'a> ActionView<'a> {
                     Change::Delete(atom) => (atom, false),
                     Change::Assign { .. } => return None,
                 };
-                Some(EffectView { forall: &effect.forall, condition: &effect.condition, atom, add })
+                let mut condition_atoms = Vec::new();
+                conjuncts(&effect.condition, &mut condition_atoms, &mut Vec::new());
+                Some(EffectView {
+                    forall: &effect.forall,
+                    condition: &effect.condition,
+                    condition_atoms,
+                    atom,
+                    add,
+                })
             })
             .collect();
         ActionView { required, distinct, effects, kinds, constant_kinds }
@@ -143,9 +153,7 @@ impl<'a> ActionView<'a> {
     /// Whether `atom` is surely true when `effect` applies: the precondition or the effect's
     /// own condition requires it.
     fn true_before(&self, effect: &EffectView, atom: &Atom) -> bool {
-        let mut in_condition = Vec::new();
-        conjuncts(effect.condition, &mut in_condition, &mut Vec::new());
-        self.required.iter().chain(&in_condition).any(|required| *required == atom)
+        self.required.iter().chain(&effect.condition_atoms).any(|required| *required == atom)
     }
 }
 
@@ -291,12 +299,12 @@ fn too_heavy(invariant: &Invariant, action: &ActionView) -> bool {
     let adds: Vec<&EffectView> =
         action.effects.iter().filter(|e| e.add && invariant.part(e.atom.predicate).is_some()).collect();
     for (i, first) in adds.iter().enumerate() {
+        let quantified = first
+            .atom
+            .arguments
+            .iter()
+            .any(|a| matches!(a, Argument::Variable(v) if first.forall.contains(v)));
         for (j, second) in adds.iter().enumerate().skip(i) {
-            let quantified = first
-                .atom
-                .arguments
-                .iter()
-                .any(|a| matches!(a, Argument::Variable(v) if first.forall.contains(v)));
             if i == j && !quantified {
                 continue;
             }
@@ -314,6 +322,16 @@ fn too_heavy(invariant: &Invariant, action: &ActionView) -> bool {
 enum Term {
     Variable(u32, bool),
     Object(ir::ObjectId),
+}
+
+impl Term {
+    /// An argument of the action as written (not renamed).
+    fn of(argument: &Argument) -> Term {
+        match argument {
+            Argument::Variable(v) => Term::Variable(*v, false),
+            Argument::Object(o) => Term::Object(*o),
+        }
+    }
 }
 
 /// Whether `first` and `second` (its quantified variables renamed apart) can add atoms of one
@@ -344,15 +362,7 @@ fn may_collide(invariant: &Invariant, action: &ActionView, first: &EffectView, s
 /// instance that are surely different: no state the proof reasons about (each obeys the
 /// invariant, by induction) has them both, so the action never applies so bound.
 fn precondition_breaks(invariant: &Invariant, action: &ActionView, classes: &Classes) -> bool {
-    let terms = |atom: &Atom| -> Vec<Term> {
-        atom.arguments
-            .iter()
-            .map(|a| match a {
-                Argument::Variable(v) => Term::Variable(*v, false),
-                Argument::Object(o) => Term::Object(*o),
-            })
-            .collect()
-    };
+    let terms = |atom: &Atom| -> Vec<Term> { atom.arguments.iter().map(Term::of).collect() };
     let in_invariant: Vec<(&Part, Vec<Term>, PredicateId)> = action
         .required
         .iter()
@@ -412,14 +422,10 @@ impl Classes {
                 })
             }),
         };
-        let plain = |x: &Argument| match x {
-            Argument::Variable(v) => Term::Variable(*v, false),
-            Argument::Object(o) => Term::Object(*o),
-        };
         matches!((object(a), object(b)), (Some(x), Some(y)) if x != y)
             || action.distinct.iter().any(|(x, y)| {
-                (self.same(plain(x), a) && self.same(plain(y), b))
-                    || (self.same(plain(x), b) && self.same(plain(y), a))
+                let (x, y) = (Term::of(x), Term::of(y));
+                (self.same(x, a) && self.same(y, b)) || (self.same(x, b) && self.same(y, a))
             })
     }
 
@@ -430,15 +436,11 @@ impl Classes {
             .members
             .iter()
             .all(|class| class.iter().filter(|t| matches!(t, Term::Object(_))).count() <= 1);
-        let plain = |a: &Argument| match a {
-            Argument::Variable(v) => Term::Variable(*v, false),
-            Argument::Object(o) => Term::Object(*o),
-        };
         let typed = self.members.iter().all(|class| {
             let kinds: Vec<&[bool]> = class.iter().filter_map(|t| action.kinds_of(*t)).collect();
             let width = kinds.first().map_or(0, |k| k.len());
             kinds.is_empty() || (0..width).any(|t| kinds.iter().all(|k| k.get(t).copied().unwrap_or(false)))
         });
-        objects_apart && typed && action.distinct.iter().all(|(a, b)| !self.same(plain(a), plain(b)))
+        objects_apart && typed && action.distinct.iter().all(|(a, b)| !self.same(Term::of(a), Term::of(b)))
     }
 }
