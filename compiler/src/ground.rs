@@ -244,7 +244,17 @@ impl<'a> Grounder<'a> {
         let goal_binding = vec![None; problem.goal_variables.len()];
         let goal = self.ground(&problem.goal_variables, &problem.goal, &goal_binding, true, true);
         let goal_relaxed_reachable = condition::relaxed_true(&goal);
-        GroundTask { facts: self.facts, initial, operators, axioms, goal, goal_relaxed_reachable }
+        let mut task = GroundTask {
+            facts: self.facts,
+            initial,
+            operators,
+            axioms,
+            goal,
+            goal_relaxed_reachable,
+            finite_domain: crate::fdr::FiniteDomain::default(),
+        };
+        task.finite_domain = crate::fdr::finite_domain(domain, &task);
+        task
     }
 
     /// Instantiates one action under a binding, or `None` if its precondition cannot hold.

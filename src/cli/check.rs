@@ -87,7 +87,7 @@ fn print_stats(program: &atamp_compiler::ir::Program) {
             elapsed.as_secs_f64() * 1e3,
             if task.goal_relaxed_reachable { "" } else { " (goal unreachable: unsolvable)" }
         );
-        let fdr = atamp_compiler::fdr::finite_domain(domain, &task);
+        let fdr = &task.finite_domain;
         let sizes: Vec<usize> = fdr.variables.iter().map(|v| v.size()).collect();
         println!(
             "  {} ({} the goal depends on) from {} of {}; sizes {}",

@@ -12,7 +12,7 @@ use crate::ground::{FactId, GroundCondition, GroundTask};
 use crate::ir::{self, ObjectId};
 
 /// One finite-domain variable.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct FdrVariable {
     /// Its values: at most one of these facts is true in any reachable state.
     pub facts: Vec<FactId>,
@@ -29,7 +29,7 @@ impl FdrVariable {
 }
 
 /// A ground task's finite-domain representation.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct FiniteDomain {
     /// The variables: the chosen groups in the order chosen, then one per fact left over.
     pub variables: Vec<FdrVariable>,

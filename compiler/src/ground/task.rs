@@ -111,4 +111,7 @@ pub struct GroundTask {
     /// Whether the goal can be reached even ignoring deletes; `false` proves the task
     /// unsolvable.
     pub goal_relaxed_reachable: bool,
+    /// The same task's finite-domain (SAS+) variables: which facts are mutually exclusive, as
+    /// invariant synthesis on the lifted domain proved.
+    pub finite_domain: crate::fdr::FiniteDomain,
 }
