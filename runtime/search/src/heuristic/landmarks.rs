@@ -1,16 +1,32 @@
-//! Fact landmarks by backchaining from the goal, in the style of Richter, Helmert and Westphal
-//! (2008): a fact is a landmark when every plan makes it true. The goal's facts are landmarks;
-//! for a landmark not true initially, its first achievers are the relaxed actions that add it
-//! from facts reachable without it ever having held, and the preconditions all first achievers
-//! share are landmarks too, ordered greedy-necessarily before it. Where first achievers differ
-//! but each needs a fact of the same predicate, the set of those facts (at most four) is a
-//! disjunctive landmark. Works on the delete relaxation, so conditional effects and axioms are
-//! achievers like any other action.
+//! Fact landmarks by backchaining from the goal, as the RHW factory finds them (Richter, Helmert
+//! and Westphal 2008; Fast Downward's `lm_rhw`), on the task's finite-domain variables: a fact is
+//! a landmark when every plan makes it true. The goal's facts are landmarks. For a landmark not
+//! true at the start, its first achievers are the relaxed actions that add it from facts
+//! reachable while it never holds (no action adding it, and no operator adding it
+//! unconditionally, is applied); then
+//! - the preconditions every first achiever shares are landmarks, ordered greedy-necessarily
+//!   before it (on a two-valued variable the achievers change without requiring it, its start
+//!   value is such a precondition);
+//! - on its variable's domain transition graph, a value every path from the start value to it
+//!   passes, once the values the relaxation cannot reach first are left out, is a landmark
+//!   ordered naturally before it;
+//! - where the first achievers each need a fact of one predicate that is no landmark yet, the
+//!   set of those facts (at most four, none true at the start, overlapping no other such set)
+//!   is a disjunctive landmark; a set that later proves to hold a simple landmark gives way to
+//!   it.
+//!
+//! A landmark may be a variable's "none of those" value (a fact that must be false, a passenger
+//! not yet boarded): such landmarks are found and ordered, not backchained from, and achieved by
+//! the operators that delete a fact of the variable and add none. Works on the delete
+//! relaxation, so conditional effects and axioms are achievers like any other action.
 
-use std::collections::HashMap;
+mod transitions;
+
+use std::collections::{HashMap, VecDeque};
 
 use atamp_compiler::ground::{FactId, GroundCondition, GroundTask};
 
+use self::transitions::Transitions;
 use super::relaxed::RelaxedTask;
 use crate::state::State;
 
@@ -24,8 +40,11 @@ const WORK_LIMIT: u64 = 60_000_000;
 /// One landmark: some fact of `facts` must become true in every plan.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Landmark {
-    /// The facts, sorted; one for a simple landmark.
+    /// The facts, sorted; one for a simple landmark. For a "none of those" landmark, its
+    /// variable's facts.
     pub facts: Vec<u32>,
+    /// Whether it holds when none of `facts` does, rather than when one does.
+    pub none_of_those: bool,
     /// Whether it is a goal fact (so it must hold at the end).
     pub is_goal: bool,
     /// Landmarks that must hold right before this one first becomes true.
@@ -39,7 +58,7 @@ pub struct Landmark {
 impl Landmark {
     /// Whether one of its facts holds in `state`.
     pub fn holds_in(&self, state: &State) -> bool {
-        self.facts.iter().any(|&f| state.holds(FactId(f)))
+        self.facts.iter().any(|&f| state.holds(FactId(f))) != self.none_of_those
     }
 }
 
@@ -52,16 +71,34 @@ pub struct LandmarkGraph {
     pub truncated: bool,
 }
 
+/// How one landmark is ordered before another.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Order {
+    /// It must hold right before the other first becomes true.
+    GreedyNecessary,
+    /// It must become true before the other does. Such orderings find landmarks but are not
+    /// kept: the landmark count, as Fast Downward's, does not use them.
+    Natural,
+}
+
 /// Backchaining state.
 struct Builder<'t> {
     task: &'t GroundTask,
     relaxed: RelaxedTask,
+    transitions: Transitions,
+    /// For each fact, the relaxed actions adding it.
     achievers: Vec<Vec<u32>>,
     initial: Vec<bool>,
-    graph: LandmarkGraph,
-    index: HashMap<Vec<u32>, u32>,
-    simple: Vec<bool>,
+    /// The landmarks, their `facts` atoms (see [`Transitions`]) until [`Builder::finish`].
+    landmarks: Vec<Landmark>,
+    /// Landmarks that gave way to a simple one; dropped at the end.
+    removed: Vec<bool>,
+    simple: HashMap<u32, u32>,
+    /// For each fact of a disjunctive landmark, that landmark.
+    disjunctive: HashMap<u32, u32>,
+    open: VecDeque<u32>,
     work: u64,
+    truncated: bool,
 }
 
 impl LandmarkGraph {
@@ -79,35 +116,48 @@ impl LandmarkGraph {
         }
         let mut builder = Builder {
             task,
+            transitions: Transitions::new(task, &initial_facts),
             relaxed,
             achievers,
             initial: initial_facts,
-            graph: LandmarkGraph::default(),
-            index: HashMap::new(),
-            simple: vec![false; facts],
+            landmarks: Vec::new(),
+            removed: Vec::new(),
+            simple: HashMap::new(),
+            disjunctive: HashMap::new(),
+            open: VecDeque::new(),
             work: 0,
+            truncated: false,
         };
-        let mut queue = Vec::new();
         for fact in goal_facts(&task.goal) {
-            let (id, new) = builder.add(vec![fact]);
-            builder.graph.landmarks[id as usize].is_goal = true;
-            if new {
-                queue.push(id);
+            if !builder.simple.contains_key(&fact) {
+                let id = builder.add(vec![fact]);
+                builder.landmarks[id as usize].is_goal = true;
             }
         }
         // Breadth-first, so that a truncated graph keeps the landmarks nearest the goal.
-        let mut next = 0;
-        while next < queue.len() {
+        while let Some(id) = builder.open.pop_front() {
             if builder.work > WORK_LIMIT {
-                builder.graph.truncated = true;
+                builder.truncated = true;
                 break;
             }
-            let id = queue[next];
-            next += 1;
-            queue.extend(builder.backchain(id));
+            if !builder.removed[id as usize] {
+                builder.backchain(id);
+            }
         }
         builder.finish()
     }
+}
+
+/// The facts a condition's top-level conjunction requires false.
+fn negative_literals(condition: &GroundCondition) -> impl Iterator<Item = u32> + '_ {
+    let parts: &[GroundCondition] = match condition {
+        GroundCondition::And(parts) => parts,
+        other => std::slice::from_ref(other),
+    };
+    parts.iter().filter_map(|part| match part {
+        GroundCondition::Literal(fact, false) => Some(fact.0),
+        _ => None,
+    })
 }
 
 /// The positive facts of a goal's top-level conjunction.
@@ -120,48 +170,126 @@ fn goal_facts(goal: &GroundCondition) -> Vec<u32> {
 }
 
 impl Builder<'_> {
-    /// The landmark of `facts`, created if new.
-    fn add(&mut self, facts: Vec<u32>) -> (u32, bool) {
-        if let Some(&id) = self.index.get(&facts) {
-            return (id, false);
+    /// A new landmark of `facts`, queued for backchaining.
+    fn add(&mut self, facts: Vec<u32>) -> u32 {
+        let id = self.landmarks.len() as u32;
+        match facts[..] {
+            [fact] => {
+                self.simple.insert(fact, id);
+            }
+            _ => {
+                for &fact in &facts {
+                    self.disjunctive.insert(fact, id);
+                }
+            }
         }
-        let id = self.graph.landmarks.len() as u32;
-        if let [fact] = facts[..] {
-            self.simple[fact as usize] = true;
-        }
-        self.index.insert(facts.clone(), id);
-        self.graph.landmarks.push(Landmark {
+        self.landmarks.push(Landmark {
             facts,
+            none_of_those: false,
             is_goal: false,
             parents: Vec::new(),
             children: Vec::new(),
             achievers: Vec::new(),
         });
-        (id, true)
+        self.removed.push(false);
+        self.open.push_back(id);
+        id
     }
 
-    /// Orders `before` greedy-necessarily before `after`.
-    fn order(&mut self, before: u32, after: u32) {
-        if before == after || self.graph.landmarks[after as usize].parents.contains(&before) {
+    /// Orders `before` before `after`.
+    fn order(&mut self, before: u32, after: u32, order: Order) {
+        if before == after || order != Order::GreedyNecessary {
             return;
         }
-        self.graph.landmarks[after as usize].parents.push(before);
-        self.graph.landmarks[before as usize].children.push(after);
+        if self.landmarks[after as usize].parents.contains(&before) {
+            return;
+        }
+        self.landmarks[after as usize].parents.push(before);
+        self.landmarks[before as usize].children.push(after);
     }
 
-    /// The facts reachable in the relaxation from the initial state without any action that
-    /// adds a fact of `excluded`.
+    /// `fact` is a landmark ordered before `after`: the simple landmark of it, made if new; a
+    /// disjunctive landmark holding it gives way, and its orderings with it.
+    fn found_simple(&mut self, fact: u32, after: u32, order: Order) {
+        if let Some(&id) = self.simple.get(&fact) {
+            self.order(id, after, order);
+            return;
+        }
+        if let Some(&old) = self.disjunctive.get(&fact) {
+            self.remove(old);
+        }
+        let id = self.add(vec![fact]);
+        self.order(id, after, order);
+    }
+
+    /// `facts` (sorted) is a disjunctive landmark ordered before `after`, unless it holds at
+    /// the start, holds a simple landmark, or overlaps another disjunctive landmark.
+    fn found_disjunctive(&mut self, facts: Vec<u32>, after: u32, order: Order) {
+        if facts.iter().any(|&f| self.initial[f as usize] || self.simple.contains_key(&f)) {
+            return;
+        }
+        match facts.iter().find_map(|f| self.disjunctive.get(f).copied()) {
+            Some(id) if self.landmarks[id as usize].facts == facts => self.order(id, after, order),
+            Some(_) => {}
+            None => {
+                let id = self.add(facts);
+                self.order(id, after, order);
+            }
+        }
+    }
+
+    /// Drops landmark `id` and its orderings.
+    fn remove(&mut self, id: u32) {
+        self.removed[id as usize] = true;
+        let landmark = std::mem::replace(
+            &mut self.landmarks[id as usize],
+            Landmark {
+                facts: Vec::new(),
+                none_of_those: false,
+                is_goal: false,
+                parents: Vec::new(),
+                children: Vec::new(),
+                achievers: Vec::new(),
+            },
+        );
+        for fact in &landmark.facts {
+            self.disjunctive.remove(fact);
+        }
+        for parent in landmark.parents {
+            self.landmarks[parent as usize].children.retain(|&c| c != id);
+        }
+        for child in landmark.children {
+            self.landmarks[child as usize].parents.retain(|&p| p != id);
+        }
+    }
+
+    /// The facts reachable in the relaxation from the start without making a fact of
+    /// `excluded` true: no action adding one fires, nor any action of an operator that adds
+    /// one unconditionally.
     fn reachable_without(&mut self, excluded: &[u32]) -> Vec<bool> {
         let relaxed = &self.relaxed;
+        let mut excluded_operators: Vec<u32> = excluded
+            .iter()
+            .flat_map(|&f| &self.achievers[f as usize])
+            .map(|&a| &relaxed.actions[a as usize])
+            .filter(|a| a.unconditional)
+            .filter_map(|a| a.operator)
+            .collect();
+        excluded_operators.sort_unstable();
+        excluded_operators.dedup();
         let mut reached = self.initial.clone();
         reached.push(false);
         let mut unsatisfied = relaxed.precondition_counts.clone();
         let mut stack: Vec<u32> =
             (0..self.initial.len() as u32).filter(|&f| self.initial[f as usize]).collect();
         let fire = |action: u32, reached: &mut Vec<bool>, stack: &mut Vec<u32>| {
-            let add = relaxed.actions[action as usize].add;
-            if !excluded.contains(&add) && !std::mem::replace(&mut reached[add as usize], true) {
-                stack.push(add);
+            let action = &relaxed.actions[action as usize];
+            let of_excluded = action.operator.is_some_and(|o| excluded_operators.binary_search(&o).is_ok());
+            if !of_excluded
+                && !excluded.contains(&action.add)
+                && !std::mem::replace(&mut reached[action.add as usize], true)
+            {
+                stack.push(action.add);
             }
         };
         for &action in &relaxed.unconditional {
@@ -182,11 +310,47 @@ impl Builder<'_> {
         reached
     }
 
-    /// Finds the landmarks that must come right before landmark `id`; returns the new ones.
-    fn backchain(&mut self, id: u32) -> Vec<u32> {
-        let facts = self.graph.landmarks[id as usize].facts.clone();
-        if facts.iter().any(|&f| self.initial.get(f as usize).copied().unwrap_or(false)) {
-            return Vec::new();
+    /// The preconditions relaxed action `action` needs to make a fact of `facts` true first, as
+    /// atoms: its own, "none of those" for each variable of one fact its operator requires
+    /// false, and on a two-valued variable it changes without requiring a value, the start value
+    /// where the landmark needs the other.
+    fn greedy_preconditions(&self, action: u32, facts: &[u32]) -> Vec<u32> {
+        let relaxed = &self.relaxed.actions[action as usize];
+        let mut out = relaxed.precondition.clone();
+        let Some(operator) = relaxed.operator else { return out };
+        let view = &self.transitions;
+        let operator = &self.task.operators[operator as usize];
+        out.extend(negative_literals(&operator.precondition).filter_map(|f| view.negation(f)));
+        let required: Vec<u32> =
+            out.iter().map(|&p| view.none_of(p).unwrap_or_else(|| view.value_of(p).0)).collect();
+        for effect in &operator.effects {
+            let (var, _) = view.value_of(effect.fact.0);
+            if view.size(var) != 2 || required.contains(&var) {
+                continue;
+            }
+            let Some(start) = view.start(var) else { continue };
+            let needs_other = facts.iter().any(|&f| view.value_of(f) == (var, 1 - start));
+            let atom = view.atom(var, start);
+            if needs_other && !out.contains(&atom) {
+                out.push(atom);
+            }
+        }
+        out
+    }
+
+    /// Whether an atom holds at the start.
+    fn initially(&self, atom: u32) -> bool {
+        match self.transitions.none_of(atom) {
+            Some(var) => self.transitions.start(var) == Some(self.transitions.size(var) - 1),
+            None => self.initial[atom as usize],
+        }
+    }
+
+    /// Finds the landmarks that must come before landmark `id`.
+    fn backchain(&mut self, id: u32) {
+        let facts = self.landmarks[id as usize].facts.clone();
+        if facts.iter().any(|&f| self.initially(f) || self.transitions.none_of(f).is_some()) {
+            return;
         }
         let reached = self.reachable_without(&facts);
         let first_achievers: Vec<u32> = facts
@@ -195,78 +359,145 @@ impl Builder<'_> {
             .filter(|&a| self.relaxed.actions[a as usize].precondition.iter().all(|&p| reached[p as usize]))
             .collect();
         if first_achievers.is_empty() {
-            return Vec::new();
+            return;
         }
-        let mut found = Vec::new();
-        // Preconditions every first achiever shares.
-        let mut shared = self.relaxed.actions[first_achievers[0] as usize].precondition.clone();
-        for &action in &first_achievers[1..] {
-            let precondition = &self.relaxed.actions[action as usize].precondition;
+        let preconditions: Vec<Vec<u32>> =
+            first_achievers.iter().map(|&a| self.greedy_preconditions(a, &facts)).collect();
+        let mut shared = preconditions[0].clone();
+        for precondition in &preconditions[1..] {
             shared.retain(|p| precondition.contains(p));
         }
-        for fact in shared {
-            if facts.contains(&fact) || fact >= self.initial.len() as u32 {
-                continue;
-            }
-            let (lm, new) = self.add(vec![fact]);
-            self.order(lm, id);
-            if new {
-                found.push(lm);
+        for atom in shared {
+            if !facts.contains(&atom) {
+                self.found_simple(atom, id, Order::GreedyNecessary);
             }
         }
-        // Per predicate, the facts of that predicate the first achievers need, when each needs one.
-        let mut by_predicate: HashMap<u32, (Vec<u32>, usize)> = HashMap::new();
-        for &action in &first_achievers {
+        if let [fact] = facts[..] {
+            self.lookahead(fact, id, &reached);
+        }
+        self.disjunctions(id, &preconditions);
+    }
+
+    /// The values of landmark `id`'s variable (its one fact `fact`) that every path to it in
+    /// the domain transition graph passes, leaving out the values the relaxation cannot reach
+    /// before it: landmarks ordered naturally before it.
+    fn lookahead(&mut self, fact: u32, id: u32, reached: &[bool]) {
+        let (var, target) = self.transitions.value_of(fact);
+        if self.transitions.start(var).is_none() {
+            return;
+        }
+        let size = self.transitions.size(var);
+        // "None of those" has no fact to say whether it is reached: counted reached, which
+        // only ever finds fewer landmarks.
+        let unreached: Vec<u32> = (0..size)
+            .filter(|&v| v != target)
+            .filter(|&v| self.transitions.fact(var, v).is_some_and(|f| !reached[f as usize]))
+            .collect();
+        for value in (0..size).filter(|v| *v != target && !unreached.contains(v)) {
+            let mut excluded = unreached.clone();
+            excluded.push(value);
+            if !self.transitions.connected(var, target, &excluded) {
+                let crucial = self.transitions.atom(var, value);
+                self.found_simple(crucial, id, Order::Natural);
+            }
+        }
+    }
+
+    /// The disjunctive landmarks before landmark `id` whose first achievers need the
+    /// `preconditions` (one list per achiever): per predicate, the facts of it that are no
+    /// simple landmark, where every achiever needs one.
+    fn disjunctions(&mut self, id: u32, preconditions: &[Vec<u32>]) {
+        let mut by_predicate: Vec<(u32, Vec<u32>, usize)> = Vec::new();
+        for precondition in preconditions {
             let mut seen: Vec<u32> = Vec::new();
-            for &p in &self.relaxed.actions[action as usize].precondition {
+            for &p in precondition {
+                if self.simple.contains_key(&p) || self.transitions.none_of(p).is_some() {
+                    continue;
+                }
                 let predicate = self.task.facts[p as usize].predicate.0;
-                let entry = by_predicate.entry(predicate).or_default();
-                if !entry.0.contains(&p) {
-                    entry.0.push(p);
+                let index = match by_predicate.iter().position(|(q, ..)| *q == predicate) {
+                    Some(index) => index,
+                    None => {
+                        by_predicate.push((predicate, Vec::new(), 0));
+                        by_predicate.len() - 1
+                    }
+                };
+                let entry = &mut by_predicate[index];
+                if !entry.1.contains(&p) {
+                    entry.1.push(p);
                 }
                 if !seen.contains(&predicate) {
                     seen.push(predicate);
-                    entry.1 += 1;
+                    entry.2 += 1;
                 }
             }
         }
-        let mut candidates: Vec<(u32, Vec<u32>)> = by_predicate
-            .into_iter()
-            .filter(|(_, (facts, achievers))| *achievers == first_achievers.len() && facts.len() > 1)
-            .map(|(predicate, (mut facts, _))| {
+        by_predicate.sort_unstable_by_key(|(predicate, ..)| *predicate);
+        for (_, mut facts, users) in by_predicate {
+            if users == preconditions.len() && facts.len() > 1 && facts.len() <= MAX_DISJUNCTION {
                 facts.sort_unstable();
-                (predicate, facts)
-            })
-            .collect();
-        candidates.sort();
-        for (_, disjunction) in candidates {
-            if disjunction.len() > MAX_DISJUNCTION
-                || disjunction.iter().any(|&f| self.initial[f as usize] || self.simple[f as usize])
-            {
-                continue;
-            }
-            let (lm, new) = self.add(disjunction);
-            self.order(lm, id);
-            if new {
-                found.push(lm);
+                self.found_disjunctive(facts, id, Order::GreedyNecessary);
             }
         }
-        found
     }
 
-    /// The graph with each landmark's achieving operators.
+    /// The operators that make `var` "none of those": they delete a fact of it and add none.
+    fn deleters(&self, var: u32) -> Vec<u32> {
+        let view = &self.transitions;
+        let in_var = |fact: FactId| view.value_of(fact.0).0 == var && view.none_of(fact.0).is_none();
+        (0..self.task.operators.len() as u32)
+            .filter(|&o| {
+                let effects = &self.task.operators[o as usize].effects;
+                effects.iter().any(|e| !e.value && in_var(e.fact))
+                    && !effects.iter().any(|e| e.value && in_var(e.fact))
+            })
+            .collect()
+    }
+
+    /// The graph without the landmarks that gave way, with each landmark's achieving
+    /// operators.
     fn finish(mut self) -> LandmarkGraph {
-        for landmark in &mut self.graph.landmarks {
-            let mut operators: Vec<u32> = landmark
-                .facts
-                .iter()
-                .flat_map(|&f| self.achievers[f as usize].iter())
-                .filter_map(|&a| self.relaxed.actions[a as usize].operator)
-                .collect();
+        let mut renumbered = vec![u32::MAX; self.landmarks.len()];
+        let mut next = 0;
+        for (old, removed) in self.removed.iter().enumerate() {
+            if !removed {
+                renumbered[old] = next;
+                next += 1;
+            }
+        }
+        let renumber = |list: Vec<u32>| -> Vec<u32> {
+            list.into_iter().map(|l| renumbered[l as usize]).filter(|&l| l != u32::MAX).collect()
+        };
+        let mut landmarks = Vec::with_capacity(next as usize);
+        let built = std::mem::take(&mut self.landmarks);
+        for (landmark, removed) in built.into_iter().zip(&self.removed) {
+            if *removed {
+                continue;
+            }
+            let none_of = landmark.facts.first().and_then(|&a| self.transitions.none_of(a));
+            let (facts, mut operators) = match none_of {
+                Some(var) => (self.transitions.facts_of(var).to_vec(), self.deleters(var)),
+                None => {
+                    let operators = landmark
+                        .facts
+                        .iter()
+                        .flat_map(|&f| self.achievers[f as usize].iter())
+                        .filter_map(|&a| self.relaxed.actions[a as usize].operator)
+                        .collect();
+                    (landmark.facts, operators)
+                }
+            };
             operators.sort_unstable();
             operators.dedup();
-            landmark.achievers = operators;
+            landmarks.push(Landmark {
+                facts,
+                none_of_those: none_of.is_some(),
+                parents: renumber(landmark.parents),
+                children: renumber(landmark.children),
+                achievers: operators,
+                is_goal: landmark.is_goal,
+            });
         }
-        self.graph
+        LandmarkGraph { landmarks, truncated: self.truncated }
     }
 }
