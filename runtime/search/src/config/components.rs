@@ -38,10 +38,12 @@ pub struct Alias {
 pub const ALIASES: &[Alias] = &[
     Alias {
         name: "lama-first",
-        expansion: "lazy_gbfs([ff(cost_type=one), lmcount(cost_type=one)], \
-                    preferred=[ff(cost_type=one), lmcount(cost_type=one)], boost=1000, cost_type=one)",
+        expansion: "lazy_gbfs([ff(cost_type=one), lmcount(cost_type=one, pref=true)], \
+                    preferred=[ff(cost_type=one), lmcount(cost_type=one, pref=true)], boost=1000, \
+                    cost_type=one)",
         doc: "LAMA's first iteration: lazy greedy search on h_FF and the landmark count at unit \
-              costs, with the preferred operators of both, boosted (the default)",
+              costs, with the preferred operators of both, boosted (the default; Fast Downward's \
+              offers h_FF's alone, which expands more states here)",
     },
     Alias { name: "seq-opt-lmcut", expansion: "astar(lmcut())", doc: "optimal: A* with LM-cut" },
     Alias {

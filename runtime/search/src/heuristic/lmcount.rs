@@ -1,28 +1,41 @@
-//! The landmark-count heuristic (Richter & Westphal 2010, LAMA's): the cost of the landmarks a
-//! state has not reached yet, plus those it reached but needs again (goals that no longer hold,
-//! and landmarks false now that must hold right before one not reached). Which landmarks a
-//! state has reached depends on the path to it: a landmark is reached when it is true in a
-//! state whose parent had reached all landmarks ordered before it. Preferred operators are the
-//! achievers of landmarks not reached yet.
+//! The landmark-count heuristic (Richter & Westphal 2010, LAMA's), with landmark status as Fast
+//! Downward's `landmark_sum` keeps it: each search node has its *past* landmarks (true in some
+//! state on the path to it) and its *future* ones (that must be true again, or for the first
+//! time, on the way to the goal); the estimate is the cost of the future ones. A landmark is
+//! future when it is not past, stays future until a state makes it true, and becomes future
+//! again when it is a goal that no longer holds, or when it is false now and ordered greedy-
+//! necessarily before a landmark not yet past. With `pref=true`, the achievers of landmarks not
+//! yet past are preferred operators.
 
 use atamp_compiler::ground::{FactId, GroundTask};
 
 use super::landmarks::LandmarkGraph;
 use crate::config::descriptor::Component;
+use crate::config::descriptor::{OptionSpec, OptionType};
 use crate::config::options::COST_TYPE;
 use crate::config::HeuristicOptions;
 use crate::evaluator::{CostType, Evaluator};
 use crate::state::State;
 
-/// `lmcount(cost_type)`.
+/// `pref`: whether the landmark count offers preferred operators. Off by default, as Fast
+/// Downward's `landmark_sum` and its `lama-first`, whose only preferred operators are h_FF's.
+const PREF: OptionSpec = OptionSpec {
+    name: "pref",
+    kind: OptionType::Bool,
+    default: Some("false"),
+    doc: "offer the achievers of landmarks not reached yet as preferred operators",
+};
+
+/// `lmcount(cost_type, pref)`.
 pub const LMCOUNT: Component = Component::heuristic(
     "lmcount",
     "the landmark count: landmarks (RHW-style, by backchaining from the goal) not yet reached \
-     or needed again; achievers of unreached landmarks are preferred",
-    &[COST_TYPE],
+     or needed again; with pref=true, achievers of unreached landmarks are preferred",
+    &[COST_TYPE, PREF],
     |arguments| {
         let cost_type = arguments.take(&COST_TYPE)?;
-        Ok(arguments.heuristic(LandmarkCountOptions { cost_type }))
+        let preferred = arguments.take(&PREF)?;
+        Ok(arguments.heuristic(LandmarkCountOptions { cost_type, preferred }))
     },
 )
 .also(&["landmark_sum", "lm_count"]);
@@ -32,11 +45,15 @@ pub const LMCOUNT: Component = Component::heuristic(
 pub struct LandmarkCountOptions {
     /// How a landmark's cheapest achiever's cost counts.
     pub cost_type: CostType,
+    /// Whether it offers preferred operators.
+    pub preferred: bool,
 }
 
 impl HeuristicOptions for LandmarkCountOptions {
     fn build(&self, task: &GroundTask, initial: &[FactId]) -> Box<dyn Evaluator> {
-        Box::new(LandmarkCount::new(task, initial, self.cost_type))
+        let mut heuristic = LandmarkCount::new(task, initial, self.cost_type);
+        heuristic.preferred = self.preferred;
+        Box::new(heuristic)
     }
 
     // A reached landmark can be needed again, and the costs are not partitioned.
@@ -50,8 +67,10 @@ pub struct LandmarkCount {
     graph: LandmarkGraph,
     costs: Vec<f64>,
     words: usize,
-    /// The landmarks each node has reached, `words` words a node.
-    reached: Vec<u64>,
+    /// Each node's past landmarks, then its future ones, `words` words each.
+    status: Vec<u64>,
+    /// Whether evaluation offers preferred operators.
+    preferred: bool,
 }
 
 /// Whether bit `index` is set in `bits`.
@@ -87,7 +106,7 @@ impl LandmarkCount {
             })
             .collect();
         let words = graph.landmarks.len().div_ceil(64).max(1);
-        LandmarkCount { graph, costs, words, reached: Vec::new() }
+        LandmarkCount { graph, costs, words, status: Vec::new(), preferred: true }
     }
 
     /// The landmark graph.
@@ -95,22 +114,29 @@ impl LandmarkCount {
         &self.graph
     }
 
-    /// The reached set of `node`, allocated when first asked for.
-    fn reached_of(&mut self, node: usize) -> &mut [u64] {
-        let end = (node + 1) * self.words;
-        if self.reached.len() < end {
-            self.reached.resize(end, 0);
+    /// The past and future landmarks of `node`, allocated when first asked for.
+    fn status_of(&mut self, node: usize) -> &mut [u64] {
+        let width = 2 * self.words;
+        let end = (node + 1) * width;
+        if self.status.len() < end {
+            self.status.resize(end, 0);
         }
-        &mut self.reached[node * self.words..end]
+        &mut self.status[node * width..end]
     }
 
-    /// Records `state`'s true landmarks as the reached set of `node`.
+    /// Which landmarks hold in `state`.
+    fn holding(&self, state: &State) -> Vec<bool> {
+        self.graph.landmarks.iter().map(|l| l.holds_in(state)).collect()
+    }
+
+    /// The status of a start: its true landmarks past, the others future.
     fn notify_initial_at(&mut self, state: &State, node: usize) {
-        let true_now: Vec<usize> =
-            (0..self.graph.landmarks.len()).filter(|&l| self.graph.landmarks[l].holds_in(state)).collect();
-        let reached = self.reached_of(node);
-        for landmark in true_now {
-            set_bit(reached, landmark);
+        let holding = self.holding(state);
+        let words = self.words;
+        let status = self.status_of(node);
+        status.fill(0);
+        for (index, holds) in holding.into_iter().enumerate() {
+            set_bit(&mut status[if holds { 0 } else { words }..], index);
         }
     }
 }
@@ -122,41 +148,50 @@ impl Evaluator for LandmarkCount {
 
     fn notify_transition(&mut self, parent: usize, _operator: u32, state: &State, node: usize) {
         let words = self.words;
-        let mut reached = self.reached[parent * words..(parent + 1) * words].to_vec();
+        let holding = self.holding(state);
+        let from = &self.status[parent * 2 * words..(parent + 1) * 2 * words];
+        let (parent_past, parent_future) = from.split_at(words);
+        let mut past = parent_past.to_vec();
+        let mut future = vec![0u64; words];
         for (index, landmark) in self.graph.landmarks.iter().enumerate() {
-            if bit(&reached, index) {
-                continue;
-            }
-            let parents_reached =
-                landmark.parents.iter().all(|&p| bit(&self.reached[parent * words..], p as usize));
-            if parents_reached && landmark.holds_in(state) {
-                set_bit(&mut reached, index);
+            if holding[index] {
+                set_bit(&mut past, index);
+            } else if bit(parent_future, index) || landmark.is_goal {
+                set_bit(&mut future, index);
             }
         }
-        self.reached_of(node).copy_from_slice(&reached);
+        for (head, landmark) in self.graph.landmarks.iter().enumerate() {
+            if bit(&past, head) {
+                continue;
+            }
+            for &tail in &landmark.parents {
+                if !holding[tail as usize] {
+                    set_bit(&mut future, tail as usize);
+                }
+            }
+        }
+        let status = self.status_of(node);
+        status[..words].copy_from_slice(&past);
+        status[words..].copy_from_slice(&future);
     }
 
     fn evaluate(&mut self, state: &State, node: usize, preferred: Option<&mut Vec<u32>>) -> Option<f64> {
         let words = self.words;
-        if self.reached.len() < (node + 1) * words {
+        if self.status.len() < (node + 1) * 2 * words {
             // Not told how the state was reached (a search that does not notify): count from it.
             self.notify_initial_at(state, node);
         }
-        let reached = &self.reached[node * words..(node + 1) * words];
+        let status = &self.status[node * 2 * words..(node + 1) * 2 * words];
+        let (past, future) = status.split_at(words);
         let mut value = 0.0;
-        let mut preferred = preferred;
+        let mut preferred = preferred.filter(|_| self.preferred);
         for (index, landmark) in self.graph.landmarks.iter().enumerate() {
-            let needed = if !bit(reached, index) {
+            if !bit(past, index) {
                 if let Some(preferred) = preferred.as_deref_mut() {
                     preferred.extend(&landmark.achievers);
                 }
-                true
-            } else if landmark.holds_in(state) {
-                false
-            } else {
-                landmark.is_goal || landmark.children.iter().any(|&c| !bit(reached, c as usize))
-            };
-            if needed {
+            }
+            if bit(future, index) {
                 value += self.costs[index];
             }
         }
