@@ -32,10 +32,36 @@ const PROBLEM: &str = "(define (problem one) (:domain lift)
   (:init (above f0 f1) (origin p0 f1) (destin p0 f0) (lift-at f0))
   (:goal (served p0)))";
 
-/// The task, with a name for each of its facts: `(served p0)`.
+const BLOCKS: &str = "(define (domain blocks)
+  (:requirements :strips)
+  (:predicates (on ?x ?y) (ontable ?x) (clear ?x) (handempty) (holding ?x))
+  (:action pick-up :parameters (?x)
+    :precondition (and (clear ?x) (ontable ?x) (handempty))
+    :effect (and (not (ontable ?x)) (not (clear ?x)) (not (handempty)) (holding ?x)))
+  (:action put-down :parameters (?x)
+    :precondition (holding ?x)
+    :effect (and (not (holding ?x)) (clear ?x) (handempty) (ontable ?x)))
+  (:action stack :parameters (?x ?y)
+    :precondition (and (holding ?x) (clear ?y))
+    :effect (and (not (holding ?x)) (not (clear ?y)) (clear ?x) (handempty) (on ?x ?y)))
+  (:action unstack :parameters (?x ?y)
+    :precondition (and (on ?x ?y) (clear ?x) (handempty))
+    :effect (and (holding ?x) (clear ?y) (not (clear ?x)) (not (handempty)) (not (on ?x ?y)))))";
+
+const TOWER: &str = "(define (problem tower) (:domain blocks)
+  (:objects a b c)
+  (:init (clear a) (clear b) (clear c) (ontable a) (ontable b) (ontable c) (handempty))
+  (:goal (and (on a b) (on b c))))";
+
+/// The elevator task, with a name for each of its facts: `(served p0)`.
 fn task() -> (GroundTask, Vec<String>) {
+    task_of(DOMAIN, PROBLEM)
+}
+
+/// A task, with a name for each of its facts.
+fn task_of(domain: &str, problem: &str) -> (GroundTask, Vec<String>) {
     let mut sources = MemorySources::new();
-    let roots = [sources.add("domain.pddl", DOMAIN), sources.add("p01.pddl", PROBLEM)];
+    let roots = [sources.add("domain.pddl", domain), sources.add("p01.pddl", problem)];
     let compiled = compile(&roots, &mut sources);
     assert!(!compiled.has_errors(), "{:#?}", compiled.diagnostics);
     let (domain, problem) = (&compiled.program.domains[0], &compiled.program.problems[0]);
@@ -95,4 +121,18 @@ fn the_elevator_graph_is_rhws() {
             "not (served p0)"
         ]
     );
+}
+
+/// Building the tower bottom-up is what every good plan does: `(on a b)` first would have to be
+/// undone to put `b` on `c` (placing `b` needs `b` clear), so `(on b c)` is ordered reasonably
+/// before `(on a b)`, and not the other way round.
+#[test]
+fn a_tower_is_built_bottom_up() {
+    let (task, names) = task_of(BLOCKS, TOWER);
+    let graph = LandmarkGraph::generate(&task, &task.initial);
+    let written: Vec<String> = graph.landmarks.iter().map(|l| text(&names, l)).collect();
+    let index = |name: &str| written.iter().position(|w| w == name).unwrap() as u32;
+    let (top, bottom) = (index("(on a b)"), index("(on b c)"));
+    assert!(graph.landmarks[top as usize].reasonable_parents.contains(&bottom), "{written:?}");
+    assert!(!graph.landmarks[bottom as usize].reasonable_parents.contains(&top), "{written:?}");
 }

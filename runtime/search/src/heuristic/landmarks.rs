@@ -20,6 +20,7 @@
 //! the operators that delete a fact of the variable and add none. Works on the delete
 //! relaxation, so conditional effects and axioms are achievers like any other action.
 
+mod reasonable;
 mod transitions;
 
 use std::collections::{HashMap, VecDeque};
@@ -51,6 +52,12 @@ pub struct Landmark {
     pub parents: Vec<u32>,
     /// Landmarks this one must hold right before.
     pub children: Vec<u32>,
+    /// Landmarks that must become true before this one does (natural orderings, greedy-
+    /// necessary ones not repeated).
+    pub natural_parents: Vec<u32>,
+    /// Landmarks that should become true before this one, or this one would have to be made
+    /// true again after them (reasonable orderings, [`reasonable`]).
+    pub reasonable_parents: Vec<u32>,
     /// The operators whose relaxed actions add one of the facts.
     pub achievers: Vec<u32>,
 }
@@ -76,8 +83,7 @@ pub struct LandmarkGraph {
 enum Order {
     /// It must hold right before the other first becomes true.
     GreedyNecessary,
-    /// It must become true before the other does. Such orderings find landmarks but are not
-    /// kept: the landmark count, as Fast Downward's, does not use them.
+    /// It must become true before the other does.
     Natural,
 }
 
@@ -189,6 +195,8 @@ impl Builder<'_> {
             is_goal: false,
             parents: Vec::new(),
             children: Vec::new(),
+            natural_parents: Vec::new(),
+            reasonable_parents: Vec::new(),
             achievers: Vec::new(),
         });
         self.removed.push(false);
@@ -198,13 +206,22 @@ impl Builder<'_> {
 
     /// Orders `before` before `after`.
     fn order(&mut self, before: u32, after: u32, order: Order) {
-        if before == after || order != Order::GreedyNecessary {
+        if before == after {
             return;
         }
-        if self.landmarks[after as usize].parents.contains(&before) {
+        let landmark = &mut self.landmarks[after as usize];
+        if landmark.parents.contains(&before) {
             return;
         }
-        self.landmarks[after as usize].parents.push(before);
+        if order == Order::Natural {
+            if !landmark.natural_parents.contains(&before) {
+                landmark.natural_parents.push(before);
+            }
+            return;
+        }
+        // A greedy-necessary ordering is the stronger: it replaces a natural one.
+        landmark.natural_parents.retain(|&p| p != before);
+        landmark.parents.push(before);
         self.landmarks[before as usize].children.push(after);
     }
 
@@ -249,6 +266,8 @@ impl Builder<'_> {
                 is_goal: false,
                 parents: Vec::new(),
                 children: Vec::new(),
+                natural_parents: Vec::new(),
+                reasonable_parents: Vec::new(),
                 achievers: Vec::new(),
             },
         );
@@ -258,8 +277,9 @@ impl Builder<'_> {
         for parent in landmark.parents {
             self.landmarks[parent as usize].children.retain(|&c| c != id);
         }
-        for child in landmark.children {
-            self.landmarks[child as usize].parents.retain(|&p| p != id);
+        for other in &mut self.landmarks {
+            other.parents.retain(|&p| p != id);
+            other.natural_parents.retain(|&p| p != id);
         }
     }
 
@@ -494,10 +514,14 @@ impl Builder<'_> {
                 none_of_those: none_of.is_some(),
                 parents: renumber(landmark.parents),
                 children: renumber(landmark.children),
+                natural_parents: renumber(landmark.natural_parents),
+                reasonable_parents: Vec::new(),
                 achievers: operators,
                 is_goal: landmark.is_goal,
             });
         }
-        LandmarkGraph { landmarks, truncated: self.truncated }
+        let mut graph = LandmarkGraph { landmarks, truncated: self.truncated };
+        reasonable::add_orderings(&mut graph, self.task, &self.transitions);
+        graph
     }
 }

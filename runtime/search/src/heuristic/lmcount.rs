@@ -4,7 +4,8 @@
 //! time, on the way to the goal); the estimate is the cost of the future ones. A landmark is
 //! future when it is not past, stays future until a state makes it true, and becomes future
 //! again when it is a goal that no longer holds, or when it is false now and ordered greedy-
-//! necessarily before a landmark not yet past. With `pref=true`, the achievers of landmarks not
+//! necessarily before a landmark not yet past; a landmark ordered reasonably after one not yet
+//! past is future too. With `pref=true`, the achievers of landmarks not
 //! yet past are preferred operators.
 
 use atamp_compiler::ground::{FactId, GroundTask};
@@ -129,14 +130,22 @@ impl LandmarkCount {
         self.graph.landmarks.iter().map(|l| l.holds_in(state)).collect()
     }
 
-    /// The status of a start: its true landmarks past, the others future.
+    /// The status of a start: its true landmarks past, the others future, and so are true ones
+    /// with a landmark ordered reasonably before them.
     fn notify_initial_at(&mut self, state: &State, node: usize) {
         let holding = self.holding(state);
         let words = self.words;
+        let reasonably_after: Vec<bool> =
+            self.graph.landmarks.iter().map(|l| !l.reasonable_parents.is_empty()).collect();
         let status = self.status_of(node);
         status.fill(0);
         for (index, holds) in holding.into_iter().enumerate() {
-            set_bit(&mut status[if holds { 0 } else { words }..], index);
+            if holds {
+                set_bit(&mut status[..words], index);
+            }
+            if !holds || reasonably_after[index] {
+                set_bit(&mut status[words..], index);
+            }
         }
     }
 }
@@ -168,6 +177,12 @@ impl Evaluator for LandmarkCount {
                 if !holding[tail as usize] {
                     set_bit(&mut future, tail as usize);
                 }
+            }
+        }
+        // A landmark reasonably after one not yet past must be made true (again) after it.
+        for (head, landmark) in self.graph.landmarks.iter().enumerate() {
+            if landmark.reasonable_parents.iter().any(|&tail| !bit(&past, tail as usize)) {
+                set_bit(&mut future, head);
             }
         }
         let status = self.status_of(node);

@@ -1,0 +1,192 @@
+//! Reasonable orderings (Hoffmann, Porteous and Sebastia 2004, as Fast Downward's
+//! `lm_reasonable_orders_hps` approximates them): landmark A is ordered reasonably before B when
+//! B *interferes* with A — A cannot be made true while B holds — so that achieving B first
+//! would mean achieving it again after A. Candidates are, for a goal landmark B, every other
+//! landmark; for another B, the landmarks ordered before those B must hold right before, and
+//! their ancestors. Only simple landmarks take part.
+//!
+//! B interferes with A when an atom of B and one of A are mutex (values of one variable, or facts
+//! of one mutex group), or when every operator achieving A has an effect on another variable
+//! that is mutex with B.
+
+use atamp_compiler::ground::{GroundCondition, GroundTask};
+
+use super::transitions::Transitions;
+use super::LandmarkGraph;
+
+/// Adds the reasonable orderings of `graph`, whose landmarks are of `task` (`transitions` its
+/// finite-domain view).
+pub fn add_orderings(graph: &mut LandmarkGraph, task: &GroundTask, transitions: &Transitions) {
+    let mutexes = Mutexes::new(task, transitions);
+    let atoms: Vec<Option<u32>> = graph.landmarks.iter().map(|l| simple_atom(l, transitions)).collect();
+    let mut adders = vec![Vec::new(); task.facts.len()];
+    for (index, operator) in task.operators.iter().enumerate() {
+        for effect in operator.effects.iter().filter(|e| e.value) {
+            let list: &mut Vec<u32> = &mut adders[effect.fact.0 as usize];
+            if list.last() != Some(&(index as u32)) {
+                list.push(index as u32);
+            }
+        }
+    }
+    let shared: Vec<Option<Vec<u32>>> =
+        atoms.iter().map(|a| a.map(|a| shared_effects(task, &adders, transitions, a))).collect();
+    let interferes = |a: usize, b: usize| -> bool {
+        let (Some(atom_a), Some(atom_b)) = (atoms[a], atoms[b]) else { return false };
+        if atom_a == atom_b {
+            return false;
+        }
+        mutexes.mutex(atom_a, atom_b)
+            || shared[a].as_ref().is_some_and(|effects| {
+                effects.iter().any(|&e| e != atom_a && e != atom_b && mutexes.mutex(e, atom_b))
+            })
+    };
+    let count = graph.landmarks.len();
+    let mut added: Vec<Vec<u32>> = vec![Vec::new(); count];
+    for b in 0..count {
+        if atoms[b].is_none() {
+            continue;
+        }
+        let candidates: Vec<usize> =
+            if graph.landmarks[b].is_goal { (0..count).collect() } else { candidates(graph, b) };
+        for a in candidates {
+            if a != b && interferes(a, b) {
+                added[b].push(a as u32);
+            }
+        }
+    }
+    for (b, parents) in added.into_iter().enumerate() {
+        let landmark = &mut graph.landmarks[b];
+        for a in parents {
+            // A stronger ordering already there stays.
+            let ordered = landmark.parents.contains(&a) || landmark.natural_parents.contains(&a);
+            if !ordered && !landmark.reasonable_parents.contains(&a) {
+                landmark.reasonable_parents.push(a);
+            }
+        }
+    }
+}
+
+/// The landmarks ordered (greedy-necessarily or naturally) before the landmarks `b` is ordered
+/// greedy-necessarily before, other than `b`, with all their ancestors; in id order.
+fn candidates(graph: &LandmarkGraph, b: usize) -> Vec<usize> {
+    let landmarks = &graph.landmarks;
+    let before =
+        |l: usize| landmarks[l].parents.iter().chain(&landmarks[l].natural_parents).map(|&p| p as usize);
+    let mut found = vec![false; landmarks.len()];
+    let mut stack = Vec::new();
+    let simple = |l: usize| landmarks[l].facts.len() == 1 || landmarks[l].none_of_those;
+    for &child in &landmarks[b].children {
+        for parent in before(child as usize) {
+            if parent != b && simple(parent) && !std::mem::replace(&mut found[parent], true) {
+                stack.push(parent);
+            }
+        }
+    }
+    while let Some(next) = stack.pop() {
+        for parent in before(next) {
+            if !std::mem::replace(&mut found[parent], true) {
+                stack.push(parent);
+            }
+        }
+    }
+    (0..landmarks.len()).filter(|&l| found[l]).collect()
+}
+
+/// A simple landmark's atom (see [`Transitions`]); `None` for a disjunctive one.
+fn simple_atom(landmark: &super::Landmark, transitions: &Transitions) -> Option<u32> {
+    if landmark.none_of_those {
+        let fact = *landmark.facts.first()?;
+        let (var, _) = transitions.value_of(fact);
+        return Some(transitions.atom(var, transitions.size(var) - 1));
+    }
+    match landmark.facts[..] {
+        [fact] => Some(fact),
+        _ => None,
+    }
+}
+
+/// The atoms every operator achieving `atom` sets unconditionally on variables other than
+/// `atom`'s: the facts it adds, and "none of those" where it deletes a fact and adds none of
+/// the variable's. Empty for an atom of "none of those" or one nothing achieves.
+fn shared_effects(task: &GroundTask, adders: &[Vec<u32>], transitions: &Transitions, atom: u32) -> Vec<u32> {
+    if transitions.none_of(atom).is_some() {
+        return Vec::new();
+    }
+    let (own, _) = transitions.value_of(atom);
+    let mut shared: Option<Vec<u32>> = None;
+    for &operator in &adders[atom as usize] {
+        let operator = &task.operators[operator as usize];
+        let unconditional = || operator.effects.iter().filter(|e| e.condition == GroundCondition::True);
+        let mut effects: Vec<u32> = Vec::new();
+        for effect in unconditional() {
+            let (var, _) = transitions.value_of(effect.fact.0);
+            if var == own {
+                continue;
+            }
+            if effect.value {
+                effects.push(effect.fact.0);
+            } else if !unconditional().any(|e| e.value && transitions.value_of(e.fact.0).0 == var)
+                && transitions.fact(var, transitions.size(var) - 1).is_none()
+            {
+                effects.push(transitions.atom(var, transitions.size(var) - 1));
+            }
+        }
+        effects.sort_unstable();
+        effects.dedup();
+        shared = Some(match shared {
+            None => effects,
+            Some(mut so_far) => {
+                so_far.retain(|e| effects.binary_search(e).is_ok());
+                so_far
+            }
+        });
+        if shared.as_ref().is_some_and(Vec::is_empty) {
+            break;
+        }
+    }
+    shared.unwrap_or_default()
+}
+
+/// Which atoms exclude each other: values of one variable, and facts of one mutex group.
+struct Mutexes<'v> {
+    transitions: &'v Transitions,
+    /// For each fact, the mutex groups holding it, sorted.
+    groups: Vec<Vec<u32>>,
+}
+
+impl<'v> Mutexes<'v> {
+    fn new(task: &GroundTask, transitions: &'v Transitions) -> Mutexes<'v> {
+        let mut groups = vec![Vec::new(); task.facts.len()];
+        for (index, group) in task.finite_domain.groups.iter().enumerate() {
+            for fact in group {
+                if let Some(list) = groups.get_mut(fact.0 as usize) {
+                    list.push(index as u32);
+                }
+            }
+        }
+        Mutexes { transitions, groups }
+    }
+
+    /// An atom's variable.
+    fn variable(&self, atom: u32) -> u32 {
+        self.transitions.none_of(atom).unwrap_or_else(|| self.transitions.value_of(atom).0)
+    }
+
+    /// Whether two different atoms can never hold together.
+    fn mutex(&self, a: u32, b: u32) -> bool {
+        if a == b {
+            return false;
+        }
+        if self.variable(a) == self.variable(b) {
+            return true;
+        }
+        match (self.groups.get(a as usize), self.groups.get(b as usize)) {
+            (Some(ga), Some(gb))
+                if self.transitions.none_of(a).is_none() && self.transitions.none_of(b).is_none() =>
+            {
+                ga.iter().any(|g| gb.binary_search(g).is_ok())
+            }
+            _ => false,
+        }
+    }
+}
