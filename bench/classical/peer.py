@@ -7,7 +7,8 @@ VAL when it is given. Prints one row per problem (solved, cost, expansions, wall
 landmark count for both, and the ratios), then a summary per tier: coverage (solved or proved
 unsolvable), median and worst expansion ratio, the problems FD solves in under 10,000 expansions
 that take atamp more than ten times as many, median wall-time ratio, median cost ratio, and on
-how many problems atamp finds at least as many landmarks as FD (atamp's count comes from
+how many problems atamp finds at least as many landmarks as FD, counting all of FD's and only
+those on the task's own atoms (FD's are dumped by a run of their own; atamp's count comes from
 `atamp check --stats`, run apart from the timed run).
 
   python3 bench/classical/peer.py --fd FAST_DOWNWARD_PY [--val VALIDATE] [--config lama-first|lmcut]
@@ -86,6 +87,22 @@ def atamp_landmarks(binary, domain, problem):
     return int(match.group(1)) if match else None
 
 
+def fd_landmark_atoms(fd, domain, problem):
+    """FD's lama-first landmark graph, dumped by a run of its own (untimed, the search cut at 5 s
+    after the graph is built): the number of landmarks, and of those on atoms of the PDDL task,
+    leaving out the ones on the axiom atoms (`new-axiom@N`) FD's translator makes of quantified
+    and disjunctive conditions, which atamp's grounding keeps as conditions."""
+    with tempfile.TemporaryDirectory() as work:
+        command = [sys.executable if fd.endswith(".py") else fd] + ([fd] if fd.endswith(".py") else [])
+        command += ["--search-time-limit", "5", domain, problem, "--search",
+                    "eager_greedy([landmark_sum(lm_reasonable_orders_hps(lm_rhw(verbosity=debug)),pref=false)])"]
+        _, _, out, _ = run_timed(command, work, 300)
+    nodes = re.findall(r'^\s*lm\d+ \[label="([^"]*)"', out, re.MULTILINE)
+    if not nodes:
+        return None
+    return sum("new-axiom@" not in label for label in nodes)
+
+
 def run_fd(fd, config, domain, problem, limit, val):
     _, before, after = CONFIGS[config]
     with tempfile.TemporaryDirectory() as work:
@@ -140,8 +157,8 @@ def main():
     search = CONFIGS[args.config][0]
 
     header = ["tier", "domain", "problem", "atamp", "cost", "expanded", "wall_s", "val",
-              "fd", "fd_cost", "fd_expanded", "fd_wall_s", "fd_val", "landmarks", "fd_landmarks", "wall_ratio",
-              "cost_ratio", "exp_ratio"]
+              "fd", "fd_cost", "fd_expanded", "fd_wall_s", "fd_val", "landmarks", "fd_landmarks",
+              "fd_pddl_landmarks", "wall_ratio", "cost_ratio", "exp_ratio"]
     rows = []
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
@@ -149,6 +166,7 @@ def main():
         ours = run_atamp(args.atamp, search, domain_path, problem_path, args.time_limit, args.val)
         ours["landmarks"] = atamp_landmarks(args.atamp, domain_path, problem_path)
         theirs = run_fd(args.fd, args.config, domain_path, problem_path, args.time_limit, args.val)
+        theirs["pddl_landmarks"] = fd_landmark_atoms(args.fd, domain_path, problem_path)
         both = ours["solved"] and theirs["solved"]
         wall_ratio = ours["wall"] / theirs["wall"] if both else None
         cost_ratio = ours["cost"] / theirs["cost"] if both and theirs["cost"] else None
@@ -158,7 +176,8 @@ def main():
         row = [tier, domain, os.path.basename(problem_path)[:-5],
                "solved" if ours["solved"] else f"rc{ours['code']}", fmt(ours["cost"], 0), fmt(ours["expanded"]),
                fmt(ours["wall"]), ours["valid"], fd_status, fmt(theirs["cost"], 0), fmt(theirs["expanded"]),
-               fmt(theirs["wall"]), theirs["valid"], fmt(ours["landmarks"]), fmt(theirs["landmarks"]), fmt(wall_ratio),
+               fmt(theirs["wall"]), theirs["valid"], fmt(ours["landmarks"]), fmt(theirs["landmarks"]),
+               fmt(theirs["pddl_landmarks"]), fmt(wall_ratio),
                fmt(cost_ratio),
                fmt(exp_ratio)]
         rows.append((tier, ours, theirs, wall_ratio, cost_ratio, exp_ratio, fd_status))
@@ -197,6 +216,12 @@ def main():
             print(f"  landmarks: atamp finds at least as many as FD on {as_many} of {len(counted)} problems "
                   f"(median atamp {statistics.median(o for o, _ in counted)}, "
                   f"FD {statistics.median(t for _, t in counted)})")
+        on_atoms = [(r[1]["landmarks"], r[2]["pddl_landmarks"]) for r in tier_rows
+                    if r[1]["landmarks"] is not None and r[2].get("pddl_landmarks") is not None]
+        if on_atoms:
+            as_many = sum(ours >= theirs for ours, theirs in on_atoms)
+            print(f"  landmarks on the task's own atoms (FD's translator's new-axiom@N left out): atamp "
+                  f"finds at least as many on {as_many} of {len(on_atoms)} problems")
         if walls:
             print(f"  median wall ratio atamp/FD {statistics.median(walls):.3f} over {len(walls)} problems "
                   f"(atamp median {statistics.median(r[1]['wall'] for r in tier_rows if r[3]):.3f} s, "
