@@ -39,7 +39,7 @@ const MAX_DISJUNCTION: usize = 4;
 const WORK_LIMIT: u64 = 60_000_000;
 
 /// One landmark: some fact of `facts` must become true in every plan.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Landmark {
     /// The facts, sorted; one for a simple landmark. For a "none of those" landmark, its
     /// variable's facts.
@@ -189,16 +189,7 @@ impl Builder<'_> {
                 }
             }
         }
-        self.landmarks.push(Landmark {
-            facts,
-            none_of_those: false,
-            is_goal: false,
-            parents: Vec::new(),
-            children: Vec::new(),
-            natural_parents: Vec::new(),
-            reasonable_parents: Vec::new(),
-            achievers: Vec::new(),
-        });
+        self.landmarks.push(Landmark { facts, ..Landmark::default() });
         self.removed.push(false);
         self.open.push_back(id);
         id
@@ -258,19 +249,7 @@ impl Builder<'_> {
     /// Drops landmark `id` and its orderings.
     fn remove(&mut self, id: u32) {
         self.removed[id as usize] = true;
-        let landmark = std::mem::replace(
-            &mut self.landmarks[id as usize],
-            Landmark {
-                facts: Vec::new(),
-                none_of_those: false,
-                is_goal: false,
-                parents: Vec::new(),
-                children: Vec::new(),
-                natural_parents: Vec::new(),
-                reasonable_parents: Vec::new(),
-                achievers: Vec::new(),
-            },
-        );
+        let landmark = std::mem::take(&mut self.landmarks[id as usize]);
         for fact in &landmark.facts {
             self.disjunctive.remove(fact);
         }
