@@ -253,10 +253,8 @@ impl Builder<'_> {
         for fact in &landmark.facts {
             self.disjunctive.remove(fact);
         }
-        for parent in landmark.parents {
-            self.landmarks[parent as usize].children.retain(|&c| c != id);
-        }
         for other in &mut self.landmarks {
+            other.children.retain(|&c| c != id);
             other.parents.retain(|&p| p != id);
             other.natural_parents.retain(|&p| p != id);
         }
@@ -320,8 +318,7 @@ impl Builder<'_> {
         let view = &self.transitions;
         let operator = &self.task.operators[operator as usize];
         out.extend(negative_literals(&operator.precondition).filter_map(|f| view.negation(f)));
-        let required: Vec<u32> =
-            out.iter().map(|&p| view.none_of(p).unwrap_or_else(|| view.value_of(p).0)).collect();
+        let required: Vec<u32> = out.iter().map(|&p| view.variable(p)).collect();
         for effect in &operator.effects {
             let (var, _) = view.value_of(effect.fact.0);
             if view.size(var) != 2 || required.contains(&var) {
@@ -340,7 +337,7 @@ impl Builder<'_> {
     /// Whether an atom holds at the start.
     fn initially(&self, atom: u32) -> bool {
         match self.transitions.none_of(atom) {
-            Some(var) => self.transitions.start(var) == Some(self.transitions.size(var) - 1),
+            Some(var) => self.transitions.start(var).map(|v| self.transitions.atom(var, v)) == Some(atom),
             None => self.initial[atom as usize],
         }
     }
@@ -442,14 +439,8 @@ impl Builder<'_> {
 
     /// The operators that make `var` "none of those": they delete a fact of it and add none.
     fn deleters(&self, var: u32) -> Vec<u32> {
-        let view = &self.transitions;
-        let in_var = |fact: FactId| view.value_of(fact.0).0 == var && view.none_of(fact.0).is_none();
         (0..self.task.operators.len() as u32)
-            .filter(|&o| {
-                let effects = &self.task.operators[o as usize].effects;
-                effects.iter().any(|e| !e.value && in_var(e.fact))
-                    && !effects.iter().any(|e| e.value && in_var(e.fact))
-            })
+            .filter(|&o| self.transitions.empties(self.task.operators[o as usize].effects.iter(), var))
             .collect()
     }
 

@@ -52,9 +52,7 @@ pub struct LandmarkCountOptions {
 
 impl HeuristicOptions for LandmarkCountOptions {
     fn build(&self, task: &GroundTask, initial: &[FactId]) -> Box<dyn Evaluator> {
-        let mut heuristic = LandmarkCount::new(task, initial, self.cost_type);
-        heuristic.preferred = self.preferred;
-        Box::new(heuristic)
+        Box::new(LandmarkCount::new(task, initial, self.cost_type, self.preferred))
     }
 
     // A reached landmark can be needed again, and the costs are not partitioned.
@@ -86,8 +84,9 @@ fn set_bit(bits: &mut [u64], index: usize) {
 
 impl LandmarkCount {
     /// h_LM for `task` searched from the facts `initial`, with RHW-style landmarks; a landmark
-    /// costs its cheapest achiever's cost counted as `cost_type` says.
-    pub fn new(task: &GroundTask, initial: &[FactId], cost_type: CostType) -> LandmarkCount {
+    /// costs its cheapest achiever's cost counted as `cost_type` says. With `preferred`, the
+    /// achievers of landmarks not yet past are preferred operators.
+    pub fn new(task: &GroundTask, initial: &[FactId], cost_type: CostType, preferred: bool) -> LandmarkCount {
         let graph = LandmarkGraph::generate(task, initial);
         let costs = graph
             .landmarks
@@ -107,7 +106,7 @@ impl LandmarkCount {
             })
             .collect();
         let words = graph.landmarks.len().div_ceil(64).max(1);
-        LandmarkCount { graph, costs, words, status: Vec::new(), preferred: true }
+        LandmarkCount { graph, costs, words, status: Vec::new(), preferred }
     }
 
     /// The landmark graph.

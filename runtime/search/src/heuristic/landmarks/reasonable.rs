@@ -96,8 +96,7 @@ fn candidates(graph: &LandmarkGraph, b: usize) -> Vec<usize> {
 fn simple_atom(landmark: &super::Landmark, transitions: &Transitions) -> Option<u32> {
     if landmark.none_of_those {
         let fact = *landmark.facts.first()?;
-        let (var, _) = transitions.value_of(fact);
-        return Some(transitions.atom(var, transitions.size(var) - 1));
+        return transitions.none_atom(transitions.value_of(fact).0);
     }
     match landmark.facts[..] {
         [fact] => Some(fact),
@@ -125,10 +124,8 @@ fn shared_effects(task: &GroundTask, adders: &[Vec<u32>], transitions: &Transiti
             }
             if effect.value {
                 effects.push(effect.fact.0);
-            } else if !unconditional().any(|e| e.value && transitions.value_of(e.fact.0).0 == var)
-                && transitions.fact(var, transitions.size(var) - 1).is_none()
-            {
-                effects.push(transitions.atom(var, transitions.size(var) - 1));
+            } else if transitions.empties(unconditional(), var) {
+                effects.extend(transitions.none_atom(var));
             }
         }
         effects.sort_unstable();
@@ -167,17 +164,12 @@ impl<'v> Mutexes<'v> {
         Mutexes { transitions, groups }
     }
 
-    /// An atom's variable.
-    fn variable(&self, atom: u32) -> u32 {
-        self.transitions.none_of(atom).unwrap_or_else(|| self.transitions.value_of(atom).0)
-    }
-
     /// Whether two different atoms can never hold together.
     fn mutex(&self, a: u32, b: u32) -> bool {
         if a == b {
             return false;
         }
-        if self.variable(a) == self.variable(b) {
+        if self.transitions.variable(a) == self.transitions.variable(b) {
             return true;
         }
         match (self.groups.get(a as usize), self.groups.get(b as usize)) {

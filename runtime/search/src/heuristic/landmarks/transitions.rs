@@ -5,7 +5,7 @@
 //! value, and the number of facts plus the variable's index for a "none of those" value.
 
 use atamp_compiler::fdr::FiniteDomain;
-use atamp_compiler::ground::{GroundCondition, GroundTask};
+use atamp_compiler::ground::{GroundCondition, GroundEffect, GroundTask};
 
 /// The variables of a task with their transitions.
 pub struct Transitions {
@@ -71,13 +71,10 @@ impl Transitions {
                 let (var, value) = self.value_of[effect.fact.0 as usize];
                 let post = if effect.value {
                     value
-                } else {
-                    let adds_same_variable =
-                        operator.effects.iter().any(|e| e.value && self.value_of[e.fact.0 as usize].0 == var);
-                    if adds_same_variable || !self.has_none_value(var) {
-                        continue;
-                    }
+                } else if self.empties(operator.effects.iter(), var) {
                     self.sizes[var as usize] - 1
+                } else {
+                    continue;
                 };
                 let condition = self.required_values(&effect.condition);
                 let find =
@@ -122,6 +119,15 @@ impl Transitions {
         self.sizes[var as usize] as usize > self.facts[var as usize].len()
     }
 
+    /// Whether `effects` (an operator's, or some of them) make `var` "none of those": `var` has
+    /// that value, and they delete a fact of it and add none.
+    pub fn empties<'e>(&self, effects: impl Iterator<Item = &'e GroundEffect> + Clone, var: u32) -> bool {
+        let in_var = |e: &GroundEffect| self.value_of[e.fact.0 as usize].0 == var;
+        self.has_none_value(var)
+            && effects.clone().any(|e| !e.value && in_var(e))
+            && !effects.into_iter().any(|e| e.value && in_var(e))
+    }
+
     /// A fact's variable and value.
     pub fn value_of(&self, fact: u32) -> (u32, u32) {
         self.value_of[fact as usize]
@@ -142,6 +148,16 @@ impl Transitions {
         self.fact(var, value).unwrap_or(self.value_of.len() as u32 + var)
     }
 
+    /// The atom of `var`'s "none of those" value, if it has one.
+    pub fn none_atom(&self, var: u32) -> Option<u32> {
+        self.has_none_value(var).then(|| self.value_of.len() as u32 + var)
+    }
+
+    /// An atom's variable.
+    pub fn variable(&self, atom: u32) -> u32 {
+        self.none_of(atom).unwrap_or_else(|| self.value_of(atom).0)
+    }
+
     /// The variable an atom of "none of those" is the value of; `None` for a fact's atom.
     pub fn none_of(&self, atom: u32) -> Option<u32> {
         atom.checked_sub(self.value_of.len() as u32)
@@ -156,7 +172,11 @@ impl Transitions {
     /// precondition on it requires.
     pub fn negation(&self, fact: u32) -> Option<u32> {
         let (var, _) = self.value_of(fact);
-        (self.facts[var as usize].len() == 1 && self.has_none_value(var)).then(|| self.atom(var, 1))
+        if self.facts[var as usize].len() == 1 {
+            self.none_atom(var)
+        } else {
+            None
+        }
     }
 
     /// A variable's value in the start state, if the state gives it one.
