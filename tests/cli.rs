@@ -255,7 +255,13 @@ fn stats_prints_ground_figures() {
         second,
         "  3 variables (3 the goal depends on) from 3 mutex groups of 1 invariant; sizes 4×2 3"
     );
-    assert_eq!(text.lines().nth(2), Some("  9 landmarks (lama-first's generator)"));
+    assert_eq!(
+        text.lines().nth(2),
+        Some(
+            "  9 landmarks (lama-first's generator) and 16 orderings: 8 greedy-necessary, 6 natural, \
+             2 reasonable"
+        )
+    );
 }
 
 #[test]

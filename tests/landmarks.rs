@@ -1,7 +1,8 @@
 //! The landmark factory is sound on the tier-1 corpus: along a valid plan of every problem (one
 //! `lama-first` finds), every landmark holds in some state, every goal landmark holds at the
-//! end, and every landmark ordered greedy-necessarily before another holds in the state right
-//! before the other first becomes true.
+//! end, every landmark ordered greedy-necessarily before another holds in the state right
+//! before the other first becomes true, and every landmark ordered naturally before another
+//! holds at some state before the other first does.
 
 mod support;
 
@@ -28,6 +29,13 @@ fn unsound(task: &GroundTask, operators: &[u32]) -> Vec<String> {
         };
         if landmark.is_goal && !landmark.holds_in(states.last().unwrap()) {
             problems.push(format!("goal landmark {index} does not hold at the end"));
+        }
+        for &parent in landmark.natural_parents.iter().filter(|_| at > 0) {
+            if first(parent as usize).is_none_or(|p| p >= at) {
+                problems.push(format!(
+                    "landmark {parent} is ordered naturally before {index} but does not hold before it"
+                ));
+            }
         }
         for &parent in landmark.parents.iter().filter(|_| at > 0) {
             if !graph.landmarks[parent as usize].holds_in(&states[at - 1]) {

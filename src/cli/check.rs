@@ -98,9 +98,14 @@ fn print_stats(program: &atamp_compiler::ir::Program) {
             run_lengths(&sizes)
         );
         let landmarks = atamp_search::heuristic::landmarks::LandmarkGraph::generate(&task, &task.initial);
+        let orderings = landmarks.ordering_counts();
         println!(
-            "  {} (lama-first's generator){}",
+            "  {} (lama-first's generator) and {}: {} greedy-necessary, {} natural, {} reasonable{}",
             counted(landmarks.landmarks.len(), "landmark"),
+            counted(orderings.total(), "ordering"),
+            orderings.greedy_necessary,
+            orderings.natural,
+            orderings.reasonable,
             if landmarks.truncated { ", stopped at its work limit" } else { "" }
         );
     }

@@ -136,3 +136,84 @@ fn a_tower_is_built_bottom_up() {
     assert!(graph.landmarks[top as usize].reasonable_parents.contains(&bottom), "{written:?}");
     assert!(!graph.landmarks[bottom as usize].reasonable_parents.contains(&top), "{written:?}");
 }
+
+/// Every ordering of `graph` as `(kind, before, after)`, with kinds written as Fast Downward's
+/// landmark dump writes them: `gn` greedy-necessary, `n` natural, `r` reasonable.
+fn orderings(names: &[String], graph: &LandmarkGraph) -> Vec<(String, String, String)> {
+    let written: Vec<String> = graph.landmarks.iter().map(|l| text(names, l)).collect();
+    let mut out = Vec::new();
+    for (after, landmark) in graph.landmarks.iter().enumerate() {
+        for (kind, parents) in
+            [("gn", &landmark.parents), ("n", &landmark.natural_parents), ("r", &landmark.reasonable_parents)]
+        {
+            for &before in parents {
+                out.push((kind.to_string(), written[before as usize].clone(), written[after].clone()));
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// `(kind, before, after)` triples, sorted, from string slices.
+fn expected(edges: &[(&str, &str, &str)]) -> Vec<(String, String, String)> {
+    let mut out: Vec<_> =
+        edges.iter().map(|(k, a, b)| (k.to_string(), a.to_string(), b.to_string())).collect();
+    out.sort();
+    out
+}
+
+/// The elevator's orderings are exactly those Fast Downward's
+/// `lm_reasonable_orders_hps(lm_rhw())` dumps: besides the greedy-necessary ones, the lift at
+/// the passenger's floor comes naturally before serving (serving is unreachable without it and
+/// no move serves), and two reasonable ones, one between "none of those" values: boarding
+/// (which ends "not boarded") is to happen after "not served" has been used, since every
+/// operator achieving "not boarded" also serves.
+#[test]
+fn the_elevator_orderings_are_fast_downwards() {
+    let (task, names) = task();
+    let graph = LandmarkGraph::generate(&task, &task.initial);
+    assert_eq!(
+        orderings(&names, &graph),
+        expected(&[
+            ("gn", "not (served p0)", "(served p0)"),
+            ("gn", "(boarded p0)", "(served p0)"),
+            ("gn", "(lift-at f0)", "(lift-at f1)"),
+            ("gn", "(lift-at f0)", "(served p0)"),
+            ("gn", "not (boarded p0)", "(boarded p0)"),
+            ("gn", "(lift-at f1)", "(boarded p0)"),
+            ("n", "(lift-at f1)", "(served p0)"),
+            ("r", "not (boarded p0)", "not (served p0)"),
+            ("r", "(lift-at f1)", "(lift-at f0)"),
+        ])
+    );
+}
+
+/// The tower's orderings are exactly Fast Downward's, natural ones included: a block must be
+/// off the table (picked up) before it is on another, and nothing both picks it up and stacks
+/// it.
+#[test]
+fn the_tower_orderings_are_fast_downwards() {
+    let (task, names) = task_of(BLOCKS, TOWER);
+    let graph = LandmarkGraph::generate(&task, &task.initial);
+    assert_eq!(
+        orderings(&names, &graph),
+        expected(&[
+            ("gn", "(holding a)", "(on a b)"),
+            ("gn", "(clear b)", "(holding b)"),
+            ("gn", "(clear b)", "(on a b)"),
+            ("gn", "(ontable a)", "(holding a)"),
+            ("gn", "(holding b)", "(on b c)"),
+            ("gn", "(clear c)", "(on b c)"),
+            ("gn", "(ontable b)", "(holding b)"),
+            ("gn", "(handempty)", "(holding b)"),
+            ("gn", "(handempty)", "(holding a)"),
+            ("gn", "(clear a)", "(holding a)"),
+            ("n", "(ontable a)", "(on a b)"),
+            ("n", "(ontable b)", "(on b c)"),
+            ("r", "(on b c)", "(on a b)"),
+            ("r", "(holding b)", "(on a b)"),
+            ("r", "(ontable b)", "(on a b)"),
+        ])
+    );
+}

@@ -15,6 +15,11 @@
 //!   is a disjunctive landmark; a set that later proves to hold a simple landmark gives way to
 //!   it.
 //!
+//! Once every landmark is known, each is also ordered naturally before every simple landmark on
+//! a fact the relaxation could not reach without it, unless one operator can achieve both (FD's
+//! `find_forward_orders`). These orderings, like the domain transition graph's, are not used by
+//! the landmark count's progression, but they lead the reasonable orderings to their candidates.
+//!
 //! A landmark may be a variable's "none of those" value (a fact that must be false, a passenger
 //! not yet boarded): such landmarks are found and ordered, not backchained from, and achieved by
 //! the operators that delete a fact of the variable and add none. Works on the delete
@@ -78,6 +83,37 @@ pub struct LandmarkGraph {
     pub truncated: bool,
 }
 
+/// How many orderings of each kind a graph has, as Fast Downward's landmark dump counts its
+/// edges.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OrderingCounts {
+    /// Greedy-necessary orderings (`parents`).
+    pub greedy_necessary: usize,
+    /// Natural orderings (`natural_parents`).
+    pub natural: usize,
+    /// Reasonable orderings (`reasonable_parents`).
+    pub reasonable: usize,
+}
+
+impl OrderingCounts {
+    /// All of them.
+    pub fn total(&self) -> usize {
+        self.greedy_necessary + self.natural + self.reasonable
+    }
+}
+
+impl LandmarkGraph {
+    /// Its orderings, counted by kind.
+    pub fn ordering_counts(&self) -> OrderingCounts {
+        let count = |edges: fn(&Landmark) -> usize| self.landmarks.iter().map(edges).sum();
+        OrderingCounts {
+            greedy_necessary: count(|l| l.parents.len()),
+            natural: count(|l| l.natural_parents.len()),
+            reasonable: count(|l| l.reasonable_parents.len()),
+        }
+    }
+}
+
 /// How one landmark is ordered before another.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Order {
@@ -103,6 +139,9 @@ struct Builder<'t> {
     /// For each fact of a disjunctive landmark, that landmark.
     disjunctive: HashMap<u32, u32>,
     open: VecDeque<u32>,
+    /// For each landmark backchained, the facts the relaxation reached without it: those it
+    /// did not reach are candidates for natural orderings after it ([`Builder::forward_orders`]).
+    reached_without: Vec<Option<Vec<bool>>>,
     work: u64,
     truncated: bool,
 }
@@ -131,6 +170,7 @@ impl LandmarkGraph {
             simple: HashMap::new(),
             disjunctive: HashMap::new(),
             open: VecDeque::new(),
+            reached_without: Vec::new(),
             work: 0,
             truncated: false,
         };
@@ -150,8 +190,22 @@ impl LandmarkGraph {
                 builder.backchain(id);
             }
         }
+        builder.forward_orders();
         builder.finish()
     }
+}
+
+/// Whether two sorted lists have an element in common.
+fn shares(left: &[u32], right: &[u32]) -> bool {
+    let (mut i, mut j) = (0, 0);
+    while i < left.len() && j < right.len() {
+        match left[i].cmp(&right[j]) {
+            std::cmp::Ordering::Less => i += 1,
+            std::cmp::Ordering::Greater => j += 1,
+            std::cmp::Ordering::Equal => return true,
+        }
+    }
+    false
 }
 
 /// The facts a condition's top-level conjunction requires false.
@@ -191,6 +245,7 @@ impl Builder<'_> {
         }
         self.landmarks.push(Landmark { facts, ..Landmark::default() });
         self.removed.push(false);
+        self.reached_without.push(None);
         self.open.push_back(id);
         id
     }
@@ -349,6 +404,7 @@ impl Builder<'_> {
             return;
         }
         let reached = self.reachable_without(&facts);
+        self.reached_without[id as usize] = Some(reached.clone());
         let first_achievers: Vec<u32> = facts
             .iter()
             .flat_map(|&f| self.achievers[f as usize].iter().copied())
@@ -372,6 +428,52 @@ impl Builder<'_> {
             self.lookahead(fact, id, &reached);
         }
         self.disjunctions(id, &preconditions);
+    }
+
+    /// Natural orderings from the relaxation, as Fast Downward's `find_forward_orders`: a
+    /// landmark is ordered before every simple landmark whose fact the relaxation cannot reach
+    /// without it, unless one operator can achieve both (then they may become true together).
+    /// Run once every landmark is known, since only simple landmarks take these orderings.
+    fn forward_orders(&mut self) {
+        let mut adders: Vec<Vec<u32>> = vec![Vec::new(); self.initial.len()];
+        for action in &self.relaxed.actions {
+            if let (Some(operator), Some(list)) = (action.operator, adders.get_mut(action.add as usize)) {
+                if list.last() != Some(&operator) {
+                    list.push(operator);
+                }
+            }
+        }
+        for list in &mut adders {
+            list.sort_unstable();
+            list.dedup();
+        }
+        // Simple landmarks on facts: a "none of those" value has no fact the relaxation reaches.
+        let facts_count = self.initial.len() as u32;
+        let mut simple: Vec<(u32, u32)> = self
+            .simple
+            .iter()
+            .filter(|(&fact, _)| fact < facts_count)
+            .map(|(&fact, &id)| (fact, id))
+            .collect();
+        simple.sort_unstable();
+        for before in 0..self.landmarks.len() as u32 {
+            if self.removed[before as usize] {
+                continue;
+            }
+            let Some(reached) = self.reached_without[before as usize].take() else { continue };
+            let facts = self.landmarks[before as usize].facts.clone();
+            for &(fact, after) in &simple {
+                if reached[fact as usize] || facts.contains(&fact) || self.removed[after as usize] {
+                    continue;
+                }
+                let together = facts.iter().any(|&f| {
+                    adders.get(f as usize).is_some_and(|mine| shares(mine, &adders[fact as usize]))
+                });
+                if !together {
+                    self.order(before, after, Order::Natural);
+                }
+            }
+        }
     }
 
     /// The values of landmark `id`'s variable (its one fact `fact`) that every path to it in

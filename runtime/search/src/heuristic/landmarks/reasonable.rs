@@ -7,7 +7,9 @@
 //!
 //! B interferes with A when an atom of B and one of A are mutex (values of one variable, or facts
 //! of one mutex group), or when every operator achieving A has an effect on another variable
-//! that is mutex with B.
+//! that is mutex with B. A "none of those" value is achieved by the operators that delete a fact
+//! of its variable and add none, so the elevator's "not boarded" (achieved only by departing,
+//! which serves) is ordered before "not served".
 
 use atamp_compiler::ground::{GroundCondition, GroundTask};
 
@@ -19,17 +21,9 @@ use super::LandmarkGraph;
 pub fn add_orderings(graph: &mut LandmarkGraph, task: &GroundTask, transitions: &Transitions) {
     let mutexes = Mutexes::new(task, transitions);
     let atoms: Vec<Option<u32>> = graph.landmarks.iter().map(|l| simple_atom(l, transitions)).collect();
-    let mut adders = vec![Vec::new(); task.facts.len()];
-    for (index, operator) in task.operators.iter().enumerate() {
-        for effect in operator.effects.iter().filter(|e| e.value) {
-            let list: &mut Vec<u32> = &mut adders[effect.fact.0 as usize];
-            if list.last() != Some(&(index as u32)) {
-                list.push(index as u32);
-            }
-        }
-    }
+    let achievers = Achievers::new(task, transitions);
     let shared: Vec<Option<Vec<u32>>> =
-        atoms.iter().map(|a| a.map(|a| shared_effects(task, &adders, transitions, a))).collect();
+        atoms.iter().map(|a| a.map(|a| shared_effects(task, &achievers, transitions, a))).collect();
     let interferes = |a: usize, b: usize| -> bool {
         let (Some(atom_a), Some(atom_b)) = (atoms[a], atoms[b]) else { return false };
         if atom_a == atom_b {
@@ -104,16 +98,57 @@ fn simple_atom(landmark: &super::Landmark, transitions: &Transitions) -> Option<
     }
 }
 
+/// The operators achieving each atom: for a fact, those adding it; for a variable's "none of
+/// those", those deleting a fact of it and adding none. Each list in operator order.
+struct Achievers {
+    adders: Vec<Vec<u32>>,
+    emptiers: Vec<Vec<u32>>,
+}
+
+impl Achievers {
+    fn new(task: &GroundTask, transitions: &Transitions) -> Achievers {
+        let mut adders = vec![Vec::new(); task.facts.len()];
+        let mut emptiers = vec![Vec::new(); transitions.variables()];
+        for (index, operator) in task.operators.iter().enumerate() {
+            let index = index as u32;
+            for effect in &operator.effects {
+                let (var, _) = transitions.value_of(effect.fact.0);
+                let list: &mut Vec<u32> = if effect.value {
+                    &mut adders[effect.fact.0 as usize]
+                } else if transitions.empties(operator.effects.iter(), var) {
+                    &mut emptiers[var as usize]
+                } else {
+                    continue;
+                };
+                if list.last() != Some(&index) {
+                    list.push(index);
+                }
+            }
+        }
+        Achievers { adders, emptiers }
+    }
+
+    /// The operators achieving `atom`.
+    fn of(&self, atom: u32, transitions: &Transitions) -> &[u32] {
+        match transitions.none_of(atom) {
+            Some(var) => &self.emptiers[var as usize],
+            None => &self.adders[atom as usize],
+        }
+    }
+}
+
 /// The atoms every operator achieving `atom` sets unconditionally on variables other than
 /// `atom`'s: the facts it adds, and "none of those" where it deletes a fact and adds none of
-/// the variable's. Empty for an atom of "none of those" or one nothing achieves.
-fn shared_effects(task: &GroundTask, adders: &[Vec<u32>], transitions: &Transitions, atom: u32) -> Vec<u32> {
-    if transitions.none_of(atom).is_some() {
-        return Vec::new();
-    }
-    let (own, _) = transitions.value_of(atom);
+/// the variable's. Empty for an atom nothing achieves.
+fn shared_effects(
+    task: &GroundTask,
+    achievers: &Achievers,
+    transitions: &Transitions,
+    atom: u32,
+) -> Vec<u32> {
+    let own = transitions.variable(atom);
     let mut shared: Option<Vec<u32>> = None;
-    for &operator in &adders[atom as usize] {
+    for &operator in achievers.of(atom, transitions) {
         let operator = &task.operators[operator as usize];
         let unconditional = || operator.effects.iter().filter(|e| e.condition == GroundCondition::True);
         let mut effects: Vec<u32> = Vec::new();

@@ -153,6 +153,11 @@ impl Transitions {
         self.has_none_value(var).then(|| self.value_of.len() as u32 + var)
     }
 
+    /// How many variables there are.
+    pub fn variables(&self) -> usize {
+        self.sizes.len()
+    }
+
     /// An atom's variable.
     pub fn variable(&self, atom: u32) -> u32 {
         self.none_of(atom).unwrap_or_else(|| self.value_of(atom).0)
