@@ -41,7 +41,10 @@ const MAX_DISJUNCTION: usize = 4;
 
 /// Generation stops growing the graph after this many relaxed action visits, so grounding-
 /// heavy tasks keep their landmarks found so far instead of spending the search's time here.
-const WORK_LIMIT: u64 = 60_000_000;
+/// Fast Downward has no such limit; at a tenth of this one, agricola's wide-tier tasks (100,000
+/// to 180,000 operators) stopped at 88 and 51 landmarks where FD finds 105 and 125. Now they find
+/// 108 and 125 in one to two seconds more.
+const WORK_LIMIT: u64 = 600_000_000;
 
 /// One landmark: some fact of `facts` must become true in every plan.
 #[derive(Clone, Debug, Default, PartialEq)]
