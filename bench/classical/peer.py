@@ -213,6 +213,12 @@ def read_rows(path):
     return {tuple(row[:3]): row for row in rows if len(row) == len(HEADER)}
 
 
+def landmark_pairs(rows, fd_count):
+    """(atamp's landmark count, FD's `fd_count`) of every row that has both."""
+    return [(r["landmarks"], r[fd_count]) for r in rows
+            if r["landmarks"] is not None and r[fd_count] is not None]
+
+
 def summarise(tier, rows, config):
     """The tier's summary lines, from its records."""
     ours_solved = sum(r["solved"] for r in rows)
@@ -233,15 +239,13 @@ def summarise(tier, rows, config):
     blown = [r for r in small if not r["solved"] or (r["exp_ratio"] is not None and r["exp_ratio"] > 10)]
     print(f"  FD solves {len(small)} in under 10,000 expansions; atamp takes over 10x as many "
           f"(or fails) on {len(blown)}")
-    counted = [(r["landmarks"], r["fd_landmarks"]) for r in rows
-               if r["landmarks"] is not None and r["fd_landmarks"] is not None]
+    counted = landmark_pairs(rows, "fd_landmarks")
     if counted:
         as_many = sum(ours >= theirs for ours, theirs in counted)
         print(f"  landmarks: atamp finds at least as many as FD on {as_many} of {len(counted)} problems "
               f"(median atamp {statistics.median(o for o, _ in counted):g}, "
               f"FD {statistics.median(t for _, t in counted):g})")
-    on_atoms = [(r["landmarks"], r["fd_pddl_landmarks"]) for r in rows
-                if r["landmarks"] is not None and r["fd_pddl_landmarks"] is not None]
+    on_atoms = landmark_pairs(rows, "fd_pddl_landmarks")
     if on_atoms:
         as_many = sum(ours >= theirs for ours, theirs in on_atoms)
         print(f"  landmarks on the task's own atoms (FD's translator's new-axiom@N left out): atamp "
