@@ -217,3 +217,30 @@ fn the_tower_orderings_are_fast_downwards() {
         ])
     );
 }
+
+/// The elevator with a way to undo serving, so that "not served" has an achiever and costs 1.
+fn elevator_with_reset() -> String {
+    let reset = "(:action reset :parameters (?p - passenger)
+    :precondition (served ?p) :effect (not (served ?p))))";
+    format!("{}\n  {reset}", DOMAIN.strip_suffix(')').unwrap())
+}
+
+/// The landmark count starts where Fast Downward's `landmark_sum` starts (4 on each task, as its
+/// `Initial heuristic value` says): every landmark false at the start is future, and so is a
+/// true one with a landmark ordered reasonably before it that is false (the lift at the ground
+/// floor, after the lift at the passenger's). "Not served" is not: "not boarded", ordered
+/// reasonably before it, holds at the start too, so it is past already.
+#[test]
+fn the_landmark_count_starts_as_fast_downwards() {
+    use atamp_search::heuristic::lmcount::LandmarkCount;
+    use atamp_search::{CostType, Evaluator, SearchTask};
+    let with_reset = elevator_with_reset();
+    for (domain, problem) in [(DOMAIN, PROBLEM), (with_reset.as_str(), PROBLEM), (BLOCKS, TOWER)] {
+        let (task, names) = task_of(domain, problem);
+        let graph = LandmarkGraph::generate(&task, &task.initial);
+        let mut count = LandmarkCount::new(&task, &task.initial, CostType::One, false);
+        let start = SearchTask::new(&task).initial_state();
+        count.notify_initial(&start);
+        assert_eq!(count.evaluate(&start, 0, None), Some(4.0), "{:?}", orderings(&names, &graph));
+    }
+}

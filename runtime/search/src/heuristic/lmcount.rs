@@ -5,7 +5,7 @@
 //! future when it is not past, stays future until a state makes it true, and becomes future
 //! again when it is a goal that no longer holds, or when it is false now and ordered greedy-
 //! necessarily before a landmark not yet past; a landmark ordered reasonably after one not yet
-//! past is future too. With `pref=true`, the achievers of landmarks not
+//! past is future too (at the start, a true landmark only when that one is false). With `pref=true`, the achievers of landmarks not
 //! yet past are preferred operators.
 
 use atamp_compiler::ground::{FactId, GroundTask};
@@ -130,19 +130,25 @@ impl LandmarkCount {
     }
 
     /// The status of a start: its true landmarks past, the others future, and so are true ones
-    /// with a landmark ordered reasonably before them.
+    /// with a landmark ordered reasonably before them that is false at the start. One that is
+    /// true is past already, which satisfies the ordering, as Fast Downward's count has it (4,
+    /// not 5, on an elevator whose "not boarded" and "not served" both hold at the start).
     fn notify_initial_at(&mut self, state: &State, node: usize) {
         let holding = self.holding(state);
         let words = self.words;
-        let reasonably_after: Vec<bool> =
-            self.graph.landmarks.iter().map(|l| !l.reasonable_parents.is_empty()).collect();
+        let waiting: Vec<bool> = self
+            .graph
+            .landmarks
+            .iter()
+            .map(|l| l.reasonable_parents.iter().any(|&p| !holding[p as usize]))
+            .collect();
         let status = self.status_of(node);
         status.fill(0);
         for (index, holds) in holding.into_iter().enumerate() {
             if holds {
                 set_bit(&mut status[..words], index);
             }
-            if !holds || reasonably_after[index] {
+            if !holds || waiting[index] {
                 set_bit(&mut status[words..], index);
             }
         }
