@@ -75,7 +75,10 @@ def validate(val, domain, problem, plan_path):
     limit counts as a rejection."""
     if not val or not os.path.exists(plan_path):
         return "-", None
-    code, _, out, _ = run_timed([val, domain, problem, plan_path], None, HELPER_LIMIT)
+    code, _, out, err = run_timed([val, domain, problem, plan_path], None, HELPER_LIMIT)
+    if re.search(r"Problem in (domain|problem) definition", out + err):
+        # VAL cannot read the task at all (data-network's domain, for one): no verdict.
+        return "unread", None
     value = re.search(r"Final value: (\S+)", out)
     return ("yes" if code == 0 else "no"), (float(value.group(1)) if value else None)
 
@@ -195,10 +198,11 @@ def record(row):
         return None if cells[key] == "-" else float(cells[key])
 
     # Exit codes 10 and 11, for both planners: proved unsolvable.
-    return {"tier": cells["tier"], "solved": cells["atamp"] == "solved",
+    return {"tier": cells["tier"], "name": f"{cells['domain']}/{cells['problem']}",
+            "solved": cells["atamp"] == "solved",
             "unsolvable": cells["atamp"] in ("rc10", "rc11"), "valid": cells["val"],
             "wall": number("wall_s"), "landmarks": number("landmarks"),
-            "fd": cells["fd"], "fd_solved": cells["fd"] == "solved",
+            "fd": cells["fd"], "fd_solved": cells["fd"] == "solved", "fd_valid": cells["fd_val"],
             "fd_unsolvable": cells["fd"] in ("rc10", "rc11"), "fd_expanded": number("fd_expanded"),
             "fd_wall": number("fd_wall_s"), "fd_landmarks": number("fd_landmarks"),
             "fd_pddl_landmarks": number("fd_pddl_landmarks"), "wall_ratio": number("wall_ratio"),
@@ -226,11 +230,19 @@ def summarise(tier, rows, config):
     ours_covered = sum(r["solved"] or r["unsolvable"] for r in rows)
     fd_covered = sum(r["fd_solved"] or r["fd_unsolvable"] for r in rows)
     invalid = sum(r["valid"] == "no" for r in rows)
+    # Where VAL rejects FD's plan as well, the fault is more likely VAL's reading of the task.
+    both_invalid = sum(r["valid"] == "no" and r["fd_valid"] == "no" for r in rows)
     walls = [r["wall_ratio"] for r in rows if r["wall_ratio"] is not None]
     costs = [r["cost_ratio"] for r in rows if r["cost_ratio"] is not None]
     print(f"{tier}: coverage (solved or proved unsolvable) atamp {ours_covered}/{len(rows)}, "
           f"FD {fd_covered}/{len(rows)}; solved atamp {ours_solved}, FD {fd_solved}; "
-          f"VAL rejected {invalid} of atamp's plans")
+          f"VAL rejected {invalid} of atamp's plans ({both_invalid} of them FD's too)")
+    ours_only = [r["name"] for r in rows if (r["solved"] or r["unsolvable"]) and not (r["fd_solved"] or r["fd_unsolvable"])]
+    theirs_only = [r["name"] for r in rows if (r["fd_solved"] or r["fd_unsolvable"]) and not (r["solved"] or r["unsolvable"])]
+    if theirs_only:
+        print(f"  covered by FD only: {', '.join(theirs_only)}")
+    if ours_only:
+        print(f"  covered by atamp only: {', '.join(ours_only)}")
     exps = [r["exp_ratio"] for r in rows if r["exp_ratio"] is not None]
     if exps:
         print(f"  expansion ratio atamp/FD: median {statistics.median(exps):.3f}, worst {max(exps):.3f} "
