@@ -11,7 +11,7 @@ mod task;
 
 pub use task::*;
 
-use std::collections::{HashMap, HashSet};
+use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
 use crate::ir::{self, Argument, Change, ObjectId, PredicateKind, TypeId, VariableType};
 
@@ -69,9 +69,9 @@ impl<'a> Grounder<'a> {
             .zip(&changed)
             .map(|(p, changed)| p.kind == PredicateKind::Fluent && !changed)
             .collect();
-        let mut init = HashSet::new();
+        let mut init = HashSet::default();
         let mut init_by_predicate = vec![Vec::new(); domain.predicates.len()];
-        let mut reachable = HashSet::new();
+        let mut reachable = HashSet::default();
         let mut reachable_by_predicate = vec![Vec::new(); domain.predicates.len()];
         for atom in &problem.init {
             let fact = Fact { predicate: atom.predicate, arguments: atom.arguments.clone() };
@@ -102,7 +102,7 @@ impl<'a> Grounder<'a> {
             clock: 1,
             changed: vec![1; domain.predicates.len()],
             static_values,
-            fact_ids: HashMap::new(),
+            fact_ids: HashMap::default(),
             facts: Vec::new(),
         }
     }
