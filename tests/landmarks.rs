@@ -77,3 +77,29 @@ fn landmarks_hold_along_a_plan_of_every_tier1_problem() {
     assert!(checked >= 80, "only {checked} problems checked");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// On freecell two mutex groups of equal size compete for each card: where it lies, and what
+/// lies on it. Fast Downward's translator breaks the tie by atom name and takes "what lies on
+/// it", on which `clear` is a value every path home passes; atamp's cover breaks it the same
+/// way, so its variables have FD's sizes (its translator's `output.sas` for the wide tier's
+/// w02) and its graph FD's 60 landmarks (with the other choice it had 44).
+#[test]
+fn freecell_variables_and_landmarks_are_fast_downwards() {
+    let Some(root) = corpus::require("freecell_variables_and_landmarks_are_fast_downwards") else { return };
+    let dir = root.join("ipc-wide/freecell");
+    let files = [dir.join("domain.pddl"), dir.join("w02.pddl")];
+    let parsed: Vec<_> =
+        files.iter().map(|p| atamp_lang::parse(&std::fs::read_to_string(p).unwrap())).collect();
+    let with_ids: Vec<_> =
+        parsed.iter().enumerate().map(|(i, p)| (atamp_compiler::FileId(i), &p.file)).collect();
+    let program = atamp_compiler::check_files(&with_ids).program;
+    let task = atamp_compiler::ground::ground(&program.domains[0], &program.problems[0]);
+    let mut sizes: Vec<usize> = task.finite_domain.variables.iter().map(|v| v.size()).collect();
+    sizes.sort_unstable_by(|a, b| b.cmp(a));
+    let fd: Vec<usize> = [(14, 2), (7, 8), (6, 7), (5, 1), (4, 5), (3, 1), (2, 22)]
+        .iter()
+        .flat_map(|&(size, count)| std::iter::repeat_n(size, count))
+        .collect();
+    assert_eq!(sizes, fd);
+    assert_eq!(LandmarkGraph::generate(&task, &task.initial).landmarks.len(), 60);
+}

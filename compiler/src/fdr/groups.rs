@@ -4,7 +4,7 @@
 //! largest first counting only facts not yet covered, as Fast Downward's translator chooses
 //! them, and every fact left over becomes a variable of its own.
 
-use std::collections::{BTreeMap, BinaryHeap};
+use std::collections::BTreeMap;
 
 use super::invariant::{synthesise, Invariant};
 use super::relevance::relevant_variables;
@@ -54,7 +54,7 @@ impl FiniteDomain {
 pub fn finite_domain(domain: &ir::Domain, task: &GroundTask) -> FiniteDomain {
     let invariants = synthesise(domain);
     let groups = mutex_groups(&invariants, task);
-    let variables = cover(&groups, task);
+    let variables = cover(&groups, task, domain);
     let mut value_of = vec![(0, 0); task.facts.len()];
     for (index, variable) in variables.iter().enumerate() {
         for (value, fact) in variable.facts.iter().enumerate() {
@@ -141,31 +141,60 @@ fn keeps_one(task: &GroundTask, deleters: &[Vec<u32>], facts: &[FactId]) -> bool
     })
 }
 
-/// The greedy cover: repeatedly the group with the most facts not yet covered, reduced to
-/// those; ties go to the earlier group. Then a variable for each fact still uncovered.
-fn cover(groups: &[Group], task: &GroundTask) -> Vec<FdrVariable> {
+/// The greedy cover, as Fast Downward's translator chooses (`choose_groups`): repeatedly the
+/// group with the most facts not yet covered, reduced to those; then a variable for each fact
+/// still uncovered. Ties are broken as FD breaks them, since they decide which facts share a
+/// variable and so which values a domain transition graph passes: groups are sorted (each by
+/// atom, then as lists), filled into buckets by size in that order, and taken last first; a
+/// group that has shrunk goes to the back of its new bucket. Atoms compare by predicate name,
+/// then by their objects in declaration order (FD compares object names). On freecell this
+/// gives each card the variable "what lies on it" (clear, a card, in a cell, home) rather than
+/// "where it lies", as FD does, and with it FD's landmark count (60 and 82 on the wide tier's
+/// w02 and w03, where the first group won before with 44 and 60).
+fn cover(groups: &[Group], task: &GroundTask, domain: &ir::Domain) -> Vec<FdrVariable> {
+    let key = |f: &FactId| {
+        let fact = &task.facts[f.0 as usize];
+        (domain.predicates[fact.predicate.0 as usize].name.as_str(), fact.arguments.as_slice())
+    };
+    // Each group's facts in atom order, with whether exactly one of them always holds.
+    let mut sorted: Vec<(Vec<FactId>, bool)> = groups
+        .iter()
+        .map(|g| {
+            let mut facts = g.facts.clone();
+            facts.sort_by_key(&key);
+            (facts, g.exactly_one)
+        })
+        .collect();
+    sorted.sort_by(|a, b| a.0.iter().map(&key).cmp(b.0.iter().map(&key)));
     let mut covered = vec![false; task.facts.len()];
-    // A lazy queue: an entry's count may be stale, and is checked when it comes out.
-    let mut queue: BinaryHeap<(usize, std::cmp::Reverse<usize>)> =
-        groups.iter().enumerate().map(|(i, g)| (g.facts.len(), std::cmp::Reverse(i))).collect();
+    let max = sorted.iter().map(|g| g.0.len()).max().unwrap_or(0);
+    let mut buckets: Vec<Vec<usize>> = vec![Vec::new(); max + 1];
+    for (index, group) in sorted.iter().enumerate() {
+        buckets[group.0.len()].push(index);
+    }
+    let uncovered_count =
+        |index: usize, covered: &[bool]| sorted[index].0.iter().filter(|f| !covered[f.0 as usize]).count();
+    let mut size = max;
     let mut variables = Vec::new();
-    while let Some((count, std::cmp::Reverse(index))) = queue.pop() {
-        let group = &groups[index];
-        let uncovered: Vec<FactId> = group.facts.iter().copied().filter(|f| !covered[f.0 as usize]).collect();
-        if uncovered.len() < count {
-            if !uncovered.is_empty() {
-                queue.push((uncovered.len(), std::cmp::Reverse(index)));
-            }
+    while size > 1 {
+        let Some(index) = buckets[size].pop() else {
+            size -= 1;
+            continue;
+        };
+        let now = uncovered_count(index, &covered);
+        if now != size {
+            buckets[now].push(index);
             continue;
         }
-        if uncovered.is_empty() {
-            continue;
-        }
+        let (facts, exactly_one) = &sorted[index];
+        let mut uncovered: Vec<FactId> = facts.iter().copied().filter(|f| !covered[f.0 as usize]).collect();
         for fact in &uncovered {
             covered[fact.0 as usize] = true;
         }
-        let whole = uncovered.len() == group.facts.len();
-        let none_of_those = !(whole && group.exactly_one) || uncovered.len() == 1;
+        let whole = uncovered.len() == facts.len();
+        let none_of_those = !(whole && *exactly_one) || uncovered.len() == 1;
+        // Values in fact order, as before: the order of values decides nothing.
+        uncovered.sort_unstable();
         variables.push(FdrVariable { facts: uncovered, none_of_those });
     }
     let left = (0..task.facts.len() as u32).map(FactId).filter(|f| !covered[f.0 as usize]);
