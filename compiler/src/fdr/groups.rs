@@ -172,8 +172,6 @@ fn cover(groups: &[Group], task: &GroundTask, domain: &ir::Domain) -> Vec<FdrVar
     for (index, group) in sorted.iter().enumerate() {
         buckets[group.0.len()].push(index);
     }
-    let uncovered_count =
-        |index: usize, covered: &[bool]| sorted[index].0.iter().filter(|f| !covered[f.0 as usize]).count();
     let mut size = max;
     let mut variables = Vec::new();
     while size > 1 {
@@ -181,13 +179,12 @@ fn cover(groups: &[Group], task: &GroundTask, domain: &ir::Domain) -> Vec<FdrVar
             size -= 1;
             continue;
         };
-        let now = uncovered_count(index, &covered);
-        if now != size {
-            buckets[now].push(index);
-            continue;
-        }
         let (facts, exactly_one) = &sorted[index];
         let mut uncovered: Vec<FactId> = facts.iter().copied().filter(|f| !covered[f.0 as usize]).collect();
+        if uncovered.len() != size {
+            buckets[uncovered.len()].push(index);
+            continue;
+        }
         for fact in &uncovered {
             covered[fact.0 as usize] = true;
         }

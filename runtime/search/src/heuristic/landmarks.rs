@@ -438,18 +438,7 @@ impl Builder<'_> {
     /// without it, unless one operator can achieve both (then they may become true together).
     /// Run once every landmark is known, since only simple landmarks take these orderings.
     fn forward_orders(&mut self) {
-        let mut adders: Vec<Vec<u32>> = vec![Vec::new(); self.initial.len()];
-        for action in &self.relaxed.actions {
-            if let (Some(operator), Some(list)) = (action.operator, adders.get_mut(action.add as usize)) {
-                if list.last() != Some(&operator) {
-                    list.push(operator);
-                }
-            }
-        }
-        for list in &mut adders {
-            list.sort_unstable();
-            list.dedup();
-        }
+        let adders: Vec<Vec<u32>> = (0..self.initial.len() as u32).map(|f| self.adding(f)).collect();
         // Simple landmarks on facts: a "none of those" value has no fact the relaxation reaches.
         let facts_count = self.initial.len() as u32;
         let mut simple: Vec<(u32, u32)> = self
@@ -542,6 +531,17 @@ impl Builder<'_> {
         }
     }
 
+    /// The operators whose relaxed actions add `fact`, sorted, each once.
+    fn adding(&self, fact: u32) -> Vec<u32> {
+        let mut operators: Vec<u32> = self.achievers[fact as usize]
+            .iter()
+            .filter_map(|&a| self.relaxed.actions[a as usize].operator)
+            .collect();
+        operators.sort_unstable();
+        operators.dedup();
+        operators
+    }
+
     /// The operators that make `var` "none of those": they delete a fact of it and add none.
     fn deleters(&self, var: u32) -> Vec<u32> {
         (0..self.task.operators.len() as u32)
@@ -573,12 +573,7 @@ impl Builder<'_> {
             let (facts, mut operators) = match none_of {
                 Some(var) => (self.transitions.facts_of(var).to_vec(), self.deleters(var)),
                 None => {
-                    let operators = landmark
-                        .facts
-                        .iter()
-                        .flat_map(|&f| self.achievers[f as usize].iter())
-                        .filter_map(|&a| self.relaxed.actions[a as usize].operator)
-                        .collect();
+                    let operators = landmark.facts.iter().flat_map(|&f| self.adding(f)).collect();
                     (landmark.facts, operators)
                 }
             };
