@@ -13,6 +13,7 @@ pub mod lazy;
 pub mod limits;
 mod open_list;
 pub mod plan;
+mod prepared;
 mod space;
 pub mod state;
 pub mod state_store;
@@ -23,6 +24,7 @@ pub use engine::{EngineConfig, Priority};
 pub use evaluator::{CostType, Evaluator};
 pub use limits::{Exceeded, Limits};
 pub use plan::{Outcome, Plan, Statistics};
+pub use prepared::PreparedSearch;
 pub use state::{SearchTask, State};
 
 use atamp_compiler::ground::{FactId, GroundTask};
@@ -56,11 +58,20 @@ fn search_from(
     limits: &Limits,
 ) -> (Outcome, Statistics) {
     let mut config = spec.build(search.task, facts);
-    let initial = search.state_of(facts);
+    run_engine(search, search.state_of(facts), &mut config, limits)
+}
+
+/// Runs the engine `config` from `initial`: lazy or eager, as it says.
+fn run_engine(
+    search: &SearchTask<'_>,
+    initial: State,
+    config: &mut EngineConfig,
+    limits: &Limits,
+) -> (Outcome, Statistics) {
     if config.lazy {
-        lazy::lazy_search(search, initial, &mut config, limits)
+        lazy::lazy_search(search, initial, config, limits)
     } else {
-        eager::eager_search(search, initial, &mut config, limits)
+        eager::eager_search(search, initial, config, limits)
     }
 }
 

@@ -1,6 +1,8 @@
 //! Searching from a given state of a ground task is the same search as on a copy of the task
-//! whose initial facts are that state's: same outcome, same plan, same counters.
+//! whose initial facts are that state's: same outcome, same plan, same counters. A prepared
+//! search that keeps its engine between runs searches as a fresh one from every start.
 
+use std::sync::Arc;
 use std::time::Duration;
 
 mod support;
@@ -9,7 +11,7 @@ use support::fixture_task;
 
 use atamp_compiler::ground::GroundTask;
 
-use atamp_search::{Limits, Outcome, SearchTask, State};
+use atamp_search::{Limits, Outcome, PreparedSearch, SearchTask, State};
 
 fn limits() -> Limits {
     Limits::time(Duration::from_secs(60))
@@ -63,4 +65,35 @@ fn running_from_the_initial_state_is_running() {
         atamp_search::run_from(&task, &initial, &spec, &limits()),
         atamp_search::run(&task, &spec, &limits())
     );
+}
+
+#[test]
+fn a_prepared_search_runs_from_every_start_as_a_fresh_one() {
+    // Heuristics the same from every start keep their engine between runs (ff, hadd, lmcut);
+    // the landmark count is built again for each start. Later starts first, so a kept engine
+    // has searched from elsewhere before.
+    let configs = ["lazy_gbfs(ff(), preferred=ff())", "astar(lmcut())", "wastar(hadd(), w=2)", "lama-first"];
+    for name in ["delivery", "elevator-adl", "towers"] {
+        let task = fixture_task(name);
+        let mut states = states_along_a_plan(&task);
+        states.reverse();
+        for config in configs {
+            let spec = atamp_search::parse_search(config).unwrap();
+            let mut prepared = PreparedSearch::new(Arc::new(task.clone()), spec.clone());
+            for state in &states {
+                let expected = atamp_search::run_from(&task, state, &spec, &limits());
+                assert_eq!(prepared.run_from(state, &limits()), expected, "{name} with {config}");
+            }
+        }
+    }
+}
+
+#[test]
+fn only_heuristics_built_for_no_start_in_particular_are_kept() {
+    let kept = |text: &str| atamp_search::parse_search(text).unwrap().same_from_every_start();
+    assert!(kept("lazy_gbfs(ff(), preferred=ff())"));
+    assert!(kept("astar(lmcut())"));
+    assert!(kept("eager_gbfs(goalcount())"));
+    assert!(!kept("lama-first"));
+    assert!(!kept("eager_gbfs(ff(), preferred=lmcount())"));
 }

@@ -39,6 +39,14 @@ pub trait HeuristicOptions: AnyEq + fmt::Debug + Send + Sync {
     /// Whether the heuristic never overestimates with these options, so that A* with it
     /// returns optimal plans.
     fn admissible(&self) -> bool;
+
+    /// Whether an evaluator built with these options is the same from every start and keeps
+    /// nothing from one search to the next (its buffers are refilled for every state), so that
+    /// one built evaluator may serve every search of its task. Heuristics built for their start
+    /// or told how states are reached (the landmark count) are not.
+    fn same_from_every_start(&self) -> bool {
+        false
+    }
 }
 
 /// A heuristic with its options: the component's name and its bound options.
@@ -62,6 +70,11 @@ impl HeuristicSpec {
     /// Whether the heuristic never overestimates, as its descriptor says.
     pub fn is_admissible(&self) -> bool {
         self.options.admissible()
+    }
+
+    /// Whether one evaluator of it may serve every search of a task, whatever the start.
+    pub fn same_from_every_start(&self) -> bool {
+        self.options.same_from_every_start()
     }
 
     /// The evaluator for `task`, searching from the facts `initial`.
@@ -114,6 +127,13 @@ impl SearchSpec {
             reopen_closed: self.reopen_closed,
             cost_type: self.cost_type,
         }
+    }
+
+    /// Whether an engine built by [`SearchSpec::build`] may run again from another start of the
+    /// same task and search exactly as a fresh one: every heuristic it names is the same from
+    /// every start.
+    pub fn same_from_every_start(&self) -> bool {
+        self.open.iter().chain(&self.preferred).all(HeuristicSpec::same_from_every_start)
     }
 
     /// Whether the search returns optimal plans: A* (weight 1, reopening, real costs) on

@@ -39,6 +39,11 @@ impl HeuristicOptions for FfOptions {
     fn admissible(&self) -> bool {
         false
     }
+
+    // Built from the task alone; every evaluation refills its buffers.
+    fn same_from_every_start(&self) -> bool {
+        true
+    }
 }
 
 /// h_FF over a task's delete relaxation.

@@ -49,6 +49,11 @@ impl HeuristicOptions for LmCutOptions {
     fn admissible(&self) -> bool {
         self.cost_type == CostType::Normal
     }
+
+    // Built from the task alone; every evaluation refills its buffers.
+    fn same_from_every_start(&self) -> bool {
+        true
+    }
 }
 
 /// Costs below this are zero: guards against rounding in fractional costs.

@@ -66,6 +66,11 @@ impl HeuristicOptions for BlindOptions {
     fn admissible(&self) -> bool {
         self.cost_type == CostType::Normal
     }
+
+    // Built from the task alone; every evaluation refills its buffers.
+    fn same_from_every_start(&self) -> bool {
+        true
+    }
 }
 
 /// The options of `goalcount()`: none.
@@ -81,6 +86,11 @@ impl HeuristicOptions for GoalCountOptions {
     fn admissible(&self) -> bool {
         false
     }
+
+    // Built from the task alone; every evaluation refills its buffers.
+    fn same_from_every_start(&self) -> bool {
+        true
+    }
 }
 
 /// The options of `hmax()`: none (it always counts the task's costs).
@@ -93,6 +103,11 @@ impl HeuristicOptions for HMaxOptions {
     }
 
     fn admissible(&self) -> bool {
+        true
+    }
+
+    // Built from the task alone; every evaluation refills its buffers.
+    fn same_from_every_start(&self) -> bool {
         true
     }
 }
@@ -112,6 +127,11 @@ impl HeuristicOptions for HAddOptions {
     // Summing counts shared subgoals more than once.
     fn admissible(&self) -> bool {
         false
+    }
+
+    // Built from the task alone; every evaluation refills its buffers.
+    fn same_from_every_start(&self) -> bool {
+        true
     }
 }
 
