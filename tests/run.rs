@@ -44,7 +44,7 @@ fn a_task_prints_its_plan_and_writes_the_same_bytes_for_the_same_seeds() {
     assert!(out.starts_with("(reach b10): cost "), "{out}");
     assert!(out.contains("refinement found (in-way "), "{out}");
     assert!(out.contains("move-aside") && out.contains("4 of 4 candidates"), "{out}");
-    assert!(a.starts_with("(\n  version: 2,"), "{a}");
+    assert!(a.starts_with("(\n  version: 3,"), "{a}");
     assert!(svg.starts_with("<svg") && svg.contains("polyline") && svg.contains(">b10<"), "{svg}");
 }
 

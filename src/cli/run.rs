@@ -49,6 +49,11 @@ pub struct RunArguments {
     /// Skeletons the classical planner may propose per solve (at least 1).
     #[arg(long, default_value_t = Options::default().max_skeletons, value_parser = values::count)]
     pub skeletons: usize,
+    /// Route variants solves draw from (at least 1): where several sets of blocks, equally many,
+    /// clear the way, candidates of different variants move different sets; 1 always names the
+    /// shortest route's blocks.
+    #[arg(long, default_value_t = Options::default().route_variants, value_parser = values::count)]
+    pub route_variants: usize,
     /// Refinement attempts per step (at least 1).
     #[arg(long, default_value_t = Options::default().samples_per_step, value_parser = values::count)]
     pub samples_per_step: usize,
@@ -94,6 +99,7 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
     let options = Options {
         max_skeletons: arguments.skeletons,
         samples_per_step: arguments.samples_per_step,
+        route_variants: arguments.route_variants,
         time_limit: arguments.time_limit.duration(),
         ..defaults
     };

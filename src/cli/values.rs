@@ -6,7 +6,8 @@ use std::fmt;
 use std::path::PathBuf;
 use std::time::Duration;
 
-/// A count of at least 1 (`--candidates`, `--sequence`, `--skeletons`, `--samples-per-step`).
+/// A count of at least 1 (`--candidates`, `--sequence`, `--skeletons`, `--samples-per-step`,
+/// `--route-variants`).
 pub fn count(text: &str) -> Result<usize, String> {
     match text.trim().parse::<usize>() {
         Ok(0) => Err("must be at least 1".to_string()),

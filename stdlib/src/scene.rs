@@ -91,6 +91,12 @@ pub struct Scene {
     pub settings: Settings,
     /// Answers of the builtins that depend on nothing but their arguments and the world.
     pub memo: Memo,
+    /// Which of the routes that cross the fewest movable bodies the obstruction queries name
+    /// (`std/obstructs-visit` and its kin): 0 the shortest; any other value breaks ties between
+    /// routes crossing equally many by weights it draws for the bodies, so that plans refined
+    /// under different variants may move different bodies where more than one set clears the
+    /// way. A refinement planner sets it per solve.
+    pub route_variant: u64,
 }
 
 /// Where an object is: in the plane, in space, or both.

@@ -182,6 +182,7 @@ fn candidates_ending_alike_share_one_estimate() -> Result {
         steps: Vec::new(),
         cost: 0.0,
         skeletons: 1,
+        route_variant: 0,
         start: here.state.clone(),
         end: end.state.clone(),
     };

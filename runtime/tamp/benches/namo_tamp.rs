@@ -80,25 +80,44 @@ fn main() -> Result {
         100.0 * geometric_blocked as f64 / n.max(1) as f64
     );
 
-    // One `--candidates 100` decision per scene, on its first task.
-    let decisions = scenes.min(10);
-    let mut times = Vec::new();
+    // One `--candidates 100` decision per scene (up to 40), on one task each: the median of all,
+    // and of those whose chosen plan moves a block and those whose plan moves none, which differ
+    // by two orders of magnitude (a moved block gives each candidate a world of its own).
+    let decisions = scenes.min(40);
+    let (mut all, mut moving, mut still) = (Vec::new(), Vec::new(), Vec::new());
     for scene_seed in 0..decisions {
         let situation = generate(&model, 10_000 + scene_seed, &options.settings)?;
         let began = Instant::now();
         let decision =
             best_of(&mut planner, &situation, &tasks[(scene_seed % 10) as usize].0, scene_seed, 100)?;
-        times.push(began.elapsed().as_secs_f64() * 1000.0);
-        if decision.best.is_none() {
-            eprintln!("decision {scene_seed}: no candidate found a plan");
+        let milliseconds = began.elapsed().as_secs_f64() * 1000.0;
+        all.push(milliseconds);
+        match &decision.best {
+            Some(plan) if plan.count("move-aside") > 0 => moving.push(milliseconds),
+            Some(_) => still.push(milliseconds),
+            None => eprintln!("decision {scene_seed}: no candidate found a plan"),
         }
     }
-    times.sort_by(f64::total_cmp);
     println!(
-        "  100-candidate decision: median {:.1} ms, min {:.1} ms, max {:.1} ms over {decisions} scenes (target <= 50 ms)",
-        times[times.len() / 2],
-        times[0],
-        times[times.len() - 1]
+        "  100-candidate decision: median {} over {decisions} scenes (target <= 50 ms); moving a block: {}; moving none: {}",
+        median(&mut all),
+        median(&mut moving),
+        median(&mut still)
     );
     Ok(())
+}
+
+/// `median (min – max) ms over n` of `times`, or `none`.
+fn median(times: &mut [f64]) -> String {
+    if times.is_empty() {
+        return "none".to_string();
+    }
+    times.sort_by(f64::total_cmp);
+    format!(
+        "{:.1} ms ({:.1} – {:.1} ms, {} decisions)",
+        times[times.len() / 2],
+        times[0],
+        times[times.len() - 1],
+        times.len()
+    )
 }

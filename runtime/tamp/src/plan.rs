@@ -45,6 +45,9 @@ pub struct TampPlan {
     pub cost: f64,
     /// Skeletons the classical planner proposed; one more than the replans.
     pub skeletons: usize,
+    /// The route variant it was refined under (see `Scene::route_variant`): its checks ask
+    /// the same obstruction questions under it.
+    pub route_variant: u64,
     /// Where it started.
     pub start: ContinuousState,
     /// Where it ends.

@@ -11,7 +11,7 @@ use crate::plan::{Step, TampPlan};
 use crate::state::{ContinuousState, NamedValue};
 
 /// The plan file format's version; bump it on any change a reader would notice.
-pub const PLAN_FILE_VERSION: u32 = 2;
+pub const PLAN_FILE_VERSION: u32 = 3;
 
 /// A plan file: one or more tasks planned in sequence in one scene.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -44,6 +44,8 @@ pub struct PlannedTask {
     pub cost: f64,
     /// Skeletons the classical planner proposed.
     pub skeletons: usize,
+    /// The route variant it was refined under (version 3 on).
+    pub route_variant: u64,
     /// The continuous state it starts from.
     pub start: Vec<NamedValue>,
     /// Its steps, each with its values, motion and cost.
@@ -59,6 +61,7 @@ impl PlannedTask {
             task: plan.task.clone(),
             cost: plan.cost,
             skeletons: plan.skeletons,
+            route_variant: plan.route_variant,
             start: plan.start.named(model),
             steps: plan.steps.clone(),
             end: plan.end.named(model),
@@ -72,6 +75,7 @@ impl PlannedTask {
             steps: self.steps.clone(),
             cost: self.cost,
             skeletons: self.skeletons,
+            route_variant: self.route_variant,
             start: ContinuousState::from_named(model, &self.start)?,
             end: ContinuousState::from_named(model, &self.end)?,
         })

@@ -3,13 +3,15 @@
 //! a step that cannot be refined has its precondition's tests decided on the scene, the true
 //! ones become facts, and the planner replans from the state the refined prefix reached.
 
+use std::collections::hash_map::Entry;
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use atamp_compiler::ground::{FactId, GroundCondition, GroundTask, Operator};
 use atamp_compiler::ir::{Expression, PredicateKind};
-use atamp_search::{Limits, Outcome, SearchSpec, SearchTask, State};
+use atamp_keys::derive_seed;
+use atamp_search::{Limits, Outcome, PreparedSearch, SearchSpec, SearchTask, State};
 use atamp_stdlib::{Settings, Value};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -21,6 +23,10 @@ use crate::model::Model;
 use crate::plan::{MotionRecord, NoPlan, NoPlanReason, SkeletonAttempt, Solve, Step, StepFailure, TampPlan};
 use crate::state::Situation;
 use crate::task::{ground_instance, TaskInstance};
+
+/// The stream of a solve's seed its route variant is drawn from (apart from the solve's own
+/// random stream, so the variant changes no other draw).
+const ROUTE_VARIANT_STREAM: u64 = 0x0072_6f75_7465;
 
 /// How hard refinement tries.
 #[derive(Clone, Debug)]
@@ -35,6 +41,11 @@ pub struct Options {
     pub draws_per_sample: usize,
     /// Wall-clock limit of one solve. Results do not depend on it unless it runs out.
     pub time_limit: Duration,
+    /// How many route variants solves draw from (each solve one, by its seed): where several
+    /// sets of bodies, equally many, clear the way, solves of different variants may move
+    /// different sets, so a decision's candidates differ in which bodies they move. 1: every
+    /// solve names the shortest route's bodies.
+    pub route_variants: usize,
     /// The builtins' settings: motion resolution, planner budget, attempts.
     pub settings: Settings,
 }
@@ -56,18 +67,21 @@ impl Default for Options {
             samples_per_step: 4,
             draws_per_sample: 100,
             time_limit: Duration::from_secs(10),
+            route_variants: 8,
             settings,
         }
     }
 }
 
-/// Solves tasks of one model; keeps each task's ground task between solves.
+/// Solves tasks of one model; keeps each task's ground task, and its classical search's
+/// heuristics, between solves.
 pub struct Planner<'m> {
     model: &'m Model,
     interpreter: Interpreter<'m>,
     options: Options,
     search: SearchSpec,
-    grounded: HashMap<TaskInstance, Arc<GroundTask>>,
+    /// Each task's search, on its ground task (taken out while a solve of it runs).
+    searches: HashMap<TaskInstance, PreparedSearch>,
 }
 
 /// What refining one step gave.
@@ -102,7 +116,7 @@ impl<'m> Planner<'m> {
                 "see `atamp plan --help-search`",
             )
         })?;
-        Ok(Planner { model, interpreter: Interpreter::new(model), options, search, grounded: HashMap::new() })
+        Ok(Planner { model, interpreter: Interpreter::new(model), options, search, searches: HashMap::new() })
     }
 
     /// The model.
@@ -117,12 +131,18 @@ impl<'m> Planner<'m> {
 
     /// The ground task of an instance, grounded once and shared by every solve.
     pub fn ground(&mut self, instance: &TaskInstance) -> Result<Arc<GroundTask>, TampError> {
-        if let Some(task) = self.grounded.get(instance) {
-            return Ok(Arc::clone(task));
+        Ok(Arc::clone(self.prepared(instance)?.task()))
+    }
+
+    /// The search of an instance's task, made on first use.
+    fn prepared(&mut self, instance: &TaskInstance) -> Result<&mut PreparedSearch, TampError> {
+        match self.searches.entry(instance.clone()) {
+            Entry::Occupied(entry) => Ok(entry.into_mut()),
+            Entry::Vacant(entry) => {
+                let task = Arc::new(ground_instance(self.model, instance)?);
+                Ok(entry.insert(PreparedSearch::new(task, self.search.clone())))
+            }
         }
-        let task = Arc::new(ground_instance(self.model, instance)?);
-        self.grounded.insert(instance.clone(), Arc::clone(&task));
-        Ok(task)
     }
 
     /// Solves `instance` from `start`; `seed` decides every random choice.
@@ -132,13 +152,33 @@ impl<'m> Planner<'m> {
         instance: &TaskInstance,
         seed: u64,
     ) -> Result<Solve, TampError> {
+        self.prepared(instance)?;
+        let Some(mut search) = self.searches.remove(instance) else {
+            return Err(TampError::model("a task's search went missing", "this is a bug in atamp"));
+        };
+        let solved = self.solve_with(&mut search, start, instance, seed);
+        self.searches.insert(instance.clone(), search);
+        solved
+    }
+
+    /// [`Planner::solve`], with the task's search taken out of the planner.
+    fn solve_with(
+        &self,
+        search: &mut PreparedSearch,
+        start: &Situation,
+        instance: &TaskInstance,
+        seed: u64,
+    ) -> Result<Solve, TampError> {
         let began = Instant::now();
-        let ground = self.ground(instance)?;
+        let ground = Arc::clone(search.task());
         let task_name = instance.describe(self.model);
         let search_task = SearchTask::new(&ground);
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let mut symbolic = search_task.initial_state();
+        let route_variant =
+            derive_seed(seed, ROUTE_VARIANT_STREAM) % self.options.route_variants.max(1) as u64;
         let mut situation = start.clone();
+        situation.scene.route_variant = route_variant;
         let mut steps: Vec<Step> = Vec::new();
         let mut pending: Vec<String> = Vec::new();
         let mut retracted: Vec<String> = Vec::new();
@@ -156,7 +196,7 @@ impl<'m> Planner<'m> {
             if remaining.is_zero() {
                 return no_plan(NoPlanReason::TimeLimit, skeletons, asserted);
             }
-            let operators = match self.skeleton(&ground, &search_task, &symbolic, remaining) {
+            let operators = match self.skeleton(search, &search_task, &symbolic, remaining) {
                 Skeleton::Found(operators) => operators,
                 Skeleton::LimitReached => return no_plan(NoPlanReason::TimeLimit, skeletons, asserted),
                 Skeleton::Unsolvable => {
@@ -228,6 +268,7 @@ impl<'m> Planner<'m> {
                             steps.clear();
                             (symbolic, pending, retracted) = (state, facts, gone);
                             situation = start.clone();
+                            situation.scene.route_variant = route_variant;
                         }
                         failed = true;
                         break;
@@ -241,6 +282,7 @@ impl<'m> Planner<'m> {
                     steps,
                     cost,
                     skeletons: skeletons.len(),
+                    route_variant,
                     start: start.state.clone(),
                     end: situation.state,
                 }));
@@ -252,7 +294,7 @@ impl<'m> Planner<'m> {
     /// A skeleton from `state`, searched on the ground task itself (no copy per replan).
     fn skeleton(
         &self,
-        ground: &GroundTask,
+        search: &mut PreparedSearch,
         search_task: &SearchTask<'_>,
         state: &State,
         remaining: Duration,
@@ -260,7 +302,7 @@ impl<'m> Planner<'m> {
         if search_task.is_goal(state) {
             return Skeleton::Found(Vec::new());
         }
-        let (outcome, _) = atamp_search::run_from(ground, state, &self.search, &Limits::time(remaining));
+        let (outcome, _) = search.run_from(state, &Limits::time(remaining));
         match outcome {
             Outcome::Solved(plan) => Skeleton::Found(plan.operators),
             Outcome::Unsolvable => Skeleton::Unsolvable,

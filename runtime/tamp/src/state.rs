@@ -119,6 +119,7 @@ fn clone_scene(scene: &Scene) -> Scene {
         regions: scene.regions.clone(),
         settings: scene.settings.clone(),
         memo: scene.memo.clone(),
+        route_variant: scene.route_variant,
     }
 }
 

@@ -76,6 +76,8 @@ fn check(
     let search = SearchTask::new(ground);
     let mut symbolic = search.initial_state();
     let mut situation = Situation::new(model, plan.start.clone(), settings)?;
+    // Certificates that ask obstruction questions ask them as refinement did.
+    situation.scene.route_variant = plan.route_variant;
     // The builtins a plan is checked with (certificates, lengths) draw nothing; a fixed stream
     // keeps the check deterministic all the same.
     let mut rng = ChaCha8Rng::seed_from_u64(0);

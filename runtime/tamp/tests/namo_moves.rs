@@ -1,7 +1,8 @@
 //! NAMO's moves as the paper has them: a moved block ends within 1.5 m of where it was, clear
 //! of every body; its move costs 200 plus the drive and the carry; a drive whose sampling budget
 //! runs out follows a grid route instead of moving a block; and the geometric question of
-//! whether a task needs a block moved at all.
+//! whether a task needs a block moved at all; and candidates that move different blocks where
+//! more than one set clears the way.
 
 mod support;
 
@@ -147,5 +148,44 @@ fn whether_a_task_needs_a_block_moved_is_decided_by_geometry() -> Result {
     assert!(needs_block_moved(&wall, &start, beyond)?, "b10 is walled off");
     let before = wall.object("b5").ok_or("no b5")?;
     assert!(!needs_block_moved(&wall, &start, before)?, "the wall's west face is open");
+    Ok(())
+}
+
+/// The blocks a plan moves, in order.
+fn moved_blocks(plan: &TampPlan) -> Vec<String> {
+    let moved = plan.steps.iter().filter_map(|s| s.action.strip_prefix("move-aside "));
+    moved.filter_map(|rest| rest.split_whitespace().next()).map(str::to_string).collect()
+}
+
+#[test]
+fn candidates_move_different_blocks_where_several_sets_clear_the_way() -> Result {
+    // Any two neighbours of the wall's nine blocks open it: solves under different route
+    // variants open it in different places, and each plan passes the check (which asks the
+    // obstruction questions under the plan's variant).
+    let model = model(NAMO, WALL)?;
+    let start = fixed_start(&model)?;
+    let mut sets = Vec::new();
+    for seed in 0..8 {
+        let plan = plan_with(&model, &start, "(reach b10)", seed, Options::default())?;
+        let mut blocks = moved_blocks(&plan);
+        assert_eq!(blocks.len(), 2, "two blocks open the wall: {blocks:?}");
+        blocks.sort();
+        if !sets.contains(&blocks) {
+            sets.push(blocks);
+        }
+    }
+    assert!(sets.len() >= 2, "every solve opened the wall in one place: {sets:?}");
+
+    // With one variant, every solve names the shortest route's blocks.
+    let single = Options { route_variants: 1, ..Options::default() };
+    let mut only = Vec::new();
+    for seed in 0..4 {
+        let mut blocks = moved_blocks(&plan_with(&model, &start, "(reach b10)", seed, single.clone())?);
+        blocks.sort();
+        if !only.contains(&blocks) {
+            only.push(blocks);
+        }
+    }
+    assert_eq!(only.len(), 1, "one variant, yet the solves moved {only:?}");
     Ok(())
 }

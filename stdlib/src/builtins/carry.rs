@@ -104,7 +104,7 @@ pub fn carry_spot(
         if edge_is_valid(&carrying, &hold, &end)? {
             return Ok(Value::Bool(true));
         }
-        let route = grid_route(&carrying, grid_of(scene), &hold, std::slice::from_ref(&end), None)?;
+        let route = grid_route(&carrying, grid_of(scene), &hold, std::slice::from_ref(&end), None, 0)?;
         return Ok(Value::Bool(route.is_some()));
     }
     Ok(Value::Bool(false))
@@ -203,6 +203,7 @@ fn reachable_from(
                 &conf_of(home_pose),
                 std::slice::from_ref(&approach),
                 None,
+                0,
             )?;
             Ok(Value::Bool(route.is_some()))
         })?;

@@ -8,6 +8,9 @@
 //! A route may go through movable bodies the space lets it pass through (a space that ignores
 //! them): entering a cell where the robot touches a body it did not touch in the cell before
 //! costs [`CROSSING`] metres, so the cheapest route crosses the fewest bodies, then is shortest.
+//! A route variant other than 0 weighs each body's crossing a little differently (at most
+//! [`TIE_WEIGHT`] more), so that among routes crossing equally many bodies it picks a set of
+//! bodies by their weights instead of the shortest route.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -23,6 +26,22 @@ use crate::error::BuiltinError;
 /// The metres a route pays for each movable body it enters: more than any route in a room is
 /// long, so that fewer crossings always win.
 const CROSSING: f64 = 1.0e4;
+
+/// The most a route variant adds to one crossing's cost, as a share of [`CROSSING`]: small
+/// enough that crossing one body more always costs more than any weighing of one fewer, for
+/// up to 15 bodies crossed.
+const TIE_WEIGHT: f64 = 1.0 / 16.0;
+
+/// What entering `body` costs a route of variant `variant`: [`CROSSING`], times a weight in
+/// [1, 1 + [`TIE_WEIGHT`]) drawn from the variant and the body for variants other than 0.
+fn crossing_cost(variant: u64, body: BodyId) -> f64 {
+    if variant == 0 {
+        return CROSSING;
+    }
+    let draw = atamp_keys::derive_seed(variant, body.0 as u64);
+    let unit = (draw >> 11) as f64 / (1u64 << 53) as f64;
+    CROSSING * (1.0 + TIE_WEIGHT * unit)
+}
 
 /// The grid: a rectangle and its step (m).
 #[derive(Clone, Copy, Debug)]
@@ -141,13 +160,15 @@ impl Cells<'_, '_> {
 
 /// The route from `start` to one of `approaches` (the first valid one of the cheapest), and on
 /// to `then` when given, over the grid; `None` when the space's obstacles allow none at the
-/// grid's resolution. Cells are positions at the start's heading.
+/// grid's resolution. Cells are positions at the start's heading. Crossings of movable bodies
+/// are weighed as route variant `variant` says (0: all alike).
 pub(crate) fn grid_route(
     space: &Se2Space<'_>,
     grid: Grid,
     start: &[f64],
     approaches: &[Conf],
     then: Option<&[f64]>,
+    variant: u64,
 ) -> Result<Option<GridRoute>, BuiltinError> {
     if grid.step <= 0.0 || grid.max.x <= grid.min.x || grid.max.y <= grid.min.y || start.len() != 3 {
         return Err(BuiltinError::BadArguments {
@@ -240,9 +261,10 @@ pub(crate) fn grid_route(
         let here: Vec<BodyId> = cells.touched(cell)?.map(<[BodyId]>::to_vec).unwrap_or_default();
         for (neighbour, length) in cells.neighbours(cell).into_iter().flatten() {
             let Some(touched) = cells.touched(neighbour)? else { continue };
-            let entered = touched.iter().filter(|id| !here.contains(id)).count();
+            let entered: f64 =
+                touched.iter().filter(|id| !here.contains(id)).map(|id| crossing_cost(variant, *id)).sum();
             let state_next = neighbour * 2 + phase;
-            let through = g + length + CROSSING * entered as f64;
+            let through = g + length + entered;
             if through < cost[state_next] {
                 cost[state_next] = through;
                 parent[state_next] = state;

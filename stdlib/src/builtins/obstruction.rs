@@ -2,9 +2,10 @@
 //! ?target ?obstacle)`: the movable bodies in the way of a base visit or of a drive to a target,
 //! the explanation refinement asserts when a drive fails; and `(std/leaves-visit …)`, whether a
 //! spot for a moved body keeps that route free. The route is the grid route (see
-//! [`super::grid`]) that crosses the fewest movable bodies, then is shortest: an exact answer at
-//! the grid's resolution, computed once per question and world (memoised), so asking it for
-//! every obstacle in turn searches once.
+//! [`super::grid`]) that crosses the fewest movable bodies, then is shortest (or, under the
+//! scene's route variant, then lightest by the variant's weights): an exact answer at the grid's
+//! resolution, computed once per question, variant and world (memoised), so asking it for every
+//! obstacle in turn searches once.
 
 use atamp_geometry::{pose2, BodyId, Dimension, Planar, Pose2};
 use atamp_motion::Obstacles;
@@ -70,9 +71,10 @@ fn obstructs(
 pub(crate) type Crossings = (Vec<Conf>, Vec<BodyId>);
 
 /// The grid route of the robot from `start` to just clear of `target` (and on to `then`) that
-/// avoids fixed bodies and the target and crosses the fewest movable bodies, as its waypoints
-/// at the grid's resolution and the bodies it crosses; `None` when fixed bodies allow no route.
-/// Memoised under a key of the whole question.
+/// avoids fixed bodies and the target and crosses the fewest movable bodies (ties broken by the
+/// scene's route variant), as its waypoints at the grid's resolution and the bodies it crosses;
+/// `None` when fixed bodies allow no route. Memoised under a key of the whole question and the
+/// variant.
 pub(crate) fn fewest_crossings(
     context: &mut Context<'_>,
     robot: &str,
@@ -86,6 +88,8 @@ pub(crate) fn fewest_crossings(
         Value::Pose2(*start),
         Value::Object(target.to_string()),
         then.map_or(Value::Nothing, |p| Value::Pose2(*p)),
+        // Exact as a float: variants are small counts.
+        Value::Real(scene.route_variant as f64),
     ];
     // The robot's own body is no obstacle of its routes, and where they start is in the
     // question: the answer does not depend on where the robot stands.
@@ -97,8 +101,15 @@ pub(crate) fn fewest_crossings(
     let (space, _) = base_space(scene, robot, Obstacles::fixed_only().including(target_id))?;
     let approaches = approaches_seen_from(scene, robot, target, start)?;
     let then = then.map(conf_of);
-    let route = grid_route(&space, grid_of(scene), &conf_of(start), &approaches, then.as_deref())?
-        .map(|route| (route.waypoints, route.crossed));
+    let route = grid_route(
+        &space,
+        grid_of(scene),
+        &conf_of(start),
+        &approaches,
+        then.as_deref(),
+        scene.route_variant,
+    )?
+    .map(|route| (route.waypoints, route.crossed));
     scene.memo.put(key, Answer::Route(route.clone()));
     Ok(route)
 }
