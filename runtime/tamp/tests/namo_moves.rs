@@ -6,6 +6,8 @@
 
 mod support;
 
+use std::collections::BTreeSet;
+
 use support::{fixed_start, model, Result, NAMO, OPEN, WALL};
 
 use atamp_tamp::geometric_need::needs_block_moved;
@@ -151,10 +153,13 @@ fn whether_a_task_needs_a_block_moved_is_decided_by_geometry() -> Result {
     Ok(())
 }
 
-/// The blocks a plan moves, in order.
+/// The blocks a plan moves, sorted.
 fn moved_blocks(plan: &TampPlan) -> Vec<String> {
     let moved = plan.steps.iter().filter_map(|s| s.action.strip_prefix("move-aside "));
-    moved.filter_map(|rest| rest.split_whitespace().next()).map(str::to_string).collect()
+    let mut blocks: Vec<String> =
+        moved.filter_map(|rest| rest.split_whitespace().next()).map(str::to_string).collect();
+    blocks.sort();
+    blocks
 }
 
 #[test]
@@ -164,28 +169,19 @@ fn candidates_move_different_blocks_where_several_sets_clear_the_way() -> Result
     // obstruction questions under the plan's variant).
     let model = model(NAMO, WALL)?;
     let start = fixed_start(&model)?;
-    let mut sets = Vec::new();
-    for seed in 0..8 {
-        let plan = plan_with(&model, &start, "(reach b10)", seed, Options::default())?;
-        let mut blocks = moved_blocks(&plan);
-        assert_eq!(blocks.len(), 2, "two blocks open the wall: {blocks:?}");
-        blocks.sort();
-        if !sets.contains(&blocks) {
-            sets.push(blocks);
+    let sets_moved = |seeds: std::ops::Range<u64>, options: &Options| -> Result<BTreeSet<Vec<String>>> {
+        let mut sets = BTreeSet::new();
+        for seed in seeds {
+            let blocks = moved_blocks(&plan_with(&model, &start, "(reach b10)", seed, options.clone())?);
+            assert_eq!(blocks.len(), 2, "two blocks open the wall: {blocks:?}");
+            sets.insert(blocks);
         }
-    }
+        Ok(sets)
+    };
+    let sets = sets_moved(0..8, &Options::default())?;
     assert!(sets.len() >= 2, "every solve opened the wall in one place: {sets:?}");
-
     // With one variant, every solve names the shortest route's blocks.
-    let single = Options { route_variants: 1, ..Options::default() };
-    let mut only = Vec::new();
-    for seed in 0..4 {
-        let mut blocks = moved_blocks(&plan_with(&model, &start, "(reach b10)", seed, single.clone())?);
-        blocks.sort();
-        if !only.contains(&blocks) {
-            only.push(blocks);
-        }
-    }
+    let only = sets_moved(0..4, &Options { route_variants: 1, ..Options::default() })?;
     assert_eq!(only.len(), 1, "one variant, yet the solves moved {only:?}");
     Ok(())
 }
