@@ -16,6 +16,7 @@ use crate::schema::{Experiment, Paths, Pipeline};
 use crate::store::StageTimes;
 
 mod checks;
+mod paper;
 
 /// `results.ron`: the summary and what it was computed from.
 #[derive(Serialize)]
@@ -111,8 +112,9 @@ pub struct Sources<'a> {
     pub estimator: &'a str,
 }
 
-/// The Markdown report: the headline table, the intervals, the plot, the estimator's table, the
-/// checks of labels and estimates, the wall time and the commands.
+/// The Markdown report: the headline table, the intervals, the plot, the comparison with the
+/// paper, the estimator's table, the checks of labels and estimates, the wall time and the
+/// commands.
 pub fn markdown(sources: &Sources<'_>) -> String {
     let Sources { experiment, file, quick, paths, summary, stages, plot, .. } = *sources;
     let pipeline = experiment.pipeline(quick);
@@ -121,6 +123,7 @@ pub fn markdown(sources: &Sources<'_>) -> String {
     headline(&mut text, experiment, summary);
     intervals(&mut text, pipeline, summary);
     let _ = writeln!(text, "\n![Average cost of each task of the sequence, with 95% intervals]({plot})\n");
+    paper::against_paper(&mut text, experiment, summary, sources.trials);
     let _ = writeln!(text, "## Estimator\n\n{}", sources.estimator);
     checks::exact_labels(&mut text, sources.trials);
     if let Some(check) = sources.label_check {

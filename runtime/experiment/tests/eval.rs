@@ -82,6 +82,12 @@ fn trials_are_the_same_for_any_thread_count_and_the_report_is_checked() -> Resul
     let report = std::fs::read_to_string(one.join("RESULTS.md"))?;
     assert!(report.contains("## Estimates and exact values\n\nIn 1 trials"), "{report}");
     assert!(trials_one.contains("exact: Some(("), "{trials_one}");
+    // Each gain beside the paper's, said missed, inside or beaten, and the bounds the trials
+    // measure: what prepared tasks cost moving nothing, how often Myopic moves first and last.
+    assert!(report.contains("## Against the paper\n\n| planner | below Myopic"), "{report}");
+    assert!(report.contains("| AntTAMP | ") && report.contains("interval"), "{report}");
+    assert!(report.contains("Prepared tasks that move no block cost "), "{report}");
+    assert!(report.contains("Myopic moves a block in "), "{report}");
     // A report edited by hand is stale; the trials rewrite it.
     let experiment = tiny_experiment(&one)?;
     let file = root().join("domains/namo/experiment.ron");
