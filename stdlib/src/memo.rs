@@ -1,5 +1,6 @@
 //! The memo of pure builtins: answers keyed by the exact question ([`CallKey`], a canonical
-//! byte encoding of the builtin, its arguments and the world), shared by every copy of a scene.
+//! byte encoding of the builtin, its arguments and the world), shared by every copy of a scene;
+//! and the grid cells that grid searches have checked, keyed by the world and the space.
 
 use std::collections::hash_map::RandomState;
 use std::collections::HashMap;
@@ -52,6 +53,17 @@ pub enum Answer {
     Route(Option<(Vec<Vec<f64>>, Vec<BodyId>)>),
 }
 
+/// One cell of a grid search's checks, at its centre: blocked, or free with the movable bodies
+/// the robot touches there.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum CellCheck {
+    Blocked,
+    Free(Vec<BodyId>),
+}
+
+/// A grid's cells by index, each checked or not yet (`None`).
+pub(crate) type CheckedCells = Vec<Option<CellCheck>>;
+
 /// Answers of the builtins that are pure functions of their arguments and of the world (drives,
 /// obstruction queries), keyed by the whole question. Every copy of a scene shares them: the
 /// candidates of one decision ask the same questions of the same world, and a body that moves
@@ -59,14 +71,23 @@ pub enum Answer {
 /// by copies of one scene, whose bodies keep their shapes; another scene starts with
 /// [`Memo::fresh`]. Bounded: it forgets everything when full, which changes no answer, only how
 /// often it is computed. The map's hasher serves lookups only; nothing iterates it.
+///
+/// Beside the answers it keeps grids of checked cells, so that searches over one grid in one
+/// world (the obstruction routes of every route variant, of every question about one target)
+/// check each cell once. A cell's check is a function of the world, the space and the cell
+/// alone, so sharing it changes no route.
 #[derive(Clone, Debug, Default)]
 pub struct Memo<S = RandomState> {
     entries: Arc<Mutex<HashMap<CallKey, Answer, S>>>,
+    grids: Arc<Mutex<HashMap<CallKey, CheckedCells, S>>>,
 }
 
 impl<S: BuildHasher + Default> Memo<S> {
     /// How many answers are kept at most.
     const CAPACITY: usize = 4096;
+
+    /// How many grids of checked cells are kept at most: a NAMO grid is about 10,000 cells.
+    const GRID_CAPACITY: usize = 32;
 
     /// The answer kept for `key`.
     pub fn get(&self, key: &CallKey) -> Option<Answer> {
@@ -95,7 +116,31 @@ impl<S: BuildHasher + Default> Memo<S> {
 
     /// A memo of its own, shared with nothing.
     pub fn fresh() -> Memo<S> {
-        Memo { entries: Arc::default() }
+        Memo { entries: Arc::default(), grids: Arc::default() }
+    }
+
+    /// A copy of the cells checked so far in the grid of `cells` cells keyed by `key`; every
+    /// cell unchecked when none are kept.
+    pub(crate) fn checked_cells(&self, key: &CallKey, cells: usize) -> CheckedCells {
+        let kept = self.grids.lock().ok().and_then(|grids| grids.get(key).cloned());
+        kept.filter(|kept| kept.len() == cells).unwrap_or_else(|| vec![None; cells])
+    }
+
+    /// Keeps the checks of `checked` (cell indices into `cells`) in the grid keyed by `key`.
+    pub(crate) fn keep_checked_cells(&self, key: CallKey, cells: &CheckedCells, checked: &[usize]) {
+        let Ok(mut grids) = self.grids.lock() else { return };
+        if !grids.contains_key(&key) && grids.len() >= Self::GRID_CAPACITY {
+            grids.clear();
+        }
+        let grid = grids.entry(key).or_insert_with(|| vec![None; cells.len()]);
+        if grid.len() != cells.len() {
+            return;
+        }
+        for &cell in checked {
+            if grid[cell].is_none() {
+                grid[cell] = cells[cell].clone();
+            }
+        }
     }
 }
 
@@ -145,6 +190,20 @@ mod tests {
         copy.put(key("std/base-to", 1.0), Answer::Bodies(vec![BodyId(3)]));
         assert!(matches!(memo.get(&key("std/base-to", 1.0)), Some(Answer::Bodies(b)) if b == [BodyId(3)]));
         assert!(Memo::<RandomState>::fresh().is_empty());
+    }
+
+    #[test]
+    fn checked_cells_are_shared_by_copies_and_only_the_checked_ones_are_kept() {
+        let memo = Memo::<RandomState>::fresh();
+        let grid = key("obstruction cells", 0.0);
+        assert_eq!(memo.checked_cells(&grid, 3), vec![None, None, None]);
+        let cells = vec![Some(CellCheck::Blocked), Some(CellCheck::Free(vec![BodyId(2)])), None];
+        // Cell 1 stands for an exact pose, not its centre: the search leaves it out.
+        memo.clone().keep_checked_cells(grid.clone(), &cells, &[0]);
+        assert_eq!(memo.checked_cells(&grid, 3), vec![Some(CellCheck::Blocked), None, None]);
+        // A grid of another size under the key is not this one.
+        assert_eq!(memo.checked_cells(&grid, 4), vec![None; 4]);
+        assert!(memo.is_empty());
     }
 
     #[test]

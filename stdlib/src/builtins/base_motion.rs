@@ -117,7 +117,7 @@ pub fn base_visit(
         }
         // The approach the first leg chose may be a dead end for the onward leg: search both
         // legs together.
-        let route = grid_route(&space, grid, &start, &approaches, Some(&then), 0)?;
+        let route = grid_route(&space, grid, &start, &approaches, Some(&then), 0, None)?;
         Ok(match route {
             Some(route) => drive_along(&space, &route)?.map_or(Value::Nothing, base_motion),
             None => Value::Nothing,

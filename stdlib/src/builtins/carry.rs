@@ -18,7 +18,7 @@ use super::base_motion::base_to;
 use super::drive::{
     base_motion, base_space, body_id, conf_of, drive, grid_of, holds_around, is_beside, planner, Conf,
 };
-use super::grid::grid_route;
+use super::grid::{grid_route, SharedCells};
 use super::key::{memoized, memoized_unposed};
 use super::obstruction::leaves_visit;
 use super::{arity, object, wrong};
@@ -104,7 +104,7 @@ pub fn carry_spot(
         if edge_is_valid(&carrying, &hold, &end)? {
             return Ok(Value::Bool(true));
         }
-        let route = grid_route(&carrying, grid_of(scene), &hold, std::slice::from_ref(&end), None, 0)?;
+        let route = grid_route(&carrying, grid_of(scene), &hold, std::slice::from_ref(&end), None, 0, None)?;
         return Ok(Value::Bool(route.is_some()));
     }
     Ok(Value::Bool(false))
@@ -197,13 +197,17 @@ fn reachable_from(
             let Some(approach) = holds_around(scene, robot, moved)?.into_iter().nth(index) else {
                 return Ok(Value::Bool(false));
             };
+            let home = conf_of(home_pose);
+            // Every hold's reach from one home searches the same cells.
+            let cells = SharedCells::of(scene, "every body", robot, home[2], &[]);
             let route = grid_route(
                 &space,
                 grid_of(scene),
-                &conf_of(home_pose),
+                &home,
                 std::slice::from_ref(&approach),
                 None,
                 0,
+                Some(&cells),
             )?;
             Ok(Value::Bool(route.is_some()))
         })?;

@@ -127,7 +127,7 @@ pub(crate) fn drive_to_any(
     if let Outcome::Solved(solution) = plan(space, from, &goals[index], options)? {
         return Ok(Some((solution.path, index)));
     }
-    let Some(route) = grid_route(space, grid, from, goals, None, 0)? else { return Ok(None) };
+    let Some(route) = grid_route(space, grid, from, goals, None, 0, None)? else { return Ok(None) };
     Ok(drive_along(space, &route)?.map(|path| (path, route.approach)))
 }
 

@@ -11,6 +11,10 @@
 //! A route variant other than 0 weighs each body's crossing a little differently (at most
 //! [`TIE_WEIGHT`] more), so that among routes crossing equally many bodies it picks a set of
 //! bodies by their weights instead of the shortest route.
+//!
+//! A search may share its cell checks through the scene's memo ([`SharedCells`]): the searches
+//! of every variant of one question, and of every question in one world and space, then check
+//! each cell once.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -21,7 +25,11 @@ use atamp_motion::Se2Space;
 use nalgebra::{Point2, Vector2};
 
 use super::drive::Conf;
+use super::key::call_key_unposed;
 use crate::error::BuiltinError;
+use crate::memo::{CallKey, CellCheck, CheckedCells, Memo};
+use crate::scene::Scene;
+use crate::value::Value;
 
 /// The metres a route pays for each movable body it enters: more than any route in a room is
 /// long, so that fewer crossings always win.
@@ -65,12 +73,31 @@ pub(crate) struct GridRoute {
     pub crossed: Vec<BodyId>,
 }
 
-/// What a cell holds: not yet checked, blocked, or free with the movable bodies it touches.
-#[derive(Clone, Debug)]
-enum Cell {
-    Unknown,
-    Blocked,
-    Free(Vec<BodyId>),
+/// Where a search finds the cells other searches checked, and keeps its own: a memo and the
+/// key of the grid, which must name everything a cell's check depends on (the world, the
+/// robot, the space's obstacles, the heading and the grid).
+pub(crate) struct SharedCells<'m> {
+    memo: &'m Memo,
+    key: CallKey,
+}
+
+impl<'m> SharedCells<'m> {
+    /// The shared grid of `robot`'s base at heading `yaw` in `scene`'s world, in the space
+    /// `space` names (with the bodies in `bodies`, such as an obstacle added or ignored): the
+    /// key holds the world but the robot's own pose, which no cell's check depends on, and the
+    /// settings, which fix the grid.
+    pub(crate) fn of(
+        scene: &'m Scene,
+        space: &str,
+        robot: &str,
+        yaw: f64,
+        bodies: &[&str],
+    ) -> SharedCells<'m> {
+        let mut question = vec![Value::Object(robot.to_string()), Value::Real(yaw)];
+        question.extend(bodies.iter().map(|body| Value::Object(body.to_string())));
+        let key = call_key_unposed(scene, &format!("grid cells: {space}"), &question, Some(robot));
+        SharedCells { memo: &scene.memo, key }
+    }
 }
 
 /// An entry of the open list, ordered by the lowest estimate first, then by state index, so
@@ -103,7 +130,10 @@ struct Cells<'s, 'w> {
     yaw: f64,
     columns: i64,
     rows: i64,
-    cells: Vec<Cell>,
+    cells: CheckedCells,
+    /// The cells this search checked at their centres, for the shared grid (pinned cells stand
+    /// for exact poses and stay out of it).
+    checked: Vec<usize>,
 }
 
 impl Cells<'_, '_> {
@@ -125,16 +155,17 @@ impl Cells<'_, '_> {
 
     /// The movable bodies the robot touches in `cell`, `None` when it is blocked.
     fn touched(&mut self, cell: usize) -> Result<Option<&[BodyId]>, BuiltinError> {
-        if matches!(self.cells[cell], Cell::Unknown) {
+        if self.cells[cell].is_none() {
             let q = self.centre(cell);
-            self.cells[cell] = if self.space.is_valid(&q)? {
-                Cell::Free(self.space.movable_collisions(&q)?)
+            self.cells[cell] = Some(if self.space.is_valid(&q)? {
+                CellCheck::Free(self.space.movable_collisions(&q)?)
             } else {
-                Cell::Blocked
-            };
+                CellCheck::Blocked
+            });
+            self.checked.push(cell);
         }
         Ok(match &self.cells[cell] {
-            Cell::Free(bodies) => Some(bodies),
+            Some(CellCheck::Free(bodies)) => Some(bodies),
             _ => None,
         })
     }
@@ -142,7 +173,7 @@ impl Cells<'_, '_> {
     /// Marks `cell` free with the bodies the exact configuration `q` touches: the start, the
     /// approaches and the end stand for their cells.
     fn pin(&mut self, cell: usize, q: &[f64]) -> Result<(), BuiltinError> {
-        self.cells[cell] = Cell::Free(self.space.movable_collisions(q)?);
+        self.cells[cell] = Some(CellCheck::Free(self.space.movable_collisions(q)?));
         Ok(())
     }
 
@@ -161,7 +192,8 @@ impl Cells<'_, '_> {
 /// The route from `start` to one of `approaches` (the first valid one of the cheapest), and on
 /// to `then` when given, over the grid; `None` when the space's obstacles allow none at the
 /// grid's resolution. Cells are positions at the start's heading. Crossings of movable bodies
-/// are weighed as route variant `variant` says (0: all alike).
+/// are weighed as route variant `variant` says (0: all alike). With `shared`, cells checked by
+/// earlier searches there are not checked again, and this search's checks are kept there.
 pub(crate) fn grid_route(
     space: &Se2Space<'_>,
     grid: Grid,
@@ -169,6 +201,7 @@ pub(crate) fn grid_route(
     approaches: &[Conf],
     then: Option<&[f64]>,
     variant: u64,
+    shared: Option<&SharedCells<'_>>,
 ) -> Result<Option<GridRoute>, BuiltinError> {
     if grid.step <= 0.0 || grid.max.x <= grid.min.x || grid.max.y <= grid.min.y || start.len() != 3 {
         return Err(BuiltinError::BadArguments {
@@ -181,14 +214,26 @@ pub(crate) fn grid_route(
     }
     let columns = ((grid.max.x - grid.min.x) / grid.step).ceil() as i64 + 1;
     let rows = ((grid.max.y - grid.min.y) / grid.step).ceil() as i64 + 1;
-    let mut cells = Cells {
-        space,
-        grid,
-        yaw: start[2],
-        columns,
-        rows,
-        cells: vec![Cell::Unknown; (columns * rows) as usize],
-    };
+    let count = (columns * rows) as usize;
+    let checked_before = shared.map_or_else(|| vec![None; count], |s| s.memo.checked_cells(&s.key, count));
+    let mut cells =
+        Cells { space, grid, yaw: start[2], columns, rows, cells: checked_before, checked: Vec::new() };
+    let route = search(&mut cells, start, approaches, then, variant);
+    if let Some(shared) = shared {
+        shared.memo.keep_checked_cells(shared.key.clone(), &cells.cells, &cells.checked);
+    }
+    route
+}
+
+/// The A* search of [`grid_route`] over `cells`.
+fn search(
+    cells: &mut Cells<'_, '_>,
+    start: &[f64],
+    approaches: &[Conf],
+    then: Option<&[f64]>,
+    variant: u64,
+) -> Result<Option<GridRoute>, BuiltinError> {
+    let space = cells.space;
     // The valid approaches, by cell; the first approach of a cell stands for it.
     let mut goals: Vec<(usize, usize)> = Vec::new();
     for (index, approach) in approaches.iter().enumerate() {
@@ -236,7 +281,7 @@ pub(crate) fn grid_route(
     }
     cells.pin(start_cell, start)?;
     cost[start_cell * 2] = 0.0;
-    open.push(Open { estimate: estimate(&cells, start_cell * 2), cost: 0.0, state: start_cell * 2 });
+    open.push(Open { estimate: estimate(cells, start_cell * 2), cost: 0.0, state: start_cell * 2 });
     let mut reached = None;
     while let Some(Open { state, cost: g, .. }) = open.pop() {
         let (cell, phase) = (state / 2, state % 2);
@@ -255,7 +300,7 @@ pub(crate) fn grid_route(
             if g < cost[onward] {
                 cost[onward] = g;
                 parent[onward] = state;
-                open.push(Open { estimate: g + estimate(&cells, onward), cost: g, state: onward });
+                open.push(Open { estimate: g + estimate(cells, onward), cost: g, state: onward });
             }
         }
         let here: Vec<BodyId> = cells.touched(cell)?.map(<[BodyId]>::to_vec).unwrap_or_default();
@@ -269,7 +314,7 @@ pub(crate) fn grid_route(
                 cost[state_next] = through;
                 parent[state_next] = state;
                 open.push(Open {
-                    estimate: through + estimate(&cells, state_next),
+                    estimate: through + estimate(cells, state_next),
                     cost: through,
                     state: state_next,
                 });
@@ -285,7 +330,7 @@ pub(crate) fn grid_route(
         states.push(parent[state]);
     }
     states.reverse();
-    Ok(Some(route_along(&cells, &states, &goals, approaches, start, then)))
+    Ok(Some(route_along(cells, &states, &goals, approaches, start, then)))
 }
 
 /// The waypoints and crossed bodies of the states a search passed through.
@@ -316,7 +361,7 @@ fn route_along(
     }
     let mut crossed = Vec::new();
     for state in states {
-        if let Cell::Free(bodies) = &cells.cells[state / 2] {
+        if let Some(CellCheck::Free(bodies)) = &cells.cells[state / 2] {
             for id in bodies {
                 if !crossed.contains(id) {
                     crossed.push(*id);
@@ -362,4 +407,72 @@ pub(crate) fn drive_along(
         path.extend(onward.into_iter().skip(1));
     }
     Ok(Some(path))
+}
+
+#[cfg(test)]
+mod tests {
+    use atamp_geometry::{pose2, Mobility, Shape2, World2};
+    use atamp_keys::{KeyBytes, KeyWriter};
+    use atamp_motion::Obstacles;
+
+    use super::*;
+
+    /// A 4 × 3 room split at x = 2 by a fixed wall whose gap at the top a movable plug closes,
+    /// and a disk robot at (1, 1.5).
+    fn room() -> Result<World2, Box<dyn std::error::Error>> {
+        let mut world = World2::default();
+        world.add("wall", "wall", Shape2::rectangle(0.2, 2.0), pose2(2.0, 1.0, 0.0), Mobility::Fixed)?;
+        world.add("plug", "block", Shape2::rectangle(0.2, 1.0), pose2(2.0, 2.5, 0.0), Mobility::Movable)?;
+        world.add("robot", "robot", Shape2::Disk { radius: 0.2 }, pose2(1.0, 1.5, 0.0), Mobility::Movable)?;
+        Ok(world)
+    }
+
+    #[test]
+    fn searches_sharing_cells_find_the_same_routes_and_check_each_cell_once(
+    ) -> Result<(), Box<dyn std::error::Error>> {
+        let world = room()?;
+        let robot = world.find("robot").ok_or("no robot")?;
+        let grid = Grid { min: Point2::new(0.0, 0.0), max: Point2::new(4.0, 3.0), step: 0.1 };
+        let space = || {
+            Se2Space::new(
+                &world,
+                &Shape2::Disk { radius: 0.2 },
+                grid.min,
+                grid.max,
+                0.05,
+                Obstacles::fixed_only().ignoring(robot),
+            )
+        };
+        let (start, beyond) = ([1.0, 1.5, 0.0], vec![3.0, 1.5, 0.0]);
+        let memo = Memo::fresh();
+        let mut key = KeyBytes::new();
+        key.write_str("the room's cells");
+        let shared = SharedCells { memo: &memo, key: CallKey::new(key) };
+        for variant in 0..4 {
+            let (alone, sharing) = (space()?, space()?);
+            let route = grid_route(&alone, grid, &start, std::slice::from_ref(&beyond), None, variant, None)?;
+            let same = grid_route(
+                &sharing,
+                grid,
+                &start,
+                std::slice::from_ref(&beyond),
+                None,
+                variant,
+                Some(&shared),
+            )?;
+            let (route, same) =
+                (route.ok_or("the plug can be crossed")?, same.ok_or("the plug can be crossed")?);
+            assert_eq!((&route.waypoints, &route.crossed), (&same.waypoints, &same.crossed));
+            assert_eq!(route.crossed, [world.find("plug").ok_or("no plug")?]);
+            // The first search checks what a search alone does; the later ones only the start
+            // and the approach, which stand for their cells and are never shared.
+            let (checks_alone, checks_sharing) = (alone.collision_checks(), sharing.collision_checks());
+            if variant == 0 {
+                assert_eq!(checks_sharing, checks_alone);
+            } else {
+                assert!(checks_sharing * 20 < checks_alone, "{checks_sharing} of {checks_alone}");
+            }
+        }
+        Ok(())
+    }
 }

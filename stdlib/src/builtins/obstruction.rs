@@ -12,7 +12,7 @@ use atamp_motion::Obstacles;
 
 use super::drive::{approaches_seen_from, base_space, body_id, conf_of, grid_of, Conf};
 use super::geometry2d::collision_free;
-use super::grid::grid_route;
+use super::grid::{grid_route, SharedCells};
 use super::key::call_key_unposed;
 use super::{arity, object, wrong};
 use crate::context::Context;
@@ -101,13 +101,17 @@ pub(crate) fn fewest_crossings(
     let (space, _) = base_space(scene, robot, Obstacles::fixed_only().including(target_id))?;
     let approaches = approaches_seen_from(scene, robot, target, start)?;
     let then = then.map(conf_of);
+    // Every variant, and every question about this target, searches the same cells.
+    let start = conf_of(start);
+    let cells = SharedCells::of(scene, "fixed bodies and the target", robot, start[2], &[target]);
     let route = grid_route(
         &space,
         grid_of(scene),
-        &conf_of(start),
+        &start,
         &approaches,
         then.as_deref(),
         scene.route_variant,
+        Some(&cells),
     )?
     .map(|route| (route.waypoints, route.crossed));
     scene.memo.put(key, Answer::Route(route.clone()));
