@@ -15,6 +15,7 @@ use crate::label_check::LabelCheck;
 use crate::schema::{Experiment, Paths, Pipeline};
 use crate::store::StageTimes;
 
+mod budget;
 mod checks;
 mod paper;
 
@@ -140,6 +141,7 @@ pub fn markdown(sources: &Sources<'_>) -> String {
         let _ = write!(text, "## Choices made on validation scenes\n\n{}\n", validation.trim_end());
     }
     wall_time(&mut text, stages);
+    budget::time_per_unit(&mut text, pipeline, stages);
     commands(&mut text, file, quick, paths, pipeline);
     text
 }

@@ -41,6 +41,10 @@ pub struct Pipeline {
     pub train: TrainStage,
     /// The trials.
     pub eval: EvalStage,
+    /// The wall time, in seconds, the whole pipeline should fit in on the machine it runs on:
+    /// the report says whether this run did, beside each stage's time per unit of work.
+    #[serde(default)]
+    pub budget_s: Option<f64>,
 }
 
 /// `atamp datagen`'s share: random states labelled with their exact anticipatory cost.
