@@ -267,6 +267,15 @@ fn search(
     };
     // States are (cell, phase): phase 0 before the approach, 1 after it.
     let n = cells.cells.len() * 2;
+    // A state is pushed from up to eight neighbours, and its estimate takes a square root per
+    // approach: each is computed once (NaN: not yet).
+    let mut estimates = vec![f64::NAN; n];
+    let mut estimate = |cells: &Cells<'_, '_>, state: usize| -> f64 {
+        if estimates[state].is_nan() {
+            estimates[state] = estimate(cells, state);
+        }
+        estimates[state]
+    };
     let mut cost = vec![f64::INFINITY; n];
     let mut parent = vec![usize::MAX; n];
     let mut is_approach = vec![false; cells.cells.len()];
