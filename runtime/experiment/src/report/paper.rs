@@ -75,7 +75,7 @@ fn travel_bound(
         still.len(),
         100.0 * (1.0 - drive / baseline)
     );
-    if let Some(prepared) = experiment_prepared(paper) {
+    if let Some(prepared) = paper_prepared(paper) {
         let _ = write!(
             text,
             " The paper's own costs put that bound at 1 − {prepared} / {paper_baseline} = {:.1}%.",
@@ -86,7 +86,7 @@ fn travel_bound(
 }
 
 /// The paper's cost of its prepared Myopic planner, if it gives one.
-fn experiment_prepared(paper: &dyn Fn(&str) -> Option<f64>) -> Option<f64> {
+fn paper_prepared(paper: &dyn Fn(&str) -> Option<f64>) -> Option<f64> {
     paper(&format!("Prep+{BASELINE}"))
 }
 
@@ -112,7 +112,7 @@ fn myopic_moves(
         share(0),
         share(length - 1)
     );
-    if let Some(prepared) = experiment_prepared(paper) {
+    if let Some(prepared) = paper_prepared(paper) {
         let _ = write!(
             text,
             " The paper's Myopic, at {paper_baseline} per task with drives near its prepared planner's {prepared}, \
