@@ -29,13 +29,20 @@ fn builtins_are_found_with_or_without_the_prefix() {
 fn no_builtin_imports_the_registry() -> Result<(), Box<dyn std::error::Error>> {
     // The registry imports every builtin; a builtin that imported it back would make a cycle, so
     // what both need (the call's `Context`) lives in its own leaf module.
-    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/builtins");
+    // Builtins' own submodules (as `grid/`) are builtins' code too.
+    let mut folders = vec![std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/builtins")];
     let mut checked = 0;
-    for entry in std::fs::read_dir(&folder)? {
-        let path = entry?.path();
-        let text = std::fs::read_to_string(&path)?;
-        assert!(!text.contains("crate::registry"), "{} imports the registry", path.display());
-        checked += 1;
+    while let Some(folder) = folders.pop() {
+        for entry in std::fs::read_dir(&folder)? {
+            let path = entry?.path();
+            if path.is_dir() {
+                folders.push(path);
+                continue;
+            }
+            let text = std::fs::read_to_string(&path)?;
+            assert!(!text.contains("crate::registry"), "{} imports the registry", path.display());
+            checked += 1;
+        }
     }
     assert!(checked >= 8, "only {checked} builtin files found");
     Ok(())

@@ -16,14 +16,14 @@
 //! of every variant of one question, and of every question in one world and space, then check
 //! each cell once.
 
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+mod open_list;
 
 use atamp_geometry::BodyId;
 use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
 use atamp_motion::Se2Space;
 use nalgebra::{Point2, Vector2};
 
+use self::open_list::OpenList;
 use super::drive::Conf;
 use super::key::call_key_unposed;
 use crate::error::BuiltinError;
@@ -97,29 +97,6 @@ impl<'m> SharedCells<'m> {
         question.extend(bodies.iter().map(|body| Value::Object(body.to_string())));
         let key = call_key_unposed(scene, &format!("grid cells: {space}"), &question, Some(robot));
         SharedCells { memo: &scene.memo, key }
-    }
-}
-
-/// An entry of the open list, ordered by the lowest estimate first, then by state index, so
-/// that the search is the same on every run.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Open {
-    estimate: f64,
-    cost: f64,
-    state: usize,
-}
-
-impl Eq for Open {}
-
-impl Ord for Open {
-    fn cmp(&self, other: &Open) -> Ordering {
-        other.estimate.total_cmp(&self.estimate).then_with(|| other.state.cmp(&self.state))
-    }
-}
-
-impl PartialOrd for Open {
-    fn partial_cmp(&self, other: &Open) -> Option<Ordering> {
-        Some(self.cmp(other))
     }
 }
 
@@ -279,7 +256,7 @@ fn search(
     let mut cost = vec![f64::INFINITY; n];
     let mut parent = vec![usize::MAX; n];
     let mut is_approach = vec![false; cells.cells.len()];
-    let mut open = BinaryHeap::new();
+    let mut open = OpenList::new(n);
     // The exact start, approaches and end stand for their cells, which they may not centre.
     for (cell, approach) in &goals {
         cells.pin(*cell, &approaches[*approach])?;
@@ -290,14 +267,11 @@ fn search(
     }
     cells.pin(start_cell, start)?;
     cost[start_cell * 2] = 0.0;
-    open.push(Open { estimate: estimate(cells, start_cell * 2), cost: 0.0, state: start_cell * 2 });
+    open.queue(start_cell * 2, estimate(cells, start_cell * 2));
     let mut reached = None;
-    while let Some(Open { state, cost: g, .. }) = open.pop() {
+    while let Some(state) = open.pop() {
         let (cell, phase) = (state / 2, state % 2);
-        // A state pushed again more cheaply was expanded then.
-        if g > cost[state] {
-            continue;
-        }
+        let g = cost[state];
         let at_approach = is_approach[cell];
         if (phase == 0 && at_approach && then.is_none()) || (phase == 1 && Some(cell) == end_cell) {
             reached = Some(state);
@@ -309,7 +283,7 @@ fn search(
             if g < cost[onward] {
                 cost[onward] = g;
                 parent[onward] = state;
-                open.push(Open { estimate: g + estimate(cells, onward), cost: g, state: onward });
+                open.queue(onward, g + estimate(cells, onward));
             }
         }
         let here: Vec<BodyId> = cells.touched(cell)?.map(<[BodyId]>::to_vec).unwrap_or_default();
@@ -322,11 +296,7 @@ fn search(
             if through < cost[state_next] {
                 cost[state_next] = through;
                 parent[state_next] = state;
-                open.push(Open {
-                    estimate: through + estimate(cells, state_next),
-                    cost: through,
-                    state: state_next,
-                });
+                open.queue(state_next, through + estimate(cells, state_next));
             }
         }
     }

@@ -1,0 +1,163 @@
+//! The grid search's open list: a binary heap of states ordered by the lowest estimate, then the
+//! lowest state index, holding each state at most once. A cheaper path to a queued state moves
+//! its entry up instead of queueing the state again, so the heap never holds stale entries and
+//! pops states in the order a heap of every push would pop its live ones.
+
+use std::cmp::Ordering;
+
+/// Where a state is not queued.
+const NOT_QUEUED: u32 = u32::MAX;
+
+/// The open list of a search over `states` states.
+pub(super) struct OpenList {
+    /// (estimate, state), a binary min-heap.
+    heap: Vec<(f64, usize)>,
+    /// Each state's index in `heap`, or [`NOT_QUEUED`].
+    position: Vec<u32>,
+}
+
+/// The order of entries: the lower estimate first, then the lower state.
+fn before(a: (f64, usize), b: (f64, usize)) -> bool {
+    a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)) == Ordering::Less
+}
+
+impl OpenList {
+    /// An empty list for states `0..states`.
+    pub(super) fn new(states: usize) -> OpenList {
+        OpenList { heap: Vec::new(), position: vec![NOT_QUEUED; states] }
+    }
+
+    /// Queues `state` with `estimate`, or, when it is queued already, gives it `estimate`: the
+    /// search only ever lowers a queued state's estimate (a cheaper path, the same estimate of
+    /// what remains).
+    pub(super) fn queue(&mut self, state: usize, estimate: f64) {
+        let at = match self.position[state] {
+            NOT_QUEUED => {
+                self.heap.push((estimate, state));
+                self.heap.len() - 1
+            }
+            at => {
+                self.heap[at as usize].0 = estimate;
+                at as usize
+            }
+        };
+        self.sift_up(at);
+    }
+
+    /// The first state, taken off the list.
+    pub(super) fn pop(&mut self) -> Option<usize> {
+        let last = self.heap.len().checked_sub(1)?;
+        self.swap(0, last);
+        let (_, state) = self.heap.pop()?;
+        self.position[state] = NOT_QUEUED;
+        if !self.heap.is_empty() {
+            self.sift_down(0);
+        }
+        Some(state)
+    }
+
+    fn swap(&mut self, a: usize, b: usize) {
+        self.heap.swap(a, b);
+        self.position[self.heap[a].1] = a as u32;
+        self.position[self.heap[b].1] = b as u32;
+    }
+
+    fn sift_up(&mut self, mut at: usize) {
+        while at > 0 {
+            let parent = (at - 1) / 2;
+            if !before(self.heap[at], self.heap[parent]) {
+                break;
+            }
+            self.swap(at, parent);
+            at = parent;
+        }
+        self.position[self.heap[at].1] = at as u32;
+    }
+
+    fn sift_down(&mut self, mut at: usize) {
+        loop {
+            let (left, right) = (2 * at + 1, 2 * at + 2);
+            let mut first = at;
+            if left < self.heap.len() && before(self.heap[left], self.heap[first]) {
+                first = left;
+            }
+            if right < self.heap.len() && before(self.heap[right], self.heap[first]) {
+                first = right;
+            }
+            if first == at {
+                break;
+            }
+            self.swap(at, first);
+            at = first;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::collections::BinaryHeap;
+
+    use super::*;
+
+    /// An entry of a plain heap, popped lowest estimate first, then lowest state: the order of
+    /// the open list.
+    #[derive(PartialEq)]
+    struct Entry(f64, usize);
+
+    impl Eq for Entry {}
+
+    impl Ord for Entry {
+        fn cmp(&self, other: &Entry) -> Ordering {
+            other.0.total_cmp(&self.0).then(other.1.cmp(&self.1))
+        }
+    }
+
+    impl PartialOrd for Entry {
+        fn partial_cmp(&self, other: &Entry) -> Option<Ordering> {
+            Some(self.cmp(other))
+        }
+    }
+
+    #[test]
+    fn it_pops_the_live_entries_of_a_heap_of_every_push_in_their_order() {
+        // A fixed stream of queueings, some lowering a queued state, with ties in estimate,
+        // interleaved with pops; a plain heap of every push, skipping stale entries, is the
+        // reference.
+        let (states, mut draw) = (4096usize, 0x2545_f491_4f6c_dd1du64);
+        let mut next = move || {
+            draw ^= draw << 13;
+            draw ^= draw >> 7;
+            draw ^= draw << 17;
+            draw
+        };
+        let (mut list, mut reference) = (OpenList::new(states), BinaryHeap::new());
+        let mut best = vec![f64::INFINITY; states];
+        let (mut popped, mut expected) = (Vec::new(), Vec::new());
+        for _ in 0..5000 {
+            if next() % 3 == 0 {
+                popped.push(list.pop());
+                let live = loop {
+                    match reference.pop() {
+                        Some(Entry(e, s)) if e > best[s] => continue,
+                        // As in the search, a popped state keeps its best: only a cheaper
+                        // path queues it again.
+                        Some(Entry(_, s)) => break Some(s),
+                        None => break None,
+                    }
+                };
+                expected.push(live);
+            } else {
+                let state = (next() % states as u64) as usize;
+                // Estimates on a coarse scale, so that ties are common.
+                let estimate = (next() % 32) as f64;
+                if estimate < best[state] {
+                    best[state] = estimate;
+                    list.queue(state, estimate);
+                    reference.push(Entry(estimate, state));
+                }
+            }
+        }
+        assert_eq!(popped, expected);
+        assert!(popped.iter().flatten().count() > 1000, "the stream pops often");
+    }
+}
