@@ -41,6 +41,9 @@ impl CallKey {
     }
 }
 
+/// A route's waypoints at the grid's resolution and the movable bodies it crosses.
+pub type Crossings = (Vec<Vec<f64>>, Vec<BodyId>);
+
 /// What a memoised builtin answered.
 #[derive(Clone, Debug)]
 pub enum Answer {
@@ -49,8 +52,9 @@ pub enum Answer {
     /// The bodies an obstruction query found.
     Bodies(Vec<BodyId>),
     /// The route an obstruction query found, its waypoints and the movable bodies it crosses;
-    /// `None` when fixed bodies allow none.
-    Route(Option<(Vec<Vec<f64>>, Vec<BodyId>)>),
+    /// `None` when fixed bodies allow none. Shared, so that the query for every obstacle in
+    /// turn copies no waypoint.
+    Route(Arc<Option<Crossings>>),
 }
 
 /// One cell of a grid search's checks, at its centre: blocked, or free with the movable bodies

@@ -7,17 +7,19 @@
 //! resolution, computed once per question, variant and world (memoised), so asking it for every
 //! obstacle in turn searches once.
 
-use atamp_geometry::{pose2, BodyId, Dimension, Planar, Pose2};
+use std::sync::Arc;
+
+use atamp_geometry::{pose2, Dimension, Planar, Pose2};
 use atamp_motion::Obstacles;
 
-use super::drive::{approaches_seen_from, base_space, body_id, conf_of, grid_of, Conf};
+use super::drive::{approaches_seen_from, base_space, body_id, conf_of, grid_of};
 use super::geometry2d::collision_free;
 use super::grid::{grid_route, SharedCells};
 use super::key::call_key_unposed;
 use super::{arity, object, wrong};
 use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::memo::Answer;
+use crate::memo::{Answer, Crossings};
 use crate::value::Value;
 
 /// `(std/obstructs-visit ?robot ?target ?then ?obstacle)`: whether `?obstacle` is one of the
@@ -60,28 +62,22 @@ fn obstructs(
     let (robot, target) = (object(name, arguments, 0)?, object(name, arguments, 1)?);
     let obstacle = body_id(scene, object(name, arguments, obstacle)?)?;
     let start = scene.planar.body(body_id(scene, robot)?)?.pose;
-    let crossed = match fewest_crossings(context, robot, &start, target, then)? {
-        Some((_, crossed)) => crossed,
-        None => Vec::new(),
-    };
-    Ok(Value::Bool(crossed.contains(&obstacle)))
+    let route = fewest_crossings(context, robot, &start, target, then)?;
+    Ok(Value::Bool(route.as_ref().as_ref().is_some_and(|(_, crossed)| crossed.contains(&obstacle))))
 }
-
-/// A route's waypoints at the grid's resolution and the movable bodies it crosses.
-pub(crate) type Crossings = (Vec<Conf>, Vec<BodyId>);
 
 /// The grid route of the robot from `start` to just clear of `target` (and on to `then`) that
 /// avoids fixed bodies and the target and crosses the fewest movable bodies (ties broken by the
 /// scene's route variant), as its waypoints at the grid's resolution and the bodies it crosses;
 /// `None` when fixed bodies allow no route. Memoised under a key of the whole question and the
-/// variant.
+/// variant, and shared: each obstacle asked about reads the one answer.
 pub(crate) fn fewest_crossings(
     context: &mut Context<'_>,
     robot: &str,
     start: &Pose2,
     target: &str,
     then: Option<&Pose2>,
-) -> Result<Option<Crossings>, BuiltinError> {
+) -> Result<Arc<Option<Crossings>>, BuiltinError> {
     let scene = context.scene;
     let question = [
         Value::Object(robot.to_string()),
@@ -114,7 +110,8 @@ pub(crate) fn fewest_crossings(
         Some(&cells),
     )?
     .map(|route| (route.waypoints, route.crossed));
-    scene.memo.put(key, Answer::Route(route.clone()));
+    let route = Arc::new(route);
+    scene.memo.put(key, Answer::Route(Arc::clone(&route)));
     Ok(route)
 }
 
@@ -136,7 +133,8 @@ pub fn leaves_visit(
     }
     let (moved, robot, target) =
         (object(NAME, arguments, 0)?, object(NAME, arguments, 2)?, object(NAME, arguments, 3)?);
-    let Some((waypoints, _)) = fewest_crossings(context, robot, home, target, Some(home))? else {
+    let route = fewest_crossings(context, robot, home, target, Some(home))?;
+    let Some((waypoints, _)) = route.as_ref() else {
         return Ok(Value::Bool(true));
     };
     let scene = context.scene;
@@ -145,7 +143,7 @@ pub fn leaves_visit(
     // The robot moves at most a diagonal grid step between waypoints; a grid step of clearance
     // at each keeps the body off the route between them too, for a robot at least that wide.
     let margin = scene.settings.resolution;
-    for q in &waypoints {
+    for q in waypoints {
         let at = pose2(q[0], q[1], q[2]);
         if Planar::distance(block.probe.collider(), spot, robot_body.probe.collider(), &at)? < margin {
             return Ok(Value::Bool(false));
