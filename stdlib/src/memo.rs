@@ -12,6 +12,11 @@ use atamp_keys::KeyBytes;
 
 use crate::value::Value;
 
+mod shared_grid;
+
+use self::shared_grid::SharedGrid;
+pub(crate) use self::shared_grid::{CellCheck, CheckedCells};
+
 /// A builtin call in a world, as canonical bytes: its name, every argument, every body's name,
 /// class, mobility and pose (planar and spatial), every robot's arm configuration and mount, and
 /// the settings that shape the answer (`builtins::key` writes them). Two calls have equal keys
@@ -57,17 +62,6 @@ pub enum Answer {
     Route(Arc<Option<Crossings>>),
 }
 
-/// One cell of a grid search's checks, at its centre: blocked, or free with the movable bodies
-/// the robot touches there.
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) enum CellCheck {
-    Blocked,
-    Free(Vec<BodyId>),
-}
-
-/// A grid's cells by index, each checked or not yet (`None`).
-pub(crate) type CheckedCells = Vec<Option<CellCheck>>;
-
 /// Answers of the builtins that are pure functions of their arguments and of the world (drives,
 /// obstruction queries), keyed by the whole question. Every copy of a scene shares them: the
 /// candidates of one decision ask the same questions of the same world, and a body that moves
@@ -77,13 +71,15 @@ pub(crate) type CheckedCells = Vec<Option<CellCheck>>;
 /// often it is computed. The map's hasher serves lookups only; nothing iterates it.
 ///
 /// Beside the answers it keeps grids of checked cells, so that searches over one grid in one
-/// world (the obstruction routes of every route variant, of every question about one target)
-/// check each cell once. A cell's check is a function of the world, the space and the cell
-/// alone, so sharing it changes no route.
+/// world (the obstruction routes of every route variant, of every question about one target,
+/// the drives from every start) check each cell once. A cell's check is a function of the
+/// world, the space and the cell alone, so sharing it changes no route. The grids also keep the
+/// regions that searches which found no route flooded, so that a later search from inside one
+/// to goals outside it fails at once, as its own flood would.
 #[derive(Clone, Debug, Default)]
 pub struct Memo<S = RandomState> {
     entries: Arc<Mutex<HashMap<CallKey, Answer, S>>>,
-    grids: Arc<Mutex<HashMap<CallKey, CheckedCells, S>>>,
+    grids: Arc<Mutex<HashMap<CallKey, SharedGrid, S>>>,
 }
 
 impl<S: BuildHasher + Default> Memo<S> {
@@ -126,24 +122,38 @@ impl<S: BuildHasher + Default> Memo<S> {
     /// A copy of the cells checked so far in the grid of `cells` cells keyed by `key`; every
     /// cell unchecked when none are kept.
     pub(crate) fn checked_cells(&self, key: &CallKey, cells: usize) -> CheckedCells {
-        let kept = self.grids.lock().ok().and_then(|grids| grids.get(key).cloned());
+        let kept = self.grids.lock().ok().and_then(|grids| grids.get(key).map(|grid| grid.checked().clone()));
         kept.filter(|kept| kept.len() == cells).unwrap_or_else(|| vec![None; cells])
     }
 
     /// Keeps the checks of `checked` (cell indices into `cells`) in the grid keyed by `key`.
     pub(crate) fn keep_checked_cells(&self, key: CallKey, cells: &CheckedCells, checked: &[usize]) {
+        self.with_grid(key, cells.len(), |grid| grid.keep_checked(cells, checked));
+    }
+
+    /// Keeps `region`, the cells of a grid of `cells` cells that a search which found no route
+    /// flooded (see [`SharedGrid::keep_closed_region`]).
+    pub(crate) fn keep_closed_region(&self, key: CallKey, cells: usize, region: &[usize]) {
+        self.with_grid(key, cells, |grid| grid.keep_closed_region(region));
+    }
+
+    /// Whether a search from cell `start` of the grid keyed by `key` is known to reach no cell
+    /// of `rim` (see [`SharedGrid::closes_off`]); false when nothing is known.
+    pub(crate) fn closes_off(&self, key: &CallKey, cells: usize, start: usize, rim: &[usize]) -> bool {
+        let Ok(grids) = self.grids.lock() else { return false };
+        grids.get(key).is_some_and(|grid| grid.len() == cells && grid.closes_off(start, rim))
+    }
+
+    /// Runs `change` on the grid of `cells` cells keyed by `key`, made when there is none (the
+    /// grids forgotten when full); not when a grid of another size has the key.
+    fn with_grid(&self, key: CallKey, cells: usize, change: impl FnOnce(&mut SharedGrid)) {
         let Ok(mut grids) = self.grids.lock() else { return };
         if !grids.contains_key(&key) && grids.len() >= Self::GRID_CAPACITY {
             grids.clear();
         }
-        let grid = grids.entry(key).or_insert_with(|| vec![None; cells.len()]);
-        if grid.len() != cells.len() {
-            return;
-        }
-        for &cell in checked {
-            if grid[cell].is_none() {
-                grid[cell] = cells[cell].clone();
-            }
+        let grid = grids.entry(key).or_insert_with(|| SharedGrid::new(cells));
+        if grid.len() == cells {
+            change(grid);
         }
     }
 }

@@ -7,7 +7,8 @@ use atamp_keys::derive_seed;
 use atamp_motion::Obstacles;
 
 use super::drive::{
-    approaches, base_motion, base_space, conf_of, drive, drive_to_any, grid_of, planner, straight_visit, Conf,
+    approaches, base_cells, base_motion, base_space, conf_of, drive, drive_to_any, grid_of, planner,
+    straight_visit, Conf,
 };
 use super::grid::{drive_along, grid_route};
 use super::key::memoized;
@@ -29,7 +30,9 @@ pub fn base_path(
     memoized(context, NAME, arguments, |context, seed| {
         let scene = context.scene;
         let (space, start) = base_space(scene, robot, Obstacles::all())?;
-        let path = drive(&space, grid_of(scene), &conf_of(&start), &conf_of(to), &planner(scene, seed))?;
+        let start = conf_of(&start);
+        let cells = base_cells(scene, robot, start[2]);
+        let path = drive(&space, grid_of(scene), &start, &conf_of(to), &planner(scene, seed), Some(&cells))?;
         Ok(path.map_or(Value::Nothing, base_motion))
     })
 }
@@ -47,7 +50,10 @@ fn drive_beside(
     let (space, start) = base_space(scene, robot, Obstacles::all())?;
     let approaches = approaches(scene, robot, target)?;
     let options = planner(scene, seed);
-    Ok(drive_to_any(&space, grid_of(scene), &conf_of(&start), &approaches, &options)?.map(|(path, _)| path))
+    let start = conf_of(&start);
+    let cells = base_cells(scene, robot, start[2]);
+    let driven = drive_to_any(&space, grid_of(scene), &start, &approaches, &options, Some(&cells))?;
+    Ok(driven.map(|(path, _)| path))
 }
 
 /// `(std/base-round-trip ?robot ?target)`: to a free pose facing `?target`, just clear of it,
@@ -106,18 +112,22 @@ pub fn base_visit(
             return Ok(base_motion(path));
         }
         let grid = grid_of(scene);
-        let Some((mut path, index)) = drive_to_any(&space, grid, &start, &approaches, &planner(scene, seed))?
+        let cells = base_cells(scene, robot, start[2]);
+        let options = planner(scene, seed);
+        let Some((mut path, index)) =
+            drive_to_any(&space, grid, &start, &approaches, &options, Some(&cells))?
         else {
             return Ok(Value::Nothing);
         };
         let options = planner(scene, derive_seed(seed, 1));
-        if let Some(onward) = drive(&space, grid, &approaches[index], &then, &options)? {
+        let onward_cells = base_cells(scene, robot, approaches[index][2]);
+        if let Some(onward) = drive(&space, grid, &approaches[index], &then, &options, Some(&onward_cells))? {
             path.extend(onward.into_iter().skip(1));
             return Ok(base_motion(path));
         }
         // The approach the first leg chose may be a dead end for the onward leg: search both
         // legs together.
-        let route = grid_route(&space, grid, &start, &approaches, Some(&then), 0, None)?;
+        let route = grid_route(&space, grid, &start, &approaches, Some(&then), 0, Some(&cells))?;
         Ok(match route {
             Some(route) => drive_along(&space, &route)?.map_or(Value::Nothing, base_motion),
             None => Value::Nothing,

@@ -16,9 +16,10 @@ use nalgebra::Vector2;
 
 use super::base_motion::base_to;
 use super::drive::{
-    base_motion, base_space, body_id, conf_of, drive, grid_of, holds_around, is_beside, planner, Conf,
+    base_cells, base_motion, base_space, body_id, carry_cells, conf_of, drive, grid_of, holds_around,
+    is_beside, planner, Conf,
 };
-use super::grid::{grid_route, SharedCells};
+use super::grid::grid_route;
 use super::key::{memoized, memoized_unposed};
 use super::obstruction::leaves_visit;
 use super::{arity, object, wrong};
@@ -57,7 +58,9 @@ pub fn base_carry(
             // One carry is planned at most: where the drive to beside the spot fails (its grid
             // search included), the spot is out of reach from the other holds too, but for
             // rare pockets, and a failing drive is the costliest question.
-            let Some(carry) = drive(&carrying, grid_of(scene), &hold, &end, &planner(scene, seed))? else {
+            let cells = carry_cells(scene, robot, moved, hold[2]);
+            let options = planner(scene, seed);
+            let Some(carry) = drive(&carrying, grid_of(scene), &hold, &end, &options, Some(&cells))? else {
                 break;
             };
             path.extend(carry.into_iter().skip(1));
@@ -104,7 +107,9 @@ pub fn carry_spot(
         if edge_is_valid(&carrying, &hold, &end)? {
             return Ok(Value::Bool(true));
         }
-        let route = grid_route(&carrying, grid_of(scene), &hold, std::slice::from_ref(&end), None, 0, None)?;
+        let cells = carry_cells(scene, robot, moved, hold[2]);
+        let end = std::slice::from_ref(&end);
+        let route = grid_route(&carrying, grid_of(scene), &hold, end, None, 0, Some(&cells))?;
         return Ok(Value::Bool(route.is_some()));
     }
     Ok(Value::Bool(false))
@@ -199,7 +204,7 @@ fn reachable_from(
             };
             let home = conf_of(home_pose);
             // Every hold's reach from one home searches the same cells.
-            let cells = SharedCells::of(scene, "every body", robot, home[2], &[]);
+            let cells = base_cells(scene, robot, home[2]);
             let route = grid_route(
                 &space,
                 grid_of(scene),
@@ -230,7 +235,9 @@ fn drive_to_hold(
         let Some(approach) = holds_around(scene, robot, moved)?.into_iter().nth(index) else {
             return Ok(Value::Nothing);
         };
-        let path = drive(&space, grid_of(scene), &conf_of(&start), &approach, &planner(scene, seed))?;
+        let start = conf_of(&start);
+        let cells = base_cells(scene, robot, start[2]);
+        let path = drive(&space, grid_of(scene), &start, &approach, &planner(scene, seed), Some(&cells))?;
         Ok(path.map_or(Value::Nothing, base_motion))
     })?;
     Ok(match drive_value {

@@ -13,7 +13,7 @@ use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
 use atamp_motion::{plan, Obstacles, Outcome, PlannerOptions, Se2Space};
 use nalgebra::{Point2, Vector2};
 
-use super::grid::{drive_along, grid_route, Grid};
+use super::grid::{drive_along, grid_route, Grid, SharedCells};
 use crate::error::BuiltinError;
 use crate::scene::Scene;
 use crate::value::{Motion, MotionKind, Value};
@@ -36,6 +36,18 @@ fn area_bounds(area: &Region2) -> (Point2<f64>, Point2<f64>) {
 pub(crate) fn grid_of(scene: &Scene) -> Grid {
     let (min, max) = area_bounds(&scene.settings.area);
     Grid { min, max, step: scene.settings.resolution }
+}
+
+/// The shared grid of drives of `robot`'s base among every body, at heading `yaw`: drives and
+/// the reach of carry spots search it.
+pub(crate) fn base_cells<'m>(scene: &'m Scene, robot: &str, yaw: f64) -> SharedCells<'m> {
+    SharedCells::of(scene, "every body", robot, yaw, &[])
+}
+
+/// The shared grid of `robot`'s base carrying `carried` at heading `yaw`: among every body
+/// but the carried one, which is lifted clear of the others.
+pub(crate) fn carry_cells<'m>(scene: &'m Scene, robot: &str, carried: &str, yaw: f64) -> SharedCells<'m> {
+    SharedCells::of(scene, "every body but the carried one", robot, yaw, &[carried])
 }
 
 /// The planar body called `name`.
@@ -87,28 +99,32 @@ pub(crate) fn planner(scene: &Scene, seed: u64) -> PlannerOptions {
 }
 
 /// A collision-free path from `from` to `to`: the straight segment when it is free, else
-/// RRT-Connect's, else the grid's; `None` when no grid route exists.
+/// RRT-Connect's, else the grid's (searched in `shared`, when given: the grid of `space` at
+/// `from`'s heading); `None` when no grid route exists.
 pub(crate) fn drive(
     space: &Se2Space<'_>,
     grid: Grid,
     from: &[f64],
     to: &[f64],
     options: &PlannerOptions,
+    shared: Option<&SharedCells<'_>>,
 ) -> Result<Option<Vec<Conf>>, BuiltinError> {
-    Ok(drive_to_any(space, grid, from, std::slice::from_ref(&to.to_vec()), options)?.map(|(path, _)| path))
+    let goals = [to.to_vec()];
+    Ok(drive_to_any(space, grid, from, &goals, options, shared)?.map(|(path, _)| path))
 }
 
 /// A collision-free path from `from` to one of `goals`, and which: the straight segment to the
 /// first goal it reaches freely, else RRT-Connect's to the first valid goal, else the grid's
 /// to the goal it reaches most cheaply. The planner runs once at most: when it fails within
 /// its budget, it would likely fail for the other goals too, and the grid search settles
-/// whether any goal can be reached.
+/// whether any goal can be reached (in `shared`, when given, as for [`drive`]).
 pub(crate) fn drive_to_any(
     space: &Se2Space<'_>,
     grid: Grid,
     from: &[f64],
     goals: &[Conf],
     options: &PlannerOptions,
+    shared: Option<&SharedCells<'_>>,
 ) -> Result<Option<(Vec<Conf>, usize)>, BuiltinError> {
     if !space.is_valid(from)? {
         return Ok(None);
@@ -127,7 +143,7 @@ pub(crate) fn drive_to_any(
     if let Outcome::Solved(solution) = plan(space, from, &goals[index], options)? {
         return Ok(Some((solution.path, index)));
     }
-    let Some(route) = grid_route(space, grid, from, goals, None, 0, None)? else { return Ok(None) };
+    let Some(route) = grid_route(space, grid, from, goals, None, 0, shared)? else { return Ok(None) };
     Ok(drive_along(space, &route)?.map(|path| (path, route.approach)))
 }
 

@@ -14,7 +14,10 @@
 //!
 //! A search may share its cell checks through the scene's memo ([`SharedCells`]): the searches
 //! of every variant of one question, and of every question in one world and space, then check
-//! each cell once.
+//! each cell once. A search there that finds no route keeps the region it flooded, and a later
+//! one from inside that region to goals beyond its rim fails without searching: drives that
+//! RRT-Connect failed, from one start to each of the blocks walled off from it, flood the
+//! start's region once, not once a block.
 
 mod open_list;
 
@@ -100,13 +103,65 @@ impl<'m> SharedCells<'m> {
     }
 }
 
+/// The grid's cells by index, row by row, and their neighbours.
+#[derive(Clone, Copy)]
+struct Lattice {
+    grid: Grid,
+    columns: i64,
+    rows: i64,
+}
+
+impl Lattice {
+    fn of(grid: Grid) -> Lattice {
+        let columns = ((grid.max.x - grid.min.x) / grid.step).ceil() as i64 + 1;
+        let rows = ((grid.max.y - grid.min.y) / grid.step).ceil() as i64 + 1;
+        Lattice { grid, columns, rows }
+    }
+
+    fn count(&self) -> usize {
+        (self.columns * self.rows) as usize
+    }
+
+    fn cell_of(&self, q: &[f64]) -> usize {
+        let c = ((q[0] - self.grid.min.x) / self.grid.step).round() as i64;
+        let r = ((q[1] - self.grid.min.y) / self.grid.step).round() as i64;
+        (r.clamp(0, self.rows - 1) * self.columns + c.clamp(0, self.columns - 1)) as usize
+    }
+
+    fn point(&self, cell: usize) -> Vector2<f64> {
+        let (c, r) = (cell as i64 % self.columns, cell as i64 / self.columns);
+        Vector2::new(self.grid.min.x + c as f64 * self.grid.step, self.grid.min.y + r as f64 * self.grid.step)
+    }
+
+    /// The cells around `cell` and the step to each; `None` beyond the grid.
+    fn neighbours(&self, cell: usize) -> [Option<(usize, f64)>; 8] {
+        let (c, r) = (cell as i64 % self.columns, cell as i64 / self.columns);
+        [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)].map(|(dc, dr): (i64, i64)| {
+            let (nc, nr) = (c + dc, r + dr);
+            let inside = nc >= 0 && nr >= 0 && nc < self.columns && nr < self.rows;
+            let length = if dc != 0 && dr != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
+            inside.then_some(((nr * self.columns + nc) as usize, length * self.grid.step))
+        })
+    }
+
+    /// The cells of `approaches` and their neighbours: a search that ends at an approach
+    /// reaches one of them.
+    fn rim(&self, approaches: &[Conf]) -> Vec<usize> {
+        let mut rim = Vec::with_capacity(approaches.len() * 9);
+        for approach in approaches {
+            let cell = self.cell_of(approach);
+            rim.push(cell);
+            rim.extend(self.neighbours(cell).into_iter().flatten().map(|(neighbour, _)| neighbour));
+        }
+        rim
+    }
+}
+
 /// The grid's cells and their checks, filled as the search reaches them.
 struct Cells<'s, 'w> {
     space: &'s Se2Space<'w>,
-    grid: Grid,
+    lattice: Lattice,
     yaw: f64,
-    columns: i64,
-    rows: i64,
     cells: CheckedCells,
     /// The cells this search checked at their centres, for the shared grid (pinned cells stand
     /// for exact poses and stay out of it).
@@ -115,9 +170,7 @@ struct Cells<'s, 'w> {
 
 impl Cells<'_, '_> {
     fn cell_of(&self, q: &[f64]) -> usize {
-        let c = ((q[0] - self.grid.min.x) / self.grid.step).round() as i64;
-        let r = ((q[1] - self.grid.min.y) / self.grid.step).round() as i64;
-        (r.clamp(0, self.rows - 1) * self.columns + c.clamp(0, self.columns - 1)) as usize
+        self.lattice.cell_of(q)
     }
 
     fn centre(&self, cell: usize) -> Conf {
@@ -126,8 +179,7 @@ impl Cells<'_, '_> {
     }
 
     fn point(&self, cell: usize) -> Vector2<f64> {
-        let (c, r) = (cell as i64 % self.columns, cell as i64 / self.columns);
-        Vector2::new(self.grid.min.x + c as f64 * self.grid.step, self.grid.min.y + r as f64 * self.grid.step)
+        self.lattice.point(cell)
     }
 
     /// The movable bodies the robot touches in `cell`, `None` when it is blocked.
@@ -154,16 +206,19 @@ impl Cells<'_, '_> {
         Ok(())
     }
 
-    /// The cells around `cell` and the step to each; `None` beyond the grid.
     fn neighbours(&self, cell: usize) -> [Option<(usize, f64)>; 8] {
-        let (c, r) = (cell as i64 % self.columns, cell as i64 / self.columns);
-        [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)].map(|(dc, dr): (i64, i64)| {
-            let (nc, nr) = (c + dc, r + dr);
-            let inside = nc >= 0 && nr >= 0 && nc < self.columns && nr < self.rows;
-            let length = if dc != 0 && dr != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
-            inside.then_some(((nr * self.columns + nc) as usize, length * self.grid.step))
-        })
+        self.lattice.neighbours(cell)
     }
+}
+
+/// How a search ended.
+enum Searched {
+    Found(GridRoute),
+    /// The open list ran dry: no route. The cells the search reached before any approach, which
+    /// are the whole region it could flood when no leg follows.
+    Exhausted {
+        reached: Vec<usize>,
+    },
 }
 
 /// The route from `start` to one of `approaches` (the first valid one of the cheapest), and on
@@ -189,17 +244,29 @@ pub(crate) fn grid_route(
     if !space.is_valid(start)? || then.map(|t| space.is_valid(t)).transpose()? == Some(false) {
         return Ok(None);
     }
-    let columns = ((grid.max.x - grid.min.x) / grid.step).ceil() as i64 + 1;
-    let rows = ((grid.max.y - grid.min.y) / grid.step).ceil() as i64 + 1;
-    let count = (columns * rows) as usize;
+    let lattice = Lattice::of(grid);
+    let count = lattice.count();
+    if let Some(shared) = shared {
+        // A route with no onward leg ends in a goal cell, entered from a neighbour.
+        let start_cell = lattice.cell_of(start);
+        if then.is_none() && shared.memo.closes_off(&shared.key, count, start_cell, &lattice.rim(approaches))
+        {
+            return Ok(None);
+        }
+    }
     let checked_before = shared.map_or_else(|| vec![None; count], |s| s.memo.checked_cells(&s.key, count));
-    let mut cells =
-        Cells { space, grid, yaw: start[2], columns, rows, cells: checked_before, checked: Vec::new() };
-    let route = search(&mut cells, start, approaches, then, variant);
+    let mut cells = Cells { space, lattice, yaw: start[2], cells: checked_before, checked: Vec::new() };
+    let searched = search(&mut cells, start, approaches, then, variant)?;
     if let Some(shared) = shared {
         shared.memo.keep_checked_cells(shared.key.clone(), &cells.cells, &cells.checked);
+        if let (Searched::Exhausted { reached }, None) = (&searched, then) {
+            shared.memo.keep_closed_region(shared.key.clone(), count, reached);
+        }
     }
-    route
+    Ok(match searched {
+        Searched::Found(route) => Some(route),
+        Searched::Exhausted { .. } => None,
+    })
 }
 
 /// The A* search of [`grid_route`] over `cells`.
@@ -209,7 +276,7 @@ fn search(
     approaches: &[Conf],
     then: Option<&[f64]>,
     variant: u64,
-) -> Result<Option<GridRoute>, BuiltinError> {
+) -> Result<Searched, BuiltinError> {
     let space = cells.space;
     // The valid approaches, by cell; the first approach of a cell stands for it.
     let mut goals: Vec<(usize, usize)> = Vec::new();
@@ -220,7 +287,7 @@ fn search(
         }
     }
     if goals.is_empty() {
-        return Ok(None);
+        return Ok(Searched::Exhausted { reached: Vec::new() });
     }
     let start_cell = cells.cell_of(start);
     let end_cell = then.map(|t| cells.cell_of(t));
@@ -300,7 +367,12 @@ fn search(
             }
         }
     }
-    let Some(last) = reached else { return Ok(None) };
+    let Some(last) = reached else {
+        // The list ran dry, so every state queued was popped: the reached cells are those
+        // with a cost before the approach.
+        let reached = (0..cells.cells.len()).filter(|cell| cost[cell * 2].is_finite()).collect();
+        return Ok(Searched::Exhausted { reached });
+    };
     let mut states = vec![last];
     while let Some(&state) = states.last() {
         if parent[state] == usize::MAX {
@@ -309,7 +381,7 @@ fn search(
         states.push(parent[state]);
     }
     states.reverse();
-    Ok(Some(route_along(cells, &states, &goals, approaches, start, then)))
+    Ok(Searched::Found(route_along(cells, &states, &goals, approaches, start, then)))
 }
 
 /// The waypoints and crossed bodies of the states a search passed through.
@@ -452,6 +524,55 @@ mod tests {
                 assert!(checks_sharing * 20 < checks_alone, "{checks_sharing} of {checks_alone}");
             }
         }
+        Ok(())
+    }
+
+    #[test]
+    fn a_search_from_a_region_a_failed_search_flooded_fails_at_once_and_others_are_unchanged(
+    ) -> Result<(), Box<dyn std::error::Error>> {
+        // Among every body the plug closes the gap: the room's halves are cut off.
+        let world = room()?;
+        let robot = world.find("robot").ok_or("no robot")?;
+        let grid = Grid { min: Point2::new(0.0, 0.0), max: Point2::new(4.0, 3.0), step: 0.1 };
+        let space = || {
+            Se2Space::new(
+                &world,
+                &Shape2::Disk { radius: 0.2 },
+                grid.min,
+                grid.max,
+                0.05,
+                Obstacles::all().ignoring(robot),
+            )
+        };
+        let memo = Memo::fresh();
+        let mut key = KeyBytes::new();
+        key.write_str("the room's cells among every body");
+        let shared = SharedCells { memo: &memo, key: CallKey::new(key) };
+        // Starts and goals on a lattice over both halves, in a fixed order: the first search
+        // across the wall floods the left half; every later answer must be the search's alone.
+        let spots: Vec<Conf> =
+            [0.5, 1.0, 1.5].iter().flat_map(|&y| [0.6, 1.2, 2.8, 3.4].map(|x| vec![x, y, 0.0])).collect();
+        let (mut closed_off, mut found) = (0, 0);
+        for start in &spots {
+            for goal in &spots {
+                let (alone, sharing) = (space()?, space()?);
+                let route = grid_route(&alone, grid, start, std::slice::from_ref(goal), None, 0, None)?;
+                let same =
+                    grid_route(&sharing, grid, start, std::slice::from_ref(goal), None, 0, Some(&shared))?;
+                assert_eq!(route.as_ref().map(|r| &r.waypoints), same.as_ref().map(|r| &r.waypoints));
+                let across = (start[0] < 2.0) != (goal[0] < 2.0);
+                assert_eq!(route.is_none(), across, "{start:?} to {goal:?}");
+                found += usize::from(route.is_some());
+                // Only the start's own validity is checked where a kept region answers.
+                if route.is_none() && sharing.collision_checks() <= 1 {
+                    closed_off += 1;
+                }
+            }
+        }
+        // Two searches flood a half each; every other search across the wall is answered by
+        // the region its start lies in.
+        assert_eq!(found, 72);
+        assert_eq!(closed_off, 72 - 2);
         Ok(())
     }
 }
