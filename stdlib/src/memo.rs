@@ -119,11 +119,11 @@ impl<S: BuildHasher + Default> Memo<S> {
         Memo { entries: Arc::default(), grids: Arc::default() }
     }
 
-    /// A copy of the cells checked so far in the grid of `cells` cells keyed by `key`; every
-    /// cell unchecked when none are kept.
-    pub(crate) fn checked_cells(&self, key: &CallKey, cells: usize) -> CheckedCells {
-        let kept = self.grids.lock().ok().and_then(|grids| grids.get(key).map(|grid| grid.checked().clone()));
-        kept.filter(|kept| kept.len() == cells).unwrap_or_else(|| vec![None; cells])
+    /// The cells checked so far in the grid of `cells` cells keyed by `key`, shared (a search
+    /// lays its own checks over them); `None` when none are kept.
+    pub(crate) fn checked_cells(&self, key: &CallKey, cells: usize) -> Option<Arc<CheckedCells>> {
+        let grids = self.grids.lock().ok()?;
+        grids.get(key).filter(|grid| grid.len() == cells).map(SharedGrid::checked)
     }
 
     /// Keeps the checks of `checked` (cell indices into `cells`) in the grid keyed by `key`.
@@ -210,13 +210,16 @@ mod tests {
     fn checked_cells_are_shared_by_copies_and_only_the_checked_ones_are_kept() {
         let memo = Memo::<RandomState>::fresh();
         let grid = key("obstruction cells", 0.0);
-        assert_eq!(memo.checked_cells(&grid, 3), vec![None, None, None]);
+        assert_eq!(memo.checked_cells(&grid, 3), None);
         let cells = vec![Some(CellCheck::Blocked), Some(CellCheck::Free(vec![BodyId(2)])), None];
         // Cell 1 stands for an exact pose, not its centre: the search leaves it out.
         memo.clone().keep_checked_cells(grid.clone(), &cells, &[0]);
-        assert_eq!(memo.checked_cells(&grid, 3), vec![Some(CellCheck::Blocked), None, None]);
+        assert_eq!(
+            memo.checked_cells(&grid, 3).as_deref(),
+            Some(&vec![Some(CellCheck::Blocked), None, None])
+        );
         // A grid of another size under the key is not this one.
-        assert_eq!(memo.checked_cells(&grid, 4), vec![None; 4]);
+        assert_eq!(memo.checked_cells(&grid, 4), None);
         assert!(memo.is_empty());
     }
 

@@ -20,13 +20,16 @@
 //! start's region once, not once a block.
 
 mod open_list;
+mod scratch;
 
 use atamp_geometry::BodyId;
 use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
 use atamp_motion::Se2Space;
 use nalgebra::{Point2, Vector2};
 
-use self::open_list::OpenList;
+use std::sync::Arc;
+
+use self::scratch::{with_scratch, Work};
 use super::drive::Conf;
 use super::key::call_key_unposed;
 use crate::error::BuiltinError;
@@ -157,18 +160,34 @@ impl Lattice {
     }
 }
 
-/// The grid's cells and their checks, filled as the search reaches them.
+/// The grid's cells and their checks, filled as the search reaches them: the shared grid's,
+/// under the search's own.
 struct Cells<'s, 'w> {
     space: &'s Se2Space<'w>,
     lattice: Lattice,
     yaw: f64,
-    cells: CheckedCells,
+    /// The shared grid's checks when the search began.
+    shared: Option<Arc<CheckedCells>>,
+    /// The search's own checks and pins (the scratch's, all `None` at the start).
+    own: &'s mut CheckedCells,
+    /// The cells set in `own`.
+    owned: &'s mut Vec<usize>,
     /// The cells this search checked at their centres, for the shared grid (pinned cells stand
     /// for exact poses and stay out of it).
     checked: Vec<usize>,
 }
 
 impl Cells<'_, '_> {
+    /// The check of `cell`, if any: the search's own, else the shared grid's.
+    fn check(&self, cell: usize) -> Option<&CellCheck> {
+        self.own[cell].as_ref().or_else(|| self.shared.as_ref().and_then(|shared| shared[cell].as_ref()))
+    }
+
+    fn set(&mut self, cell: usize, check: CellCheck) {
+        self.own[cell] = Some(check);
+        self.owned.push(cell);
+    }
+
     fn cell_of(&self, q: &[f64]) -> usize {
         self.lattice.cell_of(q)
     }
@@ -184,16 +203,17 @@ impl Cells<'_, '_> {
 
     /// The movable bodies the robot touches in `cell`, `None` when it is blocked.
     fn touched(&mut self, cell: usize) -> Result<Option<&[BodyId]>, BuiltinError> {
-        if self.cells[cell].is_none() {
+        if self.check(cell).is_none() {
             let q = self.centre(cell);
-            self.cells[cell] = Some(if self.space.is_valid(&q)? {
+            let check = if self.space.is_valid(&q)? {
                 CellCheck::Free(self.space.movable_collisions(&q)?)
             } else {
                 CellCheck::Blocked
-            });
+            };
+            self.set(cell, check);
             self.checked.push(cell);
         }
-        Ok(match &self.cells[cell] {
+        Ok(match self.check(cell) {
             Some(CellCheck::Free(bodies)) => Some(bodies),
             _ => None,
         })
@@ -202,7 +222,8 @@ impl Cells<'_, '_> {
     /// Marks `cell` free with the bodies the exact configuration `q` touches: the start, the
     /// approaches and the end stand for their cells.
     fn pin(&mut self, cell: usize, q: &[f64]) -> Result<(), BuiltinError> {
-        self.cells[cell] = Some(CellCheck::Free(self.space.movable_collisions(q)?));
+        let check = CellCheck::Free(self.space.movable_collisions(q)?);
+        self.set(cell, check);
         Ok(())
     }
 
@@ -254,24 +275,38 @@ pub(crate) fn grid_route(
             return Ok(None);
         }
     }
-    let checked_before = shared.map_or_else(|| vec![None; count], |s| s.memo.checked_cells(&s.key, count));
-    let mut cells = Cells { space, lattice, yaw: start[2], cells: checked_before, checked: Vec::new() };
-    let searched = search(&mut cells, start, approaches, then, variant)?;
-    if let Some(shared) = shared {
-        shared.memo.keep_checked_cells(shared.key.clone(), &cells.cells, &cells.checked);
-        if let (Searched::Exhausted { reached }, None) = (&searched, then) {
-            shared.memo.keep_closed_region(shared.key.clone(), count, reached);
+    let checked_before = shared.and_then(|s| s.memo.checked_cells(&s.key, count));
+    with_scratch(count, |scratch| {
+        let mut cells = Cells {
+            space,
+            lattice,
+            yaw: start[2],
+            shared: checked_before,
+            own: &mut scratch.own,
+            owned: &mut scratch.owned,
+            checked: Vec::new(),
+        };
+        let searched = search(&mut cells, &mut scratch.work, start, approaches, then, variant)?;
+        if let Some(shared) = shared {
+            // Let go of the shared grid's checks first, so that keeping these copies none.
+            let Cells { shared: checked_before, own, checked, .. } = cells;
+            drop(checked_before);
+            shared.memo.keep_checked_cells(shared.key.clone(), own, &checked);
+            if let (Searched::Exhausted { reached }, None) = (&searched, then) {
+                shared.memo.keep_closed_region(shared.key.clone(), count, reached);
+            }
         }
-    }
-    Ok(match searched {
-        Searched::Found(route) => Some(route),
-        Searched::Exhausted { .. } => None,
+        Ok(match searched {
+            Searched::Found(route) => Some(route),
+            Searched::Exhausted { .. } => None,
+        })
     })
 }
 
 /// The A* search of [`grid_route`] over `cells`.
 fn search(
     cells: &mut Cells<'_, '_>,
+    work: &mut Work,
     start: &[f64],
     approaches: &[Conf],
     then: Option<&[f64]>,
@@ -309,37 +344,32 @@ fn search(
             _ => via.iter().map(|(at, rest)| (here - at).norm() + rest).fold(f64::INFINITY, f64::min),
         }
     };
-    // States are (cell, phase): phase 0 before the approach, 1 after it.
-    let n = cells.cells.len() * 2;
-    // A state is pushed from up to eight neighbours, and its estimate takes a square root per
-    // approach: each is computed once (NaN: not yet).
-    let mut estimates = vec![f64::NAN; n];
-    let mut estimate = |cells: &Cells<'_, '_>, state: usize| -> f64 {
-        if estimates[state].is_nan() {
-            estimates[state] = estimate(cells, state);
+    // States are (cell, phase): phase 0 before the approach, 1 after it. A state is pushed
+    // from up to eight neighbours, and its estimate takes a square root per approach: each is
+    // computed once (NaN: not yet).
+    let estimate = |work: &mut Work, cells: &Cells<'_, '_>, state: usize| -> f64 {
+        if work.estimates[state].is_nan() {
+            work.estimates[state] = estimate(cells, state);
         }
-        estimates[state]
+        work.estimates[state]
     };
-    let mut cost = vec![f64::INFINITY; n];
-    let mut parent = vec![usize::MAX; n];
-    let mut is_approach = vec![false; cells.cells.len()];
-    let mut open = OpenList::new(n);
     // The exact start, approaches and end stand for their cells, which they may not centre.
     for (cell, approach) in &goals {
         cells.pin(*cell, &approaches[*approach])?;
-        is_approach[*cell] = true;
+        work.is_approach[*cell] = true;
     }
     if let (Some(cell), Some(then)) = (end_cell, then) {
         cells.pin(cell, then)?;
     }
     cells.pin(start_cell, start)?;
-    cost[start_cell * 2] = 0.0;
-    open.queue(start_cell * 2, estimate(cells, start_cell * 2));
+    work.reach(start_cell * 2, 0.0, usize::MAX);
+    let first = estimate(work, cells, start_cell * 2);
+    work.open.queue(start_cell * 2, first);
     let mut reached = None;
-    while let Some(state) = open.pop() {
+    while let Some(state) = work.open.pop() {
         let (cell, phase) = (state / 2, state % 2);
-        let g = cost[state];
-        let at_approach = is_approach[cell];
+        let g = work.cost[state];
+        let at_approach = work.is_approach[cell];
         if (phase == 0 && at_approach && then.is_none()) || (phase == 1 && Some(cell) == end_cell) {
             reached = Some(state);
             break;
@@ -347,10 +377,10 @@ fn search(
         if phase == 0 && at_approach {
             // Passing the approach costs nothing and starts the onward leg.
             let onward = cell * 2 + 1;
-            if g < cost[onward] {
-                cost[onward] = g;
-                parent[onward] = state;
-                open.queue(onward, g + estimate(cells, onward));
+            if g < work.cost[onward] {
+                work.reach(onward, g, state);
+                let rest = estimate(work, cells, onward);
+                work.open.queue(onward, g + rest);
             }
         }
         let here: Vec<BodyId> = cells.touched(cell)?.map(<[BodyId]>::to_vec).unwrap_or_default();
@@ -360,25 +390,25 @@ fn search(
                 touched.iter().filter(|id| !here.contains(id)).map(|id| crossing_cost(variant, *id)).sum();
             let state_next = neighbour * 2 + phase;
             let through = g + length + entered;
-            if through < cost[state_next] {
-                cost[state_next] = through;
-                parent[state_next] = state;
-                open.queue(state_next, through + estimate(cells, state_next));
+            if through < work.cost[state_next] {
+                work.reach(state_next, through, state);
+                let rest = estimate(work, cells, state_next);
+                work.open.queue(state_next, through + rest);
             }
         }
     }
     let Some(last) = reached else {
         // The list ran dry, so every state queued was popped: the reached cells are those
         // with a cost before the approach.
-        let reached = (0..cells.cells.len()).filter(|cell| cost[cell * 2].is_finite()).collect();
+        let reached = work.reached.iter().filter(|state| *state % 2 == 0).map(|state| state / 2).collect();
         return Ok(Searched::Exhausted { reached });
     };
     let mut states = vec![last];
     while let Some(&state) = states.last() {
-        if parent[state] == usize::MAX {
+        if work.parent[state] == usize::MAX {
             break;
         }
-        states.push(parent[state]);
+        states.push(work.parent[state]);
     }
     states.reverse();
     Ok(Searched::Found(route_along(cells, &states, &goals, approaches, start, then)))
@@ -412,7 +442,7 @@ fn route_along(
     }
     let mut crossed = Vec::new();
     for state in states {
-        if let Some(CellCheck::Free(bodies)) = &cells.cells[state / 2] {
+        if let Some(CellCheck::Free(bodies)) = cells.check(state / 2) {
             for id in bodies {
                 if !crossed.contains(id) {
                     crossed.push(*id);

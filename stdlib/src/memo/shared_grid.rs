@@ -11,13 +11,17 @@ pub(crate) enum CellCheck {
     Free(Vec<atamp_geometry::BodyId>),
 }
 
+use std::sync::Arc;
+
 /// A grid's cells by index, each checked or not yet (`None`).
 pub(crate) type CheckedCells = Vec<Option<CellCheck>>;
 
 /// What the searches over one grid have learnt.
 #[derive(Clone, Debug)]
 pub(crate) struct SharedGrid {
-    cells: CheckedCells,
+    /// Shared with the searches under way, which copy nothing; keeping checks copies the cells
+    /// only while one holds them.
+    cells: Arc<CheckedCells>,
     /// Each cell's closed region, numbered from 1; 0 where no search that failed reached it.
     regions: Vec<u32>,
     /// How many closed regions there are.
@@ -27,7 +31,7 @@ pub(crate) struct SharedGrid {
 impl SharedGrid {
     /// A grid of `cells` cells that nothing has checked.
     pub(crate) fn new(cells: usize) -> SharedGrid {
-        SharedGrid { cells: vec![None; cells], regions: vec![0; cells], region_count: 0 }
+        SharedGrid { cells: Arc::new(vec![None; cells]), regions: vec![0; cells], region_count: 0 }
     }
 
     /// How many cells it has.
@@ -36,15 +40,19 @@ impl SharedGrid {
     }
 
     /// The cells checked so far.
-    pub(crate) fn checked(&self) -> &CheckedCells {
-        &self.cells
+    pub(crate) fn checked(&self) -> Arc<CheckedCells> {
+        Arc::clone(&self.cells)
     }
 
     /// Keeps the checks of `checked` (cell indices into `cells`) that are not kept yet.
     pub(crate) fn keep_checked(&mut self, cells: &CheckedCells, checked: &[usize]) {
+        if checked.iter().all(|&cell| self.cells[cell].is_some()) {
+            return;
+        }
+        let kept = Arc::make_mut(&mut self.cells);
         for &cell in checked {
-            if self.cells[cell].is_none() {
-                self.cells[cell] = cells[cell].clone();
+            if kept[cell].is_none() {
+                kept[cell] = cells[cell].clone();
             }
         }
     }
@@ -101,6 +109,6 @@ mod tests {
         grid.keep_checked(&cells, &[0]);
         cells[0] = Some(CellCheck::Free(Vec::new()));
         grid.keep_checked(&cells, &[0, 1]);
-        assert_eq!(grid.checked(), &vec![Some(CellCheck::Blocked), Some(CellCheck::Free(Vec::new())), None]);
+        assert_eq!(*grid.checked(), vec![Some(CellCheck::Blocked), Some(CellCheck::Free(Vec::new())), None]);
     }
 }

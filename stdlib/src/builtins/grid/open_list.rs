@@ -44,6 +44,13 @@ impl OpenList {
         self.sift_up(at);
     }
 
+    /// Empties the list.
+    pub(super) fn clear(&mut self) {
+        for (_, state) in self.heap.drain(..) {
+            self.position[state] = NOT_QUEUED;
+        }
+    }
+
     /// The first state, taken off the list.
     pub(super) fn pop(&mut self) -> Option<usize> {
         let last = self.heap.len().checked_sub(1)?;
