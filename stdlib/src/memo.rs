@@ -60,6 +60,8 @@ pub enum Answer {
     /// `None` when fixed bodies allow none. Shared, so that the query for every obstacle in
     /// turn copies no waypoint.
     Route(Arc<Option<Crossings>>),
+    /// A body's footprint on a crossing grid: the cells where the moving shape touches it.
+    Footprint(Arc<Vec<u32>>),
 }
 
 /// Answers of the builtins that are pure functions of their arguments and of the world (drives,

@@ -6,7 +6,11 @@
 //! This is the quantity a NAMO task's cost turns on (each body in the way is a move), computed
 //! exactly at the grid's resolution and with no sampling, so it can serve as a learnt
 //! estimator's feature: all bodies' counts come from one grid of overlaps and one cheap search
-//! per body.
+//! per body. The grid is made of each body's footprint, the cells where the shape touches it,
+//! which depends on that body's pose alone: a caller that keeps footprints
+//! ([`crossings_to_bodies_with`]) recomputes only those of the bodies that moved.
+
+use std::sync::Arc;
 
 use nalgebra::Point2;
 
@@ -51,41 +55,60 @@ pub fn crossings_to_bodies(
     query: &CrossingQuery<'_>,
     ignore: impl Fn(BodyId) -> bool,
 ) -> Result<Vec<(BodyId, Option<u32>)>, GeometryError> {
-    let (min, max) = grid_corners(query.area, query.resolution)?;
-    let columns = ((max.x - min.x) / query.resolution).ceil() as i64 + 1;
-    let rows = ((max.y - min.y) / query.resolution).ceil() as i64 + 1;
-    // Each body marks the cells whose probe overlaps it: only cells within its bounds (grown by
-    // the probe's own) can, so the grid costs a distance query per nearby cell and body, not a
-    // broad-phase query per cell.
+    crossings_to_bodies_with(world, query, ignore, |id| footprint(world, query, id).map(Arc::new))
+}
+
+/// The cells of the query's grid, by row-major index, where the shape touches body `id`: only
+/// cells within the body's bounds (grown by the shape's own) can, so a footprint costs a
+/// distance query per nearby cell, not a broad-phase query per cell.
+pub fn footprint(world: &World2, query: &CrossingQuery<'_>, id: BodyId) -> Result<Vec<u32>, GeometryError> {
+    let lattice = Lattice::of(query)?;
+    let body = world.body(id)?;
+    let reach = query.probe.bounds(&pose2(0.0, 0.0, query.yaw));
+    let column_of = |x: f64| ((x - lattice.min.x) / query.resolution).floor() as i64;
+    let row_of = |y: f64| ((y - lattice.min.y) / query.resolution).floor() as i64;
+    let bounds = body.probe.bounds(&body.pose);
+    let (c0, c1) = (column_of(bounds.mins.x - reach.maxs.x), column_of(bounds.maxs.x - reach.mins.x) + 1);
+    let (r0, r1) = (row_of(bounds.mins.y - reach.maxs.y), row_of(bounds.maxs.y - reach.mins.y) + 1);
+    let mut cells = Vec::new();
+    for r in r0.max(0)..=r1.min(lattice.rows - 1) {
+        for c in c0.max(0)..=c1.min(lattice.columns - 1) {
+            let at = pose2(
+                lattice.min.x + c as f64 * query.resolution,
+                lattice.min.y + r as f64 * query.resolution,
+                query.yaw,
+            );
+            if world.distance_to(query.probe, &at, id)? < TOUCH {
+                cells.push((r * lattice.columns + c) as u32);
+            }
+        }
+    }
+    Ok(cells)
+}
+
+/// As [`crossings_to_bodies`], with each body's [`footprint`] from `footprint_of`, which may
+/// keep them: a footprint is a function of the body's shape and pose, the shape and its yaw,
+/// and the grid, never of the other bodies.
+pub fn crossings_to_bodies_with(
+    world: &World2,
+    query: &CrossingQuery<'_>,
+    ignore: impl Fn(BodyId) -> bool,
+    mut footprint_of: impl FnMut(BodyId) -> Result<Arc<Vec<u32>>, GeometryError>,
+) -> Result<Vec<(BodyId, Option<u32>)>, GeometryError> {
+    let Lattice { min, columns, rows } = Lattice::of(query)?;
+    // A cell in a fixed body's footprint is a wall; else it overlaps the movable bodies whose
+    // footprints hold it, in id order.
     let mut walls = vec![false; (columns * rows) as usize];
     let mut overlaps: Vec<Vec<BodyId>> = vec![Vec::new(); (columns * rows) as usize];
-    let reach = query.probe.bounds(&pose2(0.0, 0.0, query.yaw));
-    let column_of = |x: f64| ((x - min.x) / query.resolution).floor() as i64;
-    let row_of = |y: f64| ((y - min.y) / query.resolution).floor() as i64;
     for (id, body) in world.bodies() {
         if ignore(id) {
             continue;
         }
-        let bounds = body.probe.bounds(&body.pose);
-        let (c0, c1) = (column_of(bounds.mins.x - reach.maxs.x), column_of(bounds.maxs.x - reach.mins.x) + 1);
-        let (r0, r1) = (row_of(bounds.mins.y - reach.maxs.y), row_of(bounds.maxs.y - reach.mins.y) + 1);
-        for r in r0.max(0)..=r1.min(rows - 1) {
-            for c in c0.max(0)..=c1.min(columns - 1) {
-                let cell = (r * columns + c) as usize;
-                if walls[cell] {
-                    continue;
-                }
-                let at = pose2(
-                    min.x + c as f64 * query.resolution,
-                    min.y + r as f64 * query.resolution,
-                    query.yaw,
-                );
-                if world.distance_to(query.probe, &at, id)? < TOUCH {
-                    match body.mobility {
-                        Mobility::Fixed => walls[cell] = true,
-                        Mobility::Movable => overlaps[cell].push(id),
-                    }
-                }
+        for &cell in footprint_of(id)?.iter() {
+            let cell = cell as usize;
+            match body.mobility {
+                Mobility::Fixed => walls[cell] = true,
+                Mobility::Movable => overlaps[cell].push(id),
             }
         }
     }
@@ -107,6 +130,22 @@ pub fn crossings_to_bodies(
         }
     }
     Ok(out)
+}
+
+/// The query's grid: its lowest corner and size.
+struct Lattice {
+    min: Point2<f64>,
+    columns: i64,
+    rows: i64,
+}
+
+impl Lattice {
+    fn of(query: &CrossingQuery<'_>) -> Result<Lattice, GeometryError> {
+        let (min, max) = grid_corners(query.area, query.resolution)?;
+        let columns = ((max.x - min.x) / query.resolution).ceil() as i64 + 1;
+        let rows = ((max.y - min.y) / query.resolution).ceil() as i64 + 1;
+        Ok(Lattice { min, columns, rows })
+    }
 }
 
 struct Grid<'a> {
@@ -200,6 +239,51 @@ mod tests {
         let plug = world.find("plug").ok_or(GeometryError::UnknownBody(0))?;
         world.set_pose(plug, pose2(5.5, 3.5, 0.0))?;
         assert!(counts(&world, robot)?.iter().all(|(_, n)| *n == Some(0)));
+        Ok(())
+    }
+
+    #[test]
+    fn kept_footprints_of_bodies_that_did_not_move_give_the_counts_of_fresh_ones() -> Result<(), GeometryError>
+    {
+        let (mut world, robot) = room()?;
+        let area = Region2::Rect { min: Point2::new(0.0, 0.0), max: Point2::new(6.0, 4.0) };
+        let probe = world.body(robot)?.probe.clone();
+        let query = CrossingQuery {
+            probe: &probe,
+            yaw: 0.0,
+            from: Point2::new(1.0, 2.0),
+            area: &area,
+            resolution: 0.1,
+        };
+        // Footprints kept by body and pose, as a memo would; the plug moves out and back.
+        let mut kept: std::collections::HashMap<(BodyId, [u64; 3]), Arc<Vec<u32>>> = Default::default();
+        let (mut computed, plug) = (0, world.find("plug").ok_or(GeometryError::UnknownBody(0))?);
+        for at in [pose2(3.0, 3.5, 0.0), pose2(5.5, 3.5, 0.0), pose2(3.0, 3.5, 0.0)] {
+            world.set_pose(plug, at)?;
+            let with_kept = crossings_to_bodies_with(
+                &world,
+                &query,
+                |id| id == robot,
+                |id| {
+                    let pose = world.body(id)?.pose;
+                    let bits = [
+                        pose.translation.x.to_bits(),
+                        pose.translation.y.to_bits(),
+                        pose.rotation.angle().to_bits(),
+                    ];
+                    if let Some(cells) = kept.get(&(id, bits)) {
+                        return Ok(Arc::clone(cells));
+                    }
+                    computed += 1;
+                    let cells = Arc::new(footprint(&world, &query, id)?);
+                    kept.insert((id, bits), Arc::clone(&cells));
+                    Ok(cells)
+                },
+            )?;
+            assert_eq!(with_kept, crossings_to_bodies(&world, &query, |id| id == robot)?);
+        }
+        // Four bodies, then the plug at its new pose; its old footprint serves its return.
+        assert_eq!(computed, 5);
         Ok(())
     }
 

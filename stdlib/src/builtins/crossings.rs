@@ -3,13 +3,17 @@
 //! to touch `?x` ([`atamp_geometry::crossings`]). In NAMO this is how many blocks a task to `?x`
 //! has to move, which is what its cost turns on: as a node feature it hands the estimator the
 //! quantity it would otherwise have to infer from positions alone. Every body's count comes from
-//! one grid, computed once per world and memoised.
+//! one grid, computed once per world and memoised; the grid is made of the bodies' footprints,
+//! memoised by each body's pose, so a world where one block moved (a step of preparation, a
+//! candidate's end state) computes that block's footprint alone.
 
-use atamp_geometry::crossings::{crossings_to_bodies, CrossingQuery};
+use std::sync::Arc;
+
+use atamp_geometry::crossings::{crossings_to_bodies_with, footprint, CrossingQuery};
 use atamp_geometry::{yaw_of, Mobility};
 use nalgebra::Point2;
 
-use super::key::call_key;
+use super::key::{call_key, question_key};
 use super::{arity, number_option, object};
 use crate::context::Context;
 use crate::error::BuiltinError;
@@ -59,7 +63,26 @@ pub fn crossings(
             let movable = world.bodies().filter(|(_, b)| b.mobility == Mobility::Movable).count();
             // A body fixed bodies wall in counts as every movable body: no moves reach it.
             let mut counts = vec![0.0; world.len()];
-            for (id, found) in crossings_to_bodies(world, &query, |id| id == from)? {
+            let footprint_of = |id| {
+                let body = world.body(id)?;
+                // The body's place and the shape's heading; the robot's own place does not
+                // matter, and the settings (in the key) fix the grid.
+                let question = [
+                    Value::Object(body.name.clone()),
+                    Value::Pose2(body.pose),
+                    Value::Object(mover.name.clone()),
+                    Value::Real(query.yaw),
+                    Value::Real(resolution),
+                ];
+                let key = question_key(scene, "std/crossings footprint", &question);
+                if let Some(Answer::Footprint(cells)) = scene.memo.get(&key) {
+                    return Ok(cells);
+                }
+                let cells = Arc::new(footprint(world, &query, id)?);
+                scene.memo.put(key, Answer::Footprint(Arc::clone(&cells)));
+                Ok(cells)
+            };
+            for (id, found) in crossings_to_bodies_with(world, &query, |id| id == from, footprint_of)? {
                 counts[id.0] = found.map_or(movable as f64, f64::from);
             }
             scene.memo.put(key, Answer::Value(Value::Vector(counts.clone())));

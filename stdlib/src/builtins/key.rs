@@ -37,6 +37,18 @@ pub fn call_key_unposed(scene: &Scene, name: &str, arguments: &[Value], unposed:
     CallKey::new(key)
 }
 
+/// The key of a question whose answer depends on no body but those `arguments` give with
+/// their poses: `name`, the arguments and the settings, without the world. So every world
+/// where those bodies stand alike shares the answer (a body's footprint on a grid, say).
+pub(crate) fn question_key(scene: &Scene, name: &str, arguments: &[Value]) -> CallKey {
+    let mut key = KeyBytes::new();
+    key.write_str(name);
+    key.write_usize(arguments.len());
+    arguments.iter().for_each(|argument| write_value(&mut key, argument));
+    write_settings(&mut key, &scene.settings);
+    CallKey::new(key)
+}
+
 /// The answer of a pure builtin: kept in the scene's memo, computed once per question and world
 /// with the question's stable hash as its seed.
 pub(crate) fn memoized(
