@@ -164,7 +164,9 @@ impl Grid<'_> {
         let Cell::Overlaps(at_start) = &self.cells[start] else { return None };
         let mut best = vec![u32::MAX; self.cells.len()];
         best[start] = entered(&[], at_start);
-        let mut buckets: Vec<Vec<usize>> = vec![vec![start]];
+        // The start is queued at its own cost: the bodies it overlaps already count.
+        let mut buckets: Vec<Vec<usize>> = vec![Vec::new(); best[start] as usize + 1];
+        buckets[best[start] as usize].push(start);
         let mut cost = 0usize;
         while cost < buckets.len() {
             while let Some(cell) = buckets[cost].pop() {
@@ -284,6 +286,16 @@ mod tests {
         }
         // Four bodies, then the plug at its new pose; its old footprint serves its return.
         assert_eq!(computed, 5);
+        Ok(())
+    }
+
+    #[test]
+    fn a_body_the_start_overlaps_counts_on_every_route_but_its_own() -> Result<(), GeometryError> {
+        let (mut world, robot) = room()?;
+        let near = world.find("near").ok_or(GeometryError::UnknownBody(0))?;
+        world.set_pose(near, pose2(1.0, 2.0, 0.0))?;
+        let expected = [("plug", Some(1)), ("far", Some(2)), ("near", Some(0))];
+        assert_eq!(counts(&world, robot)?, expected.map(|(n, c)| (n.to_string(), c)));
         Ok(())
     }
 
