@@ -1,16 +1,21 @@
-//! The grid search's open list: a binary heap of states ordered by the lowest estimate, then the
-//! lowest state index, holding each state at most once. A cheaper path to a queued state moves
-//! its entry up instead of queueing the state again, so the heap never holds stale entries and
-//! pops states in the order a heap of every push would pop its live ones.
+//! The grid search's open list: a four-way heap of states ordered by the lowest estimate, then
+//! the lowest state index, holding each state at most once. A cheaper path to a queued state
+//! moves its entry up instead of queueing the state again, so the heap never holds stale entries
+//! and pops states in the order a heap of every push would pop its live ones. The order of
+//! entries is total (no two share a state), so the heap's shape never shows in what it pops: a
+//! four-way heap pops as a binary one would, through half as many levels.
 
 use std::cmp::Ordering;
 
 /// Where a state is not queued.
 const NOT_QUEUED: u32 = u32::MAX;
 
+/// How many children an entry of the heap has.
+const ARITY: usize = 4;
+
 /// The open list of a search over `states` states.
 pub(super) struct OpenList {
-    /// (estimate, state), a binary min-heap.
+    /// (estimate, state), a four-way min-heap.
     heap: Vec<(f64, usize)>,
     /// Each state's index in `heap`, or [`NOT_QUEUED`].
     position: Vec<u32>,
@@ -36,12 +41,9 @@ impl OpenList {
                 self.heap.push((estimate, state));
                 self.heap.len() - 1
             }
-            at => {
-                self.heap[at as usize].0 = estimate;
-                at as usize
-            }
+            at => at as usize,
         };
-        self.sift_up(at);
+        self.sift_up(at, (estimate, state));
     }
 
     /// Empties the list.
@@ -53,50 +55,50 @@ impl OpenList {
 
     /// The first state, taken off the list.
     pub(super) fn pop(&mut self) -> Option<usize> {
-        let last = self.heap.len().checked_sub(1)?;
-        self.swap(0, last);
-        let (_, state) = self.heap.pop()?;
-        self.position[state] = NOT_QUEUED;
-        if !self.heap.is_empty() {
-            self.sift_down(0);
-        }
-        Some(state)
+        let last = self.heap.pop()?;
+        let Some(&(_, first)) = self.heap.first() else {
+            self.position[last.1] = NOT_QUEUED;
+            return Some(last.1);
+        };
+        self.position[first] = NOT_QUEUED;
+        self.sift_down(0, last);
+        Some(first)
     }
 
-    fn swap(&mut self, a: usize, b: usize) {
-        self.heap.swap(a, b);
-        self.position[self.heap[a].1] = a as u32;
-        self.position[self.heap[b].1] = b as u32;
-    }
-
-    fn sift_up(&mut self, mut at: usize) {
+    /// Puts `entry` at `at` or above, moving the entries it goes before down into the hole.
+    fn sift_up(&mut self, mut at: usize, entry: (f64, usize)) {
         while at > 0 {
-            let parent = (at - 1) / 2;
-            if !before(self.heap[at], self.heap[parent]) {
+            let parent = (at - 1) / ARITY;
+            if !before(entry, self.heap[parent]) {
                 break;
             }
-            self.swap(at, parent);
+            self.place(at, self.heap[parent]);
             at = parent;
         }
-        self.position[self.heap[at].1] = at as u32;
+        self.place(at, entry);
     }
 
-    fn sift_down(&mut self, mut at: usize) {
+    /// Puts `entry` at `at` or below, moving up the first child while it goes before `entry`.
+    fn sift_down(&mut self, mut at: usize, entry: (f64, usize)) {
+        let len = self.heap.len();
         loop {
-            let (left, right) = (2 * at + 1, 2 * at + 2);
-            let mut first = at;
-            if left < self.heap.len() && before(self.heap[left], self.heap[first]) {
-                first = left;
-            }
-            if right < self.heap.len() && before(self.heap[right], self.heap[first]) {
-                first = right;
-            }
-            if first == at {
+            let children = ARITY * at + 1..(ARITY * at + 1 + ARITY).min(len);
+            let Some(first) = children.reduce(|a, b| if before(self.heap[b], self.heap[a]) { b } else { a })
+            else {
+                break;
+            };
+            if !before(self.heap[first], entry) {
                 break;
             }
-            self.swap(at, first);
+            self.place(at, self.heap[first]);
             at = first;
         }
+        self.place(at, entry);
+    }
+
+    fn place(&mut self, at: usize, entry: (f64, usize)) {
+        self.heap[at] = entry;
+        self.position[entry.1] = at as u32;
     }
 }
 
