@@ -19,16 +19,18 @@
 //! RRT-Connect failed, from one start to each of the blocks walled off from it, flood the
 //! start's region once, not once a block.
 
+mod lattice;
 mod open_list;
 mod scratch;
+
+use std::sync::Arc;
 
 use atamp_geometry::BodyId;
 use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
 use atamp_motion::Se2Space;
 use nalgebra::{Point2, Vector2};
 
-use std::sync::Arc;
-
+use self::lattice::Lattice;
 use self::scratch::{with_scratch, Work};
 use super::drive::Conf;
 use super::key::call_key_unposed;
@@ -103,60 +105,6 @@ impl<'m> SharedCells<'m> {
         question.extend(bodies.iter().map(|body| Value::Object(body.to_string())));
         let key = call_key_unposed(scene, &format!("grid cells: {space}"), &question, Some(robot));
         SharedCells { memo: &scene.memo, key }
-    }
-}
-
-/// The grid's cells by index, row by row, and their neighbours.
-#[derive(Clone, Copy)]
-struct Lattice {
-    grid: Grid,
-    columns: i64,
-    rows: i64,
-}
-
-impl Lattice {
-    fn of(grid: Grid) -> Lattice {
-        let columns = ((grid.max.x - grid.min.x) / grid.step).ceil() as i64 + 1;
-        let rows = ((grid.max.y - grid.min.y) / grid.step).ceil() as i64 + 1;
-        Lattice { grid, columns, rows }
-    }
-
-    fn count(&self) -> usize {
-        (self.columns * self.rows) as usize
-    }
-
-    fn cell_of(&self, q: &[f64]) -> usize {
-        let c = ((q[0] - self.grid.min.x) / self.grid.step).round() as i64;
-        let r = ((q[1] - self.grid.min.y) / self.grid.step).round() as i64;
-        (r.clamp(0, self.rows - 1) * self.columns + c.clamp(0, self.columns - 1)) as usize
-    }
-
-    fn point(&self, cell: usize) -> Vector2<f64> {
-        let (c, r) = (cell as i64 % self.columns, cell as i64 / self.columns);
-        Vector2::new(self.grid.min.x + c as f64 * self.grid.step, self.grid.min.y + r as f64 * self.grid.step)
-    }
-
-    /// The cells around `cell` and the step to each; `None` beyond the grid.
-    fn neighbours(&self, cell: usize) -> [Option<(usize, f64)>; 8] {
-        let (c, r) = (cell as i64 % self.columns, cell as i64 / self.columns);
-        [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)].map(|(dc, dr): (i64, i64)| {
-            let (nc, nr) = (c + dc, r + dr);
-            let inside = nc >= 0 && nr >= 0 && nc < self.columns && nr < self.rows;
-            let length = if dc != 0 && dr != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
-            inside.then_some(((nr * self.columns + nc) as usize, length * self.grid.step))
-        })
-    }
-
-    /// The cells of `approaches` and their neighbours: a search that ends at an approach
-    /// reaches one of them.
-    fn rim(&self, approaches: &[Conf]) -> Vec<usize> {
-        let mut rim = Vec::with_capacity(approaches.len() * 9);
-        for approach in approaches {
-            let cell = self.cell_of(approach);
-            rim.push(cell);
-            rim.extend(self.neighbours(cell).into_iter().flatten().map(|(neighbour, _)| neighbour));
-        }
-        rim
     }
 }
 
@@ -366,6 +314,9 @@ fn search(
     let first = estimate(work, cells, start_cell * 2);
     work.open.queue(start_cell * 2, first);
     let mut reached = None;
+    // The bodies the robot touches in the cell expanded, copied out of the cells (which the
+    // neighbours' checks extend) into one buffer for the whole search.
+    let mut here: Vec<BodyId> = Vec::new();
     while let Some(state) = work.open.pop() {
         let (cell, phase) = (state / 2, state % 2);
         let g = work.cost[state];
@@ -383,7 +334,8 @@ fn search(
                 work.open.queue(onward, g + rest);
             }
         }
-        let here: Vec<BodyId> = cells.touched(cell)?.map(<[BodyId]>::to_vec).unwrap_or_default();
+        here.clear();
+        here.extend_from_slice(cells.touched(cell)?.unwrap_or_default());
         for (neighbour, length) in cells.neighbours(cell).into_iter().flatten() {
             let Some(touched) = cells.touched(neighbour)? else { continue };
             let entered: f64 =
