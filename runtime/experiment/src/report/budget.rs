@@ -35,7 +35,7 @@ pub(super) fn time_per_unit(text: &mut String, pipeline: &Pipeline, stages: &Sta
         let tasks = e.trials as f64 * e.tasks as f64;
         units.push(format!(
             "{:.0} ms a task of a trial (its {} planners' decisions of {} candidates each, and its \
-             share of the trial's two preparations of {} iterations)",
+             share of the trial's preparation of {} iterations, where both prepared planners start)",
             per(stages.eval_s, tasks),
             PLANNERS.len(),
             e.candidates,
