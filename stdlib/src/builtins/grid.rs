@@ -460,27 +460,34 @@ mod tests {
         Ok(world)
     }
 
+    /// The room's grid.
+    fn room_grid() -> Grid {
+        Grid { min: Point2::new(0.0, 0.0), max: Point2::new(4.0, 3.0), step: 0.1 }
+    }
+
+    /// The space of the robot's disk over the room's grid among `obstacles` (never itself).
+    fn room_space(world: &World2, obstacles: Obstacles) -> Result<Se2Space<'_>, Box<dyn std::error::Error>> {
+        let robot = world.find("robot").ok_or("no robot")?;
+        let grid = room_grid();
+        let disk = Shape2::Disk { radius: 0.2 };
+        Ok(Se2Space::new(world, &disk, grid.min, grid.max, 0.05, obstacles.ignoring(robot))?)
+    }
+
+    /// A shared grid in `memo` under a key of `name` alone.
+    fn shared_cells<'m>(memo: &'m Memo, name: &str) -> SharedCells<'m> {
+        let mut key = KeyBytes::new();
+        key.write_str(name);
+        SharedCells { memo, key: CallKey::new(key) }
+    }
+
     #[test]
     fn searches_sharing_cells_find_the_same_routes_and_check_each_cell_once(
     ) -> Result<(), Box<dyn std::error::Error>> {
         let world = room()?;
-        let robot = world.find("robot").ok_or("no robot")?;
-        let grid = Grid { min: Point2::new(0.0, 0.0), max: Point2::new(4.0, 3.0), step: 0.1 };
-        let space = || {
-            Se2Space::new(
-                &world,
-                &Shape2::Disk { radius: 0.2 },
-                grid.min,
-                grid.max,
-                0.05,
-                Obstacles::fixed_only().ignoring(robot),
-            )
-        };
+        let (grid, space) = (room_grid(), || room_space(&world, Obstacles::fixed_only()));
         let (start, beyond) = ([1.0, 1.5, 0.0], vec![3.0, 1.5, 0.0]);
         let memo = Memo::fresh();
-        let mut key = KeyBytes::new();
-        key.write_str("the room's cells");
-        let shared = SharedCells { memo: &memo, key: CallKey::new(key) };
+        let shared = shared_cells(&memo, "the room's cells");
         for variant in 0..4 {
             let (alone, sharing) = (space()?, space()?);
             let route = grid_route(&alone, grid, &start, std::slice::from_ref(&beyond), None, variant, None)?;
@@ -514,22 +521,9 @@ mod tests {
     ) -> Result<(), Box<dyn std::error::Error>> {
         // Among every body the plug closes the gap: the room's halves are cut off.
         let world = room()?;
-        let robot = world.find("robot").ok_or("no robot")?;
-        let grid = Grid { min: Point2::new(0.0, 0.0), max: Point2::new(4.0, 3.0), step: 0.1 };
-        let space = || {
-            Se2Space::new(
-                &world,
-                &Shape2::Disk { radius: 0.2 },
-                grid.min,
-                grid.max,
-                0.05,
-                Obstacles::all().ignoring(robot),
-            )
-        };
+        let (grid, space) = (room_grid(), || room_space(&world, Obstacles::all()));
         let memo = Memo::fresh();
-        let mut key = KeyBytes::new();
-        key.write_str("the room's cells among every body");
-        let shared = SharedCells { memo: &memo, key: CallKey::new(key) };
+        let shared = shared_cells(&memo, "the room's cells among every body");
         // Starts and goals on a lattice over both halves, in a fixed order: the first search
         // across the wall floods the left half; every later answer must be the search's alone.
         let spots: Vec<Conf> =
