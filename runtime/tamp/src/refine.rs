@@ -138,10 +138,7 @@ impl<'m> Planner<'m> {
     fn prepared(&mut self, instance: &TaskInstance) -> Result<&mut PreparedSearch, TampError> {
         match self.searches.entry(instance.clone()) {
             Entry::Occupied(entry) => Ok(entry.into_mut()),
-            Entry::Vacant(entry) => {
-                let task = Arc::new(ground_instance(self.model, instance)?);
-                Ok(entry.insert(PreparedSearch::new(task, self.search.clone())))
-            }
+            Entry::Vacant(entry) => Ok(entry.insert(new_search(self.model, &self.search, instance)?)),
         }
     }
 
@@ -152,9 +149,11 @@ impl<'m> Planner<'m> {
         instance: &TaskInstance,
         seed: u64,
     ) -> Result<Solve, TampError> {
-        self.prepared(instance)?;
-        let Some(mut search) = self.searches.remove(instance) else {
-            return Err(TampError::model("a task's search went missing", "this is a bug in atamp"));
+        // The search leaves the map while it runs (the solve borrows the planner) and comes back
+        // for the next solve of the task.
+        let mut search = match self.searches.remove(instance) {
+            Some(search) => search,
+            None => new_search(self.model, &self.search, instance)?,
         };
         let solved = self.solve_with(&mut search, start, instance, seed);
         self.searches.insert(instance.clone(), search);
@@ -177,8 +176,13 @@ impl<'m> Planner<'m> {
         let mut symbolic = search_task.initial_state();
         let route_variant =
             derive_seed(seed, ROUTE_VARIANT_STREAM) % self.options.route_variants.max(1) as u64;
-        let mut situation = start.clone();
-        situation.scene.route_variant = route_variant;
+        // The start, as this solve's candidate sees it: under its route variant.
+        let from_start = || {
+            let mut situation = start.clone();
+            situation.scene.route_variant = route_variant;
+            situation
+        };
+        let mut situation = from_start();
         let mut steps: Vec<Step> = Vec::new();
         let mut pending: Vec<String> = Vec::new();
         let mut retracted: Vec<String> = Vec::new();
@@ -267,8 +271,7 @@ impl<'m> Planner<'m> {
                             };
                             steps.clear();
                             (symbolic, pending, retracted) = (state, facts, gone);
-                            situation = start.clone();
-                            situation.scene.route_variant = route_variant;
+                            situation = from_start();
                         }
                         failed = true;
                         break;
@@ -584,4 +587,13 @@ pub fn fact_text(model: &Model, ground: &GroundTask, fact: FactId) -> String {
     let mut words = vec![model.domain.predicates[fact.predicate.0 as usize].name.clone()];
     words.extend(fact.arguments.iter().map(|o| model.name(*o).to_string()));
     format!("({})", words.join(" "))
+}
+
+/// A search of `instance`'s task, ground afresh, as `spec` says.
+fn new_search(
+    model: &Model,
+    spec: &SearchSpec,
+    instance: &TaskInstance,
+) -> Result<PreparedSearch, TampError> {
+    Ok(PreparedSearch::new(Arc::new(ground_instance(model, instance)?), spec.clone()))
 }
