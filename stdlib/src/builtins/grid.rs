@@ -284,7 +284,7 @@ fn search(
             (at, end_point.map_or(0.0, |end| (at - end).norm()))
         })
         .collect();
-    let estimate = |cells: &Cells<'_, '_>, state: usize| -> f64 {
+    let estimate_afresh = |cells: &Cells<'_, '_>, state: usize| -> f64 {
         let (cell, phase) = (state / 2, state % 2);
         let here = cells.point(cell);
         match (phase, end_point) {
@@ -297,7 +297,7 @@ fn search(
     // computed once (NaN: not yet).
     let estimate = |work: &mut Work, cells: &Cells<'_, '_>, state: usize| -> f64 {
         if work.estimates[state].is_nan() {
-            work.estimates[state] = estimate(cells, state);
+            work.estimates[state] = estimate_afresh(cells, state);
         }
         work.estimates[state]
     };
