@@ -54,8 +54,6 @@ pub type Crossings = (Vec<Vec<f64>>, Vec<BodyId>);
 pub enum Answer {
     /// A builtin's value.
     Value(Value),
-    /// The bodies an obstruction query found.
-    Bodies(Vec<BodyId>),
     /// The route an obstruction query found, its waypoints and the movable bodies it crosses;
     /// `None` when fixed bodies allow none. Shared, so that the query for every obstacle in
     /// turn copies no waypoint.
@@ -203,8 +201,8 @@ mod tests {
     fn copies_share_answers_and_a_fresh_memo_does_not() {
         let memo = Memo::<RandomState>::fresh();
         let copy = memo.clone();
-        copy.put(key("std/base-to", 1.0), Answer::Bodies(vec![BodyId(3)]));
-        assert!(matches!(memo.get(&key("std/base-to", 1.0)), Some(Answer::Bodies(b)) if b == [BodyId(3)]));
+        copy.put(key("std/base-to", 1.0), Answer::Footprint(Arc::new(vec![3])));
+        assert!(matches!(memo.get(&key("std/base-to", 1.0)), Some(Answer::Footprint(c)) if *c == [3]));
         assert!(Memo::<RandomState>::fresh().is_empty());
     }
 
