@@ -13,7 +13,7 @@ pub use formula::*;
 use serde::{Deserialize, Serialize};
 
 /// The IR's version; bump it on any change a reader would notice.
-pub const IR_VERSION: u32 = 3;
+pub const IR_VERSION: u32 = 4;
 
 /// Everything compiled from a set of files.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -52,3 +52,24 @@ fn elevator_adl() {
 fn towers() {
     pin("towers", &["tests/fixtures/pddl/towers/domain.pddl", "tests/fixtures/pddl/towers/p01.pddl"]);
 }
+
+#[test]
+fn a_region_family_keeps_each_case_and_its_calls_name_the_region() {
+    // The cabinet's `(inside cabinet)` and `(inside table)`: both cases, each with its constant,
+    // and the sampler's `(inside ?c)` a call of the region, not of a builtin named `inside`.
+    let program = compile(&["domains/cabinet/cabinet.atamp"]);
+    let domain = &program.domains[0];
+    let cases: Vec<(&str, &[Option<String>])> =
+        domain.regions.iter().map(|r| (r.name.as_str(), r.arguments.as_slice())).collect();
+    let (cabinet, table) = ([Some("cabinet".to_string())], [Some("table".to_string())]);
+    assert_eq!(cases, [("floor", &[][..]), ("inside", &cabinet[..]), ("inside", &table[..])]);
+    let place_in = domain.samplers.iter().find(|s| s.name == "place-in").expect("the place-in sampler");
+    let Some(ir::Expression::Call(builtin, arguments)) = &place_in.draw else {
+        panic!("{:?}", place_in.draw)
+    };
+    assert_eq!(builtin, "std/uniform-pose");
+    assert!(
+        matches!(&arguments[..], [ir::Expression::Call(region, of)] if region == "region:inside" && of.len() == 1),
+        "{arguments:?}"
+    );
+}

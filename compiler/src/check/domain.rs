@@ -144,20 +144,41 @@ fn check_section(
     }
 }
 
-/// `(:region …)`: its parameters in scope, its body; the first region of a name is kept.
+/// `(:region …)`: its parameters in scope, its body; each case of a name is kept once (a plain
+/// region, or a family's case for its constants), and a case given twice is an error.
 fn check_region(region: &ast::RegionDecl, context: &mut Context<'_, '_>, regions: &mut Vec<ir::RegionDef>) {
+    let mut arguments = Vec::new();
     for argument in &region.parameters {
-        if let ast::RegionArgument::Variables(group) = argument {
-            context.scope.declare(&vec![group.clone()], &context.symbols.types, context.reporter);
+        match argument {
+            ast::RegionArgument::Variables(group) => {
+                context.scope.declare(&vec![group.clone()], &context.symbols.types, context.reporter);
+                arguments.extend(std::iter::repeat_n(None, group.items.len()));
+            }
+            ast::RegionArgument::Constant(constant) => arguments.push(Some(constant.key().to_string())),
         }
     }
     check_extent(&region.body, format!("region `{}`", region.name.text), context.reporter);
     let body = region_spec(&region.body, context);
     let name = region.name.key().to_string();
-    if !regions.iter().any(|r| r.name == name) {
-        let parameters = region.parameters.len() as u32;
-        regions.push(ir::RegionDef { name, parameters, body });
+    let same_case = |r: &&ir::RegionDef| r.name == name && r.arguments == arguments;
+    match regions.iter().find(same_case) {
+        // A plain region given twice is the vocabulary's duplicate; a family's case is not.
+        Some(_) if !arguments.is_empty() => context.reporter.error(
+            CompileErrorKind::Duplicate { kind: NameKind::Region, name: region_case(&name, &arguments) },
+            region.span,
+        ),
+        Some(_) => {}
+        None => regions.push(ir::RegionDef { name, parameters: arguments.len() as u32, arguments, body }),
     }
+}
+
+/// A region's case as written: `floor`, `(inside cabinet)`, `(near ?)` for a variable.
+fn region_case(name: &str, arguments: &[Option<String>]) -> String {
+    if arguments.is_empty() {
+        return name.to_string();
+    }
+    let words: Vec<&str> = arguments.iter().map(|a| a.as_deref().unwrap_or("?")).collect();
+    format!("({name} {})", words.join(" "))
 }
 
 /// `(:test …)`: its body must be a boolean expression; the first test of a predicate is kept.

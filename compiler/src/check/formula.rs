@@ -670,7 +670,13 @@ impl Context<'_, '_> {
         };
         let mut all: Vec<ir::Expression> = typed.into_iter().map(|(e, _)| e).collect();
         all.extend(options);
-        (ir::Expression::Call(key.to_string(), all), type_)
+        // A region family's call names the region, as a bare region does, so that no builtin
+        // of the same name answers it.
+        let name = match &type_ {
+            ExpressionType::Region if self.symbols.regions.contains_key(key) => format!("region:{key}"),
+            _ => key.to_string(),
+        };
+        (ir::Expression::Call(name, all), type_)
     }
 
     /// Checks a call of a stdlib builtin against its declared signature.

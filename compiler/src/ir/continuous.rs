@@ -53,13 +53,18 @@ pub enum RegionSpec {
     Call(Expression),
 }
 
-/// `(:region NAME BODY)`; families with parameters are kept for their call bodies.
+/// `(:region NAME BODY)`, or one region of a family: `(:region (inside cabinet) BODY)` is the
+/// family `inside`'s case for `cabinet`, and `(:region (near ?o - item) (CALL …))` a family
+/// computed for any item.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RegionDef {
     /// Its name, lower-cased.
     pub name: String,
     /// The number of parameters (0 for a plain region).
     pub parameters: u32,
+    /// Per parameter, the constant this case is for (lower-cased), or `None` for a variable:
+    /// `["cabinet"]` for `(inside cabinet)`; empty for a plain region. Each case is kept once.
+    pub arguments: Vec<Option<String>>,
     /// What it covers.
     pub body: RegionSpec,
 }

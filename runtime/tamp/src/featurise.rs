@@ -352,7 +352,8 @@ fn expression_text(expression: &Expression, domain: &ir::Domain, variables: &[ir
         Expression::Call(name, arguments) => {
             for prefix in ["type:", "word:", "region:"] {
                 if let Some(word) = name.strip_prefix(prefix) {
-                    return word.to_string();
+                    // A region family's call keeps its arguments: `(inside ?c)`.
+                    return if arguments.is_empty() { word.to_string() } else { list(word, arguments) };
                 }
             }
             if let (Some(key), [value]) = (name.strip_prefix("option:"), arguments.as_slice()) {

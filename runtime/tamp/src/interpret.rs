@@ -2,13 +2,13 @@
 //! regions, arithmetic and stdlib builtin calls, evaluated in a situation under a binding of
 //! an action's (or test's, or sampler's) variables.
 
-use atamp_compiler::ir::{Argument, Expression, FunctionId, ObjectId};
+use atamp_compiler::ir::{self, Argument, Expression, FunctionId, ObjectId};
 use atamp_geometry::{pose2, yaw_of};
 use atamp_stdlib::{Context, Motion, Region, Value};
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::TampError;
-use crate::model::Model;
+use crate::model::{region_key, Model};
 use crate::state::Situation;
 
 /// What a variable is bound to.
@@ -170,6 +170,65 @@ impl<'m> Interpreter<'m> {
         ))
     }
 
+    /// The region `name` of `arguments`: a plain region, a family's case for the arguments'
+    /// objects (`(inside ?c)` with `?c` the cabinet is the case `(inside cabinet)`), else the
+    /// family computed for any object (`(:region (near ?o - item) (CALL …))`), its body
+    /// evaluated with the family's variables bound to the arguments.
+    fn region(
+        &self,
+        name: &str,
+        arguments: &[Expression],
+        binding: &[Bound],
+        situation: &Situation,
+        rng: &mut ChaCha8Rng,
+        motion: Option<&Motion>,
+    ) -> Result<Value, TampError> {
+        let mut objects = Vec::with_capacity(arguments.len());
+        for argument in arguments {
+            match self.evaluate(argument, binding, situation, rng, motion)? {
+                Value::Object(object) => objects.push(object),
+                other => {
+                    return Err(TampError::model(
+                        format!("region `{name}` takes objects, and was given {other:?}"),
+                        "pass a region family's parameters as objects",
+                    ))
+                }
+            }
+        }
+        let constants: Vec<Option<String>> = objects.iter().cloned().map(Some).collect();
+        let key = region_key(name, &constants).unwrap_or_else(|| name.to_string());
+        if let Some(region) = self.model.regions.get(&key) {
+            return Ok(Value::Region(Region::Planar(region.clone())));
+        }
+        let computed = self.model.domain.regions.iter().find(|r| {
+            r.name == name
+                && r.arguments.len() == objects.len()
+                && r.arguments.iter().zip(&objects).all(|(a, o)| a.as_ref().is_none_or(|c| c == o))
+        });
+        if let Some(ir::RegionDef { body: ir::RegionSpec::Call(body), arguments: parameters, .. }) = computed
+        {
+            // The family's variables are its slots, in the order written; constants take none.
+            let mut bound = Vec::new();
+            for (parameter, object) in parameters.iter().zip(&objects) {
+                if parameter.is_none() {
+                    let id = self.model.object(object).ok_or_else(|| {
+                        TampError::model(
+                            format!("region `{key}` names no object `{object}`"),
+                            "check the object's name",
+                        )
+                    })?;
+                    bound.push(Bound::Object(id));
+                }
+            }
+            return self.evaluate(body, &bound, situation, rng, motion);
+        }
+        Err(TampError::model(
+            format!("region `{key}` is not a planar rectangle refinement can use"),
+            "declare it as `(:region NAME (rect X-MIN Y-MIN X-MAX Y-MAX))`, a family's case as \
+             `(:region (NAME CONSTANT…) (rect …))`, or a family as `(:region (NAME ?x - TYPE) (CALL …))`",
+        ))
+    }
+
     fn call(
         &self,
         name: &str,
@@ -180,17 +239,7 @@ impl<'m> Interpreter<'m> {
         motion: Option<&Motion>,
     ) -> Result<Value, TampError> {
         if let Some(region) = name.strip_prefix("region:") {
-            return self
-                .model
-                .regions
-                .get(region)
-                .map(|r| Value::Region(Region::Planar(r.clone())))
-                .ok_or_else(|| {
-                    TampError::model(
-                        format!("region `{region}` is not a planar rectangle refinement can use"),
-                        "declare it as `(:region NAME (rect X-MIN Y-MIN X-MAX Y-MAX))`",
-                    )
-                });
+            return self.region(region, arguments, binding, situation, rng, motion);
         }
         if let Some(type_) = name.strip_prefix("type:") {
             return Ok(Value::Type(type_.to_string()));

@@ -38,7 +38,8 @@ pub struct Model {
     pub robots: Vec<ObjectId>,
     /// The workspace rectangle; walls enclose it.
     pub workspace: (Point2<f64>, Point2<f64>),
-    /// Named regions.
+    /// Named regions, by [`region_key`]: a plain region by its name, a family's case for
+    /// constants as `(NAME CONSTANT…)`.
     pub regions: BTreeMap<String, Region2>,
     /// Each type with its ancestors, nearest first (itself first).
     pub lineage: Vec<Vec<TypeId>>,
@@ -82,11 +83,9 @@ impl Model {
         };
         let mut regions = BTreeMap::new();
         for region in &domain.regions {
-            if let ir::RegionSpec::Rect([x0, y0, x1, y1]) = region.body {
-                regions.insert(
-                    region.name.clone(),
-                    Region2::Rect { min: Point2::new(x0, y0), max: Point2::new(x1, y1) },
-                );
+            let key = region_key(&region.name, &region.arguments);
+            if let (ir::RegionSpec::Rect([x0, y0, x1, y1]), Some(key)) = (&region.body, key) {
+                regions.insert(key, Region2::Rect { min: Point2::new(*x0, *y0), max: Point2::new(*x1, *y1) });
             }
         }
         let mut model = Model {
@@ -187,6 +186,17 @@ impl Model {
             None => Ok(None),
         }
     }
+}
+
+/// The key of a region's case in [`Model::regions`]: its name for a plain region, `(NAME A …)`
+/// for a family's case for the constants `A …` (as written, lower-cased); `None` for a case with
+/// a variable parameter, which no rectangle stands for.
+pub fn region_key(name: &str, arguments: &[Option<String>]) -> Option<String> {
+    if arguments.is_empty() {
+        return Some(name.to_string());
+    }
+    let constants: Option<Vec<&str>> = arguments.iter().map(Option::as_deref).collect();
+    Some(format!("({name} {})", constants?.join(" ")))
 }
 
 /// A shape of the IR as a planar solid.
