@@ -1,6 +1,6 @@
 //! The grid search's working arrays, kept by each thread between searches. A search reaches a
-//! few hundred of its grid's 20,000 states, so setting every state up afresh cost about as
-//! much as many a search; a reused scratch resets only what the last search wrote.
+//! few hundred of its grid's 20,000 states, so a reused scratch resets only what the last
+//! search wrote instead of setting every state up afresh.
 
 use std::cell::RefCell;
 
