@@ -3,7 +3,7 @@
 //! an action's (or test's, or sampler's) variables.
 
 use atamp_compiler::ir::{self, Argument, Expression, FunctionId, ObjectId};
-use atamp_geometry::{pose2, yaw_of};
+use atamp_geometry::{pose2, pose3, yaw_of};
 use atamp_stdlib::{Context, Motion, Region, Value};
 use rand_chacha::ChaCha8Rng;
 
@@ -266,6 +266,13 @@ impl<'m> Interpreter<'m> {
                 };
                 Ok(Value::Pose2(pose2(c(0), c(1), c(2))))
             }
+            "pose3" => {
+                let c = |i: usize| match values.get(i) {
+                    Some(Value::Real(x)) => *x,
+                    _ => 0.0,
+                };
+                Ok(Value::Pose3(pose3(c(0), c(1), c(2), c(3), c(4), c(5))))
+            }
             _ => {
                 let mut context = Context { scene: &situation.scene, rng, motion };
                 Ok(atamp_stdlib::call(name, &mut context, &values, &options)?)
@@ -274,10 +281,16 @@ impl<'m> Interpreter<'m> {
     }
 }
 
-/// The coordinates of a pose value, as state stores them.
+/// The coordinates of a pose value, as state stores them: x, y and yaw of a `pose2`; x, y, z,
+/// roll, pitch and yaw of a `pose3`, as `(pose3 …)` is written.
 pub fn coordinates(value: &Value) -> Option<Vec<f64>> {
     match value {
         Value::Pose2(p) => Some(vec![p.translation.x, p.translation.y, yaw_of(p)]),
+        Value::Pose3(p) => {
+            let (roll, pitch, yaw) = p.rotation.euler_angles();
+            let t = p.translation.vector;
+            Some(vec![t.x, t.y, t.z, roll, pitch, yaw])
+        }
         Value::Real(x) => Some(vec![*x]),
         Value::Conf(q) | Value::Vector(q) => Some(q.clone()),
         _ => None,
@@ -298,5 +311,23 @@ fn arithmetic(expression: &Expression, numbers: &[f64]) -> f64 {
             [] => 0.0,
         },
         _ => 0.0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pose3s_coordinates_are_as_written() {
+        // Upright, as placements draw them, and tilted: read back as (pose3 x y z roll pitch yaw).
+        for written in [[0.4, 0.9, 1.05, 0.0, 0.0, 2.5], [1.0, -2.0, 0.3, 0.2, -0.4, -1.0]] {
+            let [x, y, z, roll, pitch, yaw] = written;
+            let Some(read) = coordinates(&Value::Pose3(pose3(x, y, z, roll, pitch, yaw))) else {
+                panic!("a pose3 has coordinates")
+            };
+            assert!(read.iter().zip(written).all(|(a, b)| (a - b).abs() < 1e-12), "{read:?} for {written:?}");
+        }
+        assert_eq!(coordinates(&Value::Pose2(pose2(1.0, 2.0, 0.5))), Some(vec![1.0, 2.0, 0.5]));
     }
 }
