@@ -164,21 +164,12 @@ fn check_region(region: &ast::RegionDecl, context: &mut Context<'_, '_>, regions
     match regions.iter().find(same_case) {
         // A plain region given twice is the vocabulary's duplicate; a family's case is not.
         Some(_) if !arguments.is_empty() => context.reporter.error(
-            CompileErrorKind::Duplicate { kind: NameKind::Region, name: region_case(&name, &arguments) },
+            CompileErrorKind::Duplicate { kind: NameKind::Region, name: ir::region_case(&name, &arguments) },
             region.span,
         ),
         Some(_) => {}
         None => regions.push(ir::RegionDef { name, parameters: arguments.len() as u32, arguments, body }),
     }
-}
-
-/// A region's case as written: `floor`, `(inside cabinet)`, `(near ?)` for a variable.
-fn region_case(name: &str, arguments: &[Option<String>]) -> String {
-    if arguments.is_empty() {
-        return name.to_string();
-    }
-    let words: Vec<&str> = arguments.iter().map(|a| a.as_deref().unwrap_or("?")).collect();
-    format!("({name} {})", words.join(" "))
 }
 
 /// `(:test …)`: its body must be a boolean expression; the first test of a predicate is kept.

@@ -69,6 +69,25 @@ pub struct RegionDef {
     pub body: RegionSpec,
 }
 
+impl RegionDef {
+    /// The case as written: `floor`, `(inside cabinet)`, `(near ?)` for a variable; see
+    /// [`region_case`].
+    pub fn case(&self) -> String {
+        region_case(&self.name, &self.arguments)
+    }
+}
+
+/// A region's case as written, from its name and per parameter its constant (`None`, a
+/// variable, writes `?`): `floor`, `(inside cabinet)`. Diagnostics name cases by it, and the
+/// runtime keys the regions of its cases by it.
+pub fn region_case(name: &str, arguments: &[Option<String>]) -> String {
+    if arguments.is_empty() {
+        return name.to_string();
+    }
+    let words: Vec<&str> = arguments.iter().map(|a| a.as_deref().unwrap_or("?")).collect();
+    format!("({name} {})", words.join(" "))
+}
+
 /// `(:test (NAME ?x …) BODY)`: how refinement decides a test predicate.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TestDef {

@@ -8,7 +8,7 @@ use atamp_stdlib::{Context, Motion, Region, Value};
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::TampError;
-use crate::model::{region_key, Model};
+use crate::model::Model;
 use crate::state::Situation;
 
 /// What a variable is bound to.
@@ -196,7 +196,7 @@ impl<'m> Interpreter<'m> {
             }
         }
         let constants: Vec<Option<String>> = objects.iter().cloned().map(Some).collect();
-        let key = region_key(name, &constants).unwrap_or_else(|| name.to_string());
+        let key = ir::region_case(name, &constants);
         if let Some(region) = self.model.regions.get(&key) {
             return Ok(Value::Region(Region::Planar(region.clone())));
         }
@@ -258,21 +258,14 @@ impl<'m> Interpreter<'m> {
             }
             values.push(self.evaluate(argument, binding, situation, rng, motion)?);
         }
+        // A pose constructor's coordinates, 0 where one is missing.
+        let c = |i: usize| match values.get(i) {
+            Some(Value::Real(x)) => *x,
+            _ => 0.0,
+        };
         match name {
-            "pose2" => {
-                let c = |i: usize| match values.get(i) {
-                    Some(Value::Real(x)) => *x,
-                    _ => 0.0,
-                };
-                Ok(Value::Pose2(pose2(c(0), c(1), c(2))))
-            }
-            "pose3" => {
-                let c = |i: usize| match values.get(i) {
-                    Some(Value::Real(x)) => *x,
-                    _ => 0.0,
-                };
-                Ok(Value::Pose3(pose3(c(0), c(1), c(2), c(3), c(4), c(5))))
-            }
+            "pose2" => Ok(Value::Pose2(pose2(c(0), c(1), c(2)))),
+            "pose3" => Ok(Value::Pose3(pose3(c(0), c(1), c(2), c(3), c(4), c(5)))),
             _ => {
                 let mut context = Context { scene: &situation.scene, rng, motion };
                 Ok(atamp_stdlib::call(name, &mut context, &values, &options)?)

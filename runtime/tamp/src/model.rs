@@ -38,8 +38,9 @@ pub struct Model {
     pub robots: Vec<ObjectId>,
     /// The workspace rectangle; walls enclose it.
     pub workspace: (Point2<f64>, Point2<f64>),
-    /// Named regions, by [`region_key`]: a plain region by its name, a family's case for
-    /// constants as `(NAME CONSTANT…)`.
+    /// Named regions, by their case as written ([`ir::region_case`]): a plain region by its
+    /// name, a family's case for constants as `(NAME CONSTANT…)`. A family over variables has
+    /// no rectangle here: the interpreter computes it.
     pub regions: BTreeMap<String, Region2>,
     /// Each type with its ancestors, nearest first (itself first).
     pub lineage: Vec<Vec<TypeId>>,
@@ -83,9 +84,10 @@ impl Model {
         };
         let mut regions = BTreeMap::new();
         for region in &domain.regions {
-            let key = region_key(&region.name, &region.arguments);
-            if let (ir::RegionSpec::Rect([x0, y0, x1, y1]), Some(key)) = (&region.body, key) {
-                regions.insert(key, Region2::Rect { min: Point2::new(*x0, *y0), max: Point2::new(*x1, *y1) });
+            let for_constants = region.arguments.iter().all(Option::is_some);
+            if let (ir::RegionSpec::Rect([x0, y0, x1, y1]), true) = (&region.body, for_constants) {
+                let rect = Region2::Rect { min: Point2::new(*x0, *y0), max: Point2::new(*x1, *y1) };
+                regions.insert(region.case(), rect);
             }
         }
         let mut model = Model {
@@ -186,17 +188,6 @@ impl Model {
             None => Ok(None),
         }
     }
-}
-
-/// The key of a region's case in [`Model::regions`]: its name for a plain region, `(NAME A …)`
-/// for a family's case for the constants `A …` (as written, lower-cased); `None` for a case with
-/// a variable parameter, which no rectangle stands for.
-pub fn region_key(name: &str, arguments: &[Option<String>]) -> Option<String> {
-    if arguments.is_empty() {
-        return Some(name.to_string());
-    }
-    let constants: Option<Vec<&str>> = arguments.iter().map(Option::as_deref).collect();
-    Some(format!("({name} {})", constants?.join(" ")))
 }
 
 /// A shape of the IR as a planar solid.
