@@ -422,3 +422,26 @@ fn help_search_lists_every_component_and_alias() {
         assert!(text.contains(needle), "missing {needle}:\n{text}");
     }
 }
+
+#[test]
+fn a_robots_missing_urdf_is_reported_at_its_path_and_a_present_one_checks() {
+    let dir = scratch("a_robots_missing_urdf_is_reported_at_its_path_and_a_present_one_checks");
+    let robot = |urdf: &str| {
+        format!("(define (domain d) (:types robot)\n  (:robot r (:urdf \"{urdf}\") (:base pose2)))\n")
+    };
+    let file = write(&dir, "d.atamp", robot("robots/r.urdf"));
+    let output = atamp(&["check", file.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(30), "{}", stderr(&output));
+    let text = stderr(&output);
+    assert!(
+        text.contains(&format!("{}:2:20: error[atamp::resolve::missing_file]", file.display()))
+            && text.contains("cannot find `robots/r.urdf`")
+            && text.contains("relative to the folder of the file that declares it"),
+        "{text}"
+    );
+    // The path is the declaring file's folder's: the same file found from there checks.
+    std::fs::create_dir_all(dir.join("robots")).unwrap();
+    write(&dir, "robots/r.urdf", "<robot name=\"r\"><link name=\"base_link\"/></robot>");
+    let output = atamp(&["check", file.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+}

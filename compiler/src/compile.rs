@@ -7,6 +7,7 @@ use crate::check::{check_files_with, Checked};
 use crate::diagnostic::{Diagnostic, FileId};
 use crate::imports::resolve_imports;
 use crate::ir::Program;
+use crate::robots::locate_urdfs;
 use crate::source::SourceProvider;
 
 /// What compiling produced.
@@ -45,7 +46,8 @@ pub fn compile(roots: &[FileId], sources: &mut dyn SourceProvider) -> Compiled {
     }
     let files: Vec<_> = parsed.iter().map(|(file, parsed)| (*file, parsed)).collect();
     let imports = resolve_imports(&files, sources, &mut diagnostics);
-    let Checked { program, errors } = check_files_with(&files, Some(&imports));
+    let Checked { mut program, errors } = check_files_with(&files, Some(&imports));
     diagnostics.extend(errors.into_iter().map(Diagnostic::Compile));
+    locate_urdfs(&files, &mut program, sources, &mut diagnostics);
     Compiled { program, diagnostics }
 }

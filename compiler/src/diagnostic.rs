@@ -316,6 +316,18 @@ pub enum CompileErrorKind {
         /// The path as written.
         path: String,
     },
+    /// A robot's `(:base TYPE)` that is not a base's configuration.
+    RobotBase {
+        /// The type as written.
+        written: String,
+    },
+    /// A file a domain names (a robot's URDF) that cannot be found.
+    MissingFile {
+        /// The path as written.
+        path: String,
+        /// Why, in words.
+        reason: String,
+    },
     /// A cost that is a negative number.
     NegativeCost {
         /// The cost as written.
@@ -403,6 +415,8 @@ impl CompileError {
             K::NotAFeature { .. } => "atamp::features::not_a_feature",
             K::InvalidSignature { .. } => "atamp::stdlib::invalid_signature",
             K::UnresolvedImport { .. } => "atamp::resolve::unresolved_import",
+            K::MissingFile { .. } => "atamp::resolve::missing_file",
+            K::RobotBase { .. } => "atamp::types::robot_base",
             K::ImportCycle { .. } => "atamp::resolve::import_cycle",
             K::ImportNotAModule { .. } => "atamp::resolve::import_not_a_module",
         }
@@ -500,6 +514,12 @@ impl CompileError {
             K::UnresolvedImport { .. } => {
                 "imports are relative to the importing file's folder; check the path".to_string()
             }
+            K::MissingFile { .. } => {
+                "a robot's `(:urdf \"FILE\")` is relative to the folder of the file that declares it".to_string()
+            }
+            K::RobotBase { .. } => {
+                "write `(:base pose2)` for a base that drives on the floor, or leave `:base` out for a robot that stays put".to_string()
+            }
             K::ImportCycle { .. } => "remove one import of the cycle; a module cannot import itself".to_string(),
             K::ImportNotAModule { .. } => {
                 "an imported file holds `(define (module …))` forms only; pass domains and problems to `atamp check`".to_string()
@@ -574,6 +594,10 @@ impl fmt::Display for CompileError {
             }
             K::NotAFeature { name } => write!(f, "`{name}` is not a feature"),
             K::UnresolvedImport { path, reason } => write!(f, "cannot import `{path}`: {reason}"),
+            K::MissingFile { path, reason } => write!(f, "cannot find `{path}`: {reason}"),
+            K::RobotBase { written } => {
+                write!(f, "a robot's base moves in `pose2`, not `{written}`")
+            }
             K::ImportCycle { path } => write!(f, "importing `{path}` leads back to a file being imported"),
             K::ImportNotAModule { path } => write!(f, "`{path}` holds definitions other than modules"),
             K::InvalidSignature { detail } => write!(f, "{detail}"),

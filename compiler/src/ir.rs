@@ -13,7 +13,11 @@ pub use formula::*;
 use serde::{Deserialize, Serialize};
 
 /// The IR's version; bump it on any change a reader would notice.
-pub const IR_VERSION: u32 = 4;
+pub const IR_VERSION: u32 = 5;
+
+/// The type whose objects are robots: `(:robot …)` declares its robot of this type when the
+/// domain declares it, and refinement takes the objects of this type for robots.
+pub const ROBOT_TYPE: &str = "robot";
 
 /// Everything compiled from a set of files.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -195,6 +199,8 @@ pub struct Domain {
     pub actions: Vec<Action>,
     /// Rules of derived predicates.
     pub axioms: Vec<Axiom>,
+    /// Robots declared with `(:robot …)`, in the order written.
+    pub robots: Vec<RobotDef>,
     /// Body shapes, by type or constant.
     pub shapes: Vec<ShapeDef>,
     /// The area bodies and motions stay in; walls enclose it.

@@ -10,6 +10,7 @@ pub mod fdr;
 pub mod ground;
 pub mod imports;
 pub mod ir;
+pub mod robots;
 pub mod source;
 pub mod stdlib;
 

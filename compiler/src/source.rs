@@ -11,6 +11,10 @@ pub trait SourceProvider {
     /// Finds the file that `path`, written in an `(:import "path")` of file `from`, names,
     /// relative to `from`'s folder, and reads it; the same file always gets the same id.
     fn import(&mut self, from: FileId, path: &str) -> Result<FileId, String>;
+    /// The path of a file that isn't source (a robot's URDF) named by `path` in file `from`,
+    /// relative to `from`'s folder, as the runtime will open it; an error says why it cannot be
+    /// found. The file is not read here.
+    fn locate(&self, from: FileId, path: &str) -> Result<String, String>;
 }
 
 /// Sources held in memory, by `/`-separated path: for tests, and for tools that have no files.
@@ -43,20 +47,35 @@ impl SourceProvider for MemorySources {
     }
 
     fn import(&mut self, from: FileId, path: &str) -> Result<FileId, String> {
-        let base = self.path(from);
-        let folder = base.rsplit_once('/').map_or("", |(folder, _)| folder);
-        let wanted =
-            normalise(&if folder.is_empty() { path.to_string() } else { format!("{folder}/{path}") });
+        let wanted = self.beside(from, path);
         self.files
             .iter()
             .position(|(p, _)| *p == wanted)
             .map(FileId)
             .ok_or_else(|| format!("no file `{wanted}`"))
     }
+
+    /// Memory holds source only: the path is located, and whether the file exists is for the
+    /// runtime, which reads it, to say.
+    fn locate(&self, from: FileId, path: &str) -> Result<String, String> {
+        Ok(self.beside(from, path))
+    }
 }
 
-/// A path with `.` and `..` segments resolved.
+impl MemorySources {
+    /// `path` from the folder of file `from`, normalised.
+    fn beside(&self, from: FileId, path: &str) -> String {
+        if path.starts_with('/') {
+            return normalise(path);
+        }
+        let folder = self.path(from).rsplit_once('/').map_or("", |(folder, _)| folder);
+        normalise(&if folder.is_empty() { path.to_string() } else { format!("{folder}/{path}") })
+    }
+}
+
+/// A path with `.` and `..` segments resolved; an absolute path stays absolute.
 fn normalise(path: &str) -> String {
+    let root = if path.starts_with('/') { "/" } else { "" };
     let mut parts: Vec<&str> = Vec::new();
     for part in path.split('/') {
         match part {
@@ -67,7 +86,7 @@ fn normalise(path: &str) -> String {
             other => parts.push(other),
         }
     }
-    parts.join("/")
+    format!("{root}{}", parts.join("/"))
 }
 
 #[cfg(test)]
@@ -82,5 +101,15 @@ mod tests {
         assert_eq!(sources.import(domain, "../modules/m.atamp"), Ok(module));
         assert_eq!(sources.import(domain, "./../modules/./m.atamp"), Ok(module));
         assert!(sources.import(domain, "m.atamp").is_err());
+    }
+
+    #[test]
+    fn other_files_are_located_beside_the_naming_file() {
+        let mut sources = MemorySources::new();
+        let domain = sources.add("lab/domains/cabinet/d.atamp", "");
+        assert_eq!(sources.locate(domain, "../fetch/fetch.urdf"), Ok("lab/domains/fetch/fetch.urdf".into()));
+        let absolute = sources.add("/srv/lab/d.atamp", "");
+        assert_eq!(sources.locate(absolute, "r.urdf"), Ok("/srv/lab/r.urdf".into()));
+        assert_eq!(sources.locate(absolute, "/opt/r.urdf"), Ok("/opt/r.urdf".into()));
     }
 }

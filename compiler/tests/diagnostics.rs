@@ -72,6 +72,7 @@ cases! {
     unknown_function_call: "(define (domain d) (:predicates (p)) (:action a :effect (p) :cost (path-lenght)))";
     cost_not_numeric: "(define (domain d) (:types block) (:constants b1 - block) (:predicates (p)) (:action a :effect (p) :cost b1))";
     unknown_region_constant: "(define (domain d) (:types container) (:region (inside cabnet) (box 0 0 0 1 1 1)))";
+    robot_base_not_pose2: "(define (domain d) (:types robot) (:robot r (:urdf \"r.urdf\") (:base pose3)))";
     duplicate_region_case: "(define (domain d) (:types container) (:constants cabinet table - container) (:region (inside cabinet) (box 0 0 0 1 1 1)) (:region (inside table) (box 2 0 0 3 1 1)) (:region (inside cabinet) (box 0 0 0 2 2 2)))";
     problem_unknown_object_in_init: "(define (domain d) (:types block) (:predicates (clear ?b - block))) (define (problem p) (:domain d) (:objects a - block) (:init (clear b)) (:goal (clear a)))";
     problem_object_is_a_type: "(define (domain d) (:types block) (:predicates (clear ?b - block))) (define (problem p) (:domain d) (:objects a - block) (:init (clear block)) (:goal (clear a)))";

@@ -73,3 +73,25 @@ fn a_region_family_keeps_each_case_and_its_calls_name_the_region() {
         "{arguments:?}"
     );
 }
+
+#[test]
+fn a_robot_is_a_constant_of_type_robot_with_its_urdf_located_beside_its_file() {
+    let mut sources = atamp_compiler::MemorySources::new();
+    let root =
+        sources.add("lab/domains/cabinet/cabinet.atamp", &repository_file("domains/cabinet/cabinet.atamp"));
+    let compiled = atamp_compiler::compile(&[root], &mut sources);
+    assert!(!compiled.has_errors(), "{:#?}", compiled.diagnostics);
+    let domain = &compiled.program.domains[0];
+    let [robot] = domain.robots.as_slice() else { panic!("{:?}", domain.robots) };
+    let object = &domain.constants[robot.object.0 as usize];
+    assert_eq!(object.name, "fetch");
+    assert_eq!(domain.types[object.type_.0 as usize].name, ir::ROBOT_TYPE);
+    assert_eq!(robot.urdf.as_deref(), Some("lab/domains/fetch/fetch.urdf"));
+    assert_eq!(robot.base, Some(ir::ValueType::Pose2));
+    assert_eq!(robot.arm, Some(("base_link".to_string(), "gripper_link".to_string())));
+    // Without a `robot` type the robot is an object of the root type.
+    let untyped = atamp_lang::parse("(define (domain d) (:robot r (:arm a b)))");
+    let checked = check_files(&[(FileId(0), &untyped.file)]);
+    let domain = &checked.program.domains[0];
+    assert_eq!((domain.robots.len(), domain.constants[0].type_), (1, ir::TypeId(0)));
+}

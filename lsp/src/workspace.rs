@@ -226,6 +226,17 @@ impl SourceProvider for Overlay<'_> {
         self.files.push((wanted, bytes));
         Ok(FileId(self.files.len() - 1))
     }
+
+    fn locate(&self, from: FileId, path: &str) -> Result<String, String> {
+        let base = self.files.get(from.0).map(|(p, _)| p.clone()).unwrap_or_default();
+        let wanted =
+            normalise(&base.parent().map_or_else(|| PathBuf::from(path), |folder| folder.join(path)));
+        match std::fs::metadata(&wanted) {
+            Ok(metadata) if metadata.is_file() => Ok(wanted.display().to_string()),
+            Ok(_) => Err(format!("{} is not a regular file", wanted.display())),
+            Err(error) => Err(format!("{}: {error}", wanted.display())),
+        }
+    }
 }
 
 /// `path` with `.` and `..` resolved lexically, so an import names the same file the editor's

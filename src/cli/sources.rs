@@ -103,4 +103,14 @@ impl SourceProvider for FileSources {
             .map_err(|e| format!("{}: {}", wanted.display(), e.reason()))?;
         Ok(self.add(wanted.display().to_string(), wanted, bytes))
     }
+
+    fn locate(&self, from: FileId, path: &str) -> Result<String, String> {
+        let base = self.files.get(from.0).map(|(_, p, _)| p.clone()).unwrap_or_default();
+        let wanted = base.parent().map_or_else(|| PathBuf::from(path), |folder| folder.join(path));
+        match std::fs::metadata(&wanted) {
+            Ok(metadata) if metadata.is_file() => Ok(wanted.display().to_string()),
+            Ok(_) => Err(format!("{} is not a regular file", wanted.display())),
+            Err(error) => Err(format!("{}: {error}", wanted.display())),
+        }
+    }
 }

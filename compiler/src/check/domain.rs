@@ -97,6 +97,7 @@ fn empty_ir_domain(name: String) -> ir::Domain {
         functions: Vec::new(),
         actions: Vec::new(),
         axioms: Vec::new(),
+        robots: Vec::new(),
         shapes: Vec::new(),
         workspace: None,
         regions: Vec::new(),

@@ -28,9 +28,7 @@ pub(super) fn declare_vocabulary(
                     }
                 }
             }
-            DomainSection::Robot(robot) => {
-                declare_object(symbols, ir_domain, &robot.name, TypeId(0), reporter)
-            }
+            DomainSection::Robot(robot) => declare_robot(symbols, ir_domain, robot, reporter),
             _ => {}
         }
     }
@@ -91,6 +89,36 @@ fn group_type(types: &TypeTable, type_: Option<&ast::TypeRef>, reporter: &mut Re
         None => TypeId(0),
         Some(written) => types.resolve(written, reporter).0.first().copied().unwrap_or(TypeId(0)),
     }
+}
+
+/// `(:robot NAME …)`: a constant of the domain's `robot` type (of `object` in a domain that
+/// declares none), and the robot's definition. Its URDF path is located later, by
+/// [`crate::robots::locate_urdfs`], which has the source provider.
+fn declare_robot(
+    symbols: &mut DomainSymbols,
+    ir_domain: &mut ir::Domain,
+    robot: &ast::Robot,
+    reporter: &mut Reporter<'_>,
+) {
+    let type_ = symbols.types.lookup(crate::ir::ROBOT_TYPE).unwrap_or(TypeId(0));
+    let before = ir_domain.constants.len();
+    declare_object(symbols, ir_domain, &robot.name, type_, reporter);
+    if ir_domain.constants.len() == before {
+        return;
+    }
+    let base = robot.base.as_ref().and_then(|name| match value_type(name.key()) {
+        Some(ValueType::Pose2) => Some(ValueType::Pose2),
+        _ => {
+            reporter.error(CompileErrorKind::RobotBase { written: name.text.clone() }, name.span);
+            None
+        }
+    });
+    ir_domain.robots.push(ir::RobotDef {
+        object: ObjectId(before as u32),
+        urdf: robot.urdf.as_ref().map(|literal| literal.value.clone()),
+        base,
+        arm: robot.arm.as_ref().map(|(from, to)| (from.text.clone(), to.text.clone())),
+    });
 }
 
 /// Declares an object, or reports that the name is taken.

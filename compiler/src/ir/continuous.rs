@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Argument, Expression, ObjectId, PredicateId, TypeId, Variable};
+use super::{Argument, Expression, ObjectId, PredicateId, TypeId, ValueType, Variable};
 
 /// A shape in its body's frame; lengths in metres.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -40,6 +40,22 @@ pub struct ShapeDef {
     pub target: ShapeTarget,
     /// The shape.
     pub shape: ShapeSpec,
+}
+
+/// `(:robot NAME (:urdf FILE) (:base TYPE) (:arm FROM TO))`: a robot whose links, joints and
+/// collision geometry come from a URDF file, read when a scene is refined.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RobotDef {
+    /// The robot's object (a constant of the domain).
+    pub object: ObjectId,
+    /// The URDF file: the path as the source provider located it, from the folder of the file
+    /// that declares the robot.
+    pub urdf: Option<String>,
+    /// The value type of the base's configuration (`pose2`: a base that drives on the floor);
+    /// `None` for a robot that stays where it is.
+    pub base: Option<ValueType>,
+    /// The arm's kinematic chain, from its first link to the gripper's.
+    pub arm: Option<(String, String)>,
 }
 
 /// What a region covers.
