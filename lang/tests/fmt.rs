@@ -61,6 +61,7 @@ fn shipped_domains_and_fixtures_round_trip() {
     for path in [
         "domains/namo/namo.atamp",
         "domains/cabinet/cabinet.atamp",
+        "domains/cabinet/front-and-back.atamp",
         "tests/fixtures/pddl/delivery/domain.pddl",
         "tests/fixtures/pddl/delivery/p01.pddl",
         "tests/fixtures/pddl/elevator-adl/domain.pddl",

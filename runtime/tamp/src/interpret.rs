@@ -4,7 +4,7 @@
 
 use atamp_compiler::ir::{self, Argument, Expression, FunctionId, ObjectId};
 use atamp_geometry::{pose2, pose3, yaw_of};
-use atamp_stdlib::{Context, Motion, Region, Value};
+use atamp_stdlib::{Context, Motion, Value};
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::TampError;
@@ -148,11 +148,9 @@ impl<'m> Interpreter<'m> {
         };
         if let Some(value) = situation.state.get(function, objects) {
             return Ok(match declared.value {
-                atamp_compiler::ir::ValueType::Pose2 => Value::Pose2(pose2(
-                    value.first().copied().unwrap_or(0.0),
-                    value.get(1).copied().unwrap_or(0.0),
-                    value.get(2).copied().unwrap_or(0.0),
-                )),
+                atamp_compiler::ir::ValueType::Pose2 | atamp_compiler::ir::ValueType::Pose3 => {
+                    pose_value(declared.value.clone(), value)
+                }
                 atamp_compiler::ir::ValueType::Number => Value::Real(value.first().copied().unwrap_or(0.0)),
                 _ => Value::Vector(value.to_vec()),
             });
@@ -198,7 +196,7 @@ impl<'m> Interpreter<'m> {
         let constants: Vec<Option<String>> = objects.iter().cloned().map(Some).collect();
         let key = ir::region_case(name, &constants);
         if let Some(region) = self.model.regions.get(&key) {
-            return Ok(Value::Region(Region::Planar(region.clone())));
+            return Ok(Value::Region(region.clone()));
         }
         let computed = self.model.domain.regions.iter().find(|r| {
             r.name == name
@@ -271,6 +269,17 @@ impl<'m> Interpreter<'m> {
                 Ok(atamp_stdlib::call(name, &mut context, &values, &options)?)
             }
         }
+    }
+}
+
+/// The pose a state's coordinates stand for (the inverse of [`coordinates`]), 0 where one is
+/// missing; a value of another type is its coordinates.
+pub fn pose_value(type_: atamp_compiler::ir::ValueType, value: &[f64]) -> Value {
+    let c = |i: usize| value.get(i).copied().unwrap_or(0.0);
+    match type_ {
+        atamp_compiler::ir::ValueType::Pose2 => Value::Pose2(pose2(c(0), c(1), c(2))),
+        atamp_compiler::ir::ValueType::Pose3 => Value::Pose3(pose3(c(0), c(1), c(2), c(3), c(4), c(5))),
+        _ => Value::Vector(value.to_vec()),
     }
 }
 

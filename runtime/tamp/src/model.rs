@@ -1,21 +1,26 @@
 //! What refinement knows of a compiled domain and one of its scenes: which objects are bodies
-//! and with what shapes, which are robots, which the actions move, where the walls are, and the
-//! named regions. Built once per domain and scene; every solve shares it.
+//! and with what shapes (planar, or spatial where poses are `pose3`), which are robots and with
+//! what arms, which the actions move, where the walls are, and the named regions. Built once per
+//! domain and scene; every solve shares it.
 
 use std::collections::BTreeMap;
 
-use atamp_compiler::ir::{self, Change, FunctionId, ObjectId, ShapeSpec, ShapeTarget, TypeId, ValueType};
-use atamp_geometry::{pose2, Region2, Shape2};
-use nalgebra::{Point2, Vector2};
+use atamp_compiler::ir::{self, Change, FunctionId, ObjectId, ShapeDef, ShapeTarget, TypeId, ValueType};
+use atamp_geometry::{pose2, Region2, Region3, Shape2, Shape3};
+use atamp_stdlib::scene::Arm;
+use atamp_stdlib::Region;
+use nalgebra::{Point2, Point3, Vector2};
 
 use crate::error::TampError;
+use crate::robots::build_robot;
+use crate::shapes::{footprint, planar_shape, spatial_shape};
 
 /// The name of the state variable that places bodies: `(pose ?b)`.
 pub const POSE_FUNCTION: &str = "pose";
 /// The root type, `types[0]` of every domain.
 pub const ROOT_TYPE: &str = "object";
 /// The type whose objects (and its subtypes') are robots.
-pub const ROBOT_TYPE: &str = "robot";
+pub const ROBOT_TYPE: &str = ir::ROBOT_TYPE;
 /// How thick the walls around the workspace are (m).
 const WALL_THICKNESS: f64 = 0.2;
 
@@ -30,18 +35,27 @@ pub struct Model {
     pub tasks: Option<ir::TaskDistribution>,
     /// The `pose` state variable.
     pub pose: FunctionId,
-    /// Each object's shape; `None` for objects that are not bodies.
+    /// Whether bodies are placed in space (`pose` is a `pose3`) rather than in the plane.
+    pub spatial: bool,
+    /// Each object's shape on the floor: a planar body's own, a robot's base footprint, and in
+    /// space a fixed body's footprint (which base motions avoid); `None` for other objects.
     pub shapes: Vec<Option<Shape2>>,
+    /// Each object's solid in space, where bodies are spatial; `None` for robots and objects
+    /// that are not bodies.
+    pub solids: Vec<Option<Shape3>>,
     /// Whether an action's effect assigns each object's pose: such bodies are movable.
     pub movable: Vec<bool>,
-    /// The robots, in object order.
+    /// The robots, in object order: the domain's `(:robot …)` and the objects of type `robot`.
     pub robots: Vec<ObjectId>,
+    /// Each robot's arm, in the order of `robots`.
+    pub arms: Vec<Option<Arm>>,
     /// The workspace rectangle; walls enclose it.
     pub workspace: (Point2<f64>, Point2<f64>),
     /// Named regions, by their case as written ([`ir::region_case`]): a plain region by its
-    /// name, a family's case for constants as `(NAME CONSTANT…)`. A family over variables has
-    /// no rectangle here: the interpreter computes it.
-    pub regions: BTreeMap<String, Region2>,
+    /// name, a family's case for constants as `(NAME CONSTANT…)`: a `rect` is a region of the
+    /// plane, a `box` of space. A family over variables is not here: the interpreter computes
+    /// it.
+    pub regions: BTreeMap<String, Region>,
     /// Each type with its ancestors, nearest first (itself first).
     pub lineage: Vec<Vec<TypeId>>,
 }
@@ -66,12 +80,16 @@ impl Model {
                     "declare `(:state (pose ?b - body) - pose2)`: refinement places bodies by it",
                 )
             })?;
-        if domain.functions[pose.0 as usize].value != ValueType::Pose2 {
-            return Err(TampError::model(
-                "refinement plans in the plane: `pose` must be a `pose2`",
-                "declare `(:state (pose ?b - body) - pose2)`",
-            ));
-        }
+        let spatial = match domain.functions[pose.0 as usize].value {
+            ValueType::Pose2 => false,
+            ValueType::Pose3 => true,
+            _ => {
+                return Err(TampError::model(
+                    "`pose` places bodies: it must be a `pose2` (in the plane) or a `pose3` (in space)",
+                    "declare `(:state (pose ?b - body) - pose2)` or `… - pose3)`",
+                ))
+            }
+        };
         let lineage = lineage(&domain);
         let workspace = match &domain.workspace {
             Some(ir::RegionSpec::Rect([x0, y0, x1, y1])) => (Point2::new(*x0, *y0), Point2::new(*x1, *y1)),
@@ -85,31 +103,53 @@ impl Model {
         let mut regions = BTreeMap::new();
         for region in &domain.regions {
             let for_constants = region.arguments.iter().all(Option::is_some);
-            if let (ir::RegionSpec::Rect([x0, y0, x1, y1]), true) = (&region.body, for_constants) {
-                let rect = Region2::Rect { min: Point2::new(*x0, *y0), max: Point2::new(*x1, *y1) };
-                regions.insert(region.case(), rect);
-            }
+            let built = match (&region.body, for_constants) {
+                (ir::RegionSpec::Rect([x0, y0, x1, y1]), true) => {
+                    Region::Planar(Region2::Rect { min: Point2::new(*x0, *y0), max: Point2::new(*x1, *y1) })
+                }
+                (ir::RegionSpec::Box([x0, y0, z0, x1, y1, z1]), true) => Region::Spatial(Region3::Box {
+                    min: Point3::new(*x0, *y0, *z0),
+                    max: Point3::new(*x1, *y1, *z1),
+                }),
+                _ => continue,
+            };
+            regions.insert(region.case(), built);
         }
         let mut model = Model {
             shapes: Vec::new(),
+            solids: Vec::new(),
             movable: Vec::new(),
             robots: Vec::new(),
+            arms: Vec::new(),
             domain,
             scene,
             tasks,
             pose,
+            spatial,
             workspace,
             regions,
             lineage,
         };
-        model.shapes = (0..model.scene.objects.len())
-            .map(|o| model.shape_of(ObjectId(o as u32)))
-            .collect::<Result<_, _>>()?;
-        model.movable = movable_objects(&model);
         model.robots = (0..model.scene.objects.len() as u32)
             .map(ObjectId)
-            .filter(|o| model.is_a(*o, ROBOT_TYPE))
+            .filter(|o| model.is_a(*o, ROBOT_TYPE) || model.domain.robots.iter().any(|r| r.object == *o))
             .collect();
+        model.movable = movable_objects(&model);
+        let mut footprints = vec![None; model.scene.objects.len()];
+        for robot in model.robots.clone() {
+            let built = match model.domain.robots.iter().find(|r| r.object == robot) {
+                Some(def) => build_robot(model.name(robot), def)?,
+                None => crate::robots::BuiltRobot { arm: None, footprint: None },
+            };
+            model.arms.push(built.arm);
+            footprints[robot.0 as usize] = built.footprint;
+        }
+        for (o, footprint) in footprints.into_iter().enumerate() {
+            let object = ObjectId(o as u32);
+            let (shape, solid) = model.shape_of(object, footprint)?;
+            model.shapes.push(shape);
+            model.solids.push(solid);
+        }
         if model.robots.len() != 1 {
             return Err(TampError::model(
                 format!(
@@ -174,53 +214,55 @@ impl Model {
         ]
     }
 
+    /// The coordinates of `pose` for a body standing on the floor at x, y and yaw: those three
+    /// in the plane, a `pose3` at height 0 turned by yaw in space.
+    pub fn pose_on_floor(&self, floor: &[f64]) -> Vec<f64> {
+        let c = |i: usize| floor.get(i).copied().unwrap_or(0.0);
+        if self.spatial {
+            vec![c(0), c(1), 0.0, 0.0, 0.0, c(2)]
+        } else {
+            floor.to_vec()
+        }
+    }
+
+    /// Whether `object` is a robot.
+    pub fn is_robot(&self, object: ObjectId) -> bool {
+        self.robots.contains(&object)
+    }
+
+    /// An object's shape on the floor and its solid in space. A robot stands on the floor: its
+    /// declared shape is planar, else it is its URDF base's `footprint`. In a planar domain every
+    /// body is planar; in a spatial one bodies are solids, and a fixed solid also covers its
+    /// footprint on the floor.
+    fn shape_of(
+        &self,
+        object: ObjectId,
+        footprint_of_robot: Option<Shape2>,
+    ) -> Result<(Option<Shape2>, Option<Shape3>), TampError> {
+        let declared = self.declared_shape(object);
+        if self.is_robot(object) {
+            let planar = declared.map(|def| planar_shape(&def.shape)).transpose()?;
+            return Ok((planar.or(footprint_of_robot), None));
+        }
+        let Some(def) = declared else { return Ok((None, None)) };
+        if !self.spatial {
+            return Ok((Some(planar_shape(&def.shape)?), None));
+        }
+        let solid = spatial_shape(&def.shape)?;
+        let on_floor = (!self.movable[object.0 as usize]).then(|| footprint(&solid));
+        Ok((on_floor, Some(solid)))
+    }
+
     /// The shape declared for `object`: its own, else its nearest type's that has one.
-    fn shape_of(&self, object: ObjectId) -> Result<Option<Shape2>, TampError> {
+    fn declared_shape(&self, object: ObjectId) -> Option<&ShapeDef> {
         let own = self.domain.shapes.iter().find(|s| s.target == ShapeTarget::Object(object));
         let type_ = self.scene.objects[object.0 as usize].type_;
-        let inherited = || {
+        own.or_else(|| {
             self.lineage[type_.0 as usize]
                 .iter()
                 .find_map(|t| self.domain.shapes.iter().find(|s| s.target == ShapeTarget::Type(*t)))
-        };
-        match own.or_else(inherited) {
-            Some(def) => planar_shape(&def.shape).map(Some),
-            None => Ok(None),
-        }
+        })
     }
-}
-
-/// A shape of the IR as a planar solid.
-pub fn planar_shape(shape: &ShapeSpec) -> Result<Shape2, TampError> {
-    let unsupported = |what: &str| {
-        TampError::model(
-            format!("refinement plans in the plane and cannot use a {what} shape"),
-            "give planar bodies `(disk R)`, `(box W H)`, `(capsule R L)`, `(hull …)` or `(compound …)` shapes",
-        )
-    };
-    Ok(match shape {
-        ShapeSpec::Disk(radius) => Shape2::Disk { radius: *radius },
-        ShapeSpec::Box(sizes) if sizes.len() == 2 => Shape2::rectangle(sizes[0], sizes[1]),
-        ShapeSpec::Box(_) => return Err(unsupported("three-dimensional box")),
-        ShapeSpec::Capsule(radius, length) => Shape2::Capsule { half_length: length / 2.0, radius: *radius },
-        ShapeSpec::Hull(points) => Shape2::ConvexHull {
-            points: points
-                .iter()
-                .map(|p| Point2::new(p.first().copied().unwrap_or(0.0), p.get(1).copied().unwrap_or(0.0)))
-                .collect(),
-        },
-        ShapeSpec::Compound(parts) => Shape2::Compound {
-            parts: parts
-                .iter()
-                .map(|(at, part)| {
-                    let c = |i: usize| at.get(i).copied().unwrap_or(0.0);
-                    Ok((pose2(c(0), c(1), c(2)), planar_shape(part)?))
-                })
-                .collect::<Result<_, TampError>>()?,
-        },
-        ShapeSpec::Cylinder(..) => return Err(unsupported("cylinder")),
-        ShapeSpec::Link(..) => return Err(unsupported("robot link")),
-    })
 }
 
 /// Each type with its ancestors, breadth-first from itself.

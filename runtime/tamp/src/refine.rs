@@ -12,7 +12,7 @@ use atamp_compiler::ground::{FactId, GroundCondition, GroundTask, Operator};
 use atamp_compiler::ir::{Expression, PredicateKind};
 use atamp_keys::derive_seed;
 use atamp_search::{Limits, Outcome, PreparedSearch, SearchSpec, SearchTask, State};
-use atamp_stdlib::{Settings, Value};
+use atamp_stdlib::{MotionKind, Settings, Value};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -347,8 +347,11 @@ impl<'m> Planner<'m> {
                     match self.interpreter.evaluate(expression, &attempt, situation, rng, None)? {
                         Value::Motion(motion) => {
                             let body = self.moved_body(expression, &attempt)?;
-                            if let (Some(last), Some(robot)) = (motion.path.last(), model.object(&body)) {
-                                next.assign(model, model.pose, &[robot], last.clone())?;
+                            // A base motion leaves the robot where its path ends (x, y, yaw);
+                            // an arm motion moves no body's pose.
+                            let ends = motion.path.last().filter(|_| motion.kind == MotionKind::Base);
+                            if let (Some(last), Some(robot)) = (ends, model.object(&body)) {
+                                next.assign(model, model.pose, &[robot], model.pose_on_floor(last))?;
                             }
                             Some((motion, body))
                         }

@@ -1,11 +1,12 @@
 //! The continuous state (every state variable's value) and the situation refinement works in:
-//! that state with the planar world of bodies built from it, kept in step on every change.
+//! that state with the worlds of bodies built from it (the floor's, and in a spatial domain the
+//! space's), kept in step on every change.
 
 use std::collections::BTreeMap;
 
 use atamp_compiler::ir::{self, FunctionId, ObjectId};
-use atamp_geometry::{pose2, BodyId, Mobility, Region2};
-use atamp_stdlib::{Region, Scene, SceneRobot, Settings};
+use atamp_geometry::{pose2, pose3, BodyId, Mobility, Region2};
+use atamp_stdlib::{Scene, SceneRobot, Settings};
 use serde::{Deserialize, Serialize};
 
 use crate::error::TampError;
@@ -92,20 +93,27 @@ impl ContinuousState {
     }
 }
 
-/// A continuous state with its planar world: what builtins see.
+/// A continuous state with its worlds: what builtins see.
 #[derive(Debug)]
 pub struct Situation {
     /// The values.
     pub state: ContinuousState,
     /// The world, regions and settings builtins compute on.
     pub scene: Scene,
-    /// Each object's body, once it has a pose.
+    /// Each object's body on the floor, once it has a pose.
     bodies: Vec<Option<BodyId>>,
+    /// Each object's body in space, once it has a pose.
+    solids: Vec<Option<BodyId>>,
 }
 
 impl Clone for Situation {
     fn clone(&self) -> Self {
-        Situation { state: self.state.clone(), scene: clone_scene(&self.scene), bodies: self.bodies.clone() }
+        Situation {
+            state: self.state.clone(),
+            scene: clone_scene(&self.scene),
+            bodies: self.bodies.clone(),
+            solids: self.solids.clone(),
+        }
     }
 }
 
@@ -124,14 +132,19 @@ fn clone_scene(scene: &Scene) -> Scene {
 }
 
 impl Situation {
-    /// The situation of `state`: walls, then every body with a pose, in object order.
+    /// The situation of `state`: walls, then every body with a pose, in object order; robots
+    /// with their arms.
     pub fn new(model: &Model, state: ContinuousState, settings: &Settings) -> Result<Situation, TampError> {
         let mut scene = Scene::default();
         for (name, shape, pose) in model.walls() {
             scene.planar.add(&name, "wall", shape, pose, Mobility::Fixed)?;
         }
-        scene.robots =
-            model.robots.iter().map(|r| SceneRobot { name: model.name(*r).to_string(), arm: None }).collect();
+        scene.robots = model
+            .robots
+            .iter()
+            .zip(&model.arms)
+            .map(|(r, arm)| SceneRobot { name: model.name(*r).to_string(), arm: arm.clone() })
+            .collect();
         // One-hot columns are the domain's types but the root `object`, as the compiler counts
         // `:width classes`; a domain with no declared types has the root's one column.
         scene.classes = match model.domain.types.len() {
@@ -143,7 +156,7 @@ impl Situation {
             scene.supertypes.insert(model.domain.types[t].name.clone(), ancestors);
         }
         for (name, region) in &model.regions {
-            scene.regions.insert(name.clone(), Region::Planar(region.clone()));
+            scene.regions.insert(name.clone(), region.clone());
         }
         let (min, max) = model.workspace;
         scene.settings = Settings { area: Region2::Rect { min, max }, ..settings.clone() };
@@ -151,6 +164,7 @@ impl Situation {
             state: ContinuousState::default(),
             scene,
             bodies: vec![None; model.scene.objects.len()],
+            solids: vec![None; model.scene.objects.len()],
         };
         for ((function, arguments), value) in state.values {
             situation.assign(model, function, &arguments, value)?;
@@ -166,38 +180,47 @@ impl Situation {
         arguments: &[ObjectId],
         value: Vec<f64>,
     ) -> Result<(), TampError> {
-        if function == model.pose {
-            if let [object] = arguments {
-                let at = pose2(coordinate(&value, 0), coordinate(&value, 1), coordinate(&value, 2));
-                match self.bodies.get(object.0 as usize).copied().flatten() {
-                    Some(id) => self.scene.planar.set_pose(id, at)?,
-                    None => {
-                        if let Some(Some(shape)) = model.shapes.get(object.0 as usize) {
-                            let mobility = if model.movable[object.0 as usize] {
-                                Mobility::Movable
-                            } else {
-                                Mobility::Fixed
-                            };
-                            let class = model.type_name(model.scene.objects[object.0 as usize].type_);
-                            let id = self.scene.planar.add(
-                                model.name(*object),
-                                class,
-                                shape.clone(),
-                                at,
-                                mobility,
-                            )?;
-                            self.bodies[object.0 as usize] = Some(id);
-                        }
-                    }
-                }
-            }
+        if let ([object], true) = (arguments, function == model.pose) {
+            self.place(model, *object, &value)?;
         }
         self.state.values.insert((function, arguments.to_vec()), value);
         Ok(())
     }
 
+    /// Puts an object's body where its pose says: on the floor at the pose's x, y and yaw (a
+    /// `pose3`'s sixth coordinate), and in space at the whole `pose3`.
+    fn place(&mut self, model: &Model, object: ObjectId, value: &[f64]) -> Result<(), TampError> {
+        let o = object.0 as usize;
+        let c = |i: usize| coordinate(value, i);
+        let class = model.type_name(model.scene.objects[o].type_);
+        let mobility = if model.movable[o] { Mobility::Movable } else { Mobility::Fixed };
+        if let Some(Some(shape)) = model.shapes.get(o) {
+            let at = if model.spatial { pose2(c(0), c(1), c(5)) } else { pose2(c(0), c(1), c(2)) };
+            match self.bodies[o] {
+                Some(id) => self.scene.planar.set_pose(id, at)?,
+                None => {
+                    let id = self.scene.planar.add(model.name(object), class, shape.clone(), at, mobility)?;
+                    self.bodies[o] = Some(id);
+                }
+            }
+        }
+        if let Some(Some(solid)) = model.solids.get(o) {
+            let at = pose3(c(0), c(1), c(2), c(3), c(4), c(5));
+            match self.solids[o] {
+                Some(id) => self.scene.spatial.set_pose(id, at)?,
+                None => {
+                    let id =
+                        self.scene.spatial.add(model.name(object), class, solid.clone(), at, mobility)?;
+                    self.solids[o] = Some(id);
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Pairs of bodies that overlap, by name: a scene written by hand may have some, and no
-    /// plan can start from it.
+    /// plan can start from it. Walls may touch each other, and in space fixed bodies may (a
+    /// shelf the cabinet's side).
     pub fn overlaps(&self) -> Result<Vec<(String, String)>, TampError> {
         let world = &self.scene.planar;
         let mut pairs = Vec::new();
@@ -208,7 +231,20 @@ impl Situation {
                 pairs.push((body.name.clone(), world.body(other)?.name.clone()));
             }
         }
+        let space = &self.scene.spatial;
+        for (id, body) in space.bodies() {
+            for other in space
+                .collisions(&body.probe, &body.pose, |o, b| o > id && (b.is_movable() || body.is_movable()))?
+            {
+                pairs.push((body.name.clone(), space.body(other)?.name.clone()));
+            }
+        }
         Ok(pairs)
+    }
+
+    /// The body of an object in space, if it has one.
+    pub fn solid(&self, object: ObjectId) -> Option<BodyId> {
+        self.solids.get(object.0 as usize).copied().flatten()
     }
 
     /// The body of an object, if it has one.

@@ -6,17 +6,17 @@
 //! step, every cost recomputed, and the final state compared.
 
 use atamp_compiler::ground::GroundTask;
-use atamp_geometry::pose2;
+use atamp_compiler::ir::{ValueType, VariableType};
 use atamp_motion::space::{angle_difference, stepped_edge_is_valid};
 use atamp_motion::{Obstacles, Se2Space};
 use atamp_search::SearchTask;
-use atamp_stdlib::{Motion, MotionKind, Value};
+use atamp_stdlib::{Motion, MotionKind};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::action::{apply_continuous_effects, certified, operator_binding};
 use crate::error::TampError;
-use crate::interpret::{Bound, Interpreter};
+use crate::interpret::{pose_value, Bound, Interpreter};
 use crate::model::Model;
 use crate::plan::TampPlan;
 use crate::refine::{fact_text, Planner};
@@ -108,8 +108,11 @@ fn check(
             let Some(slot) = action.variables.iter().position(|v| v.name == *name) else {
                 return invalid(at(format!("binds `?{name}`, which the action does not have")));
             };
-            let c = |i: usize| value.get(i).copied().unwrap_or(0.0);
-            binding[slot] = Bound::Value(Value::Pose2(pose2(c(0), c(1), c(2))));
+            let type_ = match &action.variables[slot].type_ {
+                VariableType::Value(type_) => type_.clone(),
+                VariableType::Objects(_) => ValueType::Pose2,
+            };
+            binding[slot] = Bound::Value(pose_value(type_, value));
         }
         let before = situation.clone();
         let motion = match (&action.motion, &step.motion) {
@@ -129,7 +132,7 @@ fn check(
                     )));
                 }
                 if let Some(last) = record.path.last() {
-                    situation.assign(model, model.pose, &[body], last.clone())?;
+                    situation.assign(model, model.pose, &[body], model.pose_on_floor(last))?;
                 }
                 Some(value)
             }

@@ -1,0 +1,87 @@
+//! Robots declared with `(:robot …)`, built when a scene is read: the URDF loaded from the path
+//! the compiler located, the arm's chain and gripper, and the base's footprint on the floor.
+
+use std::path::Path;
+
+use atamp_compiler::ir::RobotDef;
+use atamp_geometry::{Pose3, Shape2, Shape3};
+use atamp_robot::{load_urdf, Chain, PackageMap, RobotError, RobotModel};
+use atamp_stdlib::scene::Arm;
+
+use crate::error::TampError;
+use crate::shapes::footprint;
+
+/// What refinement builds of a declared robot.
+#[derive(Clone, Debug)]
+pub struct BuiltRobot {
+    /// Its arm, where it declares one.
+    pub arm: Option<Arm>,
+    /// The floor its base covers: its root link's collision geometry seen from above.
+    pub footprint: Option<Shape2>,
+}
+
+/// Loads a robot's URDF and builds its arm; a robot without `:urdf` is a body like any other.
+pub fn build_robot(name: &str, def: &RobotDef) -> Result<BuiltRobot, TampError> {
+    let Some(path) = &def.urdf else {
+        if def.arm.is_some() {
+            return Err(TampError::model(
+                format!("robot `{name}` has an `:arm` but no `:urdf` to find its links in"),
+                "add `(:urdf \"FILE.urdf\")` to its `(:robot …)`",
+            ));
+        }
+        return Ok(BuiltRobot { arm: None, footprint: None });
+    };
+    let urdf_error = |error: RobotError| {
+        TampError::model(
+            format!("robot `{name}`: {path}: {error}"),
+            "a robot's `(:urdf \"FILE\")` names a URDF file with primitive collision shapes",
+        )
+    };
+    let model = load_urdf(Path::new(path), &PackageMap::default()).map_err(urdf_error)?;
+    let root = &model.links[model.root];
+    let footprint = (!root.collisions.is_empty())
+        .then(|| footprint(&Shape3::Compound { parts: root.collisions.clone() }));
+    let arm = match &def.arm {
+        Some((from, to)) => Some(arm(model, from, to).map_err(|error| match error {
+            ArmError::Robot(error) => urdf_error(error),
+            ArmError::Moving { root } => TampError::model(
+                format!("robot `{name}`: a joint that moves lies between its base and the arm's link `{from}`"),
+                format!("start the arm at the base's link, `(:arm {root} {to})`, so that the chain holds every joint that moves the gripper"),
+            ),
+        })?),
+        None => None,
+    };
+    Ok(BuiltRobot { arm, footprint })
+}
+
+/// Why an arm cannot be built: the URDF lacks a link, or the arm starts past a moving joint.
+enum ArmError {
+    Robot(RobotError),
+    Moving { root: String },
+}
+
+impl From<RobotError> for ArmError {
+    fn from(error: RobotError) -> Self {
+        ArmError::Robot(error)
+    }
+}
+
+/// The arm from link `from` to link `to`: mounted where `from` is fixed on the base, its
+/// gripper the tip link's collision geometry, and its configuration every joint at 0 brought
+/// within its limits.
+fn arm(model: RobotModel, from: &str, to: &str) -> Result<Arm, ArmError> {
+    let chain = Chain::new(&model, from, to)?;
+    let root = model.links[model.root].name.clone();
+    let to_mount = Chain::new(&model, &root, from)?;
+    if to_mount.dof() > 0 {
+        return Err(ArmError::Moving { root });
+    }
+    let mount: Pose3 = to_mount.tip_pose(&model, &[])?;
+    let gripper = Shape3::Compound { parts: model.links[chain.tip].collisions.clone() };
+    let conf = chain
+        .limits(&model)
+        .iter()
+        .map(|limits| limits.map_or(0.0, |(low, high)| 0.0f64.clamp(low, high)))
+        .collect();
+    Ok(Arm { model, chain, mount, conf, gripper })
+}

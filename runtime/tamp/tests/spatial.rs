@@ -1,0 +1,178 @@
+//! The 3-D runtime on the shipped cabinet domain and its fixed scene: bodies placed by `pose3`
+//! are solids in space (fixed furniture also covers its footprint on the floor), Fetch is built
+//! from its URDF with the arm from its base to the gripper, the domain's `(:test …)` of grasp
+//! obstruction is decided by casting that gripper, and planar domains keep their planar model.
+
+mod support;
+
+use std::path::Path;
+
+use atamp_compiler::ir::{Argument, Expression};
+use atamp_geometry::{pose2, Mobility, Planar, Probe, Shape2};
+use atamp_stdlib::{Region, Value};
+use atamp_tamp::generate::generate;
+use atamp_tamp::interpret::{Bound, Interpreter};
+use atamp_tamp::load::compile_text;
+use atamp_tamp::{ContinuousState, Model, Options, Situation};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use support::Result;
+
+/// The repository's file at `path`, and its absolute path: the compiler locates the robot's
+/// URDF from the folder of the file that declares it.
+fn repository(path: &str) -> Result<(String, String)> {
+    let full = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(path);
+    Ok((full.display().to_string(), std::fs::read_to_string(&full)?))
+}
+
+/// The cabinet domain with `scene` (text), read for the scene's index `index`.
+fn cabinet_model(scene: &str, index: usize) -> Result<Model> {
+    let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
+    let scene_path = domain_path.replace("cabinet.atamp", "scene.atamp");
+    let program = compile_text(&[(&domain_path, &domain), (&scene_path, scene)])?;
+    Ok(Model::new(&program, index)?)
+}
+
+fn front_and_back() -> Result<(Model, Situation)> {
+    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
+    let model = cabinet_model(&scene, 0)?;
+    let state = ContinuousState::from_scene(&model.scene, &model.domain);
+    let situation = Situation::new(&model, state, &Options::default().settings)?;
+    Ok((model, situation))
+}
+
+#[test]
+fn a_pose3_domain_builds_solids_in_space_and_footprints_on_the_floor() -> Result {
+    let (model, situation) = front_and_back()?;
+    assert!(model.spatial);
+    let space = &situation.scene.spatial;
+    let names: Vec<&str> = space.bodies().map(|(_, b)| b.name.as_str()).collect();
+    assert_eq!(names, ["cabinet", "table", "mug1", "mug2", "bottle1", "bowl1"]);
+    let mug = space.body(space.find("mug1").ok_or("no mug1")?)?;
+    assert_eq!((mug.class.as_str(), mug.mobility), ("mug", Mobility::Movable));
+    assert_eq!(space.body(space.find("cabinet").ok_or("no cabinet")?)?.mobility, Mobility::Fixed);
+    // On the floor: the walls, Fetch's base and the furniture's footprints; items stand on
+    // the furniture and leave none.
+    let floor: Vec<&str> = situation.scene.planar.bodies().map(|(_, b)| b.name.as_str()).collect();
+    assert_eq!(floor, ["wall-south", "wall-north", "wall-west", "wall-east", "cabinet", "table", "fetch"]);
+    // The base's footprint is the URDF base link's cylinder (radius 0.28) seen from above: a
+    // point 0.27 m from its centre is on it, one 0.29 m away is not.
+    let floor_world = &situation.scene.planar;
+    let fetch = floor_world.find("fetch").ok_or("no fetch on the floor")?;
+    let point = Probe::<Planar>::new(&Shape2::Disk { radius: 1e-3 })?;
+    let on_base =
+        |r: f64| floor_world.is_free(&point, &pose2(0.0, r, 0.0), |id, _| id == fetch).map(|free| !free);
+    assert!(on_base(0.27)? && !on_base(0.29)?);
+    assert!(situation.overlaps()?.is_empty(), "{:?}", situation.overlaps()?);
+    Ok(())
+}
+
+#[test]
+fn fetch_is_built_from_its_urdf_with_the_torso_in_the_arm() -> Result {
+    let (model, situation) = front_and_back()?;
+    let fetch = model.object("fetch").ok_or("no fetch")?;
+    assert_eq!(model.robots, [fetch]);
+    assert_eq!(model.type_name(model.scene.objects[fetch.0 as usize].type_), "robot");
+    let arm = situation.scene.robot("fetch")?.arm.as_ref().ok_or("Fetch has no arm")?;
+    let joints = arm.chain.joint_names(&arm.model);
+    assert_eq!(joints.first(), Some(&"torso_lift_joint"));
+    assert_eq!(joints.len(), 8, "{joints:?}");
+    assert_eq!(arm.conf, vec![0.0; 8]);
+    Ok(())
+}
+
+/// Whether the domain's `(obstructs OBSTACLE ITEM)` holds in `situation`.
+fn obstructs(model: &Model, situation: &Situation, obstacle: &str, item: &str) -> Result<bool> {
+    let test = model.domain.tests.first().ok_or("the cabinet declares no test")?;
+    let binding = [
+        Bound::Object(model.object(obstacle).ok_or("no obstacle")?),
+        Bound::Object(model.object(item).ok_or("no item")?),
+    ];
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    Ok(Interpreter::new(model).truth(&test.body, &binding, situation, &mut rng)?)
+}
+
+#[test]
+fn the_item_behind_another_is_obstructed_by_it_alone() -> Result {
+    let (model, situation) = front_and_back()?;
+    assert!(obstructs(&model, &situation, "bowl1", "mug1")?, "the bowl stands in front of the mug");
+    assert!(!obstructs(&model, &situation, "mug1", "bowl1")?, "nothing stands in front of the bowl");
+    assert!(!obstructs(&model, &situation, "bottle1", "mug1")?, "the bottle is on another shelf");
+    // Once the bowl is on the table, nothing is in the mug's way.
+    let mut moved = situation.clone();
+    let bowl = model.object("bowl1").ok_or("no bowl")?;
+    moved.assign(&model, model.pose, &[bowl], vec![-1.2, -0.3, 0.771, 0.0, 0.0, 0.0])?;
+    assert!(!obstructs(&model, &moved, "bowl1", "mug1")?);
+    Ok(())
+}
+
+#[test]
+fn spatial_regions_are_boxes_and_their_draws_are_poses_in_them() -> Result {
+    let (model, situation) = front_and_back()?;
+    let Some(Region::Spatial(inside)) = model.regions.get("(inside cabinet)") else {
+        return Err(format!("{:?}", model.regions.get("(inside cabinet)")).into());
+    };
+    assert!(matches!(model.regions.get("floor"), Some(Region::Planar(_))));
+    let cabinet = model.object("cabinet").ok_or("no cabinet")?;
+    let call = Expression::Call(
+        "std/uniform-pose".into(),
+        vec![Expression::Call("region:inside".into(), vec![Expression::Argument(Argument::Object(cabinet))])],
+    );
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    for _ in 0..20 {
+        let Value::Pose3(pose) = Interpreter::new(&model).evaluate(&call, &[], &situation, &mut rng, None)?
+        else {
+            return Err("a draw from a box is a pose3".into());
+        };
+        assert!(inside.contains_point(&pose.translation.vector.into()));
+    }
+    Ok(())
+}
+
+#[test]
+fn a_scene_generator_places_items_in_a_region_of_space_clear_of_everything() -> Result {
+    let scene = "(define (scene shelf) (:domain cabinet) (:objects m1 m2 m3 - mug)
+        (:init (= (pose fetch) (pose3 0 0 0 0 0 0)) (= (pose cabinet) (pose3 0 0 0 0 0 0))
+               (= (pose table) (pose3 0 0 0 0 0 0)))
+        (:place (?m - mug) :state (pose ?m)
+          :draw (std/uniform-pose (inside cabinet))
+          :certifies (std/collision-free ?m (pose ?m))))";
+    let model = cabinet_model(scene, 0)?;
+    let Some(Region::Spatial(inside)) = model.regions.get("(inside cabinet)") else {
+        return Err("no (inside cabinet)".into());
+    };
+    for seed in 0..3 {
+        let situation = generate(&model, seed, &Options::default().settings)?;
+        assert!(situation.overlaps()?.is_empty(), "seed {seed}: {:?}", situation.overlaps()?);
+        let space = &situation.scene.spatial;
+        let mugs: Vec<_> = space.bodies().filter(|(_, b)| b.class == "mug").collect();
+        assert_eq!(mugs.len(), 3);
+        assert!(mugs.iter().all(|(_, m)| inside.contains_point(&m.pose.translation.vector.into())));
+    }
+    Ok(())
+}
+
+#[test]
+fn a_planar_shape_where_bodies_are_spatial_is_a_model_error_with_help() -> Result {
+    let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
+    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
+    let flat = domain.replace("(:shape mug (cylinder 0.04 0.10))", "(:shape mug (box 0.08 0.08))");
+    let program =
+        compile_text(&[(&domain_path, &flat), (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene)])?;
+    let error = Model::new(&program, 0).err().ok_or("a flat box for a spatial body")?;
+    assert!(error.to_string().contains("placed by a `pose3` is spatial"), "{error}");
+    assert!(error.help().is_some_and(|h| h.contains("(box X Y Z)")));
+    Ok(())
+}
+
+#[test]
+fn a_missing_urdf_is_an_error_naming_the_file() -> Result {
+    let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
+    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
+    let moved = domain.replace("../fetch/fetch.urdf", "../fetch/nowhere.urdf");
+    let program =
+        compile_text(&[(&domain_path, &moved), (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene)])?;
+    let error = Model::new(&program, 0).err().ok_or("no URDF there")?;
+    assert!(error.to_string().contains("nowhere.urdf"), "{error}");
+    Ok(())
+}
