@@ -1,10 +1,11 @@
 //! Joint space: a kinematic chain's coordinates within their limits (continuous joints wrap),
-//! valid where the chain's link shapes, placed by forward kinematics, touch no obstacle.
+//! valid where the chain's link shapes, placed by forward kinematics, touch no obstacle and the
+//! robot does not touch itself.
 
 use std::cell::Cell;
 
 use atamp_geometry::{BodyId, Pose3, World3};
-use atamp_robot::{Chain, LinkShapes, RobotModel};
+use atamp_robot::{Chain, LinkShapes, RobotModel, SelfCollision};
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::MotionError;
@@ -16,6 +17,7 @@ pub struct JointSpace<'a> {
     model: &'a RobotModel,
     chain: &'a Chain,
     shapes: LinkShapes,
+    self_collision: Option<SelfCollision>,
     base: Pose3,
     world: &'a World3,
     limits: Vec<Option<(f64, f64)>>,
@@ -27,7 +29,8 @@ pub struct JointSpace<'a> {
 impl<'a> JointSpace<'a> {
     /// The space of `chain` of `model`, its base link at `base` in `world`, avoiding `obstacles`,
     /// with edges checked so that no point of the links moves more than `resolution` metres
-    /// between checks. Self-collision is not checked: the chain's links are modelled apart.
+    /// between checks. The robot's links are not checked against each other unless
+    /// [`JointSpace::with_self_collision`] asks.
     pub fn new(
         model: &'a RobotModel,
         chain: &'a Chain,
@@ -42,6 +45,7 @@ impl<'a> JointSpace<'a> {
             model,
             chain,
             shapes,
+            self_collision: None,
             base,
             world,
             limits,
@@ -59,6 +63,32 @@ impl<'a> JointSpace<'a> {
     /// The chain's link shapes.
     pub fn shapes(&self) -> &LinkShapes {
         &self.shapes
+    }
+
+    /// The same space where the robot must not touch itself either, as [`SelfCollision`] checks
+    /// it (links joined by a joint excepted). Planning for a robot wants it; a benchmark against
+    /// a peer that checks no self-collision does not.
+    pub fn with_self_collision(mut self) -> Result<Self, MotionError> {
+        self.self_collision = Some(SelfCollision::new(self.model, self.chain)?);
+        Ok(self)
+    }
+
+    /// What the robot touches at `q`, in words for a report: the first body of the world it
+    /// touches, else the first pair of its own links; none when it is free.
+    pub fn contact(&self, q: &[f64]) -> Result<Option<String>, MotionError> {
+        if let Some(hit) = self.first_hit(q, |_| true)? {
+            return Ok(Some(format!("`{}`", self.world.body(hit)?.name)));
+        }
+        Ok(self.self_contact(q)?.map(|(a, b)| format!("the robot itself (`{a}` and `{b}`)")))
+    }
+
+    /// The first pair of the robot's links that touch each other at `q`, by name; none when
+    /// self-collision is not checked.
+    pub fn self_contact(&self, q: &[f64]) -> Result<Option<(String, String)>, MotionError> {
+        let Some(self_collision) = &self.self_collision else { return Ok(None) };
+        let names =
+            |(a, b): (usize, usize)| (self.model.links[a].name.clone(), self.model.links[b].name.clone());
+        Ok(self_collision.first_contact(self.model, self.chain, q)?.map(names))
     }
 
     fn difference(&self, i: usize, a: f64, b: f64) -> f64 {
@@ -110,7 +140,7 @@ impl ConfigurationSpace for JointSpace<'_> {
         if q.len() != self.dimension() {
             return Err(MotionError::WrongDimension { expected: self.dimension(), got: q.len() });
         }
-        Ok(self.first_hit(q, |_| true)?.is_none())
+        Ok(self.first_hit(q, |_| true)?.is_none() && self.self_contact(q)?.is_none())
     }
 
     /// Turning joint k by Δq_k moves no point farther than reach_k·|Δq_k| (reach_k bounds the

@@ -176,3 +176,22 @@ fn an_arm_ignoring_movable_bodies_names_the_item_in_its_way() -> Result<(), Box<
     assert!(space.is_valid(&scene.goal)?);
     Ok(())
 }
+
+#[test]
+fn with_self_collision_the_arm_may_not_touch_the_robot() -> Result<(), Box<dyn std::error::Error>> {
+    let robot = fetch()?;
+    let (scene, problem) = shelf_reach(&fetch_arm(&robot)?)?;
+    // The shelf scene's start, the arm swung out and bent down, puts the gripper on the base's
+    // cylinder: a scene for comparing planners that check no self-collision.
+    let space = problem.space(scene.resolution)?;
+    assert!(space.is_valid(&scene.start)?);
+    assert_eq!(space.self_contact(&scene.start)?, None);
+    let guarded = problem.space(scene.resolution)?.with_self_collision()?;
+    assert!(!guarded.is_valid(&scene.start)?);
+    assert_eq!(guarded.self_contact(&scene.start)?, Some(("base_link".into(), "gripper_link".into())));
+    // Unbent at the wrist, the same swing is clear of the base.
+    let clear: Vec<f64> =
+        scene.start.iter().enumerate().map(|(i, q)| if i == 5 { 0.0 } else { *q }).collect();
+    assert_eq!(guarded.self_contact(&clear)?, None);
+    Ok(())
+}

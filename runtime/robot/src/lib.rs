@@ -8,6 +8,7 @@ pub mod ik;
 pub mod load;
 pub mod model;
 pub mod placed;
+pub mod self_collision;
 pub mod spheres;
 
 pub use chain::Chain;
@@ -16,4 +17,5 @@ pub use ik::{solve_ik, IkOptions, IkTarget};
 pub use load::{load_urdf, parse_urdf, PackageMap};
 pub use model::{Joint, JointKind, Link, RobotModel};
 pub use placed::LinkShapes;
+pub use self_collision::SelfCollision;
 pub use spheres::{covering_spheres, Sphere};

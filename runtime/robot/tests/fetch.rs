@@ -137,3 +137,37 @@ fn link_shapes_follow_the_links() -> Result<(), Box<dyn std::error::Error>> {
     assert!(shapes.reach.windows(2).skip(1).all(|w| w[0] >= w[1]), "{:?}", shapes.reach);
     Ok(())
 }
+
+#[test]
+fn self_collision_catches_the_arm_in_the_base_and_skips_pairs_that_touch_by_construction(
+) -> Result<(), Box<dyn std::error::Error>> {
+    use rand::SeedableRng;
+    let robot = fetch()?;
+    let chain = Chain::new(&robot, "base_link", "gripper_link")?;
+    let self_collision = atamp_robot::SelfCollision::new(&robot, &chain)?;
+    let contact = |q: &[f64]| -> Result<Option<(String, String)>, Box<dyn std::error::Error>> {
+        let found = self_collision.first_contact(&robot, &chain, q)?;
+        Ok(found.map(|(a, b)| (robot.links[a].name.clone(), robot.links[b].name.clone())))
+    };
+    assert_eq!(self_collision.pair_count(), 141);
+    // The URDF's own pose, arm straight ahead: nothing touches.
+    assert_eq!(contact(&[0.0; 8])?, None);
+    // The shoulder lifted all the way down folds the elbow into the base.
+    assert_eq!(
+        contact(&[0.0, 0.0, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0])?,
+        Some(("base_link".into(), "elbow_flex_link".into()))
+    );
+    // The elbow bent back brings the forearm into the torso.
+    let folded = contact(&[0.0, 0.0, 1.5, 0.0, 2.2, 0.0, 0.0, 0.0])?;
+    assert_eq!(folded.as_ref().map(|(a, _)| a.as_str()), Some("torso_lift_link"), "{folded:?}");
+    // Most random configurations are free: the shoulder's links, which overlap the torso's box
+    // whenever the shoulder pans, are not checked against it.
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    let limits = chain.limits(&robot);
+    let mut free = 0;
+    for _ in 0..400 {
+        free += usize::from(contact(&atamp_robot::ik::random_configuration(&limits, &mut rng))?.is_none());
+    }
+    assert!((200..380).contains(&free), "{free} of 400 random configurations are free");
+    Ok(())
+}

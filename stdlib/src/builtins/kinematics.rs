@@ -72,8 +72,8 @@ fn collision_free_ik(
     Ok(None)
 }
 
-/// `(std/ik-conf ?robot ?target)`: an arm configuration within limits, collision-free, with the
-/// gripper at the target.
+/// `(std/ik-conf ?robot ?target)`: an arm configuration within limits, collision-free (the robot
+/// touching neither the world nor itself), with the gripper at the target.
 pub fn ik_conf(
     context: &mut Context<'_>,
     arguments: &[Value],
@@ -84,12 +84,13 @@ pub fn ik_conf(
     let scene = context.scene;
     let (arm, base, target, obstacles) = setup(NAME, scene, arguments)?;
     let space =
-        JointSpace::new(&arm.model, &arm.chain, base, &scene.spatial, scene.settings.resolution, obstacles)?;
+        JointSpace::new(&arm.model, &arm.chain, base, &scene.spatial, scene.settings.resolution, obstacles)?
+            .with_self_collision()?;
     Ok(collision_free_ik(context, arm, &space, &base, &target)?.map(Value::Conf).unwrap_or(Value::Nothing))
 }
 
-/// `(std/arm-reach ?robot ?target)`: a collision-free arm motion from the current configuration
-/// to an IK solution for the target.
+/// `(std/arm-reach ?robot ?target)`: a collision-free arm motion (touching neither the world nor
+/// the robot itself) from the current configuration to an IK solution for the target.
 pub fn arm_reach(
     context: &mut Context<'_>,
     arguments: &[Value],
@@ -100,7 +101,8 @@ pub fn arm_reach(
     let scene = context.scene;
     let (arm, base, target, obstacles) = setup(NAME, scene, arguments)?;
     let space =
-        JointSpace::new(&arm.model, &arm.chain, base, &scene.spatial, scene.settings.resolution, obstacles)?;
+        JointSpace::new(&arm.model, &arm.chain, base, &scene.spatial, scene.settings.resolution, obstacles)?
+            .with_self_collision()?;
     let Some(goal) = collision_free_ik(context, arm, &space, &base, &target)? else {
         return Ok(Value::Nothing);
     };
