@@ -11,10 +11,30 @@ use crate::state::ContinuousState;
 pub struct MotionRecord {
     /// The body that moves (the robot).
     pub body: String,
-    /// Its configurations, start first: x, y, yaw for a base.
+    /// What moves: the base (written only when it is not) or the arm.
+    #[serde(default, skip_serializing_if = "MovedPart::is_base")]
+    pub kind: MovedPart,
+    /// Its configurations, start first: x, y, yaw for a base, the arm chain's joints for an arm.
     pub path: Vec<Vec<f64>>,
-    /// The distance its base drives (m).
+    /// The distance its base drives (m), or the arm's path length in joint space.
     pub length: f64,
+}
+
+/// The part of a robot a recorded motion moves.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum MovedPart {
+    /// The mobile base, in SE(2).
+    #[default]
+    Base,
+    /// The arm, in joint space.
+    Arm,
+}
+
+impl MovedPart {
+    /// Whether it is the base (the default, left out of plan files).
+    pub fn is_base(&self) -> bool {
+        *self == MovedPart::Base
+    }
 }
 
 /// One refined step.

@@ -20,7 +20,9 @@ use crate::action::{apply_continuous_effects, certified, operator_binding, sampl
 use crate::error::TampError;
 use crate::interpret::{coordinates, Bound, Interpreter};
 use crate::model::Model;
-use crate::plan::{MotionRecord, NoPlan, NoPlanReason, SkeletonAttempt, Solve, Step, StepFailure, TampPlan};
+use crate::plan::{
+    MotionRecord, MovedPart, NoPlan, NoPlanReason, SkeletonAttempt, Solve, Step, StepFailure, TampPlan,
+};
 use crate::state::Situation;
 use crate::task::{ground_instance, TaskInstance};
 
@@ -406,7 +408,15 @@ impl<'m> Planner<'m> {
                     _ => None,
                 })
                 .collect();
-            let motion = motion.map(|(m, body)| MotionRecord { body, path: m.path, length: m.length });
+            let motion = motion.map(|(m, body)| MotionRecord {
+                body,
+                kind: match m.kind {
+                    MotionKind::Base => MovedPart::Base,
+                    MotionKind::Arm => MovedPart::Arm,
+                },
+                path: m.path,
+                length: m.length,
+            });
             let step = Step {
                 action: operator.name.clone(),
                 values,

@@ -6,11 +6,11 @@
 //! step, every cost recomputed, and the final state compared.
 
 use atamp_compiler::ground::GroundTask;
-use atamp_compiler::ir::{ValueType, VariableType};
-use atamp_motion::space::{angle_difference, stepped_edge_is_valid};
-use atamp_motion::{Obstacles, Se2Space};
+use atamp_compiler::ir::{Expression, ObjectId, ValueType, VariableType};
+use atamp_motion::space::{angle_difference, stepped_edge_is_valid, ConfigurationSpace};
+use atamp_motion::{JointSpace, Obstacles, Se2Space};
 use atamp_search::SearchTask;
-use atamp_stdlib::{Motion, MotionKind};
+use atamp_stdlib::{Motion, MotionKind, Value};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -18,7 +18,7 @@ use crate::action::{apply_continuous_effects, certified, operator_binding};
 use crate::error::TampError;
 use crate::interpret::{pose_value, Bound, Interpreter};
 use crate::model::Model;
-use crate::plan::TampPlan;
+use crate::plan::{MovedPart, TampPlan};
 use crate::refine::{fact_text, Planner};
 use crate::state::Situation;
 use crate::task::parse;
@@ -116,22 +116,34 @@ fn check(
         }
         let before = situation.clone();
         let motion = match (&action.motion, &step.motion) {
-            (Some(_), Some(record)) => {
+            (Some(expression), Some(record)) => {
                 let Some(body) = model.object(&record.body) else {
                     return invalid(at(format!("moves `{}`, which is no object", record.body)));
                 };
-                let length = travel(&record.path);
-                let value = Motion { kind: MotionKind::Base, path: record.path.clone(), length };
-                let carried = carried_bodies(&interpreter, action, &binding, &situation, &value, body)?;
-                check_motion(model, &situation, body, &record.path, &carried)
-                    .map_err(|m| Check::Invalid(at(m)))?;
-                if (length - record.length).abs() > TOLERANCE {
+                let value = match record.kind {
+                    MovedPart::Base => {
+                        let length = travel(&record.path);
+                        let value = Motion { kind: MotionKind::Base, path: record.path.clone(), length };
+                        let carried =
+                            carried_bodies(&interpreter, action, &binding, &situation, &value, body)?;
+                        check_motion(model, &situation, body, &record.path, &carried)
+                            .map_err(|m| Check::Invalid(at(m)))?;
+                        value
+                    }
+                    MovedPart::Arm => {
+                        let touched = motion_objects(&interpreter, expression, &binding, &situation, body)?;
+                        let length = check_arm_motion(&situation, &record.body, &record.path, &touched)
+                            .map_err(|m| Check::Invalid(at(m)))?;
+                        Motion { kind: MotionKind::Arm, path: record.path.clone(), length }
+                    }
+                };
+                if (value.length - record.length).abs() > TOLERANCE {
                     return invalid(at(format!(
-                        "its motion is {length:.6} m long, the plan says {:.6}",
-                        record.length
+                        "its motion is {:.6} long, the plan says {:.6}",
+                        value.length, record.length
                     )));
                 }
-                if let Some(last) = record.path.last() {
+                if let (Some(last), MovedPart::Base) = (record.path.last(), record.kind) {
                     situation.assign(model, model.pose, &[body], model.pose_on_floor(last))?;
                 }
                 Some(value)
@@ -230,6 +242,74 @@ fn check_motion(
         }
     }
     Ok(())
+}
+
+/// The bodies of the objects a motion's call names other than the robot (the item an arm
+/// reaches for): the motion may touch them, as the builtin that planned it allowed.
+fn motion_objects(
+    interpreter: &Interpreter<'_>,
+    expression: &Expression,
+    binding: &[Bound],
+    situation: &Situation,
+    robot: ObjectId,
+) -> Result<Vec<atamp_geometry::BodyId>, TampError> {
+    let Expression::Call(_, arguments) = expression else { return Ok(Vec::new()) };
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    let mut bodies = Vec::new();
+    for argument in arguments {
+        if let Value::Object(name) = interpreter.evaluate(argument, binding, situation, &mut rng, None)? {
+            let object = interpreter.model.object(&name);
+            if let Some(body) = object.filter(|o| *o != robot).and_then(|o| situation.solid(o)) {
+                bodies.push(body);
+            }
+        }
+    }
+    Ok(bodies)
+}
+
+/// The arm motion starts at the arm's configuration and touches neither the world (but the
+/// `touched` bodies) nor the robot itself, checked at the fine resolution; its length in joint
+/// space.
+fn check_arm_motion(
+    situation: &Situation,
+    robot: &str,
+    path: &[Vec<f64>],
+    touched: &[atamp_geometry::BodyId],
+) -> Result<f64, String> {
+    let scene = &situation.scene;
+    let arm = scene.robot(robot).map_err(|e| e.to_string())?.arm.as_ref();
+    let Some(arm) = arm else { return Err(format!("`{robot}` has no arm to move")) };
+    let Some(first) = path.first() else { return Err("its motion has no configurations".into()) };
+    let away =
+        first.len() != arm.conf.len() || first.iter().zip(&arm.conf).any(|(a, b)| (a - b).abs() > TOLERANCE);
+    if away {
+        return Err(format!(
+            "its arm motion starts at {first:?}, not at the arm's configuration {:?}",
+            arm.conf
+        ));
+    }
+    let base = scene.base_pose3(robot).map_err(|e| e.to_string())? * arm.mount;
+    let obstacles = touched.iter().fold(Obstacles::all(), |o, body| o.ignoring(*body));
+    let space = JointSpace::new(&arm.model, &arm.chain, base, &scene.spatial, FINE_RESOLUTION, obstacles)
+        .and_then(JointSpace::with_self_collision)
+        .map_err(|e| e.to_string())?;
+    let mut length = 0.0;
+    for (k, pair) in path.windows(2).enumerate() {
+        if !stepped_edge_is_valid(&space, &pair[0], &pair[1]).map_err(|e| e.to_string())? {
+            let steps = space.edge_steps(&pair[0], &pair[1]).max(1);
+            let what = (1..=steps)
+                .map(|i| space.interpolate(&pair[0], &pair[1], i as f64 / steps as f64))
+                .find_map(|q| space.contact(&q).ok().flatten())
+                .unwrap_or_else(|| "something".to_string());
+            return Err(format!(
+                "its arm motion touches {what} between configurations {} and {}",
+                k + 1,
+                k + 2
+            ));
+        }
+        length += space.distance(&pair[0], &pair[1]);
+    }
+    Ok(length)
 }
 
 /// No body that moves (the robot, movable bodies) overlaps another body, walls included.

@@ -13,6 +13,9 @@ use atamp_stdlib::{Region, Value};
 use atamp_tamp::generate::generate;
 use atamp_tamp::interpret::{Bound, Interpreter};
 use atamp_tamp::load::compile_text;
+use atamp_tamp::plan::{MotionRecord, MovedPart, Step, TampPlan};
+use atamp_tamp::task::{ground_instance, parse};
+use atamp_tamp::validate::validate;
 use atamp_tamp::{ContinuousState, Model, Options, Situation};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -174,5 +177,65 @@ fn a_missing_urdf_is_an_error_naming_the_file() -> Result {
         compile_text(&[(&domain_path, &moved), (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene)])?;
     let error = Model::new(&program, 0).err().ok_or("no URDF there")?;
     assert!(error.to_string().contains("nowhere.urdf"), "{error}");
+    Ok(())
+}
+
+/// A one-step plan from `start`: Fetch picks the bottle on the upper shelf with the arm motion
+/// `path`, its length in joint space as validation measures it (the joints turn less than half
+/// a turn).
+fn picking_plan(start: &ContinuousState, path: Vec<Vec<f64>>) -> TampPlan {
+    let length = path
+        .windows(2)
+        .map(|p| p[0].iter().zip(&p[1]).map(|(a, b)| (b - a).powi(2)).sum::<f64>().sqrt())
+        .sum();
+    let motion = MotionRecord { body: "fetch".into(), kind: MovedPart::Arm, path, length };
+    TampPlan {
+        task: "(load (bottle))".into(),
+        steps: vec![Step {
+            action: "pick bottle1 cabinet".into(),
+            values: Vec::new(),
+            motion: Some(motion),
+            cost: 20.0,
+            asserted: Vec::new(),
+            retracted: Vec::new(),
+        }],
+        cost: 20.0,
+        skeletons: 1,
+        route_variant: 0,
+        start: start.clone(),
+        end: start.clone(),
+    }
+}
+
+/// What validation says of `plan`.
+fn validation(model: &Model, plan: &TampPlan) -> Result<std::result::Result<(), String>> {
+    let ground = ground_instance(model, &parse(model, &plan.task)?)?;
+    Ok(validate(model, &ground, plan, &Options::default().settings))
+}
+
+#[test]
+fn validation_rejects_an_arm_through_a_shelf_or_through_the_robot_itself() -> Result {
+    let (model, situation) = front_and_back()?;
+    let zero = vec![0.0; 8];
+    // At rest the gripper is in the cabinet's upper compartment; raising the torso drives it
+    // through the cabinet's top.
+    let raised = vec![0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+    let verdict = validation(&model, &picking_plan(&situation.state, vec![zero.clone(), raised.clone()]))?;
+    let message = verdict.err().ok_or("an arm through the cabinet's top passed")?;
+    assert!(message.contains("step 1 `pick bottle1 cabinet`: its arm motion touches `cabinet`"), "{message}");
+    // Turned to face the empty side of the room, the arm lowered folds its elbow into the base.
+    let mut turned = situation.state.clone();
+    let fetch = model.object("fetch").ok_or("no fetch")?;
+    turned
+        .values
+        .insert((model.pose, vec![fetch]), vec![0.0, 0.9, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2]);
+    let lowered = vec![0.0, 0.0, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0];
+    let verdict = validation(&model, &picking_plan(&turned, vec![zero.clone(), lowered]))?;
+    let message = verdict.err().ok_or("an arm through the robot's base passed")?;
+    assert!(message.contains("its arm motion touches the robot itself (`base_link` and"), "{message}");
+    // There, raising the torso touches nothing: the plan fails only at its goal, which picking
+    // does not reach.
+    let verdict = validation(&model, &picking_plan(&turned, vec![zero, raised]))?;
+    assert_eq!(verdict, Err("the goal does not hold after the last step".to_string()));
     Ok(())
 }
