@@ -89,6 +89,7 @@ fn a_robot_is_a_constant_of_type_robot_with_its_urdf_located_beside_its_file() {
     assert_eq!(robot.urdf.as_deref(), Some("lab/domains/fetch/fetch.urdf"));
     assert_eq!(robot.base, Some(ir::ValueType::Pose2));
     assert_eq!(robot.arm, Some(("base_link".to_string(), "gripper_link".to_string())));
+    assert_eq!(robot.carry, Some(vec![0.1, 0.0, -1.2, 0.0, -1.49, 0.0, -0.85, 0.0]));
     // Without a `robot` type the robot is an object of the root type.
     let untyped = atamp_lang::parse("(define (domain d) (:robot r (:arm a b)))");
     let checked = check_files(&[(FileId(0), &untyped.file)]);

@@ -550,6 +550,8 @@ pub struct Robot {
     pub base: Option<Name>,
     /// The chain the arm moves, from link to link.
     pub arm: Option<(Name, Name)>,
+    /// The arm's configuration while the base moves, one value per joint of the arm.
+    pub carry: Option<Vec<Number>>,
     /// The whole form.
     pub span: Span,
 }

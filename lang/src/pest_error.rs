@@ -206,6 +206,7 @@ pub fn rule_words(rule: Rule) -> Option<&'static str> {
         Rule::robot_urdf => "`(:urdf \"FILE\")`",
         Rule::robot_base => "`(:base TYPE)`",
         Rule::robot_arm => "`(:arm FROM-LINK TO-LINK)`",
+        Rule::robot_carry => "`(:carry JOINT-VALUE…)`",
         Rule::shape
         | Rule::disk
         | Rule::box_shape
@@ -303,7 +304,7 @@ keywords! {
     kw_forall => "forall", kw_when => "when", kw_either => "either", kw_assign => "assign",
     kw_increase => "increase", kw_decrease => "decrease", kw_scale_up => "scale-up",
     kw_scale_down => "scale-down", kw_import => ":import", kw_robot => ":robot",
-    kw_urdf => ":urdf", kw_base => ":base", kw_arm => ":arm", kw_state => ":state",
+    kw_urdf => ":urdf", kw_base => ":base", kw_arm => ":arm", kw_carry => ":carry", kw_state => ":state",
     kw_shape => ":shape", kw_region => ":region", kw_workspace => ":workspace",
     kw_test => ":test", kw_sampler => ":sampler", kw_inputs => ":inputs",
     kw_outputs => ":outputs", kw_draw => ":draw", kw_certifies => ":certifies",

@@ -72,6 +72,7 @@ cases! {
     rect_with_three_numbers: "(define (domain d) (:region floor (rect 0 0 6)))\n";
     robot_without_name: "(define (domain d) (:robot (:urdf \"fetch.urdf\")))\n";
     robot_urdf_not_a_string: "(define (domain d) (:robot fetch (:urdf fetch.urdf)))\n";
+    robot_carry_without_values: "(define (domain d) (:robot fetch (:arm base_link gripper_link) (:carry)))\n";
     sampler_without_draw: "(define (domain d) (:sampler s :inputs (?o - block) :outputs (?p - pose2)))\n";
     sample_binding_without_sampler: "(define (domain d) (:action a :parameters (?p - pose2) :sample (?p) :effect (q)))\n";
     test_without_body: "(define (domain d) (:test (in-way ?o ?b)))\n";

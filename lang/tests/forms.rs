@@ -140,10 +140,12 @@ fn import_of_modules_and_files() {
 #[test]
 fn robot_from_urdf() {
     let DomainSection::Robot(robot) = only_section(
-        r#"(define (domain d) (:robot fetch (:urdf "../fetch/fetch.urdf") (:base pose2) (:arm torso_lift_link gripper_link)))"#,
+        r#"(define (domain d) (:robot fetch (:urdf "../fetch/fetch.urdf") (:base pose2) (:arm torso_lift_link gripper_link) (:carry 0.1 -1.2 1e-1)))"#,
     ) else {
         panic!()
     };
+    let carry: Option<Vec<f64>> = robot.carry.as_ref().map(|values| values.iter().map(|v| v.value).collect());
+    assert_eq!(carry, Some(vec![0.1, -1.2, 0.1]));
     assert_eq!(robot.name.text, "fetch");
     assert_eq!(robot.urdf.as_ref().map(|u| u.value.as_str()), Some("../fetch/fetch.urdf"));
     assert_eq!(robot.base.as_ref().map(|b| b.text.as_str()), Some("pose2"));

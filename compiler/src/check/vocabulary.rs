@@ -118,6 +118,7 @@ fn declare_robot(
         urdf: robot.urdf.as_ref().map(|literal| literal.value.clone()),
         base,
         arm: robot.arm.as_ref().map(|(from, to)| (from.text.clone(), to.text.clone())),
+        carry: robot.carry.as_ref().map(|values| values.iter().map(|v| v.value).collect()),
     });
 }
 

@@ -56,6 +56,9 @@ pub struct RobotDef {
     pub base: Option<ValueType>,
     /// The arm's kinematic chain, from its first link to the gripper's.
     pub arm: Option<(String, String)>,
+    /// The arm's configuration while the base moves, one value per movable joint of the chain.
+    #[serde(default)]
+    pub carry: Option<Vec<f64>>,
 }
 
 /// What a region covers.

@@ -189,8 +189,14 @@ impl Lowerer<'_> {
 
     /// `robot`
     fn lower_robot(&mut self, pair: &Pair<'_, Rule>) -> Robot {
-        let mut robot =
-            Robot { name: self.first_name(pair), urdf: None, base: None, arm: None, span: self.span(pair) };
+        let mut robot = Robot {
+            name: self.first_name(pair),
+            urdf: None,
+            base: None,
+            arm: None,
+            carry: None,
+            span: self.span(pair),
+        };
         let mut seen = Vec::new();
         for option in children(pair).skip(1) {
             self.check_duplicate(&mut seen, &option, ":robot");
@@ -203,6 +209,7 @@ impl Lowerer<'_> {
                         robot.arm = Some((self.name(&from), self.name(&to)));
                     }
                 }
+                Rule::robot_carry => robot.carry = Some(values.map(|v| self.number(&v)).collect()),
                 _ => {}
             }
         }

@@ -6,7 +6,7 @@
 use std::collections::BTreeMap;
 
 use atamp_compiler::ir::{self, Change, FunctionId, ObjectId, ShapeDef, ShapeTarget, TypeId, ValueType};
-use atamp_geometry::{pose2, Region2, Region3, Shape2, Shape3};
+use atamp_geometry::{pose2, pose3, Region2, Region3, Shape2, Shape3};
 use atamp_stdlib::scene::Arm;
 use atamp_stdlib::Region;
 use nalgebra::{Point2, Point3, Vector2};
@@ -21,8 +21,10 @@ pub const POSE_FUNCTION: &str = "pose";
 pub const ROOT_TYPE: &str = "object";
 /// The type whose objects (and its subtypes') are robots.
 pub const ROBOT_TYPE: &str = ir::ROBOT_TYPE;
-/// How thick the walls around the workspace are (m).
+/// How thick the walls around the workspace are, and the floor below it (m).
 const WALL_THICKNESS: f64 = 0.2;
+/// How tall the walls stand in a spatial domain (m): above any arm's reach.
+const WALL_HEIGHT: f64 = 3.0;
 
 /// A compiled domain and scene, read for refinement.
 #[derive(Clone, Debug)]
@@ -203,14 +205,42 @@ impl Model {
 
     /// The walls around the workspace: name and pose of each of four boxes, and their shapes.
     pub fn walls(&self) -> Vec<(String, Shape2, atamp_geometry::Pose2)> {
+        self.wall_boxes()
+            .into_iter()
+            .map(|(name, [w, h], [x, y])| (name, Shape2::rectangle(w, h), pose2(x, y, 0.0)))
+            .collect()
+    }
+
+    /// In a spatial domain, the walls as solids standing on the floor and the floor itself, a
+    /// slab below z = 0 under the workspace and walls, so that no arm reaches through them;
+    /// nothing in a planar domain.
+    pub fn walls_in_space(&self) -> Vec<(String, Shape3, atamp_geometry::Pose3)> {
+        if !self.spatial {
+            return Vec::new();
+        }
+        let (min, max) = self.workspace;
+        let t = WALL_THICKNESS;
+        let floor = (
+            "floor".to_string(),
+            Shape3::cuboid(max.x - min.x + 2.0 * t, max.y - min.y + 2.0 * t, t),
+            pose3((min.x + max.x) / 2.0, (min.y + max.y) / 2.0, -t / 2.0, 0.0, 0.0, 0.0),
+        );
+        let standing = self.wall_boxes().into_iter().map(|(name, [w, h], [x, y])| {
+            (name, Shape3::cuboid(w, h, WALL_HEIGHT), pose3(x, y, WALL_HEIGHT / 2.0, 0.0, 0.0, 0.0))
+        });
+        std::iter::once(floor).chain(standing).collect()
+    }
+
+    /// Each wall's name, size (x, y) and centre.
+    fn wall_boxes(&self) -> Vec<(String, [f64; 2], [f64; 2])> {
         let (min, max) = self.workspace;
         let (w, h, t) = (max.x - min.x, max.y - min.y, WALL_THICKNESS);
         let centre = Vector2::new((min.x + max.x) / 2.0, (min.y + max.y) / 2.0);
         vec![
-            ("wall-south".into(), Shape2::rectangle(w + 2.0 * t, t), pose2(centre.x, min.y - t / 2.0, 0.0)),
-            ("wall-north".into(), Shape2::rectangle(w + 2.0 * t, t), pose2(centre.x, max.y + t / 2.0, 0.0)),
-            ("wall-west".into(), Shape2::rectangle(t, h), pose2(min.x - t / 2.0, centre.y, 0.0)),
-            ("wall-east".into(), Shape2::rectangle(t, h), pose2(max.x + t / 2.0, centre.y, 0.0)),
+            ("wall-south".into(), [w + 2.0 * t, t], [centre.x, min.y - t / 2.0]),
+            ("wall-north".into(), [w + 2.0 * t, t], [centre.x, max.y + t / 2.0]),
+            ("wall-west".into(), [t, h], [min.x - t / 2.0, centre.y]),
+            ("wall-east".into(), [t, h], [max.x + t / 2.0, centre.y]),
         ]
     }
 

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use atamp_compiler::ir::RobotDef;
 use atamp_geometry::{Pose3, Shape2, Shape3};
-use atamp_robot::{load_urdf, Chain, PackageMap, RobotError, RobotModel};
+use atamp_robot::{load_urdf, Chain, PackageMap, RobotError, RobotModel, SelfCollision};
 use atamp_stdlib::scene::Arm;
 
 use crate::error::TampError;
@@ -42,22 +42,35 @@ pub fn build_robot(name: &str, def: &RobotDef) -> Result<BuiltRobot, TampError> 
     let footprint = (!root.collisions.is_empty())
         .then(|| footprint(&Shape3::Compound { parts: root.collisions.clone() }));
     let arm = match &def.arm {
-        Some((from, to)) => Some(arm(model, from, to).map_err(|error| match error {
+        Some((from, to)) => Some(arm(model, from, to, def.carry.as_deref()).map_err(|error| match error {
             ArmError::Robot(error) => urdf_error(error),
             ArmError::Moving { root } => TampError::model(
                 format!("robot `{name}`: a joint that moves lies between its base and the arm's link `{from}`"),
                 format!("start the arm at the base's link, `(:arm {root} {to})`, so that the chain holds every joint that moves the gripper"),
             ),
+            ArmError::Carry(problem) => TampError::model(
+                format!("robot `{name}`: its `:carry` configuration {problem}"),
+                "give `(:carry …)` one value per joint of the arm, base first, within the joints' limits, \
+                 where the arm touches no other link of the robot",
+            ),
         })?),
+        None if def.carry.is_some() => {
+            return Err(TampError::model(
+                format!("robot `{name}` has a `:carry` configuration but no `:arm`"),
+                "add `(:arm FROM-LINK TO-LINK)`: the configuration is the arm's",
+            ))
+        }
         None => None,
     };
     Ok(BuiltRobot { arm, footprint })
 }
 
-/// Why an arm cannot be built: the URDF lacks a link, or the arm starts past a moving joint.
+/// Why an arm cannot be built: the URDF lacks a link, the arm starts past a moving joint, or
+/// its carry configuration is not one of its configurations.
 enum ArmError {
     Robot(RobotError),
     Moving { root: String },
+    Carry(String),
 }
 
 impl From<RobotError> for ArmError {
@@ -67,9 +80,10 @@ impl From<RobotError> for ArmError {
 }
 
 /// The arm from link `from` to link `to`: mounted where `from` is fixed on the base, its
-/// gripper the tip link's collision geometry, and its configuration every joint at 0 brought
-/// within its limits.
-fn arm(model: RobotModel, from: &str, to: &str) -> Result<Arm, ArmError> {
+/// gripper the tip link's collision geometry, and its configuration `carry` (checked: one value
+/// per joint, within limits, touching no other link), else every joint at 0 brought within its
+/// limits.
+fn arm(model: RobotModel, from: &str, to: &str, carry: Option<&[f64]>) -> Result<Arm, ArmError> {
     let chain = Chain::new(&model, from, to)?;
     let root = model.links[model.root].name.clone();
     let to_mount = Chain::new(&model, &root, from)?;
@@ -78,10 +92,44 @@ fn arm(model: RobotModel, from: &str, to: &str) -> Result<Arm, ArmError> {
     }
     let mount: Pose3 = to_mount.tip_pose(&model, &[])?;
     let gripper = Shape3::Compound { parts: model.links[chain.tip].collisions.clone() };
-    let conf = chain
-        .limits(&model)
-        .iter()
-        .map(|limits| limits.map_or(0.0, |(low, high)| 0.0f64.clamp(low, high)))
-        .collect();
+    let limits = chain.limits(&model);
+    let conf: Vec<f64> = match carry {
+        Some(values) => {
+            check_carry(&model, &chain, &limits, values)?;
+            values.to_vec()
+        }
+        None => {
+            limits.iter().map(|limits| limits.map_or(0.0, |(low, high)| 0.0f64.clamp(low, high))).collect()
+        }
+    };
     Ok(Arm { model, chain, mount, conf, gripper })
+}
+
+/// A carry configuration must be a configuration of the arm the robot can hold.
+fn check_carry(
+    model: &RobotModel,
+    chain: &Chain,
+    limits: &[Option<(f64, f64)>],
+    values: &[f64],
+) -> Result<(), ArmError> {
+    if values.len() != chain.dof() {
+        return Err(ArmError::Carry(format!(
+            "has {} values, and the arm {} joints",
+            values.len(),
+            chain.dof()
+        )));
+    }
+    let names = chain.joint_names(model);
+    for ((value, limit), joint) in values.iter().zip(limits).zip(&names) {
+        if let Some((low, high)) = limit {
+            if !(*low..=*high).contains(value) {
+                return Err(ArmError::Carry(format!("puts `{joint}` at {value}, outside [{low}, {high}]")));
+            }
+        }
+    }
+    if let Some((a, b)) = SelfCollision::new(model, chain)?.first_contact(model, chain, values)? {
+        let (a, b) = (&model.links[a].name, &model.links[b].name);
+        return Err(ArmError::Carry(format!("puts `{a}` against `{b}`")));
+    }
+    Ok(())
 }

@@ -139,6 +139,9 @@ impl Situation {
         for (name, shape, pose) in model.walls() {
             scene.planar.add(&name, "wall", shape, pose, Mobility::Fixed)?;
         }
+        for (name, shape, pose) in model.walls_in_space() {
+            scene.spatial.add(&name, "wall", shape, pose, Mobility::Fixed)?;
+        }
         scene.robots = model
             .robots
             .iter()

@@ -50,7 +50,9 @@ fn a_pose3_domain_builds_solids_in_space_and_footprints_on_the_floor() -> Result
     assert!(model.spatial);
     let space = &situation.scene.spatial;
     let names: Vec<&str> = space.bodies().map(|(_, b)| b.name.as_str()).collect();
-    assert_eq!(names, ["cabinet", "table", "mug1", "mug2", "bottle1", "bowl1"]);
+    // The floor and the walls stand in space too, so that no arm reaches through them.
+    let fixed = ["floor", "wall-south", "wall-north", "wall-west", "wall-east", "cabinet", "table"];
+    assert_eq!(names, [&fixed[..], &["mug1", "mug2", "bottle1", "bowl1"]].concat());
     let mug = space.body(space.find("mug1").ok_or("no mug1")?)?;
     assert_eq!((mug.class.as_str(), mug.mobility), ("mug", Mobility::Movable));
     assert_eq!(space.body(space.find("cabinet").ok_or("no cabinet")?)?.mobility, Mobility::Fixed);
@@ -80,7 +82,8 @@ fn fetch_is_built_from_its_urdf_with_the_torso_in_the_arm() -> Result {
     let joints = arm.chain.joint_names(&arm.model);
     assert_eq!(joints.first(), Some(&"torso_lift_joint"));
     assert_eq!(joints.len(), 8, "{joints:?}");
-    assert_eq!(arm.conf, vec![0.0; 8]);
+    // The arm rests in the domain's carry configuration, folded up over the base.
+    assert_eq!(arm.conf, [0.1, 0.0, -1.2, 0.0, -1.49, 0.0, -0.85, 0.0]);
     Ok(())
 }
 
@@ -216,26 +219,60 @@ fn validation(model: &Model, plan: &TampPlan) -> Result<std::result::Result<(), 
 #[test]
 fn validation_rejects_an_arm_through_a_shelf_or_through_the_robot_itself() -> Result {
     let (model, situation) = front_and_back()?;
-    let zero = vec![0.0; 8];
-    // At rest the gripper is in the cabinet's upper compartment; raising the torso drives it
-    // through the cabinet's top.
-    let raised = vec![0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-    let verdict = validation(&model, &picking_plan(&situation.state, vec![zero.clone(), raised.clone()]))?;
+    let carry = situation.scene.robot("fetch")?.arm.as_ref().ok_or("no arm")?.conf.clone();
+    // Unfolded straight ahead with the torso raised, the gripper ends in the cabinet's top.
+    let ahead = vec![0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+    let verdict = validation(&model, &picking_plan(&situation.state, vec![carry.clone(), ahead]))?;
     let message = verdict.err().ok_or("an arm through the cabinet's top passed")?;
     assert!(message.contains("step 1 `pick bottle1 cabinet`: its arm motion touches `cabinet`"), "{message}");
-    // Turned to face the empty side of the room, the arm lowered folds its elbow into the base.
+    // Turned to face the empty side of the room, the arm lowered with the elbow bent back folds
+    // into the robot.
     let mut turned = situation.state.clone();
     let fetch = model.object("fetch").ok_or("no fetch")?;
     turned
         .values
-        .insert((model.pose, vec![fetch]), vec![0.0, 0.9, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2]);
-    let lowered = vec![0.0, 0.0, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0];
-    let verdict = validation(&model, &picking_plan(&turned, vec![zero.clone(), lowered]))?;
-    let message = verdict.err().ok_or("an arm through the robot's base passed")?;
-    assert!(message.contains("its arm motion touches the robot itself (`base_link` and"), "{message}");
-    // There, raising the torso touches nothing: the plan fails only at its goal, which picking
-    // does not reach.
-    let verdict = validation(&model, &picking_plan(&turned, vec![zero, raised]))?;
+        .insert((model.pose, vec![fetch]), vec![0.0, 0.1, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2]);
+    let lowered = vec![0.0, 0.0, 1.5, 0.0, 2.2, 0.0, 0.0, 0.0];
+    let verdict = validation(&model, &picking_plan(&turned, vec![carry.clone(), lowered]))?;
+    let message = verdict.err().ok_or("an arm through the robot passed")?;
+    assert!(message.contains("its arm motion touches the robot itself (`"), "{message}");
+    // Lowered straight, it reaches through the floor.
+    let down = vec![0.0, 0.0, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0];
+    let verdict = validation(&model, &picking_plan(&turned, vec![carry.clone(), down]))?;
+    let message = verdict.err().ok_or("an arm through the floor passed")?;
+    assert!(message.contains("its arm motion touches `floor`"), "{message}");
+    // A motion that does not start at the arm's configuration is refused as such.
+    let verdict = validation(&model, &picking_plan(&turned, vec![vec![0.0; 8], carry.clone()]))?;
+    assert!(verdict.err().is_some_and(|m| m.contains("not at the arm's configuration")));
+    // Raising the folded arm with the torso touches nothing: the plan fails only at its goal,
+    // which picking does not reach.
+    let raised: Vec<f64> = carry.iter().enumerate().map(|(i, q)| if i == 0 { 0.3 } else { *q }).collect();
+    let verdict = validation(&model, &picking_plan(&turned, vec![carry, raised]))?;
     assert_eq!(verdict, Err("the goal does not hold after the last step".to_string()));
+    Ok(())
+}
+
+#[test]
+fn a_carry_configuration_must_fit_the_arm_and_keep_it_off_the_robot() -> Result {
+    let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
+    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
+    let carry = "(:carry 0.1 0 -1.2 0 -1.49 0 -0.85 0)";
+    if !domain.contains(carry) {
+        return Err(format!("the cabinet no longer declares `{carry}` as this test expects").into());
+    }
+    let error_for = |replacement: &str| -> Result<String> {
+        let text = domain.replace(carry, replacement);
+        let program = compile_text(&[
+            (&domain_path, &text),
+            (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene),
+        ])?;
+        Ok(Model::new(&program, 0).err().ok_or(format!("{replacement} was taken"))?.to_string())
+    };
+    assert!(error_for("(:carry 0.1 0 -1.2)")?.contains("has 3 values, and the arm 8 joints"));
+    assert!(error_for("(:carry 0.5 0 -1.2 0 -1.49 0 -0.85 0)")?
+        .contains("puts `torso_lift_joint` at 0.5, outside [0, 0.38615]"));
+    // Fetch's own tuck, in the fitted boxes of our URDF, presses the upper arm into the torso.
+    let tuck = error_for("(:carry 0.1 1.32 1.4 -0.2 1.72 0 1.66 0)")?;
+    assert!(tuck.contains("puts `torso_lift_link` against `upperarm_roll_link`"), "{tuck}");
     Ok(())
 }
