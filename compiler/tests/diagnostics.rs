@@ -34,6 +34,7 @@ const D: &str = "(define (domain d) (:types block room) (:constants home - room)
 
 cases! {
     non_positive_shape_sizes: "(define (domain d) (:import std/geometry2d) (:types block wheel) (:shape block (box 0.5 -0.2)) (:shape wheel (compound (at (pose2 0 0 0) (disk 0)))))";
+    swapped_corners_in_a_union: "(define (domain d) (:region stock (union (box 0 0 0 1 1 1) (box 2 0 1 3 1 0))))";
     swapped_region_corners: "(define (domain d) (:import std/geometry2d) (:workspace (rect 0 0 5 5)) (:region floor (rect 4.6 4.6 0.4 0.4)))";
     flat_workspace: "(define (domain d) (:import std/geometry2d) (:workspace (rect 0 3 5 3)))";
     body_outside_the_workspace: "(define (domain d) (:import std/geometry2d) (:types block) (:state (pose ?b - block) - pose2) (:workspace (rect 0 0 5 5))) (define (scene s) (:domain d) (:objects b1 - block) (:init (= (pose b1) (pose2 9.5 0.5 0))))";

@@ -62,14 +62,23 @@ fn a_region_family_keeps_each_case_and_its_calls_name_the_region() {
     let cases: Vec<(&str, &[Option<String>])> =
         domain.regions.iter().map(|r| (r.name.as_str(), r.arguments.as_slice())).collect();
     let (cabinet, table) = ([Some("cabinet".to_string())], [Some("table".to_string())]);
-    assert_eq!(cases, [("floor", &[][..]), ("inside", &cabinet[..]), ("inside", &table[..])]);
+    assert_eq!(
+        cases,
+        [("floor", &[][..]), ("inside", &cabinet[..]), ("inside", &table[..]), ("storage", &[][..])]
+    );
+    // `storage` is the union of the two cases, each a call of the family.
+    let storage = &domain.regions[3].body;
+    let ir::RegionSpec::Union(parts) = storage else { panic!("{storage:?}") };
+    assert!(parts
+        .iter()
+        .all(|p| matches!(p, ir::RegionSpec::Call(ir::Expression::Call(r, _)) if r == "region:inside")));
     let place_in = domain.samplers.iter().find(|s| s.name == "place-in").expect("the place-in sampler");
     let Some(ir::Expression::Call(builtin, arguments)) = &place_in.draw else {
         panic!("{:?}", place_in.draw)
     };
-    assert_eq!(builtin, "std/uniform-pose");
+    assert_eq!(builtin, "std/resting-pose");
     assert!(
-        matches!(&arguments[..], [ir::Expression::Call(region, of)] if region == "region:inside" && of.len() == 1),
+        matches!(&arguments[..], [_, ir::Expression::Call(region, of)] if region == "region:inside" && of.len() == 1),
         "{arguments:?}"
     );
 }

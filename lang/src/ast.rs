@@ -626,6 +626,8 @@ pub enum RegionBody {
     Rect([Number; 4], Span),
     /// `(box X-MIN Y-MIN Z-MIN X-MAX Y-MAX Z-MAX)`
     Box([Number; 6], Span),
+    /// `(union REGION…)`: the points of any of its parts.
+    Union(Vec<RegionBody>, Span),
     /// A stdlib function computing the region.
     Call(Call),
 }

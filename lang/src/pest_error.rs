@@ -219,7 +219,9 @@ pub fn rule_words(rule: Rule) -> Option<&'static str> {
         Rule::placed_shape => "a part `(at POSE SHAPE)`",
         Rule::pose_literal => "a pose such as `(pose2 0 0 0)`",
         Rule::region_target => "a region name",
-        Rule::region_body | Rule::rect | Rule::box_region => "a region such as `(rect 0 0 6 6)`",
+        Rule::region_body | Rule::rect | Rule::box_region | Rule::union_region => {
+            "a region such as `(rect 0 0 6 6)`"
+        }
         Rule::inputs_key => "`:inputs`",
         Rule::outputs_key => "`:outputs`",
         Rule::draw_key => "`:draw`",
@@ -311,7 +313,7 @@ keywords! {
     kw_sample => ":sample", kw_motion => ":motion", kw_cost => ":cost", kw_task => ":task",
     kw_weight => ":weight", kw_subset_of => "subset-of", kw_nodes => ":nodes",
     kw_edges => ":edges", kw_include => ":include", kw_place => ":place",
-    kw_attempts => ":attempts", kw_disk => "disk", kw_box => "box", kw_rect => "rect",
+    kw_attempts => ":attempts", kw_disk => "disk", kw_box => "box", kw_rect => "rect", kw_union => "union",
     kw_cylinder => "cylinder", kw_capsule => "capsule", kw_hull => "hull",
     kw_compound => "compound", kw_at => "at", kw_link => "link", kw_pose2 => "pose2",
     kw_pose3 => "pose3", kw_module => "module", kw_builtin => ":builtin", kw_width => ":width",

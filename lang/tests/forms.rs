@@ -220,6 +220,21 @@ fn regions_plain_parameterised_and_computed_and_workspace() {
 }
 
 #[test]
+fn a_union_region_holds_literal_and_computed_parts() {
+    let d = domain(
+        "(define (domain d)
+           (:region stock (union (box 0 0 0 1 1 1) (union (rect 0 0 1 1)) (inside cabinet))))",
+    );
+    let DomainSection::Region(stock) = &d.sections[0] else { panic!() };
+    let RegionBody::Union(parts, _) = &stock.body else { panic!("{:?}", stock.body) };
+    assert!(matches!(
+        &parts[..],
+        [RegionBody::Box(..), RegionBody::Union(inner, _), RegionBody::Call(call)]
+            if matches!(&inner[..], [RegionBody::Rect(..)]) && call.function.text == "inside"
+    ));
+}
+
+#[test]
 fn tests_and_samplers() {
     let d = domain(
         "(define (domain d)

@@ -828,8 +828,10 @@ impl Walker<'_> {
     }
 
     fn region_body(&mut self, body: &RegionBody) {
-        if let RegionBody::Call(call) = body {
-            self.call(call);
+        match body {
+            RegionBody::Call(call) => self.call(call),
+            RegionBody::Union(parts, _) => parts.iter().for_each(|part| self.region_body(part)),
+            RegionBody::Rect(..) | RegionBody::Box(..) => {}
         }
     }
 }

@@ -56,6 +56,7 @@ const REGISTRY: &[Builtin] = &[
     builtin("std/ik-conf", "std/kinematics", kinematics::ik_conf),
     builtin("std/uniform-pose", "std/samplers", samplers::uniform_pose),
     builtin("std/near-pose", "std/samplers", samplers::near_pose),
+    builtin("std/resting-pose", "std/samplers", samplers::resting_pose),
     builtin("std/one-hot-type", "std/features", features::one_hot_type),
     builtin("std/one-hot-kind", "std/features", features::one_hot_kind),
     builtin("std/pose", "std/features", features::pose),

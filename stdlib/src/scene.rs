@@ -2,6 +2,7 @@
 //! items), the robots, the domain's classes, named regions, and the settings of the queries.
 
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
 use atamp_geometry::{pose3, yaw_of, BodyId, Pose2, Pose3, Region2, Shape3, World2, World3};
 use atamp_motion::PlannerOptions;
@@ -87,6 +88,9 @@ pub struct Scene {
     pub supertypes: BTreeMap<String, Vec<String>>,
     /// Named regions (room floors, shelves' insides).
     pub regions: BTreeMap<String, Region>,
+    /// The solid of every spatial body, placed or not, by name: a sampler that sets a body
+    /// down before it stands anywhere (a scene generator's first draw) reads its shape here.
+    pub solids: Arc<BTreeMap<String, Shape3>>,
     /// The queries' settings.
     pub settings: Settings,
     /// Answers of the builtins that depend on nothing but their arguments and the world.

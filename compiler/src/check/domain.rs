@@ -500,6 +500,12 @@ fn check_extent(body: &ast::RegionBody, region: String, reporter: &mut Reporter<
     let (numbers, span, axes): (&[ast::Number], _, usize) = match body {
         ast::RegionBody::Rect(ns, span) => (ns, *span, 2),
         ast::RegionBody::Box(ns, span) => (ns, *span, 3),
+        ast::RegionBody::Union(parts, _) => {
+            for part in parts {
+                check_extent(part, region.clone(), reporter);
+            }
+            return;
+        }
         ast::RegionBody::Call(_) => return,
     };
     // Not `min < max` on some axis, NaN included.
@@ -538,6 +544,9 @@ fn region_spec(body: &ast::RegionBody, context: &mut Context<'_, '_>) -> ir::Reg
         ast::RegionBody::Box(ns, _) => {
             let v = values(ns);
             ir::RegionSpec::Box([v[0], v[1], v[2], v[3], v[4], v[5]])
+        }
+        ast::RegionBody::Union(parts, _) => {
+            ir::RegionSpec::Union(parts.iter().map(|part| region_spec(part, context)).collect())
         }
         ast::RegionBody::Call(call) => {
             ir::RegionSpec::Call(context.expression(&ast::Expression::Call(Box::new(call.clone()))).0)

@@ -68,6 +68,8 @@ pub enum RegionSpec {
     Rect([f64; 4]),
     /// An axis-aligned box: x-min, y-min, z-min, x-max, y-max, z-max.
     Box([f64; 6]),
+    /// The points of any of its parts.
+    Union(Vec<RegionSpec>),
     /// A stdlib call computing the region, over the region's parameters.
     Call(Expression),
 }

@@ -327,6 +327,9 @@ impl Lowerer<'_> {
                 Ok(corners) => RegionBody::Box(corners, span),
                 Err(_) => RegionBody::Call(self.lower_call(&inner)),
             },
+            Rule::union_region => {
+                RegionBody::Union(children(&inner).map(|part| self.lower_region_body(&part)).collect(), span)
+            }
             _ => RegionBody::Call(self.lower_call(&inner)),
         }
     }

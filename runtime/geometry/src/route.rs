@@ -8,7 +8,7 @@
 
 use std::collections::VecDeque;
 
-use nalgebra::{Point2, Vector2};
+use nalgebra::Point2;
 
 use crate::dimension::Planar;
 use crate::error::GeometryError;
@@ -27,25 +27,20 @@ pub struct RouteQuery<'a> {
     pub from: Point2<f64>,
     /// Where it must get to.
     pub to: Point2<f64>,
-    /// The rectangle the search stays in (only `Region2::Rect` bounds are gridded; a disk is
-    /// searched over its bounding square).
+    /// The rectangle the search stays in (only `Region2::Rect` bounds are gridded; a disk or a
+    /// union is searched over its bounding rectangle).
     pub area: &'a Region2,
     /// The grid step (m).
     pub resolution: f64,
 }
 
-/// The corners of the rectangle a grid over `area` spans (a disk's bounding square), refusing an
-/// empty area or a step that is not positive.
+/// The corners of the rectangle a grid over `area` spans (a disk's bounding square, a union's
+/// bounding rectangle), refusing an empty area or a step that is not positive.
 pub(crate) fn grid_corners(
     area: &Region2,
     resolution: f64,
 ) -> Result<(Point2<f64>, Point2<f64>), GeometryError> {
-    let (min, max) = match area {
-        Region2::Rect { min, max } => (*min, *max),
-        Region2::Disk { center, radius } => {
-            (center - Vector2::new(*radius, *radius), center + Vector2::new(*radius, *radius))
-        }
-    };
+    let (min, max) = area.bounding_rect().ok_or(GeometryError::EmptyRegion)?;
     if resolution <= 0.0 || max.x <= min.x || max.y <= min.y {
         return Err(GeometryError::EmptyRegion);
     }

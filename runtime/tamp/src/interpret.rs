@@ -4,11 +4,12 @@
 
 use atamp_compiler::ir::{self, Argument, Expression, FunctionId, ObjectId};
 use atamp_geometry::{pose2, pose3, yaw_of};
-use atamp_stdlib::{Context, Motion, Value};
+use atamp_stdlib::{Context, Motion, Region, Value};
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::TampError;
 use crate::model::Model;
+use crate::regions::{literal_region, union};
 use crate::state::Situation;
 
 /// What a variable is bound to.
@@ -203,8 +204,7 @@ impl<'m> Interpreter<'m> {
                 && r.arguments.len() == objects.len()
                 && r.arguments.iter().zip(&objects).all(|(a, o)| a.as_ref().is_none_or(|c| c == o))
         });
-        if let Some(ir::RegionDef { body: ir::RegionSpec::Call(body), arguments: parameters, .. }) = computed
-        {
+        if let Some(ir::RegionDef { body, arguments: parameters, .. }) = computed {
             // The family's variables are its slots, in the order written; constants take none.
             let mut bound = Vec::new();
             for (parameter, object) in parameters.iter().zip(&objects) {
@@ -218,13 +218,43 @@ impl<'m> Interpreter<'m> {
                     bound.push(Bound::Object(id));
                 }
             }
-            return self.evaluate(body, &bound, situation, rng, motion);
+            return Ok(Value::Region(self.region_of(body, &bound, situation, rng, motion)?));
         }
         Err(TampError::model(
-            format!("region `{key}` is not a planar rectangle refinement can use"),
-            "declare it as `(:region NAME (rect X-MIN Y-MIN X-MAX Y-MAX))`, a family's case as \
-             `(:region (NAME CONSTANT…) (rect …))`, or a family as `(:region (NAME ?x - TYPE) (CALL …))`",
+            format!("no region `{key}`"),
+            "declare it as `(:region NAME (rect X-MIN Y-MIN X-MAX Y-MAX))` or `(box …)`, a family's case \
+             as `(:region (NAME CONSTANT…) (rect …))`, or a family as `(:region (NAME ?x - TYPE) (CALL …))`",
         ))
+    }
+
+    /// The region a region's body covers, its calls evaluated under `bound`.
+    fn region_of(
+        &self,
+        body: &ir::RegionSpec,
+        bound: &[Bound],
+        situation: &Situation,
+        rng: &mut ChaCha8Rng,
+        motion: Option<&Motion>,
+    ) -> Result<Region, TampError> {
+        match body {
+            ir::RegionSpec::Call(call) => match self.evaluate(call, bound, situation, rng, motion)? {
+                Value::Region(region) => Ok(region),
+                other => Err(TampError::model(
+                    format!("a region's body computed {}, not a region", other.kind_word()),
+                    "compute regions with builtins that return one, such as `(std/around ?o 0.5)`",
+                )),
+            },
+            ir::RegionSpec::Union(parts) => {
+                let parts = parts.iter().map(|part| self.region_of(part, bound, situation, rng, motion));
+                union(parts.collect::<Result<_, _>>()?)
+            }
+            literal => literal_region(literal).unwrap_or_else(|| {
+                Err(TampError::model(
+                    "a region literal is neither a rect nor a box",
+                    "write `(rect …)` or `(box …)`",
+                ))
+            }),
+        }
     }
 
     fn call(

@@ -20,6 +20,7 @@ pub mod plan;
 pub mod plan_file;
 pub mod prepare;
 pub mod refine;
+pub mod regions;
 pub mod render;
 pub mod robots;
 pub mod scene_choice;

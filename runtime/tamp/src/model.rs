@@ -6,12 +6,13 @@
 use std::collections::BTreeMap;
 
 use atamp_compiler::ir::{self, Change, FunctionId, ObjectId, ShapeDef, ShapeTarget, TypeId, ValueType};
-use atamp_geometry::{pose2, pose3, Region2, Region3, Shape2, Shape3};
+use atamp_geometry::{pose2, pose3, Shape2, Shape3};
 use atamp_stdlib::scene::Arm;
 use atamp_stdlib::Region;
-use nalgebra::{Point2, Point3, Vector2};
+use nalgebra::{Point2, Vector2};
 
 use crate::error::TampError;
+use crate::regions::literal_region;
 use crate::robots::build_robot;
 use crate::shapes::{footprint, planar_shape, spatial_shape};
 
@@ -105,17 +106,10 @@ impl Model {
         let mut regions = BTreeMap::new();
         for region in &domain.regions {
             let for_constants = region.arguments.iter().all(Option::is_some);
-            let built = match (&region.body, for_constants) {
-                (ir::RegionSpec::Rect([x0, y0, x1, y1]), true) => {
-                    Region::Planar(Region2::Rect { min: Point2::new(*x0, *y0), max: Point2::new(*x1, *y1) })
-                }
-                (ir::RegionSpec::Box([x0, y0, z0, x1, y1, z1]), true) => Region::Spatial(Region3::Box {
-                    min: Point3::new(*x0, *y0, *z0),
-                    max: Point3::new(*x1, *y1, *z1),
-                }),
-                _ => continue,
-            };
-            regions.insert(region.case(), built);
+            // A family over variables, and a region with a computed part, are the
+            // interpreter's to compute.
+            let Some(built) = literal_region(&region.body).filter(|_| for_constants) else { continue };
+            regions.insert(region.case(), built?);
         }
         let mut model = Model {
             shapes: Vec::new(),

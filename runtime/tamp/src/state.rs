@@ -125,6 +125,7 @@ fn clone_scene(scene: &Scene) -> Scene {
         classes: scene.classes.clone(),
         supertypes: scene.supertypes.clone(),
         regions: scene.regions.clone(),
+        solids: scene.solids.clone(),
         settings: scene.settings.clone(),
         memo: scene.memo.clone(),
         route_variant: scene.route_variant,
@@ -158,6 +159,10 @@ impl Situation {
             let ancestors = lineage.iter().skip(1).map(|a| model.type_name(*a).to_string()).collect();
             scene.supertypes.insert(model.domain.types[t].name.clone(), ancestors);
         }
+        let solids = model.solids.iter().enumerate().filter_map(|(o, solid)| {
+            solid.as_ref().map(|solid| (model.name(ObjectId(o as u32)).to_string(), solid.clone()))
+        });
+        scene.solids = std::sync::Arc::new(solids.collect());
         for (name, region) in &model.regions {
             scene.regions.insert(name.clone(), region.clone());
         }

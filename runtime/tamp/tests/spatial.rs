@@ -136,25 +136,61 @@ fn spatial_regions_are_boxes_and_their_draws_are_poses_in_them() -> Result {
 }
 
 #[test]
-fn a_scene_generator_places_items_in_a_region_of_space_clear_of_everything() -> Result {
-    let scene = "(define (scene shelf) (:domain cabinet) (:objects m1 m2 m3 - mug)
+fn a_scene_generator_sets_items_on_the_shelves_and_the_table_clear_of_everything() -> Result {
+    let scene = "(define (scene stocked) (:domain cabinet)
+        (:objects m1 m2 m3 - mug b1 b2 b3 - bottle w1 w2 w3 - bowl)
         (:init (= (pose fetch) (pose3 0 0 0 0 0 0)) (= (pose cabinet) (pose3 0 0 0 0 0 0))
                (= (pose table) (pose3 0 0 0 0 0 0)))
-        (:place (?m - mug) :state (pose ?m)
-          :draw (std/uniform-pose (inside cabinet))
-          :certifies (std/collision-free ?m (pose ?m))))";
+        (:place (?i - item) :state (pose ?i)
+          :draw (std/resting-pose ?i storage)
+          :certifies (std/collision-free ?i (pose ?i))))";
     let model = cabinet_model(scene, 0)?;
-    let Some(Region::Spatial(inside)) = model.regions.get("(inside cabinet)") else {
-        return Err("no (inside cabinet)".into());
+    // The cabinet's shelves and the table top, and the half heights of mugs, bottles and bowls.
+    let surfaces = [0.42, 0.74];
+    let half_height = |class: &str| match class {
+        "mug" => 0.05,
+        "bottle" => 0.11,
+        _ => 0.03,
     };
-    for seed in 0..3 {
+    let (mut in_cabinet, mut on_table) = (0, 0);
+    for seed in 0..4 {
         let situation = generate(&model, seed, &Options::default().settings)?;
         assert!(situation.overlaps()?.is_empty(), "seed {seed}: {:?}", situation.overlaps()?);
-        let space = &situation.scene.spatial;
-        let mugs: Vec<_> = space.bodies().filter(|(_, b)| b.class == "mug").collect();
-        assert_eq!(mugs.len(), 3);
-        assert!(mugs.iter().all(|(_, m)| inside.contains_point(&m.pose.translation.vector.into())));
+        let items: Vec<_> = situation.scene.spatial.bodies().filter(|(_, b)| b.is_movable()).collect();
+        assert_eq!(items.len(), 9);
+        for (_, item) in items {
+            let at = item.pose.translation.vector;
+            let resting =
+                surfaces.iter().any(|z| (at.z - (z + half_height(&item.class) + 0.001)).abs() < 1e-9);
+            assert!(resting, "seed {seed}: {} floats at {at:?}", item.name);
+            let (roll, pitch, _) = item.pose.rotation.euler_angles();
+            assert!(roll.abs() < 1e-12 && pitch.abs() < 1e-12, "{} is not upright", item.name);
+            if at.x > 0.0 {
+                in_cabinet += 1;
+                assert!((1.0..=1.45).contains(&at.x) && at.y.abs() <= 0.4, "{}: {at:?}", item.name);
+            } else {
+                on_table += 1;
+                assert!((-1.4..=-0.8).contains(&at.x) && at.y.abs() <= 0.6, "{}: {at:?}", item.name);
+            }
+        }
     }
+    // The table's top has about as much floor as one shelf: a third of the items land there.
+    assert!(in_cabinet > 12 && on_table > 6, "{in_cabinet} in the cabinet, {on_table} on the table");
+    Ok(())
+}
+
+#[test]
+fn a_union_of_the_floor_and_space_is_a_model_error() -> Result {
+    let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
+    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
+    let mixed = domain.replace(
+        "(:region floor (rect -1.7 -1.2 1.7 1.2))",
+        "(:region floor (rect -1.7 -1.2 1.7 1.2))\n  (:region odd (union (rect 0 0 1 1) (box 0 0 0 1 1 1)))",
+    );
+    let program =
+        compile_text(&[(&domain_path, &mixed), (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene)])?;
+    let error = Model::new(&program, 0).err().ok_or("a mixed union was taken")?;
+    assert!(error.to_string().contains("joins regions of the floor and of space"), "{error}");
     Ok(())
 }
 

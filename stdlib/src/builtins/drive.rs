@@ -21,14 +21,9 @@ use crate::value::{Motion, MotionKind, Value};
 /// A configuration: x, y, yaw.
 pub(crate) type Conf = Vec<f64>;
 
-/// The planar bounds of the scene's motion area.
+/// The planar bounds of the scene's motion area (a point at the origin for an empty union).
 fn area_bounds(area: &Region2) -> (Point2<f64>, Point2<f64>) {
-    match area {
-        Region2::Rect { min, max } => (*min, *max),
-        Region2::Disk { center, radius } => {
-            (center - Vector2::new(*radius, *radius), center + Vector2::new(*radius, *radius))
-        }
-    }
+    area.bounding_rect().unwrap_or((Point2::origin(), Point2::origin()))
 }
 
 /// The grid of the scene's motion area at the motion resolution: the grid a drive falls back to

@@ -158,9 +158,22 @@ fn write_region(key: &mut KeyBytes, region: &Region) {
             key.write_u8(0);
             write_region2(key, region);
         }
-        Region::Spatial(Region3::Box { min, max }) => {
+        Region::Spatial(region) => write_region3(key, region),
+    }
+}
+
+/// A spatial region: a box after the tag 1 (the tag of spatial regions before unions), a
+/// union after the tag 2 and its count.
+fn write_region3(key: &mut KeyBytes, region: &Region3) {
+    match region {
+        Region3::Box { min, max } => {
             key.write_u8(1);
             [min.x, min.y, min.z, max.x, max.y, max.z].iter().for_each(|x| key.write_f64(*x));
+        }
+        Region3::Union(parts) => {
+            key.write_u8(2);
+            key.write_u64(parts.len() as u64);
+            parts.iter().for_each(|part| write_region3(key, part));
         }
     }
 }
@@ -174,6 +187,11 @@ fn write_region2(key: &mut KeyBytes, region: &Region2) {
         Region2::Disk { center, radius } => {
             key.write_u8(1);
             [center.x, center.y, *radius].iter().for_each(|x| key.write_f64(*x));
+        }
+        Region2::Union(parts) => {
+            key.write_u8(2);
+            key.write_u64(parts.len() as u64);
+            parts.iter().for_each(|part| write_region2(key, part));
         }
     }
 }

@@ -1,6 +1,6 @@
 //! `std/samplers`: poses drawn uniformly from regions, or near where a body is.
 
-use atamp_geometry::Pose2;
+use atamp_geometry::{Dimension, Pose2, Pose3, Probe, Spatial};
 use nalgebra::Translation2;
 use rand::RngExt;
 
@@ -23,6 +23,45 @@ pub fn uniform_pose(
         Value::Region(Region::Spatial(region)) => Ok(Value::Pose3(region.sample_pose(context.rng)?)),
         other => Err(wrong(NAME, 0, "a region", other)),
     }
+}
+
+/// How far above a floor `std/resting-pose` sets a body down (m): bodies touching count as
+/// overlapping, so a body set exactly on a shelf would collide with it.
+pub const RESTING_GAP: f64 = 0.001;
+
+/// `(std/resting-pose ?o ?region)`: an upright pose of spatial body `?o` resting on a floor of
+/// the spatial `?region`, [`RESTING_GAP`] above it, wholly over the floor at any yaw (its
+/// footprint's reach from its axis is kept from the floor's edges), position and yaw uniform.
+pub fn resting_pose(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    _: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/resting-pose";
+    arity(NAME, arguments, 2)?;
+    let name = object(NAME, arguments, 0)?;
+    let Value::Region(Region::Spatial(region)) = &arguments[1] else {
+        return Err(wrong(NAME, 1, "a region of space", &arguments[1]));
+    };
+    let scene = context.scene;
+    // The body's extent about its own frame, upright: how far it reaches from its vertical
+    // axis at any yaw, and how far below its origin its lowest point lies. A body not placed
+    // yet has its shape in the scene's solids.
+    let bounds = match scene.spatial.find(name) {
+        Some(id) => scene.spatial.body(id)?.probe.bounds(&Pose3::identity()),
+        None => {
+            let shape =
+                scene.solids.get(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))?;
+            Probe::<Spatial>::new(shape)?.bounds(&Pose3::identity())
+        }
+    };
+    let (low, high) = Spatial::bounds_corners(&bounds);
+    let reach = [low.x.abs(), high.x.abs()]
+        .iter()
+        .copied()
+        .fold(0.0, f64::max)
+        .hypot([low.y.abs(), high.y.abs()].iter().copied().fold(0.0, f64::max));
+    Ok(Value::Pose3(region.sample_resting(reach, -low.z, RESTING_GAP, context.rng)?))
 }
 
 /// `(std/near-pose ?o ?radius ?region)`: a planar pose at most `?radius` metres from body
