@@ -316,6 +316,16 @@ pub enum CompileErrorKind {
         /// The path as written.
         path: String,
     },
+    /// An `(:observe …)` of a predicate that is not a plain fluent (a test or a derived one).
+    ObservedNotFluent {
+        /// The predicate.
+        name: String,
+    },
+    /// A predicate observed twice.
+    ObservedTwice {
+        /// The predicate.
+        name: String,
+    },
     /// A robot's `(:base TYPE)` that is not a base's configuration.
     RobotBase {
         /// The type as written.
@@ -417,6 +427,8 @@ impl CompileError {
             K::UnresolvedImport { .. } => "atamp::resolve::unresolved_import",
             K::MissingFile { .. } => "atamp::resolve::missing_file",
             K::RobotBase { .. } => "atamp::types::robot_base",
+            K::ObservedNotFluent { .. } => "atamp::types::observed_not_fluent",
+            K::ObservedTwice { .. } => "atamp::resolve::observed_twice",
             K::ImportCycle { .. } => "atamp::resolve::import_cycle",
             K::ImportNotAModule { .. } => "atamp::resolve::import_not_a_module",
         }
@@ -517,6 +529,10 @@ impl CompileError {
             K::MissingFile { .. } => {
                 "a robot's `(:urdf \"FILE\")` is relative to the folder of the file that declares it".to_string()
             }
+            K::ObservedNotFluent { name } => format!(
+                "observe a predicate of `(:predicates …)`; `{name}` is decided otherwise (a test by its body, a derived predicate by its rule)"
+            ),
+            K::ObservedTwice { name } => format!("keep one `(:observe ({name} …) …)`"),
             K::RobotBase { .. } => {
                 "write `(:base pose2)` for a base that drives on the floor, or leave `:base` out for a robot that stays put".to_string()
             }
@@ -595,6 +611,10 @@ impl fmt::Display for CompileError {
             K::NotAFeature { name } => write!(f, "`{name}` is not a feature"),
             K::UnresolvedImport { path, reason } => write!(f, "cannot import `{path}`: {reason}"),
             K::MissingFile { path, reason } => write!(f, "cannot find `{path}`: {reason}"),
+            K::ObservedNotFluent { name } => {
+                write!(f, "`{name}` is not a fluent predicate, so it cannot be observed")
+            }
+            K::ObservedTwice { name } => write!(f, "`{name}` is observed twice"),
             K::RobotBase { written } => {
                 write!(f, "a robot's base moves in `pose2`, not `{written}`")
             }

@@ -63,11 +63,15 @@ impl<'a> Grounder<'a> {
                 }
             }
         }
+        // An observed predicate is set at the start of every task from geometry, so its facts
+        // are never folded away as the problem's `:init` has them.
+        let observed = |p: usize| domain.observations.iter().any(|o| o.predicate.0 as usize == p);
         let is_static = domain
             .predicates
             .iter()
             .zip(&changed)
-            .map(|(p, changed)| p.kind == PredicateKind::Fluent && !changed)
+            .enumerate()
+            .map(|(i, (p, changed))| p.kind == PredicateKind::Fluent && !changed && !observed(i))
             .collect();
         let mut init = HashSet::default();
         let mut init_by_predicate = vec![Vec::new(); domain.predicates.len()];

@@ -199,6 +199,10 @@ pub struct Domain {
     pub actions: Vec<Action>,
     /// Rules of derived predicates.
     pub axioms: Vec<Axiom>,
+    /// Fluent predicates observed at the start of every task, each by a boolean stdlib
+    /// expression over its parameters (in a test's shape).
+    #[serde(default)]
+    pub observations: Vec<TestDef>,
     /// Robots declared with `(:robot …)`, in the order written.
     pub robots: Vec<RobotDef>,
     /// Body shapes, by type or constant.

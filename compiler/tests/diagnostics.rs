@@ -73,6 +73,9 @@ cases! {
     unknown_function_call: "(define (domain d) (:predicates (p)) (:action a :effect (p) :cost (path-lenght)))";
     cost_not_numeric: "(define (domain d) (:types block) (:constants b1 - block) (:predicates (p)) (:action a :effect (p) :cost b1))";
     unknown_region_constant: "(define (domain d) (:types container) (:region (inside cabnet) (box 0 0 0 1 1 1)))";
+    observed_test: "(define (domain d) (:import std/geometry3d) (:types item) (:region r (box 0 0 0 1 1 1)) (:test (near ?i - item) (std/inside ?i r)) (:observe (near ?i - item) (std/inside ?i r)))";
+    observed_unknown_predicate: "(define (domain d) (:import std/geometry3d) (:types item) (:region r (box 0 0 0 1 1 1)) (:predicates (inside-r ?i - item)) (:observe (insider ?i - item) (std/inside ?i r)))";
+    observed_twice: "(define (domain d) (:import std/geometry3d) (:types item) (:region r (box 0 0 0 1 1 1)) (:predicates (inside-r ?i - item)) (:observe (inside-r ?i - item) (std/inside ?i r)) (:observe (inside-r ?i - item) (std/inside ?i r)))";
     robot_base_not_pose2: "(define (domain d) (:types robot) (:robot r (:urdf \"r.urdf\") (:base pose3)))";
     duplicate_region_case: "(define (domain d) (:types container) (:constants cabinet table - container) (:region (inside cabinet) (box 0 0 0 1 1 1)) (:region (inside table) (box 2 0 0 3 1 1)) (:region (inside cabinet) (box 0 0 0 2 2 2)))";
     problem_unknown_object_in_init: "(define (domain d) (:types block) (:predicates (clear ?b - block))) (define (problem p) (:domain d) (:objects a - block) (:init (clear b)) (:goal (clear a)))";

@@ -481,6 +481,9 @@ pub enum DomainSection {
     Workspace(RegionBody, Span),
     /// `(:test …)`
     Test(TestDecl),
+    /// `(:observe (PREDICATE ?x - TYPE …) EXPRESSION)`, in a test's shape: the head names a
+    /// declared predicate.
+    Observe(TestDecl),
     /// `(:sampler …)`
     Sampler(Sampler),
 }

@@ -110,6 +110,7 @@ impl DefinitionKind {
                 ":region",
                 ":workspace",
                 ":test",
+                ":observe",
                 ":sampler",
             ],
             DefinitionKind::Problem => &[":domain", ":requirements", ":objects", ":init", ":goal", ":metric"],

@@ -84,8 +84,8 @@ pub fn print_tree(src: &str, tree: &Tree) -> String {
 /// Heads whose next element stays on the opening line: `(define (domain d)`, `(:action move`,
 /// `(forall (?x - t)`.
 const TWO_WORD_HEADS: &[&str] = &[
-    "define", "forall", "exists", "when", ":action", ":derived", ":test", ":task", ":nodes", ":edges",
-    ":place", ":region", ":shape", ":sampler", ":robot", ":builtin",
+    "define", "forall", "exists", "when", ":action", ":derived", ":test", ":observe", ":task", ":nodes",
+    ":edges", ":place", ":region", ":shape", ":sampler", ":robot", ":builtin",
 ];
 
 /// Heads whose lists always break, since keyword forms read better one key a line.

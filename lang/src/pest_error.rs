@@ -308,7 +308,7 @@ keywords! {
     kw_scale_down => "scale-down", kw_import => ":import", kw_robot => ":robot",
     kw_urdf => ":urdf", kw_base => ":base", kw_arm => ":arm", kw_carry => ":carry", kw_state => ":state",
     kw_shape => ":shape", kw_region => ":region", kw_workspace => ":workspace",
-    kw_test => ":test", kw_sampler => ":sampler", kw_inputs => ":inputs",
+    kw_test => ":test", kw_observe => ":observe", kw_sampler => ":sampler", kw_inputs => ":inputs",
     kw_outputs => ":outputs", kw_draw => ":draw", kw_certifies => ":certifies",
     kw_sample => ":sample", kw_motion => ":motion", kw_cost => ":cost", kw_task => ":task",
     kw_weight => ":weight", kw_subset_of => "subset-of", kw_nodes => ":nodes",

@@ -36,6 +36,7 @@ pub fn shape_of(head: &str) -> Option<&'static str> {
         ":region" => "(:region NAME (rect X-MIN Y-MIN X-MAX Y-MAX))",
         ":workspace" => "(:workspace (rect X-MIN Y-MIN X-MAX Y-MAX))",
         ":test" => "(:test (NAME ?x - TYPE …) EXPRESSION)",
+        ":observe" => "(:observe (PREDICATE ?x - TYPE …) EXPRESSION)",
         ":sampler" => "(:sampler NAME :inputs (?x - TYPE …) :outputs (?p - TYPE) :draw EXPRESSION)",
         ":task" => "(:task (NAME ?x - TYPE …) :goal CONDITION :weight NUMBER)",
         ":nodes" => "(:nodes (?x - TYPE) :include (OBJECT…) FEATURE…)",

@@ -220,6 +220,18 @@ fn regions_plain_parameterised_and_computed_and_workspace() {
 }
 
 #[test]
+fn an_observation_names_a_predicate_and_its_body() {
+    let DomainSection::Observe(observation) =
+        only_section("(define (domain d) (:observe (in ?i - item ?c - box) (std/inside ?i (inside ?c))))")
+    else {
+        panic!()
+    };
+    assert_eq!(observation.head.name.text, "in");
+    assert_eq!(observation.head.parameters.len(), 2);
+    assert!(matches!(&observation.body, Expression::Call(call) if call.function.text == "std/inside"));
+}
+
+#[test]
 fn a_union_region_holds_literal_and_computed_parts() {
     let d = domain(
         "(define (domain d)

@@ -424,6 +424,13 @@ impl Walker<'_> {
                 self.expression(&test.body);
                 self.scopes.truncate(depth);
             }
+            DomainSection::Observe(observation) => {
+                let depth = self.scopes.len();
+                self.reference(Kind::Predicate, &observation.head.name);
+                self.bind(&observation.head.parameters);
+                self.expression(&observation.body);
+                self.scopes.truncate(depth);
+            }
             DomainSection::Sampler(sampler) => {
                 let depth = self.scopes.len();
                 let inputs = typed_variables_text(&sampler.inputs);

@@ -141,6 +141,16 @@ pub fn outline(source: &SourceFile) -> Vec<DocumentSymbol> {
                                 Vec::new(),
                             ));
                         }
+                        DomainSection::Observe(observation) => {
+                            children.push(symbol(
+                                &observation.head.name.text,
+                                Some(":observe".into()),
+                                SymbolKind::EVENT,
+                                observation.span,
+                                observation.head.name.span,
+                                Vec::new(),
+                            ));
+                        }
                         DomainSection::Test(test) => {
                             children.push(symbol(
                                 &test.head.name.text,

@@ -48,6 +48,7 @@ pub fn check_domain(
         regions: &mut ir_domain.regions,
         axioms: &mut ir_domain.axioms,
         tests: &mut ir_domain.tests,
+        observations: &mut ir_domain.observations,
         samplers: &mut ir_domain.samplers,
     };
     for section in &domain.sections {
@@ -97,6 +98,7 @@ fn empty_ir_domain(name: String) -> ir::Domain {
         functions: Vec::new(),
         actions: Vec::new(),
         axioms: Vec::new(),
+        observations: Vec::new(),
         robots: Vec::new(),
         shapes: Vec::new(),
         workspace: None,
@@ -115,6 +117,7 @@ struct SectionOutputs<'d> {
     regions: &'d mut Vec<ir::RegionDef>,
     axioms: &'d mut Vec<ir::Axiom>,
     tests: &'d mut Vec<ir::TestDef>,
+    observations: &'d mut Vec<ir::TestDef>,
     samplers: &'d mut Vec<ir::SamplerDef>,
 }
 
@@ -140,6 +143,7 @@ fn check_section(
             out.axioms.extend(check_axiom(derived, context));
         }
         DomainSection::Test(test) => check_test(test, context, out.tests),
+        DomainSection::Observe(observation) => check_observation(observation, context, out.observations),
         DomainSection::Sampler(sampler) => check_sampler(sampler, context, out.samplers),
         _ => {}
     }
@@ -183,6 +187,50 @@ fn check_test(test: &ast::TestDecl, context: &mut Context<'_, '_>, tests: &mut V
             tests.push(ir::TestDef { predicate, variables, body });
         }
     }
+}
+
+/// `(:observe (PREDICATE ?x - TYPE …) EXPRESSION)`: the predicate is a declared fluent of that
+/// arity, observed once; the body is boolean over the head's variables.
+fn check_observation(
+    observation: &ast::TestDecl,
+    context: &mut Context<'_, '_>,
+    observations: &mut Vec<ir::TestDef>,
+) {
+    context.scope.declare(&observation.head.parameters, &context.symbols.types, context.reporter);
+    let body = context.expect(&observation.body, Kind::Bool, "an observation");
+    let variables = std::mem::take(&mut context.scope.variables);
+    let name = &observation.head.name;
+    let Some(&predicate) = context.symbols.predicates.get(name.key()) else {
+        let candidates = context.predicates.iter().map(|p| p.name.as_str());
+        let suggestion = suggest(&name.text, candidates);
+        context.reporter.error(
+            CompileErrorKind::Unknown {
+                kind: NameKind::Predicate,
+                name: name.text.clone(),
+                suggestion,
+                actually: None,
+            },
+            name.span,
+        );
+        return;
+    };
+    let declared = &context.predicates[predicate.0 as usize];
+    if declared.kind != ir::PredicateKind::Fluent {
+        context.reporter.error(CompileErrorKind::ObservedNotFluent { name: name.text.clone() }, name.span);
+        return;
+    }
+    if declared.parameters.len() != variables.len() {
+        let (expected, found) = (declared.parameters.len(), variables.len());
+        let kind =
+            CompileErrorKind::Arity { kind: NameKind::Predicate, name: name.text.clone(), expected, found };
+        context.reporter.error(kind, name.span);
+        return;
+    }
+    if observations.iter().any(|o| o.predicate == predicate) {
+        context.reporter.error(CompileErrorKind::ObservedTwice { name: name.text.clone() }, name.span);
+        return;
+    }
+    observations.push(ir::TestDef { predicate, variables, body });
 }
 
 /// `(:sampler …)`: inputs and outputs in scope, the draw and the certificate; the first sampler

@@ -57,6 +57,7 @@ impl Lowerer<'_> {
                 DomainSection::Workspace(body, span)
             }
             Rule::test_decl => DomainSection::Test(self.lower_test_decl(pair)),
+            Rule::observe_decl => DomainSection::Observe(self.lower_test_decl(pair)),
             Rule::sampler => DomainSection::Sampler(self.lower_sampler(pair)),
             _ => return None,
         };

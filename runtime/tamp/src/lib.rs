@@ -16,6 +16,7 @@ pub mod geometric_need;
 pub mod interpret;
 pub mod load;
 pub mod model;
+pub mod observe;
 pub mod plan;
 pub mod plan_file;
 pub mod prepare;

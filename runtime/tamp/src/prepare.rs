@@ -170,7 +170,11 @@ pub fn scene_text(model: &Model, state: &ContinuousState, name: &str, comment: &
         text.push_str(&format!("  (:objects {})\n", listed.join(" ")));
     }
     text.push_str("  (:init");
-    for atom in &model.scene.init {
+    // Observed facts are left out: each task observes them where the prepared scene has
+    // things.
+    let observed =
+        |p: atamp_compiler::ir::PredicateId| model.domain.observations.iter().any(|o| o.predicate == p);
+    for atom in model.scene.init.iter().filter(|a| !observed(a.predicate)) {
         let mut words = vec![model.domain.predicates[atom.predicate.0 as usize].name.clone()];
         words.extend(atom.arguments.iter().map(|o| model.name(*o).to_string()));
         text.push_str(&format!("\n    ({})", words.join(" ")));
@@ -180,9 +184,14 @@ pub fn scene_text(model: &Model, state: &ContinuousState, name: &str, comment: &
             .chain(value.arguments.iter().cloned())
             .collect::<Vec<_>>();
         let numbers: Vec<String> = value.value.iter().map(|x| format!("{x}")).collect();
+        let spatial = model
+            .domain
+            .functions
+            .iter()
+            .any(|f| f.name == value.function && f.value == atamp_compiler::ir::ValueType::Pose3);
         let written = match numbers.as_slice() {
             [one] => one.clone(),
-            _ => format!("(pose2 {})", numbers.join(" ")),
+            _ => format!("({} {})", if spatial { "pose3" } else { "pose2" }, numbers.join(" ")),
         };
         text.push_str(&format!("\n    (= ({}) {written})", head.join(" ")));
     }

@@ -20,6 +20,7 @@ use crate::action::{apply_continuous_effects, certified, operator_binding, sampl
 use crate::error::TampError;
 use crate::interpret::{coordinates, Bound, Interpreter};
 use crate::model::Model;
+use crate::observe::observed_initial_state;
 use crate::plan::{
     MotionRecord, MovedPart, NoPlan, NoPlanReason, SkeletonAttempt, Solve, Step, StepFailure, TampPlan,
 };
@@ -175,7 +176,7 @@ impl<'m> Planner<'m> {
         let task_name = instance.describe(self.model);
         let search_task = SearchTask::new(&ground);
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let mut symbolic = search_task.initial_state();
+        let mut symbolic = observed_initial_state(self.model, &ground, &search_task, start)?;
         let route_variant =
             derive_seed(seed, ROUTE_VARIANT_STREAM) % self.options.route_variants.max(1) as u64;
         // The start, as this solve's candidate sees it: under its route variant.

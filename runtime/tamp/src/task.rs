@@ -283,14 +283,15 @@ fn classes_argument(
     Ok(TaskArgument::Classes(subset))
 }
 
-/// The ground task of an instance: the scene's objects and facts, the task's goal.
+/// The ground task of an instance: the scene's objects and facts (every atom of an observed
+/// predicate possible: see [`crate::observe`]), the task's goal.
 pub fn ground_instance(model: &Model, instance: &TaskInstance) -> Result<GroundTask, TampError> {
     let task = &distribution(model)?.tasks[instance.task];
     let problem = ir::Problem {
         name: instance.describe(model),
         domain: model.scene.domain,
         objects: model.scene.objects.clone(),
-        init: model.scene.init.clone(),
+        init: crate::observe::grounding_init(model),
         values: model.scene.values.clone(),
         goal: substitute(model, &task.goal, &instance.arguments),
         goal_variables: task.variables.clone(),

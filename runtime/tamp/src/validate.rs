@@ -18,6 +18,7 @@ use crate::action::{apply_continuous_effects, certified, operator_binding};
 use crate::error::TampError;
 use crate::interpret::{pose_value, Bound, Interpreter};
 use crate::model::Model;
+use crate::observe::observed_initial_state;
 use crate::plan::{MovedPart, TampPlan};
 use crate::refine::{fact_text, Planner};
 use crate::state::Situation;
@@ -74,8 +75,8 @@ fn check(
 ) -> Result<(), Check> {
     let interpreter = Interpreter::new(model);
     let search = SearchTask::new(ground);
-    let mut symbolic = search.initial_state();
     let mut situation = Situation::new(model, plan.start.clone(), settings)?;
+    let mut symbolic = observed_initial_state(model, ground, &search, &situation)?;
     // Certificates that ask obstruction questions ask them as refinement did.
     situation.scene.route_variant = plan.route_variant;
     // The builtins a plan is checked with (certificates, lengths) draw nothing; a fixed stream

@@ -9,10 +9,12 @@ use std::path::Path;
 
 use atamp_compiler::ir::{Argument, Expression};
 use atamp_geometry::{pose2, Mobility, Planar, Probe, Shape2};
+use atamp_search::SearchTask;
 use atamp_stdlib::{Region, Value};
 use atamp_tamp::generate::generate;
 use atamp_tamp::interpret::{Bound, Interpreter};
 use atamp_tamp::load::compile_text;
+use atamp_tamp::observe::observed_initial_state;
 use atamp_tamp::plan::{MotionRecord, MovedPart, Step, TampPlan};
 use atamp_tamp::task::{ground_instance, parse};
 use atamp_tamp::validate::validate;
@@ -310,5 +312,54 @@ fn a_carry_configuration_must_fit_the_arm_and_keep_it_off_the_robot() -> Result 
     // Fetch's own tuck, in the fitted boxes of our URDF, presses the upper arm into the torso.
     let tuck = error_for("(:carry 0.1 1.32 1.4 -0.2 1.72 0 1.66 0)")?;
     assert!(tuck.contains("puts `torso_lift_link` against `upperarm_roll_link`"), "{tuck}");
+    Ok(())
+}
+
+/// The `(in ITEM CONTAINER)` facts of the observed initial state of `task` from `situation`.
+fn observed_in_facts(model: &Model, situation: &Situation, task: &str) -> Result<Vec<String>> {
+    let ground = ground_instance(model, &parse(model, task)?)?;
+    let search = SearchTask::new(&ground);
+    let state = observed_initial_state(model, &ground, &search, situation)?;
+    let mut facts: Vec<String> = state
+        .facts()
+        .map(|f| &ground.facts[f.0 as usize])
+        .filter(|f| model.domain.predicates[f.predicate.0 as usize].name == "in")
+        .map(|f| format!("(in {} {})", model.name(f.arguments[0]), model.name(f.arguments[1])))
+        .collect();
+    facts.sort();
+    Ok(facts)
+}
+
+#[test]
+fn where_items_are_is_observed_at_the_start_of_a_task() -> Result {
+    let (model, situation) = front_and_back()?;
+    // The scene writes no `in` fact: each is observed.
+    assert_eq!(
+        observed_in_facts(&model, &situation, "(load (mug))")?,
+        ["(in bottle1 cabinet)", "(in bowl1 cabinet)", "(in mug1 cabinet)", "(in mug2 table)"]
+    );
+    // Where the bowl has been moved to the table, the next task starts with it there.
+    let mut moved = situation.clone();
+    let bowl = model.object("bowl1").ok_or("no bowl")?;
+    moved.assign(&model, model.pose, &[bowl], vec![-1.2, -0.3, 0.771, 0.0, 0.0, 0.0])?;
+    let facts = observed_in_facts(&model, &moved, "(unload (bowl))")?;
+    assert!(
+        facts.contains(&"(in bowl1 table)".to_string()) && !facts.contains(&"(in bowl1 cabinet)".to_string())
+    );
+    // A generated scene's items are each in the container they were set down in.
+    let scene = "(define (scene stocked) (:domain cabinet) (:objects m1 m2 m3 - mug b1 b2 - bottle w1 - bowl)
+        (:init (= (pose fetch) (pose3 0 0 0 0 0 0)) (= (pose cabinet) (pose3 0 0 0 0 0 0))
+               (= (pose table) (pose3 0 0 0 0 0 0)) (hand-empty))
+        (:place (?i - item) :state (pose ?i) :draw (std/resting-pose ?i storage)
+          :certifies (std/collision-free ?i (pose ?i))))";
+    let model = cabinet_model(scene, 0)?;
+    let generated = generate(&model, 5, &Options::default().settings)?;
+    let facts = observed_in_facts(&model, &generated, "(load (mug bottle bowl))")?;
+    assert_eq!(facts.len(), 6, "{facts:?}");
+    for fact in &facts {
+        let words: Vec<&str> = fact.trim_matches(|c| c == '(' || c == ')').split(' ').collect();
+        let x = generated.state.get(model.pose, &[model.object(words[1]).ok_or("item")?]).ok_or("pose")?[0];
+        assert_eq!(words[2], if x > 0.0 { "cabinet" } else { "table" }, "{fact} at x = {x}");
+    }
     Ok(())
 }
