@@ -5,7 +5,7 @@ mod support;
 
 use std::path::Path;
 
-use support::cli::{atamp, namo, namo_wall, text};
+use support::cli::{atamp, cabinet, namo, namo_wall, text};
 
 fn scratch(test: &str) -> std::path::PathBuf {
     support::cli::scratch("run", test)
@@ -46,6 +46,53 @@ fn a_task_prints_its_plan_and_writes_the_same_bytes_for_the_same_seeds() {
     assert!(out.contains("move-aside") && out.contains("4 of 4 candidates"), "{out}");
     assert!(a.starts_with("(\n  version: 3,"), "{a}");
     assert!(svg.starts_with("<svg") && svg.contains("polyline") && svg.contains(">b10<"), "{svg}");
+}
+
+#[test]
+fn a_cabinet_sequence_plans_in_3_d_and_its_plan_file_validates() {
+    let dir = scratch("cabinet_sequence");
+    let (plan, svg) = (dir.join("plan.ron"), dir.join("plan.svg"));
+    let run = atamp(&[
+        "run",
+        &cabinet(),
+        "--sequence",
+        "3",
+        "--scene-seed",
+        "3",
+        "--seed",
+        "1",
+        "--candidates",
+        "5",
+        "--plan-file",
+        plan.to_str().unwrap(),
+        "--render",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run.stderr));
+    let out = text(&run.stdout);
+    // Three tasks, each with a plan: loading and unloading moves items between the cabinet
+    // and the table; a task whose items are where it wants them already costs nothing.
+    let costs: Vec<&str> =
+        out.lines().filter(|l| l.trim_start().starts_with(|c: char| c.is_ascii_digit())).collect();
+    assert_eq!(costs.len(), 3, "{out}");
+    assert!(
+        !out.contains("no plan") && out.contains("average cost per task: ") && out.contains("over 3 tasks"),
+        "{out}"
+    );
+    let written = std::fs::read_to_string(&plan).unwrap();
+    assert!(
+        written.contains("kind: Arm") && written.contains("pick ") && written.contains("place "),
+        "{written}"
+    );
+    let drawn = std::fs::read_to_string(&svg).unwrap();
+    assert!(drawn.starts_with("<svg") && drawn.contains(">cabinet<") && drawn.contains(">bowl1<"), "{drawn}");
+    // The plan file checks from nothing but the domain and the file, every motion in 3-D.
+    let check = atamp(&["validate", &cabinet(), plan.to_str().unwrap()]);
+    assert_eq!(check.status.code(), Some(0), "{}", text(&check.stderr));
+    assert!(
+        text(&check.stderr).contains("plan file valid: 3 tasks")
+            || text(&check.stdout).contains("plan file valid: 3 tasks")
+    );
 }
 
 #[test]

@@ -64,7 +64,14 @@ fn a_region_family_keeps_each_case_and_its_calls_name_the_region() {
     let (cabinet, table) = ([Some("cabinet".to_string())], [Some("table".to_string())]);
     assert_eq!(
         cases,
-        [("floor", &[][..]), ("inside", &cabinet[..]), ("inside", &table[..]), ("storage", &[][..])]
+        [
+            ("floor", &[][..]),
+            ("inside", &cabinet[..]),
+            ("inside", &table[..]),
+            ("storage", &[][..]),
+            ("front", &cabinet[..]),
+            ("front", &table[..])
+        ]
     );
     // `storage` is the union of the two cases, each a call of the family.
     let storage = &domain.regions[3].body;

@@ -44,6 +44,9 @@ pub struct Settings {
     pub area: Region2,
     /// The most any robot point moves between two edge checks (m).
     pub resolution: f64,
+    /// The same for arm motions (m): finer, since an arm passes by shelves a few centimetres
+    /// thick, which a coarser check could step over.
+    pub arm_resolution: f64,
     /// The grid step of route queries (m).
     pub route_resolution: f64,
     /// The motion planner's settings (the seed is drawn from the call's random stream).
@@ -63,6 +66,7 @@ impl Default for Settings {
         Settings {
             area: Region2::Rect { min: Point2::new(0.0, 0.0), max: Point2::new(10.0, 10.0) },
             resolution: 0.05,
+            arm_resolution: 0.01,
             route_resolution: 0.1,
             planner: PlannerOptions::default(),
             ik: IkOptions::default(),

@@ -29,6 +29,11 @@ pub fn namo() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo").display().to_string()
 }
 
+/// The shipped cabinet domain's folder.
+pub fn cabinet() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/cabinet").display().to_string()
+}
+
 /// NAMO's fixed walled scene, `namo-wall`.
 pub fn namo_wall() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo/wall.atamp").display().to_string()

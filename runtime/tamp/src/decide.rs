@@ -198,7 +198,10 @@ impl Decision {
                     format!("?{name} = ({})", coordinates.join(", "))
                 })
                 .collect();
-            let driven = step.motion.as_ref().map_or(String::new(), |m| format!("drives {:.2} m", m.length));
+            let driven = step.motion.as_ref().map_or(String::new(), |m| match m.kind {
+                crate::plan::MovedPart::Base => format!("drives {:.2} m", m.length),
+                crate::plan::MovedPart::Arm => format!("arm {} configurations", m.path.len()),
+            });
             out += &format!(
                 "{:>4}. {:<20} {:>9.2}  {} {}\n",
                 index + 1,

@@ -249,6 +249,16 @@ impl Model {
         }
     }
 
+    /// Where on the floor a body's pose puts it: x, y and yaw (a `pose3`'s sixth coordinate).
+    pub fn floor_of(&self, pose: &[f64]) -> [f64; 3] {
+        let c = |i: usize| pose.get(i).copied().unwrap_or(0.0);
+        if self.spatial {
+            [c(0), c(1), c(5)]
+        } else {
+            [c(0), c(1), c(2)]
+        }
+    }
+
     /// Whether `object` is a robot.
     pub fn is_robot(&self, object: ObjectId) -> bool {
         self.robots.contains(&object)

@@ -282,7 +282,8 @@ impl<'m> Planner<'m> {
                 }
             }
             if !failed && search_task.is_goal(&symbolic) {
-                let cost = steps.iter().map(|s| s.cost).sum();
+                // An empty sum of floats is -0.0; a plan of no steps costs 0.
+                let cost = steps.iter().map(|s| s.cost).sum::<f64>() + 0.0;
                 return Ok(Solve::Plan(TampPlan {
                     task: task_name,
                     steps,

@@ -8,6 +8,7 @@ use atamp_geometry::Shape2;
 
 use crate::model::Model;
 use crate::plan::TampPlan;
+use crate::shapes::footprint;
 use crate::state::ContinuousState;
 
 /// Pixels per metre.
@@ -24,7 +25,7 @@ pub fn render(model: &Model, plans: &[TampPlan]) -> String {
     let paths: Vec<&[Vec<f64>]> = plans
         .iter()
         .flat_map(|p| &p.steps)
-        .filter_map(|s| s.motion.as_ref().map(|m| m.path.as_slice()))
+        .filter_map(|s| s.motion.as_ref().filter(|m| m.kind.is_base()).map(|m| m.path.as_slice()))
         .collect();
     let cost: f64 = plans.iter().map(|p| p.cost).sum();
     let tasks: Vec<&str> = plans.iter().map(|p| p.task.as_str()).collect();
@@ -65,13 +66,20 @@ pub fn render_states(
         (max.y - min.y) * SCALE
     );
     let robot = model.robot();
-    let pose_of = |state: &ContinuousState, o: ObjectId| state.get(model.pose, &[o]).map(|v| v.to_vec());
+    // From above: where a body stands on the floor, and the floor it covers (a spatial
+    // body's footprint).
+    let pose_of = |state: &ContinuousState, o: ObjectId| {
+        state.get(model.pose, &[o]).map(|v| model.floor_of(v).to_vec())
+    };
+    let outlines: Vec<Option<Shape2>> = (0..model.scene.objects.len())
+        .map(|o| model.shapes[o].clone().or_else(|| model.solids[o].as_ref().map(footprint)))
+        .collect();
     let bodies: Vec<ObjectId> = (0..model.scene.objects.len() as u32)
         .map(ObjectId)
-        .filter(|o| *o != robot && model.shapes[o.0 as usize].is_some())
+        .filter(|o| *o != robot && outlines[o.0 as usize].is_some())
         .collect();
     for o in &bodies {
-        if let (Some(shape), Some(p)) = (&model.shapes[o.0 as usize], pose_of(before, *o)) {
+        if let (Some(shape), Some(p)) = (&outlines[o.0 as usize], pose_of(before, *o)) {
             let moved = pose_of(after, *o).is_some_and(|q| q != p);
             if moved {
                 shape_svg(
@@ -97,7 +105,7 @@ pub fn render_states(
         );
     }
     for o in &bodies {
-        if let (Some(shape), Some(p)) = (&model.shapes[o.0 as usize], pose_of(after, *o)) {
+        if let (Some(shape), Some(p)) = (&outlines[o.0 as usize], pose_of(after, *o)) {
             let moved = pose_of(before, *o).is_some_and(|q| q != p);
             let style = if moved {
                 r##"fill="#f0a040" stroke="#a05000" stroke-width="1.5""##

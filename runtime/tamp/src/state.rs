@@ -203,7 +203,8 @@ impl Situation {
         let class = model.type_name(model.scene.objects[o].type_);
         let mobility = if model.movable[o] { Mobility::Movable } else { Mobility::Fixed };
         if let Some(Some(shape)) = model.shapes.get(o) {
-            let at = if model.spatial { pose2(c(0), c(1), c(5)) } else { pose2(c(0), c(1), c(2)) };
+            let [x, y, yaw] = model.floor_of(value);
+            let at = pose2(x, y, yaw);
             match self.bodies[o] {
                 Some(id) => self.scene.planar.set_pose(id, at)?,
                 None => {

@@ -218,13 +218,17 @@ fn check_motion(
 ) -> Result<(), String> {
     let Some(id) = situation.body(body) else { return Err(format!("`{}` is not a body", model.name(body))) };
     let shape = situation.scene.planar.body(id).map_err(|e| e.to_string())?.shape.clone();
-    let Some(here) = situation.state.get(model.pose, &[body]) else {
+    let Some(here) = situation.state.get(model.pose, &[body]).map(|pose| model.floor_of(pose)) else {
         return Err(format!("`{}` has no pose", model.name(body)));
     };
     let Some(first) = path.first() else { return Err("its motion has no configurations".into()) };
     let moved = (first[0] - here[0]).hypot(first[1] - here[1]);
-    if moved > TOLERANCE || angle_difference(here[2], first[2]).abs() > TOLERANCE {
-        return Err(format!("its motion starts {moved:.6} m from where `{}` is", model.name(body)));
+    let turned = angle_difference(here[2], first[2]).abs();
+    if moved > TOLERANCE || turned > TOLERANCE {
+        return Err(format!(
+            "its motion starts {moved:.6} m and {turned:.6} rad from where `{}` is",
+            model.name(body)
+        ));
     }
     let (min, max) = model.workspace;
     let space = Se2Space::new(
@@ -257,7 +261,10 @@ fn motion_objects(
     let Expression::Call(_, arguments) = expression else { return Ok(Vec::new()) };
     let mut rng = ChaCha8Rng::seed_from_u64(0);
     let mut bodies = Vec::new();
-    for argument in arguments {
+    // Keyword options (`:holding ?i`) are not what the motion reaches for.
+    let reached =
+        arguments.iter().filter(|a| !matches!(a, Expression::Call(name, _) if name.starts_with("option:")));
+    for argument in reached {
         if let Value::Object(name) = interpreter.evaluate(argument, binding, situation, &mut rng, None)? {
             let object = interpreter.model.object(&name);
             if let Some(body) = object.filter(|o| *o != robot).and_then(|o| situation.solid(o)) {

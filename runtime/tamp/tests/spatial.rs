@@ -30,6 +30,11 @@ fn repository(path: &str) -> Result<(String, String)> {
     Ok((full.display().to_string(), std::fs::read_to_string(&full)?))
 }
 
+/// The program's scenes: the domain's generator first, then the scene file's.
+const GENERATOR: usize = 0;
+/// The scene of the file given beside the domain.
+const GIVEN: usize = 1;
+
 /// The cabinet domain with `scene` (text), read for the scene's index `index`.
 fn cabinet_model(scene: &str, index: usize) -> Result<Model> {
     let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
@@ -40,7 +45,7 @@ fn cabinet_model(scene: &str, index: usize) -> Result<Model> {
 
 fn front_and_back() -> Result<(Model, Situation)> {
     let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
-    let model = cabinet_model(&scene, 0)?;
+    let model = cabinet_model(&scene, GIVEN)?;
     let state = ContinuousState::from_scene(&model.scene, &model.domain);
     let situation = Situation::new(&model, state, &Options::default().settings)?;
     Ok((model, situation))
@@ -109,7 +114,7 @@ fn the_item_behind_another_is_obstructed_by_it_alone() -> Result {
     // Once the bowl is on the table, nothing is in the mug's way.
     let mut moved = situation.clone();
     let bowl = model.object("bowl1").ok_or("no bowl")?;
-    moved.assign(&model, model.pose, &[bowl], vec![-1.2, -0.3, 0.771, 0.0, 0.0, 0.0])?;
+    moved.assign(&model, model.pose, &[bowl], vec![-1.2, -0.3, 0.786, 0.0, 0.0, 0.0])?;
     assert!(!obstructs(&model, &moved, "bowl1", "mug1")?);
     Ok(())
 }
@@ -138,21 +143,16 @@ fn spatial_regions_are_boxes_and_their_draws_are_poses_in_them() -> Result {
 }
 
 #[test]
-fn a_scene_generator_sets_items_on_the_shelves_and_the_table_clear_of_everything() -> Result {
-    let scene = "(define (scene stocked) (:domain cabinet)
-        (:objects m1 m2 m3 - mug b1 b2 b3 - bottle w1 w2 w3 - bowl)
-        (:init (= (pose fetch) (pose3 0 0 0 0 0 0)) (= (pose cabinet) (pose3 0 0 0 0 0 0))
-               (= (pose table) (pose3 0 0 0 0 0 0)))
-        (:place (?i - item) :state (pose ?i)
-          :draw (std/resting-pose ?i storage)
-          :certifies (std/collision-free ?i (pose ?i))))";
-    let model = cabinet_model(scene, 0)?;
+fn the_scene_generator_sets_items_on_the_shelves_and_the_table_clear_of_everything() -> Result {
+    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
+    let model = cabinet_model(&scene, GENERATOR)?;
+    assert_eq!(model.scene.name, "cabinet-random");
     // The cabinet's shelves and the table top, and the half heights of mugs, bottles and bowls.
     let surfaces = [0.42, 0.74];
     let half_height = |class: &str| match class {
         "mug" => 0.05,
         "bottle" => 0.11,
-        _ => 0.03,
+        _ => 0.045,
     };
     let (mut in_cabinet, mut on_table) = (0, 0);
     for seed in 0..4 {
@@ -191,7 +191,7 @@ fn a_union_of_the_floor_and_space_is_a_model_error() -> Result {
     );
     let program =
         compile_text(&[(&domain_path, &mixed), (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene)])?;
-    let error = Model::new(&program, 0).err().ok_or("a mixed union was taken")?;
+    let error = Model::new(&program, GIVEN).err().ok_or("a mixed union was taken")?;
     assert!(error.to_string().contains("joins regions of the floor and of space"), "{error}");
     Ok(())
 }
@@ -203,7 +203,7 @@ fn a_planar_shape_where_bodies_are_spatial_is_a_model_error_with_help() -> Resul
     let flat = domain.replace("(:shape mug (cylinder 0.04 0.10))", "(:shape mug (box 0.08 0.08))");
     let program =
         compile_text(&[(&domain_path, &flat), (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene)])?;
-    let error = Model::new(&program, 0).err().ok_or("a flat box for a spatial body")?;
+    let error = Model::new(&program, GIVEN).err().ok_or("a flat box for a spatial body")?;
     assert!(error.to_string().contains("placed by a `pose3` is spatial"), "{error}");
     assert!(error.help().is_some_and(|h| h.contains("(box X Y Z)")));
     Ok(())
@@ -216,36 +216,48 @@ fn a_missing_urdf_is_an_error_naming_the_file() -> Result {
     let moved = domain.replace("../fetch/fetch.urdf", "../fetch/nowhere.urdf");
     let program =
         compile_text(&[(&domain_path, &moved), (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene)])?;
-    let error = Model::new(&program, 0).err().ok_or("no URDF there")?;
+    let error = Model::new(&program, GIVEN).err().ok_or("no URDF there")?;
     assert!(error.to_string().contains("nowhere.urdf"), "{error}");
     Ok(())
 }
 
-/// A one-step plan from `start`: Fetch picks the bottle on the upper shelf with the arm motion
-/// `path`, its length in joint space as validation measures it (the joints turn less than half
-/// a turn).
-fn picking_plan(start: &ContinuousState, path: Vec<Vec<f64>>) -> TampPlan {
+/// A two-step plan from `start`: Fetch stands where it is at the cabinet (a base motion that
+/// goes nowhere), then picks the bottle on the upper shelf with the arm motion `path`, its
+/// length in joint space as validation measures it (the joints turn less than half a turn).
+fn picking_plan(model: &Model, start: &ContinuousState, path: Vec<Vec<f64>>) -> Result<TampPlan> {
+    let fetch = model.object("fetch").ok_or("no fetch")?;
+    let here = model.floor_of(start.get(model.pose, &[fetch]).ok_or("Fetch has no pose")?).to_vec();
     let length = path
         .windows(2)
         .map(|p| p[0].iter().zip(&p[1]).map(|(a, b)| (b - a).powi(2)).sum::<f64>().sqrt())
         .sum();
-    let motion = MotionRecord { body: "fetch".into(), kind: MovedPart::Arm, path, length };
-    TampPlan {
+    let stand = MotionRecord {
+        body: "fetch".into(),
+        kind: MovedPart::Base,
+        path: vec![here.clone(), here.clone()],
+        length: 0.0,
+    };
+    let reach = MotionRecord { body: "fetch".into(), kind: MovedPart::Arm, path, length };
+    let step = |action: &str, values: Vec<(String, Vec<f64>)>, motion: MotionRecord, cost: f64| Step {
+        action: action.into(),
+        values,
+        motion: Some(motion),
+        cost,
+        asserted: Vec::new(),
+        retracted: Vec::new(),
+    };
+    Ok(TampPlan {
         task: "(load (bottle))".into(),
-        steps: vec![Step {
-            action: "pick bottle1 cabinet".into(),
-            values: Vec::new(),
-            motion: Some(motion),
-            cost: 20.0,
-            asserted: Vec::new(),
-            retracted: Vec::new(),
-        }],
+        steps: vec![
+            step("move-to cabinet", vec![("q".into(), here)], stand, 0.0),
+            step("pick bottle1 cabinet", Vec::new(), reach, 20.0),
+        ],
         cost: 20.0,
         skeletons: 1,
         route_variant: 0,
         start: start.clone(),
         end: start.clone(),
-    }
+    })
 }
 
 /// What validation says of `plan`.
@@ -260,9 +272,9 @@ fn validation_rejects_an_arm_through_a_shelf_or_through_the_robot_itself() -> Re
     let carry = situation.scene.robot("fetch")?.arm.as_ref().ok_or("no arm")?.conf.clone();
     // Unfolded straight ahead with the torso raised, the gripper ends in the cabinet's top.
     let ahead = vec![0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-    let verdict = validation(&model, &picking_plan(&situation.state, vec![carry.clone(), ahead]))?;
+    let verdict = validation(&model, &picking_plan(&model, &situation.state, vec![carry.clone(), ahead])?)?;
     let message = verdict.err().ok_or("an arm through the cabinet's top passed")?;
-    assert!(message.contains("step 1 `pick bottle1 cabinet`: its arm motion touches `cabinet`"), "{message}");
+    assert!(message.contains("step 2 `pick bottle1 cabinet`: its arm motion touches `cabinet`"), "{message}");
     // Turned to face the empty side of the room, the arm lowered with the elbow bent back folds
     // into the robot.
     let mut turned = situation.state.clone();
@@ -271,21 +283,21 @@ fn validation_rejects_an_arm_through_a_shelf_or_through_the_robot_itself() -> Re
         .values
         .insert((model.pose, vec![fetch]), vec![0.0, 0.1, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2]);
     let lowered = vec![0.0, 0.0, 1.5, 0.0, 2.2, 0.0, 0.0, 0.0];
-    let verdict = validation(&model, &picking_plan(&turned, vec![carry.clone(), lowered]))?;
+    let verdict = validation(&model, &picking_plan(&model, &turned, vec![carry.clone(), lowered])?)?;
     let message = verdict.err().ok_or("an arm through the robot passed")?;
     assert!(message.contains("its arm motion touches the robot itself (`"), "{message}");
     // Lowered straight, it reaches through the floor.
     let down = vec![0.0, 0.0, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0];
-    let verdict = validation(&model, &picking_plan(&turned, vec![carry.clone(), down]))?;
+    let verdict = validation(&model, &picking_plan(&model, &turned, vec![carry.clone(), down])?)?;
     let message = verdict.err().ok_or("an arm through the floor passed")?;
     assert!(message.contains("its arm motion touches `floor`"), "{message}");
     // A motion that does not start at the arm's configuration is refused as such.
-    let verdict = validation(&model, &picking_plan(&turned, vec![vec![0.0; 8], carry.clone()]))?;
+    let verdict = validation(&model, &picking_plan(&model, &turned, vec![vec![0.0; 8], carry.clone()])?)?;
     assert!(verdict.err().is_some_and(|m| m.contains("not at the arm's configuration")));
     // Raising the folded arm with the torso touches nothing: the plan fails only at its goal,
     // which picking does not reach.
     let raised: Vec<f64> = carry.iter().enumerate().map(|(i, q)| if i == 0 { 0.3 } else { *q }).collect();
-    let verdict = validation(&model, &picking_plan(&turned, vec![carry, raised]))?;
+    let verdict = validation(&model, &picking_plan(&model, &turned, vec![carry, raised])?)?;
     assert_eq!(verdict, Err("the goal does not hold after the last step".to_string()));
     Ok(())
 }
@@ -304,7 +316,7 @@ fn a_carry_configuration_must_fit_the_arm_and_keep_it_off_the_robot() -> Result 
             (&domain_path, &text),
             (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene),
         ])?;
-        Ok(Model::new(&program, 0).err().ok_or(format!("{replacement} was taken"))?.to_string())
+        Ok(Model::new(&program, GIVEN).err().ok_or(format!("{replacement} was taken"))?.to_string())
     };
     assert!(error_for("(:carry 0.1 0 -1.2)")?.contains("has 3 values, and the arm 8 joints"));
     assert!(error_for("(:carry 0.5 0 -1.2 0 -1.49 0 -0.85 0)")?
@@ -341,18 +353,18 @@ fn where_items_are_is_observed_at_the_start_of_a_task() -> Result {
     // Where the bowl has been moved to the table, the next task starts with it there.
     let mut moved = situation.clone();
     let bowl = model.object("bowl1").ok_or("no bowl")?;
-    moved.assign(&model, model.pose, &[bowl], vec![-1.2, -0.3, 0.771, 0.0, 0.0, 0.0])?;
+    moved.assign(&model, model.pose, &[bowl], vec![-1.2, -0.3, 0.786, 0.0, 0.0, 0.0])?;
     let facts = observed_in_facts(&model, &moved, "(unload (bowl))")?;
     assert!(
         facts.contains(&"(in bowl1 table)".to_string()) && !facts.contains(&"(in bowl1 cabinet)".to_string())
     );
     // A generated scene's items are each in the container they were set down in.
     let scene = "(define (scene stocked) (:domain cabinet) (:objects m1 m2 m3 - mug b1 b2 - bottle w1 - bowl)
-        (:init (= (pose fetch) (pose3 0 0 0 0 0 0)) (= (pose cabinet) (pose3 0 0 0 0 0 0))
-               (= (pose table) (pose3 0 0 0 0 0 0)) (hand-empty))
+        (:init (= (pose fetch) (pose3 0 0 0 0 0 0)) (= (pose cabinet) (pose3 1.235 0 0 0 0 0))
+               (= (pose table) (pose3 -1.1 0 0 0 0 0)) (hand-empty))
         (:place (?i - item) :state (pose ?i) :draw (std/resting-pose ?i storage)
           :certifies (std/collision-free ?i (pose ?i))))";
-    let model = cabinet_model(scene, 0)?;
+    let model = cabinet_model(scene, GIVEN)?;
     let generated = generate(&model, 5, &Options::default().settings)?;
     let facts = observed_in_facts(&model, &generated, "(load (mug bottle bowl))")?;
     assert_eq!(facts.len(), 6, "{facts:?}");

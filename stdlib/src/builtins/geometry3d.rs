@@ -3,7 +3,7 @@
 use atamp_geometry::{Pose3, Probe, Spatial};
 use nalgebra::{Translation3, UnitQuaternion, Vector3};
 
-use super::{arity, object, wrong};
+use super::{arity, number_option, object, wrong};
 use crate::context::Context;
 use crate::error::BuiltinError;
 use crate::scene::Placement;
@@ -13,14 +13,21 @@ use crate::value::{Region, Value};
 /// from `standoff` away along each of `approach_directions` horizontal directions, reaches it
 /// untouched by anything but `?obstacle` from some direction, and `?obstacle` is in the way from
 /// every such direction. Each approach is one shape cast, so the answer is exact for the gripper
-/// shape and the directions tried.
+/// shape and the directions tried. The approach is at the item's centre, or with `:below-top D`
+/// at the grasp `std/arm-visit` makes, D m below the item's top.
 pub fn blocks_grasp(
     context: &mut Context<'_>,
     arguments: &[Value],
-    _: &[(String, Value)],
+    options: &[(String, Value)],
 ) -> Result<Value, BuiltinError> {
     const NAME: &str = "std/blocks-grasp";
     arity(NAME, arguments, 3)?;
+    let at_least = |d: f64| d.is_finite() && d >= 0.0;
+    let below_top = options
+        .iter()
+        .any(|(key, _)| key == "below-top")
+        .then(|| number_option(NAME, options, "below-top", 0.0, at_least, "a distance of at least 0 (m)"))
+        .transpose()?;
     let scene = context.scene;
     let robot = scene.robot(object(NAME, arguments, 0)?)?;
     let arm = robot
@@ -33,7 +40,11 @@ pub fn blocks_grasp(
     };
     let (item, obstacle) = (find(1)?, find(2)?);
     let gripper = Probe::<Spatial>::new(&arm.gripper)?;
-    let centre = scene.spatial.body(item)?.pose.translation.vector;
+    let raised = match below_top {
+        Some(d) => super::kinematics::top_above_origin(scene, object(NAME, arguments, 1)?)? - d,
+        None => 0.0,
+    };
+    let centre = scene.spatial.body(item)?.pose.translation.vector + Vector3::z() * raised;
     let standoff = scene.settings.standoff;
     let directions = scene.settings.approach_directions.max(1);
     let (mut open, mut all_blocked) = (false, true);

@@ -238,9 +238,19 @@ fn write_world(key: &mut KeyBytes, scene: &Scene, unposed: Option<&str>) {
 /// Every setting a builtin reads. The planner's seed is left out: the key's own hash replaces
 /// it. The time limit is in: it only ends a solve, but a solve it ends answers differently.
 fn write_settings(key: &mut KeyBytes, settings: &Settings) {
-    // Destructured in full, so that a new setting fails to compile here until it is keyed.
-    let Settings { area, resolution, route_resolution, planner, ik, standoff, approach_directions, attempts } =
-        settings;
+    // Destructured in full, so that a new setting fails to compile here until it is keyed. The
+    // arm's resolution is read by no memoized builtin (arm motions and IK are not memoized).
+    let Settings {
+        area,
+        resolution,
+        arm_resolution: _,
+        route_resolution,
+        planner,
+        ik,
+        standoff,
+        approach_directions,
+        attempts,
+    } = settings;
     let PlannerOptions { seed: _, goal_bias, step_size, max_iterations, time_limit, shortcut_iterations } =
         planner;
     write_region2(key, area);

@@ -14,12 +14,71 @@ use crate::error::BuiltinError;
 use crate::scene::{Arm, Scene};
 use crate::value::{Motion, MotionKind, Value};
 
-/// The robot's arm, the chain base's pose in the world, and the target pose in the world: a pose
-/// as given, or an object's position approached level, facing away from the chain base.
+/// How a `pose3` target is taken: as given, or as a position the gripper approaches level.
+#[derive(Clone, Copy, PartialEq)]
+enum PoseTarget {
+    AsGiven,
+    Level,
+}
+
+/// Where on an item the gripper closes: `:below-top D` puts the grasp D m below the item's top
+/// (a short item grasped at its centre would bring the wrist down onto its shelf); for a pose
+/// target, `:holding ?i` names the item held, so the gripper stands where that grasp of it puts
+/// the item at the pose. Without them the grasp is at the item's origin.
+#[derive(Clone, Debug, Default)]
+struct Grasp {
+    below_top: Option<f64>,
+    holding: Option<String>,
+}
+
+impl Grasp {
+    fn of(builtin: &'static str, options: &[(String, Value)]) -> Result<Grasp, BuiltinError> {
+        let mut grasp = Grasp::default();
+        for (key, value) in options {
+            match (key.as_str(), value) {
+                ("below-top", Value::Real(d)) if d.is_finite() && *d >= 0.0 => grasp.below_top = Some(*d),
+                ("holding", Value::Object(name)) => grasp.holding = Some(name.clone()),
+                (key, value) => {
+                    return Err(BuiltinError::BadArguments {
+                        builtin,
+                        problem: format!("`:{key}` takes a distance of at least 0 (`:below-top`) or an object (`:holding`), not {}", value.kind_word()),
+                    })
+                }
+            }
+        }
+        Ok(grasp)
+    }
+
+    /// How far above the item's origin the gripper closes.
+    fn height(&self, scene: &Scene, item: &str) -> Result<f64, BuiltinError> {
+        let Some(below_top) = self.below_top else { return Ok(0.0) };
+        Ok(top_above_origin(scene, item)? - below_top)
+    }
+}
+
+/// How far an upright spatial body's top lies above its origin.
+pub(crate) fn top_above_origin(scene: &Scene, name: &str) -> Result<f64, BuiltinError> {
+    use atamp_geometry::{Dimension, Probe, Spatial};
+    let bounds = match scene.spatial.find(name) {
+        Some(id) => scene.spatial.body(id)?.probe.bounds(&Pose3::identity()),
+        None => {
+            let shape =
+                scene.solids.get(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))?;
+            Probe::<Spatial>::new(shape)?.bounds(&Pose3::identity())
+        }
+    };
+    Ok(Spatial::bounds_corners(&bounds).1.z)
+}
+
+/// The robot's arm, the chain base's pose in the world, and the target pose in the world: an
+/// object's position approached level, facing away from the chain base; a pose as given, or
+/// its position approached so where `poses` says.
 fn setup<'s>(
     builtin: &'static str,
     scene: &'s Scene,
     arguments: &[Value],
+    poses: PoseTarget,
+    grasp: &Grasp,
 ) -> Result<(&'s Arm, Pose3, Pose3, Obstacles), BuiltinError> {
     let robot = scene.robot(object(builtin, arguments, 0)?)?;
     let arm = robot
@@ -27,21 +86,28 @@ fn setup<'s>(
         .as_ref()
         .ok_or_else(|| BuiltinError::MissingRobotPart { robot: robot.name.clone(), part: "arm" })?;
     let base = scene.base_pose3(&robot.name)? * arm.mount;
+    // A position approached level: the gripper's x axis horizontal, pointing away from the
+    // chain base.
+    let level = |position: nalgebra::Vector3<f64>| {
+        let offset = position - base.translation.vector;
+        let yaw = offset.y.atan2(offset.x);
+        Pose3::from_parts(Translation3::from(position), UnitQuaternion::from_euler_angles(0.0, 0.0, yaw))
+    };
     let (target, obstacles) = match &arguments[1] {
-        Value::Pose3(pose) => (*pose, Obstacles::all()),
+        Value::Pose3(pose) if poses == PoseTarget::AsGiven => (*pose, Obstacles::all()),
+        Value::Pose3(pose) => {
+            let raised = match &grasp.holding {
+                Some(item) => grasp.height(scene, item)?,
+                None => 0.0,
+            };
+            (level(pose.translation.vector + nalgebra::Vector3::z() * raised), Obstacles::all())
+        }
         Value::Object(name) => {
             let id = scene.spatial.find(name).ok_or_else(|| BuiltinError::UnknownObject(name.clone()))?;
-            let position = scene.spatial.body(id)?.pose.translation.vector;
-            let offset = position - base.translation.vector;
-            let yaw = offset.y.atan2(offset.x);
+            let at = scene.spatial.body(id)?.pose.translation.vector
+                + nalgebra::Vector3::z() * grasp.height(scene, name)?;
             // The gripper reaches the item, so the item is not an obstacle of the reach.
-            (
-                Pose3::from_parts(
-                    Translation3::from(position),
-                    UnitQuaternion::from_euler_angles(0.0, 0.0, yaw),
-                ),
-                Obstacles::all().ignoring(id),
-            )
+            (level(at), Obstacles::all().ignoring(id))
         }
         other => return Err(wrong(builtin, 1, "an object or a `pose3`", other)),
     };
@@ -82,10 +148,17 @@ pub fn ik_conf(
     const NAME: &str = "std/ik-conf";
     arity(NAME, arguments, 2)?;
     let scene = context.scene;
-    let (arm, base, target, obstacles) = setup(NAME, scene, arguments)?;
-    let space =
-        JointSpace::new(&arm.model, &arm.chain, base, &scene.spatial, scene.settings.resolution, obstacles)?
-            .with_self_collision()?;
+    let (arm, base, target, obstacles) =
+        setup(NAME, scene, arguments, PoseTarget::AsGiven, &Grasp::default())?;
+    let space = JointSpace::new(
+        &arm.model,
+        &arm.chain,
+        base,
+        &scene.spatial,
+        scene.settings.arm_resolution,
+        obstacles,
+    )?
+    .with_self_collision()?;
     Ok(collision_free_ik(context, arm, &space, &base, &target)?.map(Value::Conf).unwrap_or(Value::Nothing))
 }
 
@@ -98,11 +171,52 @@ pub fn arm_reach(
 ) -> Result<Value, BuiltinError> {
     const NAME: &str = "std/arm-reach";
     arity(NAME, arguments, 2)?;
+    reach(NAME, context, arguments, PoseTarget::AsGiven, &Grasp::default())
+}
+
+/// `(std/arm-visit ?robot ?target)`: an arm motion from the current configuration to the target
+/// and back, as a pick or a place makes it: to an IK solution placing the gripper at an
+/// object's or a pose's position approached level, facing away from the arm's base (so that a
+/// placed item's own yaw is no constraint), then back along the same path. Its length is both
+/// ways. `:below-top` and `:holding` say where on the item the gripper closes ([`Grasp`]).
+pub fn arm_visit(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    options: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/arm-visit";
+    arity(NAME, arguments, 2)?;
+    let grasp = Grasp::of(NAME, options)?;
+    Ok(match reach(NAME, context, arguments, PoseTarget::Level, &grasp)? {
+        Value::Motion(mut motion) => {
+            let back: Vec<Vec<f64>> = motion.path.iter().rev().skip(1).cloned().collect();
+            motion.path.extend(back);
+            motion.length *= 2.0;
+            Value::Motion(motion)
+        }
+        other => other,
+    })
+}
+
+/// A collision-free arm motion from the current configuration to an IK solution for the target.
+fn reach(
+    name: &'static str,
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    poses: PoseTarget,
+    grasp: &Grasp,
+) -> Result<Value, BuiltinError> {
     let scene = context.scene;
-    let (arm, base, target, obstacles) = setup(NAME, scene, arguments)?;
-    let space =
-        JointSpace::new(&arm.model, &arm.chain, base, &scene.spatial, scene.settings.resolution, obstacles)?
-            .with_self_collision()?;
+    let (arm, base, target, obstacles) = setup(name, scene, arguments, poses, grasp)?;
+    let space = JointSpace::new(
+        &arm.model,
+        &arm.chain,
+        base,
+        &scene.spatial,
+        scene.settings.arm_resolution,
+        obstacles,
+    )?
+    .with_self_collision()?;
     let Some(goal) = collision_free_ik(context, arm, &space, &base, &target)? else {
         return Ok(Value::Nothing);
     };

@@ -7,6 +7,7 @@ use rand::RngExt;
 use super::{arity, object, wrong};
 use crate::context::Context;
 use crate::error::BuiltinError;
+use crate::scene::Placement;
 use crate::value::{Region, Value};
 
 /// `(std/uniform-pose ?region)`: position uniform in the region, yaw uniform; spatial poses are
@@ -23,6 +24,30 @@ pub fn uniform_pose(
         Value::Region(Region::Spatial(region)) => Ok(Value::Pose3(region.sample_pose(context.rng)?)),
         other => Err(wrong(NAME, 0, "a region", other)),
     }
+}
+
+/// `(std/facing-pose ?region ?target)`: a planar pose uniform in the planar `?region`, turned to
+/// face body `?target` (a body of the floor or of space, by its position): where a robot stands
+/// to work at a piece of furniture.
+pub fn facing_pose(
+    context: &mut Context<'_>,
+    arguments: &[Value],
+    _: &[(String, Value)],
+) -> Result<Value, BuiltinError> {
+    const NAME: &str = "std/facing-pose";
+    arity(NAME, arguments, 2)?;
+    let Value::Region(Region::Planar(region)) = &arguments[0] else {
+        return Err(wrong(NAME, 0, "a planar region", &arguments[0]));
+    };
+    let name = object(NAME, arguments, 1)?;
+    let scene = context.scene;
+    let target = match scene.placement(name)? {
+        Placement::Planar(id) => scene.planar.body(id)?.pose.translation.vector,
+        Placement::Spatial(id) => scene.spatial.body(id)?.pose.translation.vector.xy(),
+    };
+    let at = region.sample_point(context.rng)?;
+    let towards = target - at.coords;
+    Ok(Value::Pose2(atamp_geometry::pose2(at.x, at.y, towards.y.atan2(towards.x))))
 }
 
 /// How far above a floor `std/resting-pose` sets a body down (m): bodies touching count as
