@@ -13,7 +13,8 @@ ATAMP := target/release/atamp
 ## Build atamp, check every shipped domain, plan a classical sample with lama-first, then run
 ## refinement TAMP on NAMO: one blocked task (drawn as namo-wall.svg) and a 20-task sequence in
 ## a random room, each task the best of 100 candidate plans (the paper's Myopic planner); then
-## the paper's evaluation in small (datagen, train, the four planners), afresh: domains/namo/quick/.
+## the paper's evaluation in small (datagen, train, the four planners), afresh: domains/namo/quick/;
+## then three cabinet tasks in 3-D with Fetch, drawn from above as cabinet.svg.
 demo: build
 	$(ATAMP) check domains stdlib tests/fixtures
 	$(ATAMP) plan tests/fixtures/pddl/delivery/domain.pddl tests/fixtures/pddl/delivery/p01.pddl
@@ -22,6 +23,7 @@ demo: build
 	$(ATAMP) run domains/namo --sequence 20 --candidates 100 --scene-seed 1 --seed 2
 	rm -rf domains/namo/quick
 	$(ATAMP) eval domains/namo/experiment.ron --quick
+	$(ATAMP) run domains/cabinet --sequence 3 --scene-seed 3 --seed 1 --candidates 5 --render cabinet.svg
 
 ## Build `atamp` and `atamp-train` (its own package, the one that links libtorch), which
 ## `atamp train` and `atamp eval` run from beside `atamp`.

@@ -96,6 +96,34 @@ fn a_cabinet_sequence_plans_in_3_d_and_its_plan_file_validates() {
 }
 
 #[test]
+fn the_cabinet_moves_the_item_in_front_before_picking_the_one_behind() {
+    let scene = Path::new(&cabinet()).join("front-and-back.atamp").display().to_string();
+    let output = atamp(&[
+        "run",
+        &cabinet(),
+        "--scene",
+        &scene,
+        "--task",
+        "(unload (mug))",
+        "--seed",
+        "1",
+        "--candidates",
+        "4",
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    let out = text(&output.stdout);
+    let step = |action: &str| out.find(action).unwrap_or_else(|| panic!("no `{action}` in:\n{out}"));
+    assert!(out.contains("refinement found (obstructs bowl1 mug1)"), "{out}");
+    // The bowl, in front of the mug, is picked and set down elsewhere before the mug is picked.
+    assert!(
+        step("pick bowl1 cabinet") < step("place bowl1") && step("place bowl1") < step("pick mug1 cabinet"),
+        "{out}"
+    );
+    assert!(step("pick mug1 cabinet") < step("place mug1 table"), "{out}");
+    assert!(out.contains("4 of 4 candidates found a plan"), "{out}");
+}
+
+#[test]
 fn a_sequence_prints_each_task_and_the_average() {
     let output =
         atamp(&["run", &namo(), "--sequence", "4", "--scene-seed", "2", "--seed", "1", "--candidates", "3"]);
