@@ -4,10 +4,12 @@
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
-use atamp_geometry::{pose3, yaw_of, BodyId, Pose2, Pose3, Region2, Shape3, World2, World3};
+use atamp_geometry::{
+    pose3, yaw_of, BodyId, Dimension, Pose2, Pose3, Probe, Region2, Shape3, Spatial, World2, World3,
+};
 use atamp_motion::PlannerOptions;
 use atamp_robot::{Chain, IkOptions, RobotModel};
-use nalgebra::Point2;
+use nalgebra::{Point2, Point3};
 
 use crate::error::BuiltinError;
 use crate::memo::Memo;
@@ -140,6 +142,21 @@ impl Scene {
             .find(name)
             .map(Placement::Spatial)
             .ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))
+    }
+
+    /// The corners of a spatial body's bounding box about its own origin, upright: placed or not
+    /// (a body not placed yet has its shape in `solids`).
+    pub fn upright_bounds(&self, name: &str) -> Result<(Point3<f64>, Point3<f64>), BuiltinError> {
+        let bounds = match self.spatial.find(name) {
+            Some(id) => self.spatial.body(id)?.probe.bounds(&Pose3::identity()),
+            None => {
+                let shape =
+                    self.solids.get(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))?;
+                Probe::<Spatial>::new(shape)?.bounds(&Pose3::identity())
+            }
+        };
+        let (low, high) = Spatial::bounds_corners(&bounds);
+        Ok((Point3::from(low), Point3::from(high)))
     }
 
     /// A robot's base pose in the plane.

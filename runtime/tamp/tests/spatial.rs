@@ -43,6 +43,20 @@ fn cabinet_model(scene: &str, index: usize) -> Result<Model> {
     Ok(Model::new(&program, index)?)
 }
 
+/// The error reading the fixed scene gives once `written` in the cabinet domain is replaced
+/// by `instead` (which the domain must hold).
+fn model_error(written: &str, instead: &str) -> Result<atamp_tamp::TampError> {
+    let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
+    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
+    if !domain.contains(written) {
+        return Err(format!("the cabinet no longer holds `{written}` as this test expects").into());
+    }
+    let edited = domain.replace(written, instead);
+    let program =
+        compile_text(&[(&domain_path, &edited), (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene)])?;
+    Model::new(&program, GIVEN).err().ok_or_else(|| format!("`{instead}` was taken").into())
+}
+
 fn front_and_back() -> Result<(Model, Situation)> {
     let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
     let model = cabinet_model(&scene, GIVEN)?;
@@ -183,27 +197,16 @@ fn the_scene_generator_sets_items_on_the_shelves_and_the_table_clear_of_everythi
 
 #[test]
 fn a_union_of_the_floor_and_space_is_a_model_error() -> Result {
-    let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
-    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
-    let mixed = domain.replace(
-        "(:region floor (rect -1.7 -1.2 1.7 1.2))",
-        "(:region floor (rect -1.7 -1.2 1.7 1.2))\n  (:region odd (union (rect 0 0 1 1) (box 0 0 0 1 1 1)))",
-    );
-    let program =
-        compile_text(&[(&domain_path, &mixed), (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene)])?;
-    let error = Model::new(&program, GIVEN).err().ok_or("a mixed union was taken")?;
+    let floor = "(:region floor (rect -1.7 -1.2 1.7 1.2))";
+    let error =
+        model_error(floor, &format!("{floor}\n  (:region odd (union (rect 0 0 1 1) (box 0 0 0 1 1 1)))"))?;
     assert!(error.to_string().contains("joins regions of the floor and of space"), "{error}");
     Ok(())
 }
 
 #[test]
 fn a_planar_shape_where_bodies_are_spatial_is_a_model_error_with_help() -> Result {
-    let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
-    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
-    let flat = domain.replace("(:shape mug (cylinder 0.04 0.10))", "(:shape mug (box 0.08 0.08))");
-    let program =
-        compile_text(&[(&domain_path, &flat), (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene)])?;
-    let error = Model::new(&program, GIVEN).err().ok_or("a flat box for a spatial body")?;
+    let error = model_error("(:shape mug (cylinder 0.04 0.10))", "(:shape mug (box 0.08 0.08))")?;
     assert!(error.to_string().contains("placed by a `pose3` is spatial"), "{error}");
     assert!(error.help().is_some_and(|h| h.contains("(box X Y Z)")));
     Ok(())
@@ -211,12 +214,7 @@ fn a_planar_shape_where_bodies_are_spatial_is_a_model_error_with_help() -> Resul
 
 #[test]
 fn a_missing_urdf_is_an_error_naming_the_file() -> Result {
-    let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
-    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
-    let moved = domain.replace("../fetch/fetch.urdf", "../fetch/nowhere.urdf");
-    let program =
-        compile_text(&[(&domain_path, &moved), (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene)])?;
-    let error = Model::new(&program, GIVEN).err().ok_or("no URDF there")?;
+    let error = model_error("../fetch/fetch.urdf", "../fetch/nowhere.urdf")?;
     assert!(error.to_string().contains("nowhere.urdf"), "{error}");
     Ok(())
 }
@@ -304,20 +302,9 @@ fn validation_rejects_an_arm_through_a_shelf_or_through_the_robot_itself() -> Re
 
 #[test]
 fn a_carry_configuration_must_fit_the_arm_and_keep_it_off_the_robot() -> Result {
-    let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
-    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
     let carry = "(:carry 0.1 0 -1.2 0 -1.49 0 -0.85 0)";
-    if !domain.contains(carry) {
-        return Err(format!("the cabinet no longer declares `{carry}` as this test expects").into());
-    }
-    let error_for = |replacement: &str| -> Result<String> {
-        let text = domain.replace(carry, replacement);
-        let program = compile_text(&[
-            (&domain_path, &text),
-            (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene),
-        ])?;
-        Ok(Model::new(&program, GIVEN).err().ok_or(format!("{replacement} was taken"))?.to_string())
-    };
+    let error_for =
+        |replacement: &str| -> Result<String> { Ok(model_error(carry, replacement)?.to_string()) };
     assert!(error_for("(:carry 0.1 0 -1.2)")?.contains("has 3 values, and the arm 8 joints"));
     assert!(error_for("(:carry 0.5 0 -1.2 0 -1.49 0 -0.85 0)")?
         .contains("puts `torso_lift_joint` at 0.5, outside [0, 0.38615]"));

@@ -58,16 +58,20 @@ impl Grasp {
 
 /// How far an upright spatial body's top lies above its origin.
 pub(crate) fn top_above_origin(scene: &Scene, name: &str) -> Result<f64, BuiltinError> {
-    use atamp_geometry::{Dimension, Probe, Spatial};
-    let bounds = match scene.spatial.find(name) {
-        Some(id) => scene.spatial.body(id)?.probe.bounds(&Pose3::identity()),
-        None => {
-            let shape =
-                scene.solids.get(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))?;
-            Probe::<Spatial>::new(shape)?.bounds(&Pose3::identity())
-        }
-    };
-    Ok(Spatial::bounds_corners(&bounds).1.z)
+    Ok(scene.upright_bounds(name)?.1.z)
+}
+
+/// The arm's joint space at `base`, among the scene's solids but `obstacles` leaves out and
+/// the robot itself, checked at the arm's resolution.
+fn arm_space<'s>(
+    arm: &'s Arm,
+    base: Pose3,
+    scene: &'s Scene,
+    obstacles: Obstacles,
+) -> Result<JointSpace<'s>, BuiltinError> {
+    let resolution = scene.settings.arm_resolution;
+    Ok(JointSpace::new(&arm.model, &arm.chain, base, &scene.spatial, resolution, obstacles)?
+        .with_self_collision()?)
 }
 
 /// The robot's arm, the chain base's pose in the world, and the target pose in the world: an
@@ -150,15 +154,7 @@ pub fn ik_conf(
     let scene = context.scene;
     let (arm, base, target, obstacles) =
         setup(NAME, scene, arguments, PoseTarget::AsGiven, &Grasp::default())?;
-    let space = JointSpace::new(
-        &arm.model,
-        &arm.chain,
-        base,
-        &scene.spatial,
-        scene.settings.arm_resolution,
-        obstacles,
-    )?
-    .with_self_collision()?;
+    let space = arm_space(arm, base, scene, obstacles)?;
     Ok(collision_free_ik(context, arm, &space, &base, &target)?.map(Value::Conf).unwrap_or(Value::Nothing))
 }
 
@@ -208,15 +204,7 @@ fn reach(
 ) -> Result<Value, BuiltinError> {
     let scene = context.scene;
     let (arm, base, target, obstacles) = setup(name, scene, arguments, poses, grasp)?;
-    let space = JointSpace::new(
-        &arm.model,
-        &arm.chain,
-        base,
-        &scene.spatial,
-        scene.settings.arm_resolution,
-        obstacles,
-    )?
-    .with_self_collision()?;
+    let space = arm_space(arm, base, scene, obstacles)?;
     let Some(goal) = collision_free_ik(context, arm, &space, &base, &target)? else {
         return Ok(Value::Nothing);
     };

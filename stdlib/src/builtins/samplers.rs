@@ -1,6 +1,6 @@
 //! `std/samplers`: poses drawn uniformly from regions, or near where a body is.
 
-use atamp_geometry::{Dimension, Pose2, Pose3, Probe, Spatial};
+use atamp_geometry::Pose2;
 use nalgebra::Translation2;
 use rand::RngExt;
 
@@ -70,17 +70,8 @@ pub fn resting_pose(
     };
     let scene = context.scene;
     // The body's extent about its own frame, upright: how far it reaches from its vertical
-    // axis at any yaw, and how far below its origin its lowest point lies. A body not placed
-    // yet has its shape in the scene's solids.
-    let bounds = match scene.spatial.find(name) {
-        Some(id) => scene.spatial.body(id)?.probe.bounds(&Pose3::identity()),
-        None => {
-            let shape =
-                scene.solids.get(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))?;
-            Probe::<Spatial>::new(shape)?.bounds(&Pose3::identity())
-        }
-    };
-    let (low, high) = Spatial::bounds_corners(&bounds);
+    // axis at any yaw, and how far below its origin its lowest point lies.
+    let (low, high) = scene.upright_bounds(name)?;
     let reach = [low.x.abs(), high.x.abs()]
         .iter()
         .copied()
