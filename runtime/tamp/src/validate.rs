@@ -320,7 +320,8 @@ fn check_arm_motion(
     Ok(length)
 }
 
-/// No body that moves (the robot, movable bodies) overlaps another body, walls included.
+/// No body that moves (the robot, movable bodies) overlaps another body, walls included, on the
+/// floor or in space.
 fn check_no_overlaps(situation: &Situation) -> Result<(), String> {
     let world = &situation.scene.planar;
     let robots: Vec<&str> = situation.scene.robots.iter().map(|r| r.name.as_str()).collect();
@@ -329,6 +330,16 @@ fn check_no_overlaps(situation: &Situation) -> Result<(), String> {
             world.collisions(&body.probe, &body.pose, |other, _| other != id).map_err(|e| e.to_string())?;
         if let Some(other) = hits.first() {
             let other = world.body(*other).map_err(|e| e.to_string())?;
+            return Err(format!("`{}` overlaps `{}` after it", body.name, other.name));
+        }
+    }
+    // In space: no movable solid (an item set down) overlaps another solid.
+    let space = &situation.scene.spatial;
+    for (id, body) in space.bodies().filter(|(_, b)| b.is_movable()) {
+        let hits =
+            space.collisions(&body.probe, &body.pose, |other, _| other != id).map_err(|e| e.to_string())?;
+        if let Some(other) = hits.first() {
+            let other = space.body(*other).map_err(|e| e.to_string())?;
             return Err(format!("`{}` overlaps `{}` after it", body.name, other.name));
         }
     }

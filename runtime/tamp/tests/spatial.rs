@@ -362,3 +362,64 @@ fn where_items_are_is_observed_at_the_start_of_a_task() -> Result {
     }
     Ok(())
 }
+
+#[test]
+fn validation_rejects_an_item_set_down_inside_another() -> Result {
+    let (model, situation) = front_and_back()?;
+    let carry = situation.scene.robot("fetch")?.arm.as_ref().ok_or("no arm")?.conf.clone();
+    let fetch = model.object("fetch").ok_or("no fetch")?;
+    let here = model.floor_of(situation.state.get(model.pose, &[fetch]).ok_or("no pose")?).to_vec();
+    let mug =
+        situation.state.get(model.pose, &[model.object("mug1").ok_or("no mug")?]).ok_or("no pose")?.to_vec();
+    let still = |kind| MotionRecord {
+        body: "fetch".into(),
+        kind,
+        path: vec![here.clone(), here.clone()],
+        length: 0.0,
+    };
+    let arm_still = MotionRecord { path: vec![carry.clone(), carry.clone()], ..still(MovedPart::Arm) };
+    let step = |action: &str, values: Vec<(String, Vec<f64>)>, motion: MotionRecord, cost: f64| Step {
+        action: action.into(),
+        values,
+        motion: Some(motion),
+        cost,
+        asserted: Vec::new(),
+        retracted: Vec::new(),
+    };
+    let mut end = situation.state.clone();
+    end.values.insert((model.pose, vec![model.object("bowl1").ok_or("no bowl")?]), mug.clone());
+    let plan = TampPlan {
+        task: "(load (bowl))".into(),
+        steps: vec![
+            step("move-to cabinet", vec![("q".into(), here.clone())], still(MovedPart::Base), 0.0),
+            step("pick bowl1 cabinet", Vec::new(), arm_still.clone(), 20.0),
+            // Set down where the mug stands.
+            step("place bowl1 cabinet", vec![("p".into(), mug)], arm_still, 20.0),
+        ],
+        cost: 40.0,
+        skeletons: 1,
+        route_variant: 0,
+        start: situation.state.clone(),
+        end,
+    };
+    let message = validation(&model, &plan)?.err().ok_or("a bowl set down inside the mug passed")?;
+    assert!(message.starts_with("step 3 `place bowl1 cabinet`"), "{message}");
+    assert!(message.contains("does not satisfy its sampler's `:certifies`"), "{message}");
+    // Where the sampler certifies nothing, the check that no item overlaps another catches it.
+    let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
+    let certificate =
+        "    :draw (std/resting-pose ?i (inside ?c))\n    :certifies (std/collision-free ?i ?p))";
+    if !domain.contains(certificate) {
+        return Err("the cabinet's place-in no longer reads as this test expects".into());
+    }
+    let trusting = domain.replace(certificate, "    :draw (std/resting-pose ?i (inside ?c)))");
+    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
+    let program = compile_text(&[
+        (&domain_path, &trusting),
+        (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene),
+    ])?;
+    let model = Model::new(&program, GIVEN)?;
+    let message = validation(&model, &plan)?.err().ok_or("a bowl set down inside the mug passed")?;
+    assert_eq!(message, "step 3 `place bowl1 cabinet`: `mug1` overlaps `bowl1` after it");
+    Ok(())
+}
