@@ -86,6 +86,13 @@ fn a_cabinet_sequence_plans_in_3_d_and_its_plan_file_validates() {
     );
     let drawn = std::fs::read_to_string(&svg).unwrap();
     assert!(drawn.starts_with("<svg") && drawn.contains(">cabinet<") && drawn.contains(">bowl1<"), "{drawn}");
+    // Below the room, the cabinet and the table seen from it, items in their classes' colours
+    // (mugs blue, bottles red, bowls green), the moved ones outlined in orange.
+    assert!(drawn.contains(">cabinet from the room<") && drawn.contains(">table from the room<"), "{drawn}");
+    for colour in ["#3b6fd8", "#d8443b", "#3ba55c"] {
+        assert!(drawn.contains(&format!("fill=\"{colour}\"")), "no {colour} in {drawn}");
+    }
+    assert!(drawn.contains(r##"stroke="#e07b00" stroke-width="2.5""##), "{drawn}");
     // The plan file checks from nothing but the domain and the file, every motion in 3-D.
     let check = atamp(&["validate", &cabinet(), plan.to_str().unwrap()]);
     assert_eq!(check.status.code(), Some(0), "{}", text(&check.stderr));

@@ -1,11 +1,13 @@
 //! A top view of planned tasks as SVG: the room and its walls, every body where it started
-//! (outlined) and where it ended (filled), the moved ones marked, and the robot's path.
+//! (outlined) and where it ended (filled), the moved ones marked, and the robot's path; in a
+//! spatial domain, items in their classes' colours and the furniture seen from the room below.
 
 use std::fmt::Write;
 
 use atamp_compiler::ir::ObjectId;
 use atamp_geometry::Shape2;
 
+use crate::elevation::{class_colour, elevations};
 use crate::model::Model;
 use crate::plan::TampPlan;
 use crate::shapes::footprint;
@@ -47,8 +49,11 @@ pub fn render_states(
     caption: &str,
 ) -> String {
     let (min, max) = model.workspace;
-    let (width, height) =
+    let (width, room_height) =
         ((max.x - min.x) * SCALE + 2.0 * MARGIN, (max.y - min.y) * SCALE + 2.0 * MARGIN + 24.0);
+    // A spatial domain's furniture is drawn below the room, seen from it.
+    let (front, below) = elevations(model, before, after, room_height + 16.0);
+    let height = if below > 0.0 { room_height + 16.0 + below } else { room_height };
     let x = |v: f64| MARGIN + (v - min.x) * SCALE;
     let y = |v: f64| MARGIN + (max.y - v) * SCALE;
     let mut svg = String::new();
@@ -107,12 +112,18 @@ pub fn render_states(
     for o in &bodies {
         if let (Some(shape), Some(p)) = (&outlines[o.0 as usize], pose_of(after, *o)) {
             let moved = pose_of(before, *o).is_some_and(|q| q != p);
-            let style = if moved {
-                r##"fill="#f0a040" stroke="#a05000" stroke-width="1.5""##
-            } else {
-                r##"fill="#9a9a9a" stroke="#555555" stroke-width="1""##
+            let style = match (moved, model.spatial && model.movable[o.0 as usize]) {
+                // Items in space in their classes' colours, the moved ones outlined.
+                (true, true) => {
+                    format!(r##"fill="{}" stroke="#e07b00" stroke-width="2.5""##, class_colour(model, *o))
+                }
+                (false, true) => {
+                    format!(r##"fill="{}" stroke="#222222" stroke-width="1""##, class_colour(model, *o))
+                }
+                (true, false) => r##"fill="#f0a040" stroke="#a05000" stroke-width="1.5""##.to_string(),
+                (false, false) => r##"fill="#9a9a9a" stroke="#555555" stroke-width="1""##.to_string(),
             };
-            shape_svg(&mut svg, shape, &p, &x, &y, style);
+            shape_svg(&mut svg, shape, &p, &x, &y, &style);
             let _ = writeln!(
                 svg,
                 r##"<text x="{:.1}" y="{:.1}" text-anchor="middle" dominant-baseline="central" fill="#111111">{}</text>"##,
@@ -135,8 +146,9 @@ pub fn render_states(
     let _ = writeln!(
         svg,
         r##"<text x="{MARGIN:.0}" y="{:.1}" fill="#111111">{caption} (orange: moved, dashed: where it was)</text>"##,
-        height - 8.0
+        room_height - 8.0
     );
+    svg.push_str(&front);
     svg.push_str("</svg>\n");
     svg
 }
@@ -171,6 +183,15 @@ fn shape_svg(
                 })
                 .collect();
             let _ = writeln!(svg, r#"<polygon points="{}" {style}/>"#, corners.join(" "));
+        }
+        Shape2::Compound { parts } => {
+            // Each part at its pose in the body's frame, composed with the body's.
+            let (c, s) = (yaw.cos(), yaw.sin());
+            for (at, part) in parts {
+                let (ax, ay) = (at.translation.x, at.translation.y);
+                let placed = [px + c * ax - s * ay, py + s * ax + c * ay, yaw + atamp_geometry::yaw_of(at)];
+                shape_svg(svg, part, &placed, x, y, style);
+            }
         }
         other => {
             // Other shapes are drawn as their bounding circle.
