@@ -40,7 +40,7 @@
         // The names that sections declare: actions, samplers and regions by name, predicates and
         // other signatures by the head of their first form.
         mode("title", `(?<=\\(\\s*:(?:action|sampler|region)\\s+)${NAME}`),
-        mode("title", `(?<=\\(\\s*:(?:test|derived|builtin|task|region)\\s+\\(\\s*)${NAME}`),
+        mode("title", `(?<=\\(\\s*:(?:test|observe|derived|builtin|task|region)\\s+\\(\\s*)${NAME}`),
         mode("title", `(?<=\\(\\s*:predicates(?:\\s*${FORM})*\\s*\\(\\s*)${NAME}`),
         mode("title", `(?<=\\(\\s*:(?:functions|state)(?:\\s*${FORM}|\\s+-\\s+${NAME})*\\s*\\(\\s*)${NAME}`),
         mode("keyword", `${AT_HEAD}:${NAME}`),
