@@ -229,21 +229,8 @@ fn picking_plan(model: &Model, start: &ContinuousState, path: Vec<Vec<f64>>) -> 
         .windows(2)
         .map(|p| p[0].iter().zip(&p[1]).map(|(a, b)| (b - a).powi(2)).sum::<f64>().sqrt())
         .sum();
-    let stand = MotionRecord {
-        body: "fetch".into(),
-        kind: MovedPart::Base,
-        path: vec![here.clone(), here.clone()],
-        length: 0.0,
-    };
+    let stand = staying(MovedPart::Base, &here);
     let reach = MotionRecord { body: "fetch".into(), kind: MovedPart::Arm, path, length };
-    let step = |action: &str, values: Vec<(String, Vec<f64>)>, motion: MotionRecord, cost: f64| Step {
-        action: action.into(),
-        values,
-        motion: Some(motion),
-        cost,
-        asserted: Vec::new(),
-        retracted: Vec::new(),
-    };
     Ok(TampPlan {
         task: "(load (bottle))".into(),
         steps: vec![
@@ -256,6 +243,23 @@ fn picking_plan(model: &Model, start: &ContinuousState, path: Vec<Vec<f64>>) -> 
         start: start.clone(),
         end: start.clone(),
     })
+}
+
+/// A step of a hand-written plan, asserting and retracting nothing.
+fn step(action: &str, values: Vec<(String, Vec<f64>)>, motion: MotionRecord, cost: f64) -> Step {
+    Step {
+        action: action.into(),
+        values,
+        motion: Some(motion),
+        cost,
+        asserted: Vec::new(),
+        retracted: Vec::new(),
+    }
+}
+
+/// A motion of Fetch's `kind` that stays at `conf`.
+fn staying(kind: MovedPart, conf: &[f64]) -> MotionRecord {
+    MotionRecord { body: "fetch".into(), kind, path: vec![conf.to_vec(), conf.to_vec()], length: 0.0 }
 }
 
 /// What validation says of `plan`.
@@ -371,27 +375,13 @@ fn validation_rejects_an_item_set_down_inside_another() -> Result {
     let here = model.floor_of(situation.state.get(model.pose, &[fetch]).ok_or("no pose")?).to_vec();
     let mug =
         situation.state.get(model.pose, &[model.object("mug1").ok_or("no mug")?]).ok_or("no pose")?.to_vec();
-    let still = |kind| MotionRecord {
-        body: "fetch".into(),
-        kind,
-        path: vec![here.clone(), here.clone()],
-        length: 0.0,
-    };
-    let arm_still = MotionRecord { path: vec![carry.clone(), carry.clone()], ..still(MovedPart::Arm) };
-    let step = |action: &str, values: Vec<(String, Vec<f64>)>, motion: MotionRecord, cost: f64| Step {
-        action: action.into(),
-        values,
-        motion: Some(motion),
-        cost,
-        asserted: Vec::new(),
-        retracted: Vec::new(),
-    };
+    let arm_still = staying(MovedPart::Arm, &carry);
     let mut end = situation.state.clone();
     end.values.insert((model.pose, vec![model.object("bowl1").ok_or("no bowl")?]), mug.clone());
     let plan = TampPlan {
         task: "(load (bowl))".into(),
         steps: vec![
-            step("move-to cabinet", vec![("q".into(), here.clone())], still(MovedPart::Base), 0.0),
+            step("move-to cabinet", vec![("q".into(), here.clone())], staying(MovedPart::Base, &here), 0.0),
             step("pick bowl1 cabinet", Vec::new(), arm_still.clone(), 20.0),
             // Set down where the mug stands.
             step("place bowl1 cabinet", vec![("p".into(), mug)], arm_still, 20.0),
