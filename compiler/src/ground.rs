@@ -65,13 +65,14 @@ impl<'a> Grounder<'a> {
         }
         // An observed predicate is set at the start of every task from geometry, so its facts
         // are never folded away as the problem's `:init` has them.
-        let observed = |p: usize| domain.observations.iter().any(|o| o.predicate.0 as usize == p);
         let is_static = domain
             .predicates
             .iter()
             .zip(&changed)
             .enumerate()
-            .map(|(i, (p, changed))| p.kind == PredicateKind::Fluent && !changed && !observed(i))
+            .map(|(i, (p, changed))| {
+                p.kind == PredicateKind::Fluent && !changed && !domain.is_observed(ir::PredicateId(i as u32))
+            })
             .collect();
         let mut init = HashSet::default();
         let mut init_by_predicate = vec![Vec::new(); domain.predicates.len()];

@@ -217,6 +217,13 @@ pub struct Domain {
     pub samplers: Vec<SamplerDef>,
 }
 
+impl Domain {
+    /// Whether an `(:observe …)` decides `predicate` at the start of every task.
+    pub fn is_observed(&self, predicate: PredicateId) -> bool {
+        self.observations.iter().any(|o| o.predicate == predicate)
+    }
+}
+
 /// An object type.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Type {

@@ -19,9 +19,8 @@ use crate::state::Situation;
 /// each observed predicate over the scene's objects of its parameters' types (which the start
 /// of each task decides).
 pub fn grounding_init(model: &Model) -> Vec<ir::GroundAtom> {
-    let observed = |p: ir::PredicateId| model.domain.observations.iter().any(|o| o.predicate == p);
     let mut init: Vec<ir::GroundAtom> =
-        model.scene.init.iter().filter(|a| !observed(a.predicate)).cloned().collect();
+        model.scene.init.iter().filter(|a| !model.domain.is_observed(a.predicate)).cloned().collect();
     for observation in &model.domain.observations {
         let parameters = &model.domain.predicates[observation.predicate.0 as usize].parameters;
         let mut tuples: Vec<Vec<ObjectId>> = vec![Vec::new()];

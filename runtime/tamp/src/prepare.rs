@@ -172,9 +172,7 @@ pub fn scene_text(model: &Model, state: &ContinuousState, name: &str, comment: &
     text.push_str("  (:init");
     // Observed facts are left out: each task observes them where the prepared scene has
     // things.
-    let observed =
-        |p: atamp_compiler::ir::PredicateId| model.domain.observations.iter().any(|o| o.predicate == p);
-    for atom in model.scene.init.iter().filter(|a| !observed(a.predicate)) {
+    for atom in model.scene.init.iter().filter(|a| !model.domain.is_observed(a.predicate)) {
         let mut words = vec![model.domain.predicates[atom.predicate.0 as usize].name.clone()];
         words.extend(atom.arguments.iter().map(|o| model.name(*o).to_string()));
         text.push_str(&format!("\n    ({})", words.join(" ")));
