@@ -3,7 +3,7 @@
 //! seeded random restarts when a descent stalls in a local minimum or against a limit.
 
 use atamp_geometry::Pose3;
-use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
+use nalgebra::{Matrix6xX, SMatrix, SVector, UnitQuaternion, Vector3, Vector6};
 use rand::RngExt;
 
 use crate::chain::Chain;
@@ -86,16 +86,30 @@ pub fn random_configuration(limits: &[Option<(f64, f64)>], rng: &mut impl rand::
         .collect()
 }
 
-/// The 6- (or 3-) row error from the tip's pose to the target, in the base frame.
-fn error(tip: &Pose3, target: &IkTarget) -> DVector<f64> {
+/// The error from the tip's pose to the target, in the base frame: linear, and angular when the
+/// target has an orientation.
+fn error(tip: &Pose3, target: &IkTarget) -> (Vector3<f64>, Option<Vector3<f64>>) {
     let linear = target.position - tip.translation.vector;
-    match &target.orientation {
-        Some(orientation) => {
-            let angular = (orientation * tip.rotation.inverse()).scaled_axis();
-            DVector::from_iterator(6, linear.iter().chain(angular.iter()).copied())
-        }
-        None => DVector::from_iterator(3, linear.iter().copied()),
+    let angular = target.orientation.map(|orientation| (orientation * tip.rotation.inverse()).scaled_axis());
+    (linear, angular)
+}
+
+/// The damped least-squares step Jᵀ(JJᵀ + λ²I)⁻¹e for the Jacobian's first `R` rows and an
+/// `R`-row error, in fixed-size arithmetic (JJᵀ is R × R whatever the chain's length); `None`
+/// where JJᵀ + λ²I is not positive definite (λ = 0 at a singularity).
+fn damped_step<const R: usize>(
+    jacobian: &Matrix6xX<f64>,
+    e: &SVector<f64, R>,
+    damping: f64,
+) -> Option<Vec<f64>> {
+    let rows = |column: usize| -> SVector<f64, R> { jacobian.fixed_view::<R, 1>(0, column).into_owned() };
+    let mut damped = SMatrix::<f64, R, R>::identity() * damping.powi(2);
+    for column in 0..jacobian.ncols() {
+        let j = rows(column);
+        damped += j * j.transpose();
     }
+    let solved = damped.cholesky()?.solve(e);
+    Some((0..jacobian.ncols()).map(|column| rows(column).dot(&solved)).collect())
 }
 
 /// A configuration within limits that puts the chain's tip at `target`, starting from `initial`
@@ -130,23 +144,25 @@ fn descend(
     options: &IkOptions,
 ) -> Result<Option<Vec<f64>>, RobotError> {
     project(&mut q, limits);
-    let rows = if target.orientation.is_some() { 6 } else { 3 };
     for _ in 0..options.max_iterations {
         let frames = chain.frames(model, &q)?;
-        let e = error(&frames.tip, target);
-        let position_error = e.rows(0, 3).norm();
-        let orientation_error = if rows == 6 { e.rows(3, 3).norm() } else { 0.0 };
-        if position_error < options.position_tolerance && orientation_error < options.orientation_tolerance {
+        let (linear, angular) = error(&frames.tip, target);
+        let orientation_error = angular.map_or(0.0, |a| a.norm());
+        if linear.norm() < options.position_tolerance && orientation_error < options.orientation_tolerance {
             return Ok(Some(q));
         }
-        let full = chain.jacobian(&frames);
-        let j: DMatrix<f64> = full.rows(0, rows).into_owned();
-        let damped = &j * j.transpose() + DMatrix::identity(rows, rows) * options.damping.powi(2);
-        let Some(solved) = damped.lu().solve(&e) else { return Ok(None) };
-        let mut step = j.transpose() * solved;
-        let largest = step.amax();
+        let jacobian = chain.jacobian(&frames);
+        let step = match angular {
+            Some(angular) => {
+                let e = Vector6::new(linear.x, linear.y, linear.z, angular.x, angular.y, angular.z);
+                damped_step(&jacobian, &e, options.damping)
+            }
+            None => damped_step(&jacobian, &linear, options.damping),
+        };
+        let Some(mut step) = step else { return Ok(None) };
+        let largest = step.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         if largest > options.max_step {
-            step *= options.max_step / largest;
+            step.iter_mut().for_each(|x| *x *= options.max_step / largest);
         }
         for (value, delta) in q.iter_mut().zip(step.iter()) {
             *value += delta;
