@@ -258,7 +258,7 @@ fn no_plan(report: &NoPlan) -> CommandError {
     let lines = report.explain();
     let exit = match report.reason {
         NoPlanReason::SymbolicallyUnsolvable => exit::UNSOLVABLE,
-        NoPlanReason::Unexplained => exit::REFINEMENT_FAILED,
+        NoPlanReason::Unexplained | NoPlanReason::ArmPaths => exit::REFINEMENT_FAILED,
         NoPlanReason::SkeletonLimit(_) => exit::SKELETON_LIMIT,
         NoPlanReason::TimeLimit => exit::TIME_LIMIT,
     };

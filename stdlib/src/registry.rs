@@ -50,7 +50,7 @@ const REGISTRY: &[Builtin] = &[
     builtin("std/path-length", "std/geometry2d", geometry2d::path_length),
     builtin("std/around", "std/geometry2d", geometry2d::around),
     builtin("std/room-floor", "std/geometry2d", geometry2d::room_floor),
-    builtin("std/blocks-grasp", "std/geometry3d", geometry3d::blocks_grasp),
+    builtin("std/blocks-grasp", "std/geometry3d", kinematics::blocks_grasp),
     builtin("std/inside", "std/geometry3d", geometry3d::inside),
     builtin("std/arm-reach", "std/kinematics", kinematics::arm_reach),
     builtin("std/arm-visit", "std/kinematics", kinematics::arm_visit),

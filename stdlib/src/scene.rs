@@ -57,10 +57,20 @@ pub struct Settings {
     pub ik: IkOptions,
     /// How far from an item a grasp approach starts (m).
     pub standoff: f64,
-    /// How many horizontal directions grasp approaches are tried from.
-    pub approach_directions: usize,
+    /// How far before a grasp an arm's straight approach starts (m): the pre-grasp stands
+    /// this far back along the gripper's approach axis.
+    pub approach: f64,
     /// How many candidate poses or IK solutions a builtin draws before giving up.
     pub attempts: usize,
+    /// Whether arm motions check their waypoints only (IK at the pre-grasp and the grasp, the
+    /// straight approach between them) and leave the path from the current configuration to be
+    /// planned later: an arm motion changes whether a plan is feasible, not what it costs, so a
+    /// decision ranks its candidates on these checks and plans arm paths for the one it keeps.
+    pub defer_arm_paths: bool,
+    /// The iterations an arm's path search may take (its other settings are `planner`'s): arm
+    /// paths are planned only for plans a decision keeps, so they can search longer than a
+    /// drive, which every candidate plans.
+    pub arm_iterations: usize,
 }
 
 impl Default for Settings {
@@ -73,8 +83,10 @@ impl Default for Settings {
             planner: PlannerOptions::default(),
             ik: IkOptions::default(),
             standoff: 0.3,
-            approach_directions: 8,
+            approach: 0.1,
             attempts: 32,
+            defer_arm_paths: false,
+            arm_iterations: 20000,
         }
     }
 }

@@ -29,6 +29,25 @@ pub struct Motion {
     pub path: Vec<Vec<f64>>,
     /// The path's length in the space's metric.
     pub length: f64,
+    /// Set where only its waypoints are checked and the path between them is still to be
+    /// planned ([`crate::Settings::defer_arm_paths`]): `path` then holds the waypoints alone.
+    pub pending: Option<PendingArmPath>,
+}
+
+/// What planning a deferred arm motion still needs: `path` holds the current configuration,
+/// the pre-grasp and the grasp, all checked, and the straight approach from the pre-grasp to the
+/// grasp is checked too; the path from the current configuration to the pre-grasp is not
+/// ([`crate::builtins::kinematics::plan_pending`] plans it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PendingArmPath {
+    /// The robot whose arm moves.
+    pub robot: String,
+    /// The body the arm may touch (the item it reaches for).
+    pub ignoring: Option<String>,
+    /// Whether the motion comes back along the same path (a visit).
+    pub round_trip: bool,
+    /// The gripper's target pose in the world, for solving the waypoints afresh.
+    pub target: Pose3,
 }
 
 /// A value of a builtin's parameter or result.

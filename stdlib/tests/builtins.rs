@@ -342,8 +342,8 @@ fn headings_respect_the_shape_s_symmetry() -> Result {
     Ok(())
 }
 
-/// Fetch at the origin facing +x; a table top at 0.7 m before it with a cup, and a second cup
-/// that a wall of boxes shuts in on three sides, so that only the front approach is open.
+/// Fetch at the origin facing +x; a table top at 0.7 m before it with a cup, and straight ahead
+/// a second cup that a wall of boxes shuts in on three sides, open towards the robot.
 fn kitchen() -> Result<Scene> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let model = load_urdf(&root.join("domains/fetch/fetch.urdf"), &PackageMap::default())?;
@@ -377,7 +377,7 @@ fn kitchen() -> Result<Scene> {
         "boxed",
         "item",
         Shape3::Cylinder { half_height: 0.06, radius: 0.035 },
-        pose3(0.9, -0.3, 0.76, 0.0, 0.0, 0.0),
+        pose3(0.9, 0.0, 0.76, 0.0, 0.0, 0.0),
         Mobility::Movable,
     )?;
     // A U of walls around `boxed`, open towards -x (the robot), and a blocker in the opening.
@@ -385,28 +385,28 @@ fn kitchen() -> Result<Scene> {
         "back",
         "furniture",
         Shape3::cuboid(0.02, 0.3, 0.2),
-        pose3(1.0, -0.3, 0.8, 0.0, 0.0, 0.0),
+        pose3(1.0, 0.0, 0.8, 0.0, 0.0, 0.0),
         Mobility::Fixed,
     )?;
     s.add(
         "left",
         "furniture",
         Shape3::cuboid(0.3, 0.02, 0.2),
-        pose3(0.87, -0.2, 0.8, 0.0, 0.0, 0.0),
+        pose3(0.87, 0.1, 0.8, 0.0, 0.0, 0.0),
         Mobility::Fixed,
     )?;
     s.add(
         "right",
         "furniture",
         Shape3::cuboid(0.3, 0.02, 0.2),
-        pose3(0.87, -0.4, 0.8, 0.0, 0.0, 0.0),
+        pose3(0.87, -0.1, 0.8, 0.0, 0.0, 0.0),
         Mobility::Fixed,
     )?;
     s.add(
         "blocker",
         "item",
         Shape3::cuboid(0.04, 0.1, 0.12),
-        pose3(0.78, -0.3, 0.76, 0.0, 0.0, 0.0),
+        pose3(0.78, 0.0, 0.76, 0.0, 0.0, 0.0),
         Mobility::Movable,
     )?;
     s.add(

@@ -191,6 +191,7 @@ fn candidates_ending_alike_share_one_estimate() -> Result {
         route_variant: 0,
         start: here.state.clone(),
         end: end.state.clone(),
+        deferred: Vec::new(),
     };
     let estimates = anticipation.estimate(&model, &[plan(&here), plan(&there), plan(&here)])?;
     assert_eq!(estimates[0], estimates[2]);

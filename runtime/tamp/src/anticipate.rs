@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use atamp_keys::derive_seed;
 
-use crate::decide::best_of;
+use crate::decide::cheapest_checked;
 use crate::error::TampError;
 use crate::refine::Planner;
 use crate::state::Situation;
@@ -41,7 +41,9 @@ pub struct Label {
 
 /// The exact anticipatory cost of `situation`: every instance of the model's task distribution
 /// is solved `candidates` times and its cheapest plan kept. Instance `i` decides with the seed
-/// `derive_seed(seed, i)`, and its candidates with the seeds [`best_of`] derives from that.
+/// `derive_seed(seed, i)`, and its candidates with the seeds [`crate::decide::best_of`] derives
+/// from that. Plans are costed on their checks ([`cheapest_checked`]): arm paths, which change
+/// no cost, are not planned for a label.
 /// Probabilities are the instances' weights divided by their sum; a task that no candidate plans
 /// is recorded with `cost: None` and counts at `penalty`.
 pub fn exact_vap(
@@ -64,8 +66,8 @@ pub fn exact_vap(
     let mut label = Label { v_ap: 0.0, tasks: Vec::with_capacity(weighted.len()) };
     for (index, (instance, weight)) in weighted.iter().enumerate() {
         let probability = weight / total;
-        let decision = best_of(planner, situation, instance, derive_seed(seed, index as u64), candidates)?;
-        let cost = decision.best.map(|plan| plan.cost);
+        let cost =
+            cheapest_checked(planner, situation, instance, derive_seed(seed, index as u64), candidates)?;
         label.v_ap += probability * cost.unwrap_or(penalty);
         label.tasks.push(TaskCost { task: instance.describe(model), probability, cost });
     }

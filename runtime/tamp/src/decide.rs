@@ -7,8 +7,9 @@ use atamp_keys::derive_seed;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+use crate::deferred::complete;
 use crate::error::TampError;
-use crate::plan::{NoPlan, Solve, TampPlan};
+use crate::plan::{NoPlan, NoPlanReason, Solve, TampPlan};
 use crate::refine::Planner;
 use crate::state::Situation;
 use crate::task::{draw, instances, TaskInstance};
@@ -19,7 +20,8 @@ pub struct Decision {
     /// The chosen plan: least cost plus estimate (the earliest candidate among equals), if any
     /// candidate found one.
     pub best: Option<TampPlan>,
-    /// Each candidate's cost, `None` where it found no plan.
+    /// Each candidate's cost, `None` where it found no plan, or where it was kept but its arm
+    /// paths could not be planned.
     pub costs: Vec<Option<f64>>,
     /// Each candidate's estimated future cost from its final state (0 without an estimator).
     pub estimates: Vec<Option<f64>>,
@@ -49,6 +51,48 @@ pub fn best_of(
     decide(planner, start, instance, seed, candidates, &mut myopic)
 }
 
+/// The least cost among `candidates` candidate plans of `instance` from `start` (the seeds
+/// [`best_of`] uses), on their checks alone: no arm path is planned ([`Planner::candidate`]),
+/// since none of these plans is carried out. What a label needs; none where no candidate found
+/// a plan.
+pub fn cheapest_checked(
+    planner: &mut Planner<'_>,
+    start: &Situation,
+    instance: &TaskInstance,
+    seed: u64,
+    candidates: usize,
+) -> Result<Option<f64>, TampError> {
+    let (plans, _) = solve_candidates(planner, start, instance, seed, candidates)?;
+    Ok(plans.iter().map(|(_, plan)| plan.cost).min_by(f64::total_cmp))
+}
+
+/// The candidates of a decision, each with its index among them, and the decision's costs so
+/// far (and the first report of a candidate without a plan).
+fn solve_candidates(
+    planner: &mut Planner<'_>,
+    start: &Situation,
+    instance: &TaskInstance,
+    seed: u64,
+    candidates: usize,
+) -> Result<(Vec<(usize, TampPlan)>, Decision), TampError> {
+    let mut plans = Vec::new();
+    let mut decision =
+        Decision { best: None, costs: Vec::new(), estimates: Vec::new(), chosen: None, failure: None };
+    for index in 0..candidates.max(1) as u64 {
+        match planner.candidate(start, instance, derive_seed(seed, index))? {
+            Solve::Plan(plan) => {
+                decision.costs.push(Some(plan.cost));
+                plans.push((decision.costs.len() - 1, plan));
+            }
+            Solve::NoPlan(report) => {
+                decision.costs.push(None);
+                decision.failure.get_or_insert(report);
+            }
+        }
+    }
+    Ok((plans, decision))
+}
+
 /// Algorithm 1: solves `instance` from `start` with `candidates` seeds derived from `seed`, asks
 /// `estimate` for the future cost of every distinct final state of the plans in one call, and
 /// keeps the plan minimising cost plus estimate.
@@ -60,21 +104,7 @@ pub fn decide(
     candidates: usize,
     estimate: &mut Estimator<'_>,
 ) -> Result<Decision, TampError> {
-    let mut plans = Vec::new();
-    let mut decision =
-        Decision { best: None, costs: Vec::new(), estimates: Vec::new(), chosen: None, failure: None };
-    for index in 0..candidates.max(1) as u64 {
-        match planner.solve(start, instance, derive_seed(seed, index))? {
-            Solve::Plan(plan) => {
-                decision.costs.push(Some(plan.cost));
-                plans.push((decision.costs.len() - 1, plan));
-            }
-            Solve::NoPlan(report) => {
-                decision.costs.push(None);
-                decision.failure.get_or_insert(report);
-            }
-        }
-    }
+    let (mut plans, mut decision) = solve_candidates(planner, start, instance, seed, candidates)?;
     decision.estimates = vec![None; decision.costs.len()];
     if plans.is_empty() {
         return Ok(decision);
@@ -88,7 +118,7 @@ pub fn decide(
             Some(at) => estimate_of.push(at),
             None => {
                 estimate_of.push(distinct.len());
-                distinct.push(plan.clone());
+                distinct.push(plan.without_deferred());
             }
         }
     }
@@ -99,23 +129,38 @@ pub fn decide(
             "this is a bug in atamp",
         ));
     }
-    let mut chosen: Option<(f64, usize)> = None;
+    let mut ranked: Vec<(f64, usize)> = Vec::with_capacity(plans.len());
     for (k, ((index, plan), at)) in plans.iter().zip(&estimate_of).enumerate() {
         let future = &estimates[*at];
         decision.estimates[*index] = Some(*future);
-        let total = plan.cost + future;
-        if chosen.is_none_or(|(best, _)| total < best) {
-            chosen = Some((total, k));
+        ranked.push((plan.cost + future, k));
+    }
+    // Least total first, the earliest candidate among equals; each kept in turn has its arm
+    // paths planned, and one whose paths cannot be found gives way to the next.
+    ranked.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    for (_, k) in ranked {
+        let (index, plan) = &mut plans[k];
+        if complete(planner, plan, derive_seed(seed, ARM_PATH_STREAM + *index as u64))? {
+            decision.chosen = Some(*index);
+            decision.best = Some(plan.clone());
+            decision.failure = None;
+            return Ok(decision);
         }
+        decision.costs[*index] = None;
+        decision.estimates[*index] = None;
     }
-    if let Some((_, k)) = chosen {
-        let (index, plan) = plans.swap_remove(k);
-        decision.chosen = Some(index);
-        decision.best = Some(plan);
-    }
-    decision.failure = None;
+    decision.failure = Some(NoPlan {
+        task: instance.describe(planner.model()),
+        reason: NoPlanReason::ArmPaths,
+        skeletons: Vec::new(),
+        asserted: Vec::new(),
+    });
     Ok(decision)
 }
+
+/// The streams of a decision's seed its kept candidates' arm paths are planned from, one per
+/// candidate from here on (apart from the candidates' own seeds, `0..candidates`).
+const ARM_PATH_STREAM: u64 = 1 << 40;
 
 /// One task of a sequence.
 #[derive(Clone, Debug)]

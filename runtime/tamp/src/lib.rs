@@ -9,6 +9,7 @@
 pub mod action;
 pub mod anticipate;
 pub mod decide;
+pub mod deferred;
 pub mod elevation;
 pub mod error;
 pub mod featurise;

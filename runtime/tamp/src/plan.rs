@@ -72,9 +72,27 @@ pub struct TampPlan {
     pub start: ContinuousState,
     /// Where it ends.
     pub end: ContinuousState,
+    /// Its arm motions whose paths are still to be planned ([`crate::deferred::complete`]); a
+    /// plan is printed, written or validated only once this is empty.
+    pub deferred: Vec<crate::deferred::DeferredMotion>,
 }
 
 impl TampPlan {
+    /// The plan without the situations its deferred motions keep (for what reads its states
+    /// and steps alone, as an estimator does).
+    pub fn without_deferred(&self) -> TampPlan {
+        TampPlan {
+            task: self.task.clone(),
+            steps: self.steps.clone(),
+            cost: self.cost,
+            skeletons: self.skeletons,
+            route_variant: self.route_variant,
+            start: self.start.clone(),
+            end: self.end.clone(),
+            deferred: Vec::new(),
+        }
+    }
+
     /// How often refinement replanned.
     pub fn replans(&self) -> usize {
         self.skeletons.saturating_sub(1)
@@ -142,6 +160,9 @@ pub enum NoPlanReason {
     SkeletonLimit(usize),
     /// The time limit ran out.
     TimeLimit,
+    /// Plans were found on their arm motions' grasp checks, but no path to a grasp of any of
+    /// them (see [`crate::deferred`]).
+    ArmPaths,
 }
 
 /// The report of a failed solve: what was tried and what failed.
@@ -170,6 +191,9 @@ impl NoPlan {
             }
             NoPlanReason::SkeletonLimit(n) => format!("the limit of {n} skeletons ran out"),
             NoPlanReason::TimeLimit => "the time limit ran out".to_string(),
+            NoPlanReason::ArmPaths => {
+                "every plan found had an arm motion whose grasp checks passed but whose path the motion planner could not find".to_string()
+            }
         }];
         for (i, skeleton) in self.skeletons.iter().enumerate() {
             lines.push(format!("skeleton {}: {}", i + 1, skeleton.actions.join("; ")));
@@ -207,6 +231,9 @@ impl NoPlan {
         match self.reason {
             NoPlanReason::SkeletonLimit(_) => "raise the skeleton limit, or check that moved bodies have room to go".into(),
             NoPlanReason::TimeLimit => "raise the time limit".into(),
+            NoPlanReason::ArmPaths => {
+                "raise the motion planner's iterations, or give the arm more room around the grasps".into()
+            }
             _ if exhausted => "the samplers found no free value: give them a larger region or the scene fewer bodies".into(),
             NoPlanReason::Unexplained => {
                 "the motion fails for a reason no test names: make the route possible (walls, room size) or add a test for what blocks it".into()

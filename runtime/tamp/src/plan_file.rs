@@ -78,6 +78,7 @@ impl PlannedTask {
             route_variant: self.route_variant,
             start: ContinuousState::from_named(model, &self.start)?,
             end: ContinuousState::from_named(model, &self.end)?,
+            deferred: Vec::new(),
         })
     }
 }

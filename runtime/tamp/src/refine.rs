@@ -17,6 +17,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::action::{apply_continuous_effects, certified, operator_binding, sampler_binding};
+use crate::deferred::{complete, DeferredMotion};
 use crate::error::TampError;
 use crate::interpret::{coordinates, Bound, Interpreter};
 use crate::model::Model;
@@ -30,6 +31,8 @@ use crate::task::{ground_instance, TaskInstance};
 /// The stream of a solve's seed its route variant is drawn from (apart from the solve's own
 /// random stream, so the variant changes no other draw).
 const ROUTE_VARIANT_STREAM: u64 = 0x0072_6f75_7465;
+/// The stream of a solve's seed its arm paths are planned from, once the plan is refined.
+const ARM_PATH_STREAM: u64 = 0x0061_726d;
 
 /// How hard refinement tries.
 #[derive(Clone, Debug)]
@@ -87,9 +90,10 @@ pub struct Planner<'m> {
     searches: HashMap<TaskInstance, PreparedSearch>,
 }
 
-/// What refining one step gave.
+/// What refining one step gave: the step, the situation after it, and its arm motion if the
+/// path waits to be planned.
 enum StepOutcome {
-    Refined(Step, Box<Situation>),
+    Refined(Step, Box<Situation>, Option<Box<DeferredMotion>>),
     Failed(StepFailure, Vec<FactId>),
 }
 
@@ -145,8 +149,36 @@ impl<'m> Planner<'m> {
         }
     }
 
-    /// Solves `instance` from `start`; `seed` decides every random choice.
+    /// Solves `instance` from `start`; `seed` decides every random choice. Arm paths are planned
+    /// once the rest of the plan is refined ([`Planner::candidate`], then
+    /// [`crate::deferred::complete`]).
     pub fn solve(
+        &mut self,
+        start: &Situation,
+        instance: &TaskInstance,
+        seed: u64,
+    ) -> Result<Solve, TampError> {
+        let mut solved = self.candidate(start, instance, seed)?;
+        if let Solve::Plan(plan) = &mut solved {
+            if !complete(self, plan, derive_seed(seed, ARM_PATH_STREAM))? {
+                let task = plan.task.clone();
+                let skeletons = Vec::new();
+                return Ok(Solve::NoPlan(NoPlan {
+                    task,
+                    reason: NoPlanReason::ArmPaths,
+                    skeletons,
+                    asserted: Vec::new(),
+                }));
+            }
+        }
+        Ok(solved)
+    }
+
+    /// A candidate plan for `instance` from `start`: refined in full but for its arm paths,
+    /// whose grasps and approaches are checked and whose paths are left in
+    /// [`TampPlan::deferred`] for [`crate::deferred::complete`] (a decision plans them only for
+    /// the candidate it keeps).
+    pub fn candidate(
         &mut self,
         start: &Situation,
         instance: &TaskInstance,
@@ -183,10 +215,12 @@ impl<'m> Planner<'m> {
         let from_start = || {
             let mut situation = start.clone();
             situation.scene.route_variant = route_variant;
+            situation.scene.settings.defer_arm_paths = true;
             situation
         };
         let mut situation = from_start();
         let mut steps: Vec<Step> = Vec::new();
+        let mut deferred: Vec<DeferredMotion> = Vec::new();
         let mut pending: Vec<String> = Vec::new();
         let mut retracted: Vec<String> = Vec::new();
         let mut asserted: Vec<String> = Vec::new();
@@ -241,7 +275,11 @@ impl<'m> Planner<'m> {
             for (index, operator) in operators.iter().enumerate() {
                 let operator = &ground.operators[*operator as usize];
                 match self.refine_step(&ground, operator, index, &situation, &mut rng)? {
-                    StepOutcome::Refined(mut step, next) => {
+                    StepOutcome::Refined(mut step, next, arm) => {
+                        if let Some(mut arm) = arm {
+                            arm.step = steps.len();
+                            deferred.push(*arm);
+                        }
                         step.asserted = std::mem::take(&mut pending);
                         step.retracted = std::mem::take(&mut retracted);
                         symbolic = search_task.apply(operator, &symbolic);
@@ -273,6 +311,7 @@ impl<'m> Planner<'m> {
                                 return no_plan(NoPlanReason::Unexplained, skeletons, asserted);
                             };
                             steps.clear();
+                            deferred.clear();
                             (symbolic, pending, retracted) = (state, facts, gone);
                             situation = from_start();
                         }
@@ -292,6 +331,7 @@ impl<'m> Planner<'m> {
                     route_variant,
                     start: start.state.clone(),
                     end: situation.state,
+                    deferred,
                 }));
             }
         }
@@ -410,6 +450,9 @@ impl<'m> Planner<'m> {
                     _ => None,
                 })
                 .collect();
+            let deferred = motion.as_ref().filter(|(m, _)| m.pending.is_some()).map(|(m, _)| {
+                Box::new(DeferredMotion { step: index, motion: m.clone(), before: situation.clone() })
+            });
             let motion = motion.map(|(m, body)| MotionRecord {
                 body,
                 kind: match m.kind {
@@ -427,7 +470,7 @@ impl<'m> Planner<'m> {
                 asserted: Vec::new(),
                 retracted: Vec::new(),
             };
-            return Ok(StepOutcome::Refined(step, Box::new(next)));
+            return Ok(StepOutcome::Refined(step, Box::new(next), deferred));
         }
         if failure.true_tests.is_empty() && failure.false_tests.is_empty() {
             let Decided { true_tests, false_tests, .. } =

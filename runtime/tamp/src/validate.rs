@@ -73,6 +73,9 @@ fn check(
     plan: &TampPlan,
     settings: &atamp_stdlib::Settings,
 ) -> Result<(), Check> {
+    if !plan.deferred.is_empty() {
+        return invalid(format!("{} of its arm motions are not planned yet", plan.deferred.len()));
+    }
     let interpreter = Interpreter::new(model);
     let search = SearchTask::new(ground);
     let mut situation = Situation::new(model, plan.start.clone(), settings)?;
@@ -124,7 +127,12 @@ fn check(
                 let value = match record.kind {
                     MovedPart::Base => {
                         let length = travel(&record.path);
-                        let value = Motion { kind: MotionKind::Base, path: record.path.clone(), length };
+                        let value = Motion {
+                            kind: MotionKind::Base,
+                            path: record.path.clone(),
+                            length,
+                            pending: None,
+                        };
                         let carried =
                             carried_bodies(&interpreter, action, &binding, &situation, &value, body)?;
                         check_motion(model, &situation, body, &record.path, &carried)
@@ -135,7 +143,7 @@ fn check(
                         let touched = motion_objects(&interpreter, expression, &binding, &situation, body)?;
                         let length = check_arm_motion(&situation, &record.body, &record.path, &touched)
                             .map_err(|m| Check::Invalid(at(m)))?;
-                        Motion { kind: MotionKind::Arm, path: record.path.clone(), length }
+                        Motion { kind: MotionKind::Arm, path: record.path.clone(), length, pending: None }
                     }
                 };
                 if (value.length - record.length).abs() > TOLERANCE {

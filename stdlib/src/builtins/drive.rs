@@ -85,7 +85,7 @@ pub(crate) fn conf_of(pose: &Pose2) -> Conf {
 /// A base motion along `path`.
 pub(crate) fn base_motion(path: Vec<Conf>) -> Value {
     let length = travel(&path);
-    Value::Motion(Motion { kind: MotionKind::Base, path, length })
+    Value::Motion(Motion { kind: MotionKind::Base, path, length, pending: None })
 }
 
 /// The scene's planner settings with their seed set to `seed`.

@@ -239,7 +239,8 @@ fn write_world(key: &mut KeyBytes, scene: &Scene, unposed: Option<&str>) {
 /// it. The time limit is in: it only ends a solve, but a solve it ends answers differently.
 fn write_settings(key: &mut KeyBytes, settings: &Settings) {
     // Destructured in full, so that a new setting fails to compile here until it is keyed. The
-    // arm's resolution is read by no memoized builtin (arm motions and IK are not memoized).
+    // arm's resolution, its approach and the deferral of arm paths are read by no memoized
+    // builtin (arm motions and IK are not memoized).
     let Settings {
         area,
         resolution,
@@ -248,8 +249,10 @@ fn write_settings(key: &mut KeyBytes, settings: &Settings) {
         planner,
         ik,
         standoff,
-        approach_directions,
+        approach: _,
         attempts,
+        defer_arm_paths: _,
+        arm_iterations: _,
     } = settings;
     let PlannerOptions { seed: _, goal_bias, step_size, max_iterations, time_limit, shortcut_iterations } =
         planner;
@@ -266,6 +269,11 @@ fn write_settings(key: &mut KeyBytes, settings: &Settings) {
     [*position_tolerance, *orientation_tolerance, *max_step, *standoff]
         .iter()
         .for_each(|x| key.write_f64(*x));
-    key.write_usize(*approach_directions);
+    // Where a retired setting (grasp approach directions, 8) stood: kept, so that every key, and
+    // the seed of every memoised drive it gives, stays what it was.
+    key.write_usize(RETIRED_APPROACH_DIRECTIONS);
     key.write_usize(*attempts);
 }
+
+/// The value the retired `approach_directions` setting always had, still written into keys.
+const RETIRED_APPROACH_DIRECTIONS: usize = 8;
