@@ -1,7 +1,9 @@
 //! Preparation (the paper's Algorithm 2): before any task arrives, simulated annealing over the
 //! scene's movable bodies towards a state of low estimated anticipatory cost. A neighbour moves
 //! one movable body by a bounded step to a pose free of every other body and inside what the
-//! scene's generator could have drawn (`support.rs`; the robot stays where it is); it is accepted when it lowers the estimate, or with probability e^(−Δ/T) otherwise,
+//! scene's generator could have drawn (`support.rs`; the robot stays where it is); in a spatial
+//! scene it sets the body down afresh by the generator's own draw, certified as the generator
+//! certifies it. It is accepted when it lowers the estimate, or with probability e^(−Δ/T) otherwise,
 //! the temperature falling by a constant factor each iteration. The best state visited wins. As
 //! in the paper, the effort of carrying out the preparation is not counted: the prepared state
 //! is where the task sequence starts.
@@ -74,7 +76,7 @@ pub fn prepare(
 ) -> Result<Prepared, TampError> {
     let movable: Vec<ObjectId> = (0..model.scene.objects.len() as u32)
         .map(ObjectId)
-        .filter(|o| model.movable[o.0 as usize] && start.body(*o).is_some())
+        .filter(|o| model.movable[o.0 as usize] && (start.body(*o).is_some() || start.solid(*o).is_some()))
         .collect();
     if movable.is_empty() {
         return Err(TampError::model(
@@ -122,6 +124,17 @@ fn neighbour(
 ) -> Result<Option<Situation>, TampError> {
     let index = rng.random_range(0..movable.len());
     let (object, support) = (movable[index], supports.get(index).and_then(Option::as_ref));
+    if model.spatial {
+        // A body in space is set down afresh where the scene's generator could have put it:
+        // a random step of a pose3 would leave it floating or sunk into its shelf.
+        let Some(support) = support else { return Ok(None) };
+        for _ in 0..options.attempts.max(1) {
+            if let Some(next) = support.redraw(model, object, current, rng)? {
+                return Ok(Some(next));
+            }
+        }
+        return Ok(None);
+    }
     let (Some(id), Some(pose)) = (current.body(object), current.state.get(model.pose, &[object])) else {
         return Ok(None);
     };

@@ -36,7 +36,8 @@ pub fn one_hot_kind(
     one_hot("std/one-hot-kind", context, arguments)
 }
 
-/// `(std/pose ?x)`: (x, y, yaw) of a planar body; (x, y, z, roll, pitch, yaw) of a spatial one.
+/// `(std/pose ?x)`: (x, y, yaw) of a planar body; (x, y, z, roll, pitch, yaw) of a spatial one,
+/// and of a robot base in a spatial scene (on the floor, upright).
 pub fn pose(
     context: &mut Context<'_>,
     arguments: &[Value],
@@ -45,18 +46,21 @@ pub fn pose(
     const NAME: &str = "std/pose";
     arity(NAME, arguments, 1)?;
     let scene = context.scene;
-    Ok(Value::Vector(match scene.placement(object(NAME, arguments, 0)?)? {
-        Placement::Planar(id) => {
-            let pose = scene.planar.body(id)?.pose;
-            vec![pose.translation.x, pose.translation.y, yaw_of(&pose)]
-        }
-        Placement::Spatial(id) => {
-            let pose = scene.spatial.body(id)?.pose;
-            let (roll, pitch, yaw) = pose.rotation.euler_angles();
-            let t = pose.translation.vector;
-            vec![t.x, t.y, t.z, roll, pitch, yaw]
-        }
-    }))
+    let name = object(NAME, arguments, 0)?;
+    // In a spatial scene every pose has six columns: a body in space (furniture, which has a
+    // footprint on the floor too, included) by its solid, a robot's base on the floor upright.
+    if let Some(id) = scene.spatial.find(name) {
+        let pose = scene.spatial.body(id)?.pose;
+        let (roll, pitch, yaw) = pose.rotation.euler_angles();
+        let t = pose.translation.vector;
+        return Ok(Value::Vector(vec![t.x, t.y, t.z, roll, pitch, yaw]));
+    }
+    let Placement::Planar(id) = scene.placement(name)? else {
+        return Err(BuiltinError::UnknownObject(name.to_string()));
+    };
+    let pose = scene.planar.body(id)?.pose;
+    let (x, y, yaw) = (pose.translation.x, pose.translation.y, yaw_of(&pose));
+    Ok(Value::Vector(if scene.spatial.is_empty() { vec![x, y, yaw] } else { vec![x, y, 0.0, 0.0, 0.0, yaw] }))
 }
 
 /// `(std/position ?x)`: (x, y) of a planar body; (x, y, z) of a spatial one.

@@ -12,7 +12,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::TampError;
-use crate::interpret::{Bound, Interpreter};
+use crate::interpret::{coordinates, Bound, Interpreter};
 use crate::model::Model;
 use crate::state::Situation;
 
@@ -75,6 +75,30 @@ impl<'m> Support<'m> {
             }
             None => Ok(true),
         }
+    }
+}
+
+impl Support<'_> {
+    /// `situation` with `object` set down afresh by its placement's draw, if the draw gives a
+    /// pose its `:certifies` condition holds for there.
+    pub fn redraw(
+        &self,
+        model: &Model,
+        object: ObjectId,
+        situation: &Situation,
+        rng: &mut ChaCha8Rng,
+    ) -> Result<Option<Situation>, TampError> {
+        let interpreter = Interpreter::new(model);
+        let binding = [Bound::Object(object)];
+        let value = interpreter.evaluate(&self.placement.draw, &binding, situation, rng, None)?;
+        let Some(pose) = coordinates(&value) else { return Ok(None) };
+        let mut next = situation.clone();
+        next.assign(model, model.pose, &[object], pose)?;
+        let certified = match &self.placement.certifies {
+            Some(certifies) => interpreter.truth(certifies, &binding, &next, rng)?,
+            None => true,
+        };
+        Ok(certified.then_some(next))
     }
 }
 
