@@ -1,5 +1,5 @@
 //! `atamp eval` end to end: the shipped NAMO experiment's `--quick` pipeline (datagen, train,
-//! trials, results, plot, report), results that do not depend on the thread count, a killed
+//! trials, results, plot, report) and the cabinet's in 3-D, results that do not depend on the thread count, a killed
 //! evaluation resumed to the same bytes, refusals of mixed settings and bad files, and the
 //! committed NAMO report regenerated from the committed results.
 
@@ -109,6 +109,38 @@ fn the_quick_pipeline_writes_results_plot_and_report() {
     assert_eq!(csv.lines().count(), 1 + 4 * n_trials, "{csv}");
     let results = std::fs::read_to_string(out.join("results.ron")).unwrap();
     assert!(results.contains("no_move_fraction") && results.contains("Prep+AntTAMP"), "{results}");
+}
+
+#[test]
+fn the_cabinet_quick_pipeline_runs_in_three_dimensions_end_to_end() {
+    // Datagen labels random cabinet scenes, the estimator trains on their 3-D graphs, and the four
+    // planners' trials run (preparation setting items down afresh); every plan a trial keeps is
+    // validated in 3-D before it is recorded.
+    let out = scratch("cabinet-quick");
+    let experiment = root().join("domains/cabinet/experiment.ron");
+    let output = atamp(&["eval", experiment.to_str().unwrap(), "--quick", "--out", out.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(0), "{}\n{}", text(&output.stdout), text(&output.stderr));
+    let report = std::fs::read_to_string(out.join("RESULTS.md")).unwrap();
+    let headline =
+        report.split("\n\n").find(|block| block.starts_with("| planner | atamp | paper |")).unwrap();
+    let rows: Vec<Vec<&str>> = headline
+        .lines()
+        .skip(2)
+        .map(|row| row.split('|').map(str::trim).filter(|cell| !cell.is_empty()).collect())
+        .collect();
+    let papers: Vec<(&str, &str)> = rows.iter().map(|row| (row[0], row[2])).collect();
+    assert_eq!(
+        papers,
+        [("Myopic", "283.2"), ("AntTAMP", "235.8"), ("Prep+Myopic", "267.7"), ("Prep+AntTAMP", "219.9")],
+        "{report}"
+    );
+    // Every task moves items at 20 a pick and 20 a place: a planner's average is a real cost.
+    for row in &rows {
+        let cost: f64 = row[1].parse().unwrap();
+        assert!(cost > 0.0, "{report}");
+    }
+    let trials = std::fs::read_to_string(out.join("trials.ron")).unwrap();
+    assert_eq!(trials.matches("trial: ").count(), 2, "{trials}");
 }
 
 #[test]

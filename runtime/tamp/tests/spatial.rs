@@ -1,7 +1,9 @@
 //! The 3-D runtime on the shipped cabinet domain and its fixed scene: bodies placed by `pose3`
 //! are solids in space (fixed furniture also covers its footprint on the floor), Fetch is built
 //! from its URDF with the arm from its base to the gripper, the domain's `(:test …)` of grasp
-//! obstruction is decided by casting that gripper, and planar domains keep their planar model.
+//! obstruction is decided by the arm's approach, candidates leave their arm paths to be planned
+//! for the plan a decision keeps, preparation sets items down where the generator could have,
+//! and planar domains keep their planar model.
 
 mod support;
 
@@ -11,14 +13,16 @@ use atamp_compiler::ir::{Argument, Expression};
 use atamp_geometry::{pose2, Mobility, Planar, Probe, Shape2};
 use atamp_search::SearchTask;
 use atamp_stdlib::{Region, Value};
+use atamp_tamp::decide::best_of;
 use atamp_tamp::generate::generate;
 use atamp_tamp::interpret::{Bound, Interpreter};
 use atamp_tamp::load::compile_text;
 use atamp_tamp::observe::observed_initial_state;
 use atamp_tamp::plan::{MotionRecord, MovedPart, Step, TampPlan};
+use atamp_tamp::prepare::{prepare, AnnealOptions};
 use atamp_tamp::task::{ground_instance, parse};
 use atamp_tamp::validate::validate;
-use atamp_tamp::{ContinuousState, Model, Options, Situation};
+use atamp_tamp::{ContinuousState, Model, Options, Planner, Situation, Solve};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use support::Result;
@@ -121,7 +125,11 @@ fn obstructs(model: &Model, situation: &Situation, obstacle: &str, item: &str) -
 
 #[test]
 fn the_item_behind_another_is_obstructed_by_it_alone() -> Result {
-    let (model, situation) = front_and_back()?;
+    let (model, mut situation) = front_and_back()?;
+    // Obstruction is the arm's approach from where Fetch stands: before the cabinet, as a pick
+    // there asks it.
+    let fetch = model.object("fetch").ok_or("no fetch")?;
+    situation.assign(&model, model.pose, &[fetch], vec![0.56, 0.0, 0.0, 0.0, 0.0, 0.0])?;
     assert!(obstructs(&model, &situation, "bowl1", "mug1")?, "the bowl stands in front of the mug");
     assert!(!obstructs(&model, &situation, "mug1", "bowl1")?, "nothing stands in front of the bowl");
     assert!(!obstructs(&model, &situation, "bottle1", "mug1")?, "the bottle is on another shelf");
@@ -156,11 +164,10 @@ fn spatial_regions_are_boxes_and_their_draws_are_poses_in_them() -> Result {
     Ok(())
 }
 
-#[test]
-fn the_scene_generator_sets_items_on_the_shelves_and_the_table_clear_of_everything() -> Result {
-    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
-    let model = cabinet_model(&scene, GENERATOR)?;
-    assert_eq!(model.scene.name, "cabinet-random");
+/// Checks that every item of `situation` rests upright on a shelf of the cabinet or on the table,
+/// inside what holds it and clear of every other body; how many are in the cabinet and how many
+/// on the table.
+fn resting_clear(situation: &Situation, label: &str) -> Result<(usize, usize)> {
     // The cabinet's shelves and the table top, and the half heights of mugs, bottles and bowls.
     let surfaces = [0.42, 0.74];
     let half_height = |class: &str| match class {
@@ -168,30 +175,104 @@ fn the_scene_generator_sets_items_on_the_shelves_and_the_table_clear_of_everythi
         "bottle" => 0.11,
         _ => 0.045,
     };
+    assert!(situation.overlaps()?.is_empty(), "{label}: {:?}", situation.overlaps()?);
+    let items: Vec<_> = situation.scene.spatial.bodies().filter(|(_, b)| b.is_movable()).collect();
+    assert_eq!(items.len(), 9);
+    let (mut in_cabinet, mut on_table) = (0, 0);
+    for (_, item) in items {
+        let at = item.pose.translation.vector;
+        let resting = surfaces.iter().any(|z| (at.z - (z + half_height(&item.class) + 0.001)).abs() < 1e-9);
+        assert!(resting, "{label}: {} floats at {at:?}", item.name);
+        let (roll, pitch, _) = item.pose.rotation.euler_angles();
+        assert!(roll.abs() < 1e-12 && pitch.abs() < 1e-12, "{} is not upright", item.name);
+        if at.x > 0.0 {
+            in_cabinet += 1;
+            assert!((1.0..=1.45).contains(&at.x) && at.y.abs() <= 0.4, "{}: {at:?}", item.name);
+        } else {
+            on_table += 1;
+            // Within the table's reachable middle, where the domain lets items stand.
+            assert!((-1.34..=-0.92).contains(&at.x) && at.y.abs() <= 0.6, "{}: {at:?}", item.name);
+        }
+    }
+    Ok((in_cabinet, on_table))
+}
+
+#[test]
+fn the_scene_generator_sets_items_on_the_shelves_and_the_table_clear_of_everything() -> Result {
+    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
+    let model = cabinet_model(&scene, GENERATOR)?;
+    assert_eq!(model.scene.name, "cabinet-random");
     let (mut in_cabinet, mut on_table) = (0, 0);
     for seed in 0..4 {
         let situation = generate(&model, seed, &Options::default().settings)?;
-        assert!(situation.overlaps()?.is_empty(), "seed {seed}: {:?}", situation.overlaps()?);
-        let items: Vec<_> = situation.scene.spatial.bodies().filter(|(_, b)| b.is_movable()).collect();
-        assert_eq!(items.len(), 9);
-        for (_, item) in items {
-            let at = item.pose.translation.vector;
-            let resting =
-                surfaces.iter().any(|z| (at.z - (z + half_height(&item.class) + 0.001)).abs() < 1e-9);
-            assert!(resting, "seed {seed}: {} floats at {at:?}", item.name);
-            let (roll, pitch, _) = item.pose.rotation.euler_angles();
-            assert!(roll.abs() < 1e-12 && pitch.abs() < 1e-12, "{} is not upright", item.name);
-            if at.x > 0.0 {
-                in_cabinet += 1;
-                assert!((1.0..=1.45).contains(&at.x) && at.y.abs() <= 0.4, "{}: {at:?}", item.name);
-            } else {
-                on_table += 1;
-                assert!((-1.4..=-0.8).contains(&at.x) && at.y.abs() <= 0.6, "{}: {at:?}", item.name);
-            }
-        }
+        let (cabinet, table) = resting_clear(&situation, &format!("seed {seed}"))?;
+        (in_cabinet, on_table) = (in_cabinet + cabinet, on_table + table);
     }
-    // The table's top has about as much floor as one shelf: a third of the items land there.
+    // The table's top has less floor than the two shelves: a third of the items or so land there.
     assert!(in_cabinet > 12 && on_table > 6, "{in_cabinet} in the cabinet, {on_table} on the table");
+    Ok(())
+}
+
+#[test]
+fn preparation_sets_items_down_where_the_generator_could_have() -> Result {
+    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
+    let model = cabinet_model(&scene, GENERATOR)?;
+    let start = generate(&model, 5, &Options::default().settings)?;
+    // A stand-in estimate, of the state alone: how far the items stand from the table, summed.
+    // Annealing lowers it by moving items to the table, each move a fresh draw of the generator.
+    let mut estimate = |situation: &Situation| -> std::result::Result<f64, atamp_tamp::TampError> {
+        Ok(situation
+            .scene
+            .spatial
+            .bodies()
+            .filter(|(_, b)| b.is_movable())
+            .map(|(_, b)| b.pose.translation.x + 2.0)
+            .sum())
+    };
+    let options = AnnealOptions { iterations: 40, ..AnnealOptions::default() };
+    let prepared = prepare(&model, &start, &options, 9, &mut estimate)?;
+    assert!(prepared.value < prepared.start_value, "{} from {}", prepared.value, prepared.start_value);
+    assert!(prepared.accepted > 0);
+    let situation = Situation::new(&model, prepared.state, &Options::default().settings)?;
+    let (_, on_table) = resting_clear(&situation, "prepared")?;
+    let (_, at_start) = resting_clear(&start, "start")?;
+    assert!(on_table > at_start, "{on_table} items on the table, {at_start} at the start");
+    Ok(())
+}
+
+#[test]
+fn candidates_leave_arm_paths_to_the_kept_plan_which_has_them_planned() -> Result {
+    let (model, situation) = front_and_back()?;
+    let settings = Options::default().settings;
+    let mut planner = Planner::new(&model, Options::default())?;
+    let task = parse(&model, "(unload (bottle))")?;
+    let ground = planner.ground(&task)?;
+    let Solve::Plan(candidate) = planner.candidate(&situation, &task, 3)? else {
+        return Err("no candidate plan".into());
+    };
+    // The pick and the place checked their grasps and left their paths: each motion holds its
+    // waypoints alone (the carry configuration, the pre-grasp and the grasp).
+    assert_eq!(candidate.deferred.len(), 2, "{:?}", candidate.steps);
+    for deferred in &candidate.deferred {
+        let motion = candidate.steps[deferred.step].motion.as_ref().ok_or("no motion")?;
+        assert_eq!((motion.kind, motion.path.len()), (MovedPart::Arm, 3));
+    }
+    let refused = validate(&model, &ground, &candidate, &settings).err().ok_or("an unplanned plan passed")?;
+    assert!(refused.contains("not planned yet"), "{refused}");
+    // The decision plans the paths of the plan it keeps, which then passes the 3-D check: every
+    // arm motion goes there and back from the carry configuration.
+    let decision = best_of(&mut planner, &situation, &task, 3, 3)?;
+    let best = decision.best.ok_or("no plan kept")?;
+    assert!(best.deferred.is_empty());
+    validate(&model, &ground, &best, &settings)?;
+    for step in best.steps.iter().filter(|s| s.motion.as_ref().is_some_and(|m| m.kind == MovedPart::Arm)) {
+        let path = &step.motion.as_ref().ok_or("no motion")?.path;
+        assert!(path.len() > 3 && path.first() == path.last(), "{}: {path:?}", step.action);
+    }
+    // A plain solve plans them too.
+    let Solve::Plan(solved) = planner.solve(&situation, &task, 3)? else { return Err("no plan".into()) };
+    assert!(solved.deferred.is_empty());
+    validate(&model, &ground, &solved, &settings)?;
     Ok(())
 }
 
@@ -242,6 +323,7 @@ fn picking_plan(model: &Model, start: &ContinuousState, path: Vec<Vec<f64>>) -> 
         route_variant: 0,
         start: start.clone(),
         end: start.clone(),
+        deferred: Vec::new(),
     })
 }
 
@@ -391,6 +473,7 @@ fn validation_rejects_an_item_set_down_inside_another() -> Result {
         route_variant: 0,
         start: situation.state.clone(),
         end,
+        deferred: Vec::new(),
     };
     let message = validation(&model, &plan)?.err().ok_or("a bowl set down inside the mug passed")?;
     assert!(message.starts_with("step 3 `place bowl1 cabinet`"), "{message}");
