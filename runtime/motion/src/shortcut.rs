@@ -1,6 +1,7 @@
 //! Path shortcutting (Geraerts & Overmars 2007's partial shortcuts, as OMPL's simplifier does):
-//! join two random points along the path by a straight edge when it is valid and shorter, then
-//! drop waypoints whose neighbours see each other.
+//! join two random points along the path by a straight edge when it is valid and shorter (and
+//! the cut pieces of the edges it leaves are valid as edges of their own), then drop waypoints
+//! whose neighbours see each other.
 
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
@@ -46,6 +47,12 @@ pub fn shortcut<S: ConfigurationSpace + ?Sized>(
             + path_length(space, &path[i1 + 1..=i2])
             + space.distance(&path[i2], &b);
         if space.distance(&a, &b) >= old || !edge_is_valid(space, &a, &b)? {
+            continue;
+        }
+        // The pieces of the two edges the shortcut cuts are edges of their own now: a stepped
+        // check samples them at other points than it sampled the whole edges, so check them
+        // again (an exact check, as on SE(2), always passes them).
+        if !edge_is_valid(space, &path[i1], &a)? || !edge_is_valid(space, &b, &path[i2 + 1])? {
             continue;
         }
         let mut shorter = path[..=i1].to_vec();

@@ -1,10 +1,11 @@
 //! RRT-Connect in joint space: the Fetch arm reaching into a shelf, re-checked at fine
-//! resolution; the edge-checking bound on link motion; continuous joints that wrap.
+//! resolution and edge by edge; the edge-checking bound on link motion; continuous joints that
+//! wrap.
 
 use std::path::Path;
 
 use atamp_motion::scenes::{shelf_reach, ArmSetup};
-use atamp_motion::space::ConfigurationSpace;
+use atamp_motion::space::{stepped_edge_is_valid, ConfigurationSpace};
 use atamp_motion::{discretise, path_length, plan, PlannerOptions};
 use atamp_robot::{load_urdf, Chain, PackageMap, RobotModel};
 
@@ -51,6 +52,26 @@ fn the_arm_reaches_into_the_shelf_without_touching_it() -> Result<(), Box<dyn st
             plan(&space, &scene.start, &scene.goal, &options)?.solution().map(|s| &s.path),
             Some(&solution.path)
         );
+    }
+    Ok(())
+}
+
+/// What a validator re-checks: every edge of a planned path, as an edge of its own at the
+/// space's resolution. Partial shortcuts cut edges the planner checked whole; the cut pieces are
+/// checked again, so each of them passes too.
+#[test]
+fn every_edge_of_a_planned_path_passes_the_stepped_check_on_its_own() -> Result<(), Box<dyn std::error::Error>>
+{
+    let (scene, problem) = shelf_reach(&fetch_arm(&fetch()?)?)?;
+    let space = problem.space(scene.resolution)?;
+    // Seed 166 made a cut piece that grazed the shelf before the pieces were checked.
+    for seed in 160..172 {
+        let options = PlannerOptions { seed, step_size: scene.step_size, ..PlannerOptions::default() };
+        let outcome = plan(&space, &scene.start, &scene.goal, &options)?;
+        let solution = outcome.solution().ok_or(format!("seed {seed}: {outcome:?}"))?;
+        for (k, edge) in solution.path.windows(2).enumerate() {
+            assert!(stepped_edge_is_valid(&space, &edge[0], &edge[1])?, "seed {seed}: edge {k}");
+        }
     }
     Ok(())
 }
