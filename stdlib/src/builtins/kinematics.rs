@@ -95,10 +95,14 @@ struct Reach<'s> {
 /// The obstacles of an arm query: every body but the one it may touch.
 fn obstacles(scene: &Scene, ignoring: Option<&str>) -> Result<Obstacles, BuiltinError> {
     Ok(match ignoring {
-        Some(name) => Obstacles::all()
-            .ignoring(scene.spatial.find(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))?),
+        Some(name) => Obstacles::all().ignoring(solid(scene, name)?),
         None => Obstacles::all(),
     })
+}
+
+/// The body of space called `name`.
+fn solid(scene: &Scene, name: &str) -> Result<atamp_geometry::BodyId, BuiltinError> {
+    scene.spatial.find(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))
 }
 
 /// The robot's arm, the chain base's pose in the world, and the target pose in the world: an
@@ -134,7 +138,7 @@ fn setup<'s>(
             (level(pose.translation.vector + nalgebra::Vector3::z() * raised), None)
         }
         Value::Object(name) => {
-            let id = scene.spatial.find(name).ok_or_else(|| BuiltinError::UnknownObject(name.clone()))?;
+            let id = solid(scene, name)?;
             let at = scene.spatial.body(id)?.pose.translation.vector
                 + nalgebra::Vector3::z() * grasp.height(scene, name)?;
             // The gripper reaches the item, so the item is not an obstacle of the reach.
@@ -218,9 +222,9 @@ pub fn arm_visit(
 /// (pre-grasp and grasp solved among the fixed bodies alone, then the straight sweep between
 /// them, gripper and forearm, at the arm's resolution) passes through `?obstacle`. The approach
 /// is solved once per item and state (memoised, from a stream its question seeds), so every
-/// obstacle asked about in one state is tested against the same approach; an item no approach reaches is obstructed by
-/// nothing, and no item is in the way of its own grasp. `:below-top D` grasps D m below the
-/// item's top, as `std/arm-visit` does.
+/// obstacle asked about in one state is tested against the same approach; an item no approach
+/// reaches is obstructed by nothing, and no item is in the way of its own grasp. `:below-top D`
+/// grasps D m below the item's top, as `std/arm-visit` does.
 pub fn blocks_grasp(
     context: &mut Context<'_>,
     arguments: &[Value],
@@ -234,15 +238,11 @@ pub fn blocks_grasp(
     if object(NAME, arguments, 1)? == obstacle_name {
         return Ok(Value::Bool(false));
     }
-    let obstacle = scene
-        .spatial
-        .find(obstacle_name)
-        .ok_or_else(|| BuiltinError::UnknownObject(obstacle_name.to_string()))?;
+    let obstacle = solid(scene, obstacle_name)?;
     let reach = setup(NAME, scene, &arguments[..2], PoseTarget::Level, &grasp)?;
     let mut fixed = Obstacles::fixed_only();
     if let Some(item) = &reach.ignoring {
-        fixed = fixed
-            .ignoring(scene.spatial.find(item).ok_or_else(|| BuiltinError::UnknownObject(item.clone()))?);
+        fixed = fixed.ignoring(solid(scene, item)?);
     }
     let with_obstacle = fixed.clone().including(obstacle);
     // One approach per item and state, whichever obstacle is asked about: memoised under the
