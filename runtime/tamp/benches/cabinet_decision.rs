@@ -7,6 +7,10 @@
 
 use std::time::Instant;
 
+mod common;
+
+use common::median;
+
 use atamp_keys::derive_seed;
 use atamp_tamp::decide::best_of;
 use atamp_tamp::generate::generate;
@@ -65,19 +69,4 @@ fn main() -> Result {
     );
     println!("  candidates with a plan: {found} of {}", found + none);
     Ok(())
-}
-
-/// `median (min – max) UNIT over n` of `values`, or `none`.
-fn median(values: &mut [f64], unit: &str) -> String {
-    if values.is_empty() {
-        return "none".to_string();
-    }
-    values.sort_by(f64::total_cmp);
-    format!(
-        "{:.1} {unit} ({:.1} – {:.1} {unit}, {} decisions)",
-        values[values.len() / 2],
-        values[0],
-        values[values.len() - 1],
-        values.len()
-    )
 }

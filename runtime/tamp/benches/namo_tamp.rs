@@ -8,6 +8,10 @@
 
 use std::time::Instant;
 
+mod common;
+
+use common::median;
+
 use atamp_tamp::decide::best_of;
 use atamp_tamp::generate::generate;
 use atamp_tamp::geometric_need::needs_block_moved;
@@ -100,24 +104,9 @@ fn main() -> Result {
     }
     println!(
         "  100-candidate decision: median {} over {decisions} scenes (target <= 50 ms); moving a block: {}; moving none: {}",
-        median(&mut all),
-        median(&mut moving),
-        median(&mut still)
+        median(&mut all, "ms"),
+        median(&mut moving, "ms"),
+        median(&mut still, "ms")
     );
     Ok(())
-}
-
-/// `median (min – max) ms over n` of `times`, or `none`.
-fn median(times: &mut [f64]) -> String {
-    if times.is_empty() {
-        return "none".to_string();
-    }
-    times.sort_by(f64::total_cmp);
-    format!(
-        "{:.1} ms ({:.1} – {:.1} ms, {} decisions)",
-        times[times.len() / 2],
-        times[0],
-        times[times.len() - 1],
-        times.len()
-    )
 }
