@@ -141,6 +141,9 @@ fn the_cabinet_quick_pipeline_runs_in_three_dimensions_end_to_end() {
     }
     let trials = std::fs::read_to_string(out.join("trials.ron")).unwrap();
     assert_eq!(trials.matches("trial: ").count(), 2, "{trials}");
+    // The experiment's own words: items, and none of NAMO's drive-alone bounds.
+    assert!(report.contains("| tasks with no item moved | tasks whose plan moves an item |"), "{report}");
+    assert!(!report.contains("a block") && !report.contains("drives alone"), "{report}");
 }
 
 #[test]

@@ -12,7 +12,7 @@ use crate::summary::{solved_average, Summary};
 use serde::Serialize;
 
 use crate::label_check::LabelCheck;
-use crate::schema::{Experiment, Paths, Pipeline};
+use crate::schema::{Experiment, Moves, Paths, Pipeline};
 use crate::store::StageTimes;
 
 mod budget;
@@ -122,7 +122,7 @@ pub fn markdown(sources: &Sources<'_>) -> String {
     let mut text = format!("# {}\n\n", experiment.title);
     text.push_str("<!-- Written by `atamp eval`; regenerate with `atamp eval … --report-only`. -->\n\n");
     headline(&mut text, experiment, summary);
-    intervals(&mut text, pipeline, summary);
+    intervals(&mut text, pipeline, summary, &experiment.moves);
     let _ = writeln!(text, "\n![Average cost of each task of the sequence, with 95% intervals]({plot})\n");
     paper::against_paper(&mut text, experiment, summary, sources.trials);
     let _ = writeln!(text, "## Estimator\n\n{}", sources.estimator);
@@ -162,15 +162,20 @@ fn headline(text: &mut String, experiment: &Experiment, summary: &Summary) {
 
 /// What the averages are over, each planner's interval, reduction, moves (and the share of tasks
 /// geometry alone demanded a move for) and failures, and the share of prepared states' tasks
-/// that moved no block.
-fn intervals(text: &mut String, pipeline: &Pipeline, summary: &Summary) {
+/// that moved nothing.
+fn intervals(text: &mut String, pipeline: &Pipeline, summary: &Summary, moves: &Moves) {
     let _ = write!(
         text,
         "\nAverage cost per task over {} trials of {} tasks, each task the choice among {} candidate plans; \
          Prep planners start from a state prepared by {} iterations of annealing, one per trial and shared by both.\n\n",
         summary.trials, pipeline.eval.tasks, pipeline.eval.candidates, pipeline.eval.iterations
     );
-    text.push_str("| planner | average cost per task | 95% interval | below Myopic (paired 95% interval) | tasks with no block moved | tasks whose plan moves a block | tasks that need one (geometry) | tasks without a plan |\n|---|---|---|---|---|---|---|---|\n");
+    let _ = writeln!(
+        text,
+        "| planner | average cost per task | 95% interval | below Myopic (paired 95% interval) | tasks with no {} moved | tasks whose plan moves {} | tasks that need one (geometry) | tasks without a plan |\n|---|---|---|---|---|---|---|---|",
+        moves.noun,
+        moves.one()
+    );
     for planner in &summary.planners {
         let reduction = planner.gain.map_or("—".to_string(), |gain| {
             format!("{:.1}% ({:.1} – {:.1}%)", 100.0 * gain.mean, 100.0 * gain.low, 100.0 * gain.high)
@@ -198,8 +203,9 @@ fn intervals(text: &mut String, pipeline: &Pipeline, summary: &Summary) {
     if all_prepared > 0 {
         let _ = writeln!(
             text,
-            "\nFrom prepared states, {:.1}% of tasks were solved without moving a block (both Prep planners' tasks).",
-            100.0 * solved_prepared / all_prepared as f64
+            "\nFrom prepared states, {:.1}% of tasks were solved without moving {} (both Prep planners' tasks).",
+            100.0 * solved_prepared / all_prepared as f64,
+            moves.one()
         );
     }
 }

@@ -21,10 +21,40 @@ pub struct Experiment {
     /// the report measures the effect; the report lists them.
     #[serde(default)]
     pub deviations: Vec<String>,
+    /// How the report speaks of what plans move (NAMO's blocks by default).
+    #[serde(default)]
+    pub moves: Moves,
     /// The full-size pipeline.
     pub full: Pipeline,
     /// The small pipeline `--quick` runs.
     pub quick: Pipeline,
+}
+
+/// How the report names the bodies plans move, and whether the paper's costs give the move
+/// analysis of its `## Against the paper` section.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Moves {
+    /// A body a plan moves, in the report's words: `block` in NAMO, `item` in the cabinet.
+    pub noun: String,
+    /// What one move costs at least in the paper's domain, the rest of a task being its drives:
+    /// the report then bounds what preparation can save and how often the paper's Myopic moves
+    /// something. None where every task moves bodies (loading a cabinet): the bounds say nothing.
+    pub paper_move_cost: Option<f64>,
+}
+
+impl Default for Moves {
+    fn default() -> Self {
+        Moves { noun: "block".to_string(), paper_move_cost: Some(200.0) }
+    }
+}
+
+impl Moves {
+    /// The noun with its indefinite article: `a block`, `an item`.
+    pub fn one(&self) -> String {
+        let article = if self.noun.starts_with(['a', 'e', 'i', 'o', 'u']) { "an" } else { "a" };
+        format!("{article} {}", self.noun)
+    }
 }
 
 /// One size of the pipeline, and where it writes.

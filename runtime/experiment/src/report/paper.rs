@@ -7,14 +7,11 @@
 use std::fmt::Write;
 
 use crate::evaluate::{is_prepared, TrialRecord};
-use crate::schema::Experiment;
+use crate::schema::{Experiment, Moves};
 use crate::summary::Summary;
 
 /// The planner every gain is measured against.
 const BASELINE: &str = "Myopic";
-
-/// What a block move costs at least in the paper's domain (the rest is the drive).
-const PAPER_MOVE_COST: f64 = 200.0;
 
 /// `## Against the paper`, when the experiment gives the paper's Myopic cost: a row per planner
 /// with a gain, then the bounds the trials measure.
@@ -47,8 +44,12 @@ pub fn against_paper(text: &mut String, experiment: &Experiment, summary: &Summa
         );
     }
     text.push('\n');
-    travel_bound(text, &paper, paper_baseline, baseline.cost.mean, trials);
-    myopic_moves(text, &paper, paper_baseline, trials);
+    // The bounds read a task that moves nothing as its drives alone: the experiment says
+    // whether that holds of its domain.
+    let Some(move_cost) = experiment.moves.paper_move_cost else { return };
+    let noun = &experiment.moves;
+    travel_bound(text, &paper, paper_baseline, baseline.cost.mean, trials, noun);
+    myopic_moves(text, &paper, paper_baseline, trials, noun, move_cost);
 }
 
 /// The most preparation can save: a prepared task that moves no block costs its drives alone.
@@ -58,6 +59,7 @@ fn travel_bound(
     paper_baseline: f64,
     baseline: f64,
     trials: &[&TrialRecord],
+    moves: &Moves,
 ) {
     let still: Vec<f64> = trials
         .iter()
@@ -70,8 +72,9 @@ fn travel_bound(
     let drive = still.iter().sum::<f64>() / still.len() as f64;
     let _ = write!(
         text,
-        "Prepared tasks that move no block cost {drive:.2} on average, their drives alone ({} tasks of both Prep planners). \
+        "Prepared tasks that move no {} cost {drive:.2} on average, their drives alone ({} tasks of both Prep planners). \
          Were every task like them, preparation would save at most 1 − {drive:.2} / {baseline:.2} = {:.1}% of Myopic's cost.",
+        moves.noun,
         still.len(),
         100.0 * (1.0 - drive / baseline)
     );
@@ -97,6 +100,8 @@ fn myopic_moves(
     paper: &dyn Fn(&str) -> Option<f64>,
     paper_baseline: f64,
     trials: &[&TrialRecord],
+    moves: &Moves,
+    move_cost: f64,
 ) {
     let runs: Vec<&Vec<usize>> = trials
         .iter()
@@ -108,7 +113,8 @@ fn myopic_moves(
         |position: usize| 100.0 * runs.iter().filter(|m| m[position] > 0).count() as f64 / runs.len() as f64;
     let _ = write!(
         text,
-        "Myopic moves a block in {:.1}% of its sequences' first tasks and in {:.1}% of their last (task {length}).",
+        "Myopic moves {} in {:.1}% of its sequences' first tasks and in {:.1}% of their last (task {length}).",
+        moves.one(),
         share(0),
         share(length - 1)
     );
@@ -116,8 +122,8 @@ fn myopic_moves(
         let _ = write!(
             text,
             " The paper's Myopic, at {paper_baseline} per task with drives near its prepared planner's {prepared}, \
-             implies a move in about ({paper_baseline} − {prepared}) / {PAPER_MOVE_COST} = {:.0}% of its tasks, counting {PAPER_MOVE_COST} a move.",
-            100.0 * (paper_baseline - prepared) / PAPER_MOVE_COST
+             implies a move in about ({paper_baseline} − {prepared}) / {move_cost} = {:.0}% of its tasks, counting {move_cost} a move.",
+            100.0 * (paper_baseline - prepared) / move_cost
         );
     }
     text.push_str("\n\n");
