@@ -128,6 +128,8 @@ fn the_cabinet_moves_the_item_in_front_before_picking_the_one_behind() {
     );
     assert!(step("pick mug1 cabinet") < step("place mug1 table"), "{out}");
     assert!(out.contains("4 of 4 candidates found a plan"), "{out}");
+    // The whole plan, values and all: any change to what the cabinet plans shows here.
+    insta::assert_snapshot!("cabinet_front_and_back_plan", out);
 }
 
 #[test]
