@@ -55,8 +55,6 @@ pub struct Settings {
     pub planner: PlannerOptions,
     /// The inverse-kinematics solver's settings.
     pub ik: IkOptions,
-    /// How far from an item a grasp approach starts (m).
-    pub standoff: f64,
     /// How far before a grasp an arm's straight approach starts (m): the pre-grasp stands
     /// this far back along the gripper's approach axis.
     pub approach: f64,
@@ -82,7 +80,6 @@ impl Default for Settings {
             route_resolution: 0.1,
             planner: PlannerOptions::default(),
             ik: IkOptions::default(),
-            standoff: 0.3,
             approach: 0.1,
             attempts: 32,
             defer_arm_paths: false,

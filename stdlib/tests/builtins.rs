@@ -421,7 +421,6 @@ fn kitchen() -> Result<Scene> {
         name: "fetch".to_string(),
         arm: Some(Arm { model, chain, mount: Pose3::identity(), conf, gripper }),
     });
-    scene.settings.standoff = 0.25;
     Ok(scene)
 }
 

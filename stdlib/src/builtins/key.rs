@@ -248,7 +248,6 @@ fn write_settings(key: &mut KeyBytes, settings: &Settings) {
         route_resolution,
         planner,
         ik,
-        standoff,
         approach: _,
         attempts,
         defer_arm_paths: _,
@@ -266,14 +265,17 @@ fn write_settings(key: &mut KeyBytes, settings: &Settings) {
     key.write_f64(*damping);
     key.write_usize(*max_iterations);
     key.write_usize(*restarts);
-    [*position_tolerance, *orientation_tolerance, *max_step, *standoff]
+    // Where two retired settings of the gripper-cast obstruction test stood (its standoff, 0.3 m,
+    // and its approach directions, 8): their values are kept, so that every key, and the seed of
+    // every memoised drive it gives, stays what it was.
+    [*position_tolerance, *orientation_tolerance, *max_step, RETIRED_STANDOFF]
         .iter()
         .for_each(|x| key.write_f64(*x));
-    // Where a retired setting (grasp approach directions, 8) stood: kept, so that every key, and
-    // the seed of every memoised drive it gives, stays what it was.
     key.write_usize(RETIRED_APPROACH_DIRECTIONS);
     key.write_usize(*attempts);
 }
 
+/// The value the retired `standoff` setting always had (m), still written into keys.
+const RETIRED_STANDOFF: f64 = 0.3;
 /// The value the retired `approach_directions` setting always had, still written into keys.
 const RETIRED_APPROACH_DIRECTIONS: usize = 8;

@@ -15,7 +15,7 @@ use super::key::memoized;
 use super::{arity, object, wrong};
 use crate::context::Context;
 use crate::error::BuiltinError;
-use crate::scene::{Arm, Scene};
+use crate::scene::{Arm, Scene, SceneRobot};
 use crate::value::{Motion, MotionKind, PendingArmPath, Value};
 
 /// How a `pose3` target is taken: as given, or as a position the gripper approaches level.
@@ -100,6 +100,14 @@ fn obstacles(scene: &Scene, ignoring: Option<&str>) -> Result<Obstacles, Builtin
     })
 }
 
+/// The robot's arm.
+fn arm_of(robot: &SceneRobot) -> Result<&Arm, BuiltinError> {
+    robot
+        .arm
+        .as_ref()
+        .ok_or_else(|| BuiltinError::MissingRobotPart { robot: robot.name.clone(), part: "arm" })
+}
+
 /// The body of space called `name`.
 fn solid(scene: &Scene, name: &str) -> Result<atamp_geometry::BodyId, BuiltinError> {
     scene.spatial.find(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))
@@ -116,10 +124,7 @@ fn setup<'s>(
     grasp: &Grasp,
 ) -> Result<Reach<'s>, BuiltinError> {
     let robot = scene.robot(object(builtin, arguments, 0)?)?;
-    let arm = robot
-        .arm
-        .as_ref()
-        .ok_or_else(|| BuiltinError::MissingRobotPart { robot: robot.name.clone(), part: "arm" })?;
+    let arm = arm_of(robot)?;
     let base = scene.base_pose3(&robot.name)? * arm.mount;
     // A position approached level: the gripper's x axis horizontal, pointing away from the
     // chain base.
@@ -337,35 +342,28 @@ pub fn plan_pending(
         });
     };
     let robot = scene.robot(&pending.robot)?;
-    let arm = robot
-        .arm
-        .as_ref()
-        .ok_or_else(|| BuiltinError::MissingRobotPart { robot: robot.name.clone(), part: "arm" })?;
+    let arm = arm_of(robot)?;
     let base = scene.base_pose3(&robot.name)? * arm.mount;
     let space = arm_space(arm, base, scene, obstacles(scene, pending.ignoring.as_deref())?)?;
-    let solved;
     let (pregrasp, goal) = if afresh {
         let mut context = Context { scene, rng: &mut *rng, motion: None };
         match approach(&mut context, arm, &space, &base, &pending.target)? {
-            Some(found) => {
-                solved = found;
-                (&solved.0, &solved.1)
-            }
+            Some(found) => found,
             None => return Ok(Value::Nothing),
         }
     } else {
-        (pregrasp, goal)
+        (pregrasp.clone(), goal.clone())
     };
     let options = PlannerOptions {
         seed: rng.random(),
         max_iterations: scene.settings.arm_iterations,
         ..scene.settings.planner.clone()
     };
-    Ok(match plan(&space, start, pregrasp, &options)? {
+    Ok(match plan(&space, start, &pregrasp, &options)? {
         Outcome::Solved(solved) => {
-            let length = solved.length + space.distance(pregrasp, goal);
+            let length = solved.length + space.distance(&pregrasp, &goal);
             let mut path = solved.path;
-            path.push(goal.clone());
+            path.push(goal);
             let planned = Motion { kind: MotionKind::Arm, path, length, pending: None };
             Value::Motion(if pending.round_trip { round_trip(planned) } else { planned })
         }
