@@ -9,7 +9,7 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::deferred::complete;
 use crate::error::TampError;
-use crate::plan::{NoPlan, NoPlanReason, Solve, TampPlan};
+use crate::plan::{NoPlan, Solve, TampPlan};
 use crate::refine::Planner;
 use crate::state::Situation;
 use crate::task::{draw, instances, TaskInstance};
@@ -140,7 +140,7 @@ pub fn decide(
     ranked.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     for (_, k) in ranked {
         let (index, plan) = &mut plans[k];
-        if complete(planner, plan, derive_seed(seed, ARM_PATH_STREAM + *index as u64))? {
+        if complete(planner, plan, derive_seed(seed, KEPT_ARM_PATH_STREAMS + *index as u64))? {
             decision.chosen = Some(*index);
             decision.best = Some(plan.clone());
             decision.failure = None;
@@ -149,18 +149,14 @@ pub fn decide(
         decision.costs[*index] = None;
         decision.estimates[*index] = None;
     }
-    decision.failure = Some(NoPlan {
-        task: instance.describe(planner.model()),
-        reason: NoPlanReason::ArmPaths,
-        skeletons: Vec::new(),
-        asserted: Vec::new(),
-    });
+    decision.failure = Some(NoPlan::arm_paths(instance.describe(planner.model())));
     Ok(decision)
 }
 
 /// The streams of a decision's seed its kept candidates' arm paths are planned from, one per
-/// candidate from here on (apart from the candidates' own seeds, `0..candidates`).
-const ARM_PATH_STREAM: u64 = 1 << 40;
+/// candidate from here on (apart from the candidates' own seeds, `0..candidates`; a plain solve
+/// plans its own from `refine.rs`'s one stream of its seed).
+const KEPT_ARM_PATH_STREAMS: u64 = 1 << 40;
 
 /// One task of a sequence.
 #[derive(Clone, Debug)]

@@ -35,13 +35,14 @@ impl PartialEq for DeferredMotion {
 
 /// Plans the path of every deferred arm motion of `plan` (each from its own stream of `seed`,
 /// up to the planner's attempts per step, the first to the checked waypoints and the others to
-/// waypoints solved afresh) and writes it into its step; whether every one was found. A plan that returns false is left part-planned and must not be used.
+/// waypoints solved afresh) and writes it into its step; whether every one was found. A plan
+/// for which it returns false is left part-planned and must not be used.
 pub fn complete(planner: &Planner<'_>, plan: &mut TampPlan, seed: u64) -> Result<bool, TampError> {
     for (index, deferred) in std::mem::take(&mut plan.deferred).into_iter().enumerate() {
         let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, index as u64));
+        let scene = &deferred.before.scene;
         let mut planned = None;
         for attempt in 0..planner.options().samples_per_step.max(1) {
-            let scene = &deferred.before.scene;
             if let Value::Motion(motion) = plan_pending(scene, &deferred.motion, attempt > 0, &mut rng)? {
                 planned = Some(motion);
                 break;

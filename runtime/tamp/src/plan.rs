@@ -179,6 +179,12 @@ pub struct NoPlan {
 }
 
 impl NoPlan {
+    /// The report of `task` whose plans all passed their grasp checks but had an arm path the
+    /// motion planner could not find: no skeleton failed, no test was asserted.
+    pub fn arm_paths(task: String) -> NoPlan {
+        NoPlan { task, reason: NoPlanReason::ArmPaths, skeletons: Vec::new(), asserted: Vec::new() }
+    }
+
     /// The report as lines a user can act on.
     pub fn explain(&self) -> Vec<String> {
         let mut lines = vec![match &self.reason {

@@ -12,7 +12,7 @@ use atamp_compiler::ground::{FactId, GroundCondition, GroundTask, Operator};
 use atamp_compiler::ir::{Expression, PredicateKind};
 use atamp_keys::derive_seed;
 use atamp_search::{Limits, Outcome, PreparedSearch, SearchSpec, SearchTask, State};
-use atamp_stdlib::{MotionKind, Settings, Value};
+use atamp_stdlib::{Motion, MotionKind, Settings, Value};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -93,7 +93,7 @@ pub struct Planner<'m> {
 /// What refining one step gave: the step, the situation after it, and its arm motion if the
 /// path waits to be planned.
 enum StepOutcome {
-    Refined(Step, Box<Situation>, Option<Box<DeferredMotion>>),
+    Refined(Step, Box<Situation>, Option<Box<Motion>>),
     Failed(StepFailure, Vec<FactId>),
 }
 
@@ -161,14 +161,7 @@ impl<'m> Planner<'m> {
         let mut solved = self.candidate(start, instance, seed)?;
         if let Solve::Plan(plan) = &mut solved {
             if !complete(self, plan, derive_seed(seed, ARM_PATH_STREAM))? {
-                let task = plan.task.clone();
-                let skeletons = Vec::new();
-                return Ok(Solve::NoPlan(NoPlan {
-                    task,
-                    reason: NoPlanReason::ArmPaths,
-                    skeletons,
-                    asserted: Vec::new(),
-                }));
+                return Ok(Solve::NoPlan(NoPlan::arm_paths(plan.task.clone())));
             }
         }
         Ok(solved)
@@ -276,9 +269,9 @@ impl<'m> Planner<'m> {
                 let operator = &ground.operators[*operator as usize];
                 match self.refine_step(&ground, operator, index, &situation, &mut rng)? {
                     StepOutcome::Refined(mut step, next, arm) => {
-                        if let Some(mut arm) = arm {
-                            arm.step = steps.len();
-                            deferred.push(*arm);
+                        if let Some(motion) = arm {
+                            let before = situation.clone();
+                            deferred.push(DeferredMotion { step: steps.len(), motion: *motion, before });
                         }
                         step.asserted = std::mem::take(&mut pending);
                         step.retracted = std::mem::take(&mut retracted);
@@ -450,9 +443,8 @@ impl<'m> Planner<'m> {
                     _ => None,
                 })
                 .collect();
-            let deferred = motion.as_ref().filter(|(m, _)| m.pending.is_some()).map(|(m, _)| {
-                Box::new(DeferredMotion { step: index, motion: m.clone(), before: situation.clone() })
-            });
+            let pending =
+                motion.as_ref().filter(|(m, _)| m.pending.is_some()).map(|(m, _)| Box::new(m.clone()));
             let motion = motion.map(|(m, body)| MotionRecord {
                 body,
                 kind: match m.kind {
@@ -470,7 +462,7 @@ impl<'m> Planner<'m> {
                 asserted: Vec::new(),
                 retracted: Vec::new(),
             };
-            return Ok(StepOutcome::Refined(step, Box::new(next), deferred));
+            return Ok(StepOutcome::Refined(step, Box::new(next), pending));
         }
         if failure.true_tests.is_empty() && failure.false_tests.is_empty() {
             let Decided { true_tests, false_tests, .. } =
