@@ -3,7 +3,7 @@
 
 use atamp_geometry::route::{route_exists, RouteQuery};
 use atamp_geometry::sweep::count_between as count_bodies_between;
-use atamp_geometry::{yaw_of, BodyId, Dimension, Planar, Region2};
+use atamp_geometry::{yaw_of, Body, BodyId, Dimension, Mobility, Planar, Pose3, Probe, Region2, Spatial};
 use nalgebra::Point2;
 
 use super::{arity, number_option, object, reference_point, wrong};
@@ -134,8 +134,10 @@ pub fn blocks_route(
     Ok(Value::Bool(blocked))
 }
 
-/// `(std/count-between ?a ?b ?kind :ignore same-class)`: movable bodies of `?kind` (or a
-/// subtype) on the segment between the two bodies' reference points.
+/// `(std/count-between ?a ?b ?kind :ignore same-class :clearance R)`: movable bodies of `?kind`
+/// (or a subtype) on the segment between the two bodies' reference points, or within R of it.
+/// An edge with a fixed end (furniture, not a robot) counts none: a cabinet has no one point
+/// that items lie between, and the paper's edge feature is zero for fixed bodies.
 pub fn count_between(
     context: &mut Context<'_>,
     arguments: &[Value],
@@ -153,8 +155,11 @@ pub fn count_between(
     });
     let at_least = |r: f64| r.is_finite() && r >= 0.0;
     let clearance = number_option(NAME, options, "clearance", 0.0, at_least, "a distance of at least 0 (m)")?;
-    let (a, b) =
-        (scene.placement(object(NAME, arguments, 0)?)?, scene.placement(object(NAME, arguments, 1)?)?);
+    let names = [object(NAME, arguments, 0)?, object(NAME, arguments, 1)?];
+    let (a, b) = (scene.placement(names[0])?, scene.placement(names[1])?);
+    if is_fixed(scene, names[0], a)? || is_fixed(scene, names[1], b)? {
+        return Ok(Value::Real(0.0));
+    }
     let count = match (a, b) {
         (Placement::Planar(a), Placement::Planar(b)) => {
             let skipped = [scene.planar.body(a)?.class.clone(), scene.planar.body(b)?.class.clone()];
@@ -168,31 +173,50 @@ pub fn count_between(
                 scene.is_a(&body.class, kind) && !(same_class && skipped.contains(&body.class))
             })?
         }
-        _ => count_mixed(scene, a, b, kind)?,
+        (Placement::Planar(column), Placement::Spatial(body))
+        | (Placement::Spatial(body), Placement::Planar(column)) => {
+            count_mixed(scene, column, body, kind, same_class, clearance)?
+        }
     };
     Ok(Value::Real(count as f64))
 }
 
-/// A planar and a spatial body: count in space, the planar one's point on the floor beneath it
-/// counting as a point of space.
-fn count_mixed(scene: &Scene, a: Placement, b: Placement, kind: &str) -> Result<usize, BuiltinError> {
-    let point = |p: Placement| -> Result<nalgebra::Vector3<f64>, BuiltinError> {
-        Ok(match p {
-            Placement::Planar(id) => {
-                let t = scene.planar.body(id)?.pose.translation;
-                nalgebra::Vector3::new(t.x, t.y, 0.0)
-            }
-            Placement::Spatial(id) => scene.spatial.body(id)?.pose.translation.vector,
-        })
+/// Whether the body at `placement` is furniture: fixed, and not a robot's base.
+fn is_fixed(scene: &Scene, name: &str, placement: Placement) -> Result<bool, BuiltinError> {
+    let mobility = match placement {
+        Placement::Planar(id) => scene.planar.body(id)?.mobility,
+        Placement::Spatial(id) => scene.spatial.body(id)?.mobility,
     };
-    let skip = |p: Placement| match p {
-        Placement::Spatial(id) => Some(id),
-        Placement::Planar(_) => None,
+    Ok(mobility == Mobility::Fixed && !scene.robots.iter().any(|robot| robot.name == name))
+}
+
+/// A planar body (a robot's base) and a spatial one (an item on a shelf): count in space along
+/// the level segment at the spatial body's height, the planar body standing for its whole
+/// upright column. So a robot's edge to an item counts the items between the two as the arm's
+/// side approach meets them, whichever shelf the item stands on.
+fn count_mixed(
+    scene: &Scene,
+    planar: BodyId,
+    spatial: BodyId,
+    kind: &str,
+    same_class: bool,
+    clearance: f64,
+) -> Result<usize, BuiltinError> {
+    let (column, body) = (scene.planar.body(planar)?, scene.spatial.body(spatial)?);
+    let to = body.pose.translation.vector;
+    let from = nalgebra::Vector3::new(column.pose.translation.x, column.pose.translation.y, to.z);
+    let skipped = [column.class.as_str(), body.class.as_str()];
+    let wanted = |id: BodyId, other: &Body<Spatial>| {
+        id != spatial
+            && other.is_movable()
+            && scene.is_a(&other.class, kind)
+            && !(same_class && skipped.contains(&other.class.as_str()))
     };
-    let (ends, from, to) = ([skip(a), skip(b)], point(a)?, point(b)?);
-    let hits = scene.spatial.bodies_on_segment(&from, &to, |id, body| {
-        body.is_movable() && !ends.contains(&Some(id)) && scene.is_a(&body.class, kind)
-    })?;
+    let segment = Probe::segment(&from, &to);
+    let hits = match clearance > 0.0 {
+        true => scene.spatial.within(&segment, &Pose3::identity(), clearance, wanted)?,
+        false => scene.spatial.collisions(&segment, &Pose3::identity(), wanted)?,
+    };
     Ok(hits.len())
 }
 
