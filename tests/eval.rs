@@ -141,9 +141,36 @@ fn the_cabinet_quick_pipeline_runs_in_three_dimensions_end_to_end() {
     }
     let trials = std::fs::read_to_string(out.join("trials.ron")).unwrap();
     assert_eq!(trials.matches("trial: ").count(), 2, "{trials}");
-    // The experiment's own words: items, and none of NAMO's drive-alone bounds.
-    assert!(report.contains("| tasks with no item moved | tasks whose plan moves an item |"), "{report}");
+    // The experiment's own words: items moved out of the way (a load moves its own items
+    // whatever it plans), and none of NAMO's drive-alone bounds.
+    assert!(
+        report.contains(
+            "| tasks with no item moved out of the way | tasks whose plan moves an item out of the way |"
+        ),
+        "{report}"
+    );
     assert!(!report.contains("a block") && !report.contains("drives alone"), "{report}");
+    // The qualitative claim, measured after every load: a share of the items counted per planner.
+    let blocking = report
+        .split("\n\n")
+        .find(|block| {
+            block.starts_with("| planner | share of cabinet items blocking another class after load tasks |")
+        })
+        .unwrap_or_else(|| panic!("no blocking table in\n{report}"));
+    let shares: Vec<&str> = blocking.lines().skip(2).collect();
+    assert_eq!(shares.len(), 4, "{blocking}");
+    assert!(shares.iter().all(|row| row.contains(" of ") || row.ends_with("| — |")), "{blocking}");
+    assert!(trials.contains("blocked: ["), "{trials}");
+    // Trial 0 drawn after each of its 4 tasks, Myopic above AntTAMP: the start and 4 states a row.
+    assert_eq!(trials.matches("states: [").count(), 2, "only trial 0's Myopic and AntTAMP record states");
+    let strip = std::fs::read_to_string(out.join("trial-0.svg")).unwrap();
+    assert!(
+        strip.starts_with("<svg") && strip.contains(">Myopic<") && strip.contains(">AntTAMP<"),
+        "{strip}"
+    );
+    assert_eq!(strip.matches("<g transform=").count(), 2 * 5, "{strip}");
+    assert!(strip.contains("trial 0: the start") && strip.contains("1. ("), "{strip}");
+    assert!(report.contains("![Trial 0's states after each task](trial-0.svg)"), "{report}");
 }
 
 #[test]

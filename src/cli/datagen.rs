@@ -45,6 +45,10 @@ pub struct DatagenArguments {
     /// States per part file.
     #[arg(long, default_value_t = 100)]
     pub part_size: u64,
+    /// Solve a task none of whose candidates found a plan again, with as many fresh
+    /// candidates, up to this many more times before it counts at the penalty.
+    #[arg(long, default_value_t = 0)]
+    pub retries: usize,
     /// The cost of a task for which no candidate found a plan.
     #[arg(long, default_value_t = DEFAULT_PENALTY)]
     pub penalty: f64,
@@ -63,6 +67,7 @@ fn checked_arguments(arguments: &DatagenArguments) -> Result<(DatasetSpec, Shard
         part_size: arguments.part_size,
         seed: arguments.sampling.seed,
         candidates: arguments.sampling.candidates,
+        retries: arguments.retries,
         penalty: arguments.penalty,
     };
     spec.check(arguments.threads)?;

@@ -145,6 +145,7 @@ pub fn generate(
         part_size: spec.part_size,
         seed: spec.seed,
         candidates: spec.candidates,
+        retries: spec.retries,
         penalty: spec.penalty,
     };
     prepare_folder(folder, &manifest)?;

@@ -66,6 +66,10 @@ pub struct Manifest {
     pub seed: u64,
     /// Candidate plans per task.
     pub candidates: usize,
+    /// Further rounds of candidates for a task none of whose candidates found a plan; written
+    /// only where there are any, so datasets labelled without retries keep their bytes.
+    #[serde(default, skip_serializing_if = "crate::schema::is_zero")]
+    pub retries: usize,
     /// The cost of a task without a plan.
     pub penalty: f64,
 }
@@ -111,6 +115,7 @@ impl Manifest {
         compare("part size", self.part_size.to_string(), other.part_size.to_string());
         compare("seed", self.seed.to_string(), other.seed.to_string());
         compare("candidates", self.candidates.to_string(), other.candidates.to_string());
+        compare("retries", self.retries.to_string(), other.retries.to_string());
         compare("penalty", format!("{:?}", self.penalty), format!("{:?}", other.penalty));
         out
     }

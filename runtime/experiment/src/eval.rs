@@ -15,14 +15,16 @@ use atamp_compiler::ir::Program;
 use atamp_keys::derive_seed;
 use atamp_tamp::generate::start;
 use atamp_tamp::prepare::AnnealOptions;
-use atamp_tamp::{Model, Options, Planner, Situation, TampError, TampPlan};
+use atamp_tamp::strip::{strip, StripRow};
+use atamp_tamp::{ContinuousState, Model, Options, Planner, Situation, TampError, TampPlan};
 use rayon::prelude::*;
 
+use crate::blocking::BlockingMeasure;
 use crate::datagen::{self, generated_model, Shard};
 use crate::error::ExperimentError;
 use crate::estimator::Anticipation;
 use crate::estimator_report;
-use crate::evaluate::{run_trial, ExactLabels, TrialRecord, TrialSpec};
+use crate::evaluate::{run_trial, ExactLabels, TrialRecord, TrialSpec, PLANNERS};
 use crate::label::DatasetSpec;
 use crate::label_check::{self, CheckSpec, LabelCheck};
 use crate::plot::plot_by_position;
@@ -59,6 +61,11 @@ pub enum Event {
     /// A trial finished.
     TrialFinished,
 }
+
+/// The trial the strip draws: the first, as the paper's figure 5 does.
+const STRIP_TRIAL: u64 = 0;
+/// The strip's file in the output folder.
+pub const STRIP_FILE: &str = "trial-0.svg";
 
 /// An evaluation: the experiment, which pipeline and where its files go.
 pub struct Evaluation<'a> {
@@ -236,6 +243,7 @@ impl Evaluation<'_> {
             part_size: 100,
             seed: stage.seed,
             candidates: stage.candidates,
+            retries: stage.retries,
             penalty: atamp_tamp::anticipate::DEFAULT_PENALTY,
         }
     }
@@ -325,6 +333,16 @@ impl Evaluation<'_> {
                 "warning: a damaged trial file was removed, to run again: {problem}"
             )));
         }
+        let blocking = match &self.experiment.blocking {
+            Some(blocking) => Some(BlockingMeasure::resolve(&model, blocking).map_err(|e| {
+                ExperimentError::bad_input(
+                    "atamp::eval::blocking",
+                    e.to_string(),
+                    "fix `blocking` in the experiment file",
+                )
+            })?),
+            None => None,
+        };
         let pending: Vec<u64> =
             (0..eval.trials).filter(|t| t % shard.count == shard.index && !done.contains_key(t)).collect();
         events(Event::Stage(format!(
@@ -347,8 +365,16 @@ impl Evaluation<'_> {
         let finished = Mutex::new(done);
         let outcome: Result<(), String> = pool.install(|| {
             pending.par_iter().try_for_each(|&trial| {
-                let record =
-                    one_trial(&model, &anticipation, eval, &dataset, trial).map_err(|e| e.to_string())?;
+                let record = one_trial(
+                    &model,
+                    &anticipation,
+                    eval,
+                    &dataset,
+                    &blocking,
+                    &self.experiment.strip,
+                    trial,
+                )
+                .map_err(|e| e.to_string())?;
                 store.write_trial(&record)?;
                 if let Ok(mut finished) = finished.lock() {
                     finished.insert(trial, record);
@@ -369,9 +395,37 @@ impl Evaluation<'_> {
             return Ok(());
         }
         let finished = finished.into_inner().unwrap_or_default();
-        store
-            .gather(&finished)
-            .map_err(|m| ExperimentError::bad_input("atamp::eval::write", m, "check the folder is writable"))
+        store.gather(&finished).map_err(|m| {
+            ExperimentError::bad_input("atamp::eval::write", m, "check the folder is writable")
+        })?;
+        match finished.get(&STRIP_TRIAL) {
+            Some(record) if !self.experiment.strip.is_empty() => self.draw_strip(&model, record),
+            _ => Ok(()),
+        }
+    }
+
+    /// Draws trial 0's recorded states as a strip (`strip.svg`), one row per planner the
+    /// experiment names, in its order.
+    fn draw_strip(&self, model: &Model, record: &TrialRecord) -> Result<(), ExperimentError> {
+        let mut states = Vec::new();
+        for name in &self.experiment.strip {
+            let run = record.planners.iter().find(|p| &p.planner == name).ok_or_else(|| {
+                ExperimentError::bad_input(
+                    "atamp::eval::strip",
+                    format!("`strip` names `{name}`, which is not a planner"),
+                    format!("name some of {}", PLANNERS.join(", ")),
+                )
+            })?;
+            let read: Result<Vec<ContinuousState>, TampError> =
+                run.states.iter().map(|named| ContinuousState::from_named(model, named)).collect();
+            states.push((name.as_str(), read.map_err(|e| ExperimentError::tamp("atamp::eval::strip", &e))?));
+        }
+        let rows: Vec<StripRow<'_>> =
+            states.iter().map(|(name, states)| StripRow { name, states: states.as_slice() }).collect();
+        let mut captions = vec![format!("trial {}: the start", record.trial)];
+        captions.extend(record.tasks.iter().enumerate().map(|(k, task)| format!("{}. {task}", k + 1)));
+        let path = self.paths.out.join(STRIP_FILE);
+        write_atomically(&path, &strip(model, &rows, &captions)).map_err(write_error)
     }
 
     /// Writes the results, the plot and the report from the finished trials, or with `check`
@@ -402,6 +456,8 @@ impl Evaluation<'_> {
         let summary = summarise(&ordered);
         let plot_path = paths.out.join("cost-per-task.svg");
         let plot_link = relative_link(&paths.report, &plot_path);
+        let strip_link =
+            (!experiment.strip.is_empty()).then(|| relative_link(&paths.report, &paths.out.join(STRIP_FILE)));
         let results =
             report::Results { title: &experiment.title, pipeline, summary: &summary, stages: &times };
         let results_text = to_ron(&results)
@@ -419,6 +475,7 @@ impl Evaluation<'_> {
             summary: &summary,
             stages: &times,
             plot: &plot_link,
+            strip: strip_link.as_deref(),
             label_check: label_check.as_ref(),
             validation: validation.as_deref(),
             estimator: &estimator,
@@ -550,6 +607,8 @@ fn one_trial(
     anticipation: &Anticipation<'_>,
     eval: &EvalStage,
     dataset: &DatasetSpec,
+    blocking: &Option<BlockingMeasure>,
+    strip: &[String],
     trial: u64,
 ) -> Result<TrialRecord, TampError> {
     let options = Options::default();
@@ -564,10 +623,11 @@ fn one_trial(
         candidates: eval.candidates,
         anneal: AnnealOptions { iterations: eval.iterations, ..AnnealOptions::default() },
         exact: (trial < eval.exact_labels).then(|| ExactLabels {
-            candidates: dataset.candidates,
-            penalty: dataset.penalty,
+            labelling: dataset.labelling(),
             seed: derive_seed(derive_seed(eval.seed, 2 * trial + 1), 1),
         }),
+        blocking: blocking.clone(),
+        strip: if trial == STRIP_TRIAL { strip.to_vec() } else { Vec::new() },
     };
     let start = start(model, spec.scene_seed, &settings)?;
     let mut plans = |plans: &[TampPlan]| anticipation.estimate(model, plans);

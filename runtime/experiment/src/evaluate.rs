@@ -6,14 +6,18 @@
 
 use serde::{Deserialize, Serialize};
 
-use atamp_tamp::anticipate::exact_vap;
+use atamp_keys::derive_seed;
+use atamp_tamp::anticipate::{exact_vap, Labelling};
 use atamp_tamp::decide::{myopic, run_sequence, Estimator};
 use atamp_tamp::geometric_need::needs_block_moved;
 use atamp_tamp::prepare::{prepare, AnnealOptions};
 use atamp_tamp::refine::Planner;
-use atamp_tamp::state::Situation;
+use atamp_tamp::state::{NamedValue, Situation};
+use atamp_tamp::task::goal_objects;
 use atamp_tamp::validate::validate_solved;
 use atamp_tamp::TampError;
+
+use crate::blocking::{Blocked, BlockingMeasure};
 
 /// The planners of a trial, in the order records list them.
 pub const PLANNERS: [&str; 4] = ["Myopic", "AntTAMP", "Prep+Myopic", "Prep+AntTAMP"];
@@ -43,15 +47,17 @@ pub struct TrialSpec {
     /// Label the random scene and the prepared state exactly, as datagen labels states, to
     /// set the estimates beside the truth; `None` for the trials that do not.
     pub exact: Option<ExactLabels>,
+    /// The experiment's measure of bodies left in another's way, if it has one.
+    pub blocking: Option<BlockingMeasure>,
+    /// The planners whose states this trial records, to be drawn as a strip.
+    pub strip: Vec<String>,
 }
 
 /// How a trial labels its two start states exactly: datagen's labeller and settings.
 #[derive(Clone, Copy, Debug)]
 pub struct ExactLabels {
-    /// Candidate plans per task.
-    pub candidates: usize,
-    /// The cost of a task without a plan.
-    pub penalty: f64,
+    /// How each task is solved and costed.
+    pub labelling: Labelling,
     /// The labeller's seed.
     pub seed: u64,
 }
@@ -105,6 +111,26 @@ pub struct PlannerRecord {
     /// before it was.
     #[serde(default)]
     pub needs_move: Vec<Option<bool>>,
+    /// Each task's number of bodies moved that its goal does not name: moved out of the way.
+    /// `None` where that is every body moved in every task (as in NAMO, whose goals name no
+    /// block a plan moves), so that such records read as `moved` and keep their bytes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub aside: Option<Vec<usize>>,
+    /// What the experiment's blocking measure found after each task it follows (`None` after
+    /// the others); empty where the experiment has no such measure.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub blocked: Vec<Option<Blocked>>,
+    /// The start and the state after each task, in the trial and for the planners the
+    /// experiment draws as a strip (`strip`); empty elsewhere.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub states: Vec<Vec<NamedValue>>,
+}
+
+impl PlannerRecord {
+    /// Each task's number of bodies moved out of the way.
+    pub fn aside(&self) -> &[usize] {
+        self.aside.as_deref().unwrap_or(&self.moved)
+    }
 }
 
 /// Runs the four planners of one trial from `start` (the trial's random scene): AntTAMP decides
@@ -132,8 +158,8 @@ pub fn run_trial(
             accepted: prepared.accepted,
             exact: match spec.exact {
                 Some(exact) => Some((
-                    exact_vap(planner, start, exact.candidates, exact.seed, exact.penalty)?.v_ap,
-                    exact_vap(planner, &prepared_start, exact.candidates, exact.seed, exact.penalty)?.v_ap,
+                    exact_vap(planner, start, &exact.labelling, exact.seed)?.v_ap,
+                    exact_vap(planner, &prepared_start, &exact.labelling, exact.seed)?.v_ap,
                 )),
                 None => None,
             },
@@ -159,10 +185,18 @@ pub fn run_trial(
             costs: Vec::new(),
             moved: Vec::new(),
             needs_move: Vec::new(),
+            aside: None,
+            blocked: Vec::new(),
+            states: Vec::new(),
         };
+        let drawn = spec.strip.iter().any(|planner| planner == name);
+        if drawn {
+            run.states.push(from.state.named(model));
+        }
+        let mut aside = Vec::with_capacity(tasks.len());
         // Where the sequence stood before each task: the last plan's end, as `run_sequence` went.
         let mut before = from.clone();
-        for task in &tasks {
+        for (position, task) in tasks.iter().enumerate() {
             let target = task.task.first_object();
             run.needs_move.push(match target {
                 Some(target) if before.body(target).is_some() => {
@@ -186,6 +220,28 @@ pub fn run_trial(
             }
             run.costs.push(task.decision.best.as_ref().map(|plan| plan.cost));
             run.moved.push(task.decision.best.as_ref().map_or(0, |plan| plan.moved(model)));
+            let named = goal_objects(model, &task.task)?;
+            aside.push(task.decision.best.as_ref().map_or(0, |plan| plan.moved_except(model, &named)));
+            if let Some(measure) = &spec.blocking {
+                // `before` is where this task's plan left the scene.
+                let seed = derive_seed(spec.sequence_seed, position as u64);
+                run.blocked.push(match measure.follows(&task.task) {
+                    true => Some(measure.measure(model, &before, seed)?),
+                    false => None,
+                });
+            }
+        }
+        if drawn {
+            let mut at = from.state.clone();
+            for task in &tasks {
+                if let Some(plan) = &task.decision.best {
+                    at = plan.end.clone();
+                }
+                run.states.push(at.named(model));
+            }
+        }
+        if aside != run.moved {
+            run.aside = Some(aside);
         }
         if record.tasks.is_empty() {
             record.tasks = tasks.iter().map(|task| task.task.describe(model)).collect();

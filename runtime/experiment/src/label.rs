@@ -4,7 +4,7 @@
 use std::ops::Range;
 
 use atamp_keys::derive_seed;
-use atamp_tamp::anticipate::exact_vap;
+use atamp_tamp::anticipate::{exact_vap, Labelling};
 use atamp_tamp::generate::generate;
 use atamp_tamp::{Planner, TampError};
 
@@ -39,11 +39,18 @@ pub struct DatasetSpec {
     pub seed: u64,
     /// Candidate plans per task.
     pub candidates: usize,
+    /// Further rounds of candidates for a task none of whose candidates found a plan.
+    pub retries: usize,
     /// The cost of a task without a plan.
     pub penalty: f64,
 }
 
 impl DatasetSpec {
+    /// How each state's label solves its tasks.
+    pub fn labelling(&self) -> Labelling {
+        Labelling { candidates: self.candidates, retries: self.retries, penalty: self.penalty }
+    }
+
     /// Checks the numbers as `atamp datagen` takes them (and `threads`, its `--threads`): every
     /// count at least 1, a finite penalty.
     pub fn check(&self, threads: Option<usize>) -> Result<(), ExperimentError> {
@@ -92,7 +99,7 @@ pub fn label_state(planner: &mut Planner<'_>, spec: &DatasetSpec, state: u64) ->
     let model = planner.model();
     let seeds = state_seeds(spec.seed, state);
     let situation = generate(model, seeds.scene, &planner.options().settings)?;
-    let label = exact_vap(planner, &situation, spec.candidates, seeds.planner, spec.penalty)?;
+    let label = exact_vap(planner, &situation, &spec.labelling(), seeds.planner)?;
     Ok(Record {
         state,
         scene_seed: seeds.scene,

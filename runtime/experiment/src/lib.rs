@@ -9,6 +9,7 @@
 //! line, and the CLI renders it. It links no libtorch: estimates run on the plain-Rust forward
 //! pass, and training is the `atamp-train` executable's.
 
+pub mod blocking;
 pub mod datagen;
 pub mod dataset;
 pub mod error;

@@ -8,11 +8,11 @@ use std::fmt::Write;
 use std::path::Path;
 
 use crate::evaluate::{is_prepared, TrialRecord};
-use crate::summary::{solved_average, Summary};
+use crate::summary::{solved_average, PlannerSummary, Summary};
 use serde::Serialize;
 
 use crate::label_check::LabelCheck;
-use crate::schema::{Experiment, Moves, Paths, Pipeline};
+use crate::schema::{Blocking, Experiment, Moves, Paths, Pipeline};
 use crate::store::StageTimes;
 
 mod budget;
@@ -104,6 +104,8 @@ pub struct Sources<'a> {
     pub stages: &'a StageTimes,
     /// The plot, linked relative to the report.
     pub plot: &'a str,
+    /// Trial 0's strip of states, linked relative to the report, where the experiment draws one.
+    pub strip: Option<&'a str>,
     /// The label check's finding, if it ran.
     pub label_check: Option<&'a LabelCheck>,
     /// `validation.md` of the output folder, if there is one: what the domain's settings were
@@ -123,7 +125,17 @@ pub fn markdown(sources: &Sources<'_>) -> String {
     text.push_str("<!-- Written by `atamp eval`; regenerate with `atamp eval … --report-only`. -->\n\n");
     headline(&mut text, experiment, summary);
     intervals(&mut text, pipeline, summary, &experiment.moves);
+    if let Some(blocking) = &experiment.blocking {
+        blocking_table(&mut text, summary, blocking);
+    }
     let _ = writeln!(text, "\n![Average cost of each task of the sequence, with 95% intervals]({plot})\n");
+    if let Some(strip) = sources.strip {
+        let _ = writeln!(
+            text,
+            "Trial 0, after each task ({}, one row each; items a task moved outlined in orange):\n\n![Trial 0's states after each task]({strip})\n",
+            experiment.strip.join(" above ")
+        );
+    }
     paper::against_paper(&mut text, experiment, summary, sources.trials);
     let _ = writeln!(text, "## Estimator\n\n{}", sources.estimator);
     checks::exact_labels(&mut text, sources.trials);
@@ -170,9 +182,17 @@ fn intervals(text: &mut String, pipeline: &Pipeline, summary: &Summary, moves: &
          Prep planners start from a state prepared by {} iterations of annealing, one per trial and shared by both.\n\n",
         summary.trials, pipeline.eval.tasks, pipeline.eval.candidates, pipeline.eval.iterations
     );
+    // Where goals name the bodies plans move (loading items), the columns count the bodies
+    // moved out of the way instead: a load moves its own items whatever it plans.
+    let aside = summary.planners.iter().all(|p| p.no_aside_fraction.is_some());
+    let way = if aside { " out of the way" } else { "" };
+    let none_moved = |p: &PlannerSummary| match aside {
+        true => p.no_aside_fraction.unwrap_or(p.no_move_fraction),
+        false => p.no_move_fraction,
+    };
     let _ = writeln!(
         text,
-        "| planner | average cost per task | 95% interval | below Myopic (paired 95% interval) | tasks with no {} moved | tasks whose plan moves {} | tasks that need one (geometry) | tasks without a plan |\n|---|---|---|---|---|---|---|---|",
+        "| planner | average cost per task | 95% interval | below Myopic (paired 95% interval) | tasks with no {} moved{way} | tasks whose plan moves {}{way} | tasks that need one (geometry) | tasks without a plan |\n|---|---|---|---|---|---|---|---|",
         moves.noun,
         moves.one()
     );
@@ -181,6 +201,7 @@ fn intervals(text: &mut String, pipeline: &Pipeline, summary: &Summary, moves: &
             format!("{:.1}% ({:.1} – {:.1}%)", 100.0 * gain.mean, 100.0 * gain.low, 100.0 * gain.high)
         });
         let needs = planner.needs_move_fraction.map_or("—".to_string(), |f| format!("{:.1}%", 100.0 * f));
+        let none_moved = none_moved(planner);
         let _ = writeln!(
             text,
             "| {} | {:.2} | {:.2} – {:.2} | {} | {:.1}% | {:.1}% | {} | {} of {} |",
@@ -189,25 +210,43 @@ fn intervals(text: &mut String, pipeline: &Pipeline, summary: &Summary, moves: &
             planner.cost.low,
             planner.cost.high,
             reduction,
-            100.0 * planner.no_move_fraction,
-            100.0 * (1.0 - planner.no_move_fraction),
+            100.0 * none_moved,
+            100.0 * (1.0 - none_moved),
             needs,
             planner.unsolved,
             planner.tasks
         );
     }
     let prepared: Vec<_> = summary.planners.iter().filter(|p| is_prepared(&p.planner)).collect();
-    let solved_prepared: f64 =
-        prepared.iter().map(|p| (p.tasks - p.unsolved) as f64 * p.no_move_fraction).sum();
+    let solved_prepared: f64 = prepared.iter().map(|p| (p.tasks - p.unsolved) as f64 * none_moved(p)).sum();
     let all_prepared: usize = prepared.iter().map(|p| p.tasks - p.unsolved).sum();
     if all_prepared > 0 {
         let _ = writeln!(
             text,
-            "\nFrom prepared states, {:.1}% of tasks were solved without moving {} (both Prep planners' tasks).",
+            "\nFrom prepared states, {:.1}% of tasks were solved without moving {}{way} (both Prep planners' tasks).",
             100.0 * solved_prepared / all_prepared as f64,
             moves.one()
         );
     }
+}
+
+/// `| planner | <the measure's heading> |`: each planner's share of bodies left in another's way.
+fn blocking_table(text: &mut String, summary: &Summary, blocking: &Blocking) {
+    let _ = writeln!(text, "\n| planner | {} |\n|---|---|", blocking.heading);
+    for planner in &summary.planners {
+        let share = match planner.blocking {
+            Some((_, 0)) | None => "—".to_string(),
+            Some((blocked, counted)) => {
+                format!("{:.1}% ({blocked} of {counted})", 100.0 * blocked as f64 / counted as f64)
+            }
+        };
+        let _ = writeln!(text, "| {} | {share} |", planner.planner);
+    }
+    let _ = writeln!(
+        text,
+        "\nAfter every `{}` task: of the bodies for which `{}` holds, those for which `{}` holds with some `?y` of another type.",
+        blocking.after, blocking.among, blocking.test
+    );
 }
 
 /// Each stage's wall time, their sum, and the threads and cores they ran on.
@@ -258,9 +297,13 @@ fn commands(text: &mut String, file: &Path, quick: bool, paths: &Paths, pipeline
     let domain = display(&paths.domain);
     let _ = writeln!(
         text,
-        "atamp datagen {domain} --states {} --candidates {} --seed {} --out {}",
+        "atamp datagen {domain} --states {} --candidates {}{} --seed {} --out {}",
         d.states,
         d.candidates,
+        match d.retries {
+            0 => String::new(),
+            retries => format!(" --retries {retries}"),
+        },
         d.seed,
         display(&paths.data())
     );

@@ -24,6 +24,14 @@ pub struct Experiment {
     /// How the report speaks of what plans move (NAMO's blocks by default).
     #[serde(default)]
     pub moves: Moves,
+    /// The share of bodies left in another's way after some tasks, which trials measure and
+    /// the report tabulates; none unless given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub blocking: Option<Blocking>,
+    /// The planners whose trial 0 the report draws as a strip of states, one row each (the
+    /// paper's figure 5, left: Myopic above AntTAMP); none unless given.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub strip: Vec<String>,
     /// The full-size pipeline.
     pub full: Pipeline,
     /// The small pipeline `--quick` runs.
@@ -57,6 +65,23 @@ impl Moves {
     }
 }
 
+/// Where plans leave bodies in one another's way: after every task named `after`, of the
+/// objects `?x` for which `among` holds, the share for which `test` holds with some `?y` of
+/// another type. The cabinet's: after `load`, the items `(in ?x cabinet)` that
+/// `(obstructs ?x ?y)` an item of another class, the paper's qualitative claim measured.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Blocking {
+    /// The task whose end states are measured, by its name in the distribution.
+    pub after: String,
+    /// An observed or tested atom over `?x` and objects: the bodies counted.
+    pub among: String,
+    /// An observed or tested atom over `?x` and `?y`: whether `?x` is in `?y`'s way.
+    pub test: String,
+    /// The table's heading for the share, as the report prints it.
+    pub heading: String,
+}
+
 /// One size of the pipeline, and where it writes.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -85,6 +110,11 @@ pub struct DatagenStage {
     pub states: u64,
     /// Candidate plans per task in a label.
     pub candidates: usize,
+    /// Further rounds of as many candidates for a task none of whose candidates found a plan
+    /// ([`atamp_tamp::anticipate::Labelling::retries`]); none unless given, and then not written
+    /// back (results files of experiments without retries keep their bytes).
+    #[serde(default, skip_serializing_if = "crate::schema::is_zero")]
+    pub retries: usize,
     /// The dataset's seed.
     pub seed: u64,
     /// Label the first states again with the decisions' candidates and compare
@@ -204,4 +234,9 @@ impl Experiment {
             },
         }
     }
+}
+
+/// Whether a count is zero: fields that are zero unless given are left out where written.
+pub(crate) fn is_zero(count: &usize) -> bool {
+    *count == 0
 }

@@ -31,6 +31,14 @@ pub struct PlannerSummary {
     pub by_position: Vec<Interval>,
     /// The share of solved tasks whose plan moved no body.
     pub no_move_fraction: f64,
+    /// The share of solved tasks whose plan moved no body out of the way (none its goal does
+    /// not name); `None` where that is every body moved (see [`PlannerRecord::aside`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub no_aside_fraction: Option<f64>,
+    /// The experiment's blocking measure over every state it was taken in: bodies in another's
+    /// way, and bodies counted; `None` where the experiment has none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub blocking: Option<(usize, usize)>,
     /// The share of tasks that geometry alone demanded a block moved for, over the tasks the
     /// question applies to; `None` where none was recorded (trials from before it was).
     #[serde(default)]
@@ -113,6 +121,18 @@ pub fn summarise(trials: &[&TrialRecord]) -> Summary {
                 })
                 .collect();
             let tasks: usize = runs.iter().map(|run| run.costs.len()).sum();
+            let aside: Vec<usize> = runs
+                .iter()
+                .flat_map(|run| {
+                    run.costs.iter().zip(run.aside()).filter(|(c, _)| c.is_some()).map(|(_, m)| *m)
+                })
+                .collect();
+            let no_aside_fraction = (runs.iter().any(|run| run.aside.is_some()) && !aside.is_empty())
+                .then(|| aside.iter().filter(|m| **m == 0).count() as f64 / aside.len() as f64);
+            let measured: Vec<_> = runs.iter().flat_map(|run| run.blocked.iter().flatten()).collect();
+            let blocking = runs.iter().any(|run| !run.blocked.is_empty()).then(|| {
+                (measured.iter().map(|b| b.blocking).sum(), measured.iter().map(|b| b.counted).sum())
+            });
             let needs: Vec<bool> =
                 runs.iter().flat_map(|run| run.needs_move.iter().flatten().copied()).collect();
             let needs_move_fraction =
@@ -125,6 +145,8 @@ pub fn summarise(trials: &[&TrialRecord]) -> Summary {
                     0 => 0.0,
                     n => solved.iter().filter(|m| **m == 0).count() as f64 / n as f64,
                 },
+                no_aside_fraction,
+                blocking,
                 needs_move_fraction,
                 unsolved: tasks - solved.len(),
                 tasks,

@@ -19,7 +19,7 @@ fn random_scene() -> Result<Model> {
 #[test]
 fn a_state_label_depends_on_its_seeds_only() -> Result {
     let model = random_scene()?;
-    let spec = DatasetSpec { states: 5, part_size: 2, seed: 42, candidates: 1, penalty: 1000.0 };
+    let spec = DatasetSpec { states: 5, part_size: 2, seed: 42, candidates: 1, retries: 0, penalty: 1000.0 };
     assert_eq!(spec.parts(), 3);
     assert_eq!(spec.part_states(2), 4..5);
     // A part labelled by one planner, state after state, equals its states labelled each by a
@@ -55,7 +55,7 @@ fn parts_and_the_manifest_are_written_whole_and_read_back() -> Result {
     let dir = std::env::temp_dir().join(format!("atamp-anticipate-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir)?;
-    let spec = DatasetSpec { states: 3, part_size: 2, seed: 1, candidates: 1, penalty: 1000.0 };
+    let spec = DatasetSpec { states: 3, part_size: 2, seed: 1, candidates: 1, retries: 0, penalty: 1000.0 };
     let mut planner = Planner::new(&model, Options::default())?;
     for index in (0..spec.parts()).rev() {
         label_part(&mut planner, &spec, index, || {})?.write(&dir)?;
@@ -68,6 +68,7 @@ fn parts_and_the_manifest_are_written_whole_and_read_back() -> Result {
         part_size: 2,
         seed: 1,
         candidates: 1,
+        retries: 0,
         penalty: 1000.0,
     };
     manifest.write(&dir)?;

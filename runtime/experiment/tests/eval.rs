@@ -139,6 +139,7 @@ fn the_label_check_compares_the_dataset_with_labels_made_as_decisions() -> Resul
         part_size: 100,
         seed: experiment.quick.datagen.seed,
         candidates: 1,
+        retries: 0,
         penalty: atamp_tamp::anticipate::DEFAULT_PENALTY,
     };
     atamp_experiment::datagen::generate(

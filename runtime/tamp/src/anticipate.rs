@@ -19,6 +19,20 @@ pub const DEFAULT_CANDIDATES: usize = 10;
 /// What a task without a plan costs when no penalty is asked for.
 pub const DEFAULT_PENALTY: f64 = 1000.0;
 
+/// How a label solves each task of the distribution.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Labelling {
+    /// Candidate plans per task; the cheapest is the task's cost.
+    pub candidates: usize,
+    /// Further rounds of as many fresh candidates for a task none of whose candidates found a
+    /// plan, before it counts at the penalty. A candidate that exhausts its skeletons on a hard
+    /// state is a draw of the sampler, not a verdict on the state: counting it at the penalty
+    /// would make the label mostly the luck of a few candidates.
+    pub retries: usize,
+    /// The cost of a task without a plan after every round.
+    pub penalty: f64,
+}
+
 /// One task's part of a label.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TaskCost {
@@ -40,18 +54,17 @@ pub struct Label {
 }
 
 /// The exact anticipatory cost of `situation`: every instance of the model's task distribution
-/// is solved `candidates` times and its cheapest plan kept. Instance `i` decides with the seed
-/// `derive_seed(seed, i)`, and its candidates with the seeds [`crate::decide::best_of`] derives
-/// from that. Plans are costed on their checks ([`cheapest_checked`]): arm paths, which change
-/// no cost, are not planned for a label.
-/// Probabilities are the instances' weights divided by their sum; a task that no candidate plans
-/// is recorded with `cost: None` and counts at `penalty`.
+/// is solved `labelling.candidates` times and its cheapest plan kept. Instance `i` decides with
+/// the seed `derive_seed(seed, i)`, and its candidates with the seeds [`crate::decide::best_of`]
+/// derives from that; retry round `r` (from 1) with `derive_seed(derive_seed(seed, i), r)`.
+/// Plans are costed on their checks ([`cheapest_checked`]): arm paths, which change no cost, are
+/// not planned for a label. Probabilities are the instances' weights divided by their sum; a
+/// task that no round plans is recorded with `cost: None` and counts at the penalty.
 pub fn exact_vap(
     planner: &mut Planner<'_>,
     situation: &Situation,
-    candidates: usize,
+    labelling: &Labelling,
     seed: u64,
-    penalty: f64,
 ) -> Result<Label, TampError> {
     let model = planner.model();
     let weighted = instances(model)?;
@@ -66,9 +79,16 @@ pub fn exact_vap(
     let mut label = Label { v_ap: 0.0, tasks: Vec::with_capacity(weighted.len()) };
     for (index, (instance, weight)) in weighted.iter().enumerate() {
         let probability = weight / total;
-        let cost =
-            cheapest_checked(planner, situation, instance, derive_seed(seed, index as u64), candidates)?;
-        label.v_ap += probability * cost.unwrap_or(penalty);
+        let instance_seed = derive_seed(seed, index as u64);
+        let mut cost = cheapest_checked(planner, situation, instance, instance_seed, labelling.candidates)?;
+        for round in 1..=labelling.retries as u64 {
+            if cost.is_some() {
+                break;
+            }
+            let round_seed = derive_seed(instance_seed, round);
+            cost = cheapest_checked(planner, situation, instance, round_seed, labelling.candidates)?;
+        }
+        label.v_ap += probability * cost.unwrap_or(labelling.penalty);
         label.tasks.push(TaskCost { task: instance.describe(model), probability, cost });
     }
     Ok(label)

@@ -35,17 +35,23 @@ pub fn class_colour(model: &Model, object: ObjectId) -> &'static str {
     movable_types.iter().position(|t| *t == own).map_or("#9a9a9a", |i| PALETTE[i % PALETTE.len()])
 }
 
-/// The elevations of `after`'s furniture, side by side from `top` down: the SVG and the height it
-/// takes. Nothing for a planar domain.
-pub fn elevations(
-    model: &Model,
-    before: &ContinuousState,
-    after: &ContinuousState,
-    top: f64,
-) -> (String, f64) {
+/// Elevations drawn: the SVG and the room they take.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Elevations {
+    /// The SVG elements.
+    pub svg: String,
+    /// Their width, gaps included (px).
+    pub width: f64,
+    /// Their height below `top`, gaps included (px); 0 for a planar domain.
+    pub height: f64,
+}
+
+/// The elevations of `after`'s furniture, side by side from `top` down, items moved since
+/// `before` outlined. Nothing for a planar domain.
+pub fn elevations(model: &Model, before: &ContinuousState, after: &ContinuousState, top: f64) -> Elevations {
     let mut svg = String::new();
     if !model.spatial {
-        return (svg, 0.0);
+        return Elevations::default();
     }
     let (min, max) = model.workspace;
     let centre = ((min.x + max.x) / 2.0, (min.y + max.y) / 2.0);
@@ -122,7 +128,7 @@ pub fn elevations(
         left += width + GAP;
         tallest = tallest.max(height + 20.0);
     }
-    (svg, if tallest > 0.0 { tallest + GAP } else { 0.0 })
+    Elevations { svg, width: left, height: if tallest > 0.0 { tallest + GAP } else { 0.0 } }
 }
 
 /// Each part's bounding box in the world, a compound's parts one by one. An upright solid of

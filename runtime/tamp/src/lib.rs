@@ -12,6 +12,7 @@ pub mod decide;
 pub mod deferred;
 pub mod elevation;
 pub mod error;
+pub mod facts;
 pub mod featurise;
 pub mod generate;
 pub mod geometric_need;
@@ -29,6 +30,7 @@ pub mod robots;
 pub mod scene_choice;
 pub mod shapes;
 pub mod state;
+pub mod strip;
 pub mod task;
 pub mod validate;
 

@@ -2,6 +2,7 @@
 //! the test facts refinement asserted, the final continuous state), or the report of why there
 //! is none.
 
+use atamp_compiler::ir::ObjectId;
 use serde::{Deserialize, Serialize};
 
 use crate::state::ContinuousState;
@@ -100,6 +101,12 @@ impl TampPlan {
 
     /// How many bodies other than the robot end somewhere else than they started.
     pub fn moved(&self, model: &crate::Model) -> usize {
+        self.moved_except(model, &[])
+    }
+
+    /// How many bodies, not the robot and not one of `kept`, end where they did not start: with
+    /// a task's goal objects as `kept`, the bodies moved out of the way.
+    pub fn moved_except(&self, model: &crate::Model, kept: &[ObjectId]) -> usize {
         let robot = model.robot();
         self.start
             .values
@@ -107,6 +114,7 @@ impl TampPlan {
             .filter(|((function, arguments), value)| {
                 *function == model.pose
                     && arguments.as_slice() != [robot]
+                    && !(arguments.len() == 1 && kept.contains(&arguments[0]))
                     && self.end.values.get(&(*function, arguments.clone())) != Some(*value)
             })
             .count()

@@ -7,7 +7,7 @@ use std::fmt::Write;
 use atamp_compiler::ir::ObjectId;
 use atamp_geometry::Shape2;
 
-use crate::elevation::{class_colour, elevations};
+use crate::elevation::{class_colour, elevations, Elevations};
 use crate::model::Model;
 use crate::plan::TampPlan;
 use crate::shapes::footprint;
@@ -52,7 +52,7 @@ pub fn render_states(
     let (width, room_height) =
         ((max.x - min.x) * SCALE + 2.0 * MARGIN, (max.y - min.y) * SCALE + 2.0 * MARGIN + 24.0);
     // A spatial domain's furniture is drawn below the room, seen from it.
-    let (front, below) = elevations(model, before, after, room_height + 16.0);
+    let Elevations { svg: front, height: below, .. } = elevations(model, before, after, room_height + 16.0);
     let height = if below > 0.0 { room_height + 16.0 + below } else { room_height };
     let x = |v: f64| MARGIN + (v - min.x) * SCALE;
     let y = |v: f64| MARGIN + (max.y - v) * SCALE;

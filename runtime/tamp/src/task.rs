@@ -300,6 +300,27 @@ pub fn ground_instance(model: &Model, instance: &TaskInstance) -> Result<GroundT
     Ok(ground(&model.domain, &problem))
 }
 
+/// The objects the ground goal of an instance names, in id order: the bodies a task is about,
+/// so that a plan moving any other has moved it out of the way.
+pub fn goal_objects(model: &Model, instance: &TaskInstance) -> Result<Vec<ObjectId>, TampError> {
+    fn literals(condition: &atamp_compiler::ground::GroundCondition, out: &mut Vec<usize>) {
+        use atamp_compiler::ground::GroundCondition::*;
+        match condition {
+            True | False => {}
+            Literal(fact, _) => out.push(fact.0 as usize),
+            And(parts) | Or(parts) => parts.iter().for_each(|part| literals(part, out)),
+        }
+    }
+    let ground = ground_instance(model, instance)?;
+    let mut facts = Vec::new();
+    literals(&ground.goal, &mut facts);
+    let mut objects: Vec<ObjectId> =
+        facts.iter().flat_map(|&f| ground.facts[f].arguments.iter().copied()).collect();
+    objects.sort_unstable();
+    objects.dedup();
+    Ok(objects)
+}
+
 /// `condition` with the task parameters (slots `0..arguments.len()`) replaced by what is bound
 /// to them: an object for an object parameter; and `(member-of ?x ?cs)`, for a subset `?cs`,
 /// by whether `?x` is of one of its classes (for a quantified `?x`, a disjunction of equalities

@@ -7,13 +7,17 @@ mod support;
 
 use support::{fixed_start, model, Result, NAMO, OPEN, WALL};
 
-use atamp_tamp::anticipate::{exact_vap, Label};
+use atamp_tamp::anticipate::{exact_vap, Label, Labelling};
 use atamp_tamp::{Model, Options, Planner};
 
 fn label(model: &Model, candidates: usize, seed: u64, penalty: f64) -> Result<Label> {
+    retried(model, Labelling { candidates, retries: 0, penalty }, seed)
+}
+
+fn retried(model: &Model, labelling: Labelling, seed: u64) -> Result<Label> {
     let start = fixed_start(model)?;
     let mut planner = Planner::new(model, Options::default())?;
-    Ok(exact_vap(&mut planner, &start, candidates, seed, penalty)?)
+    Ok(exact_vap(&mut planner, &start, &labelling, seed)?)
 }
 
 /// The label's own definition, recomputed from what it records.
@@ -56,6 +60,25 @@ fn a_task_without_a_plan_is_recorded_as_none_and_counts_at_the_penalty() -> Resu
     let unsolved: f64 = low.tasks.iter().filter(|t| t.cost.is_none()).map(|t| t.probability).sum();
     assert!(unsolved >= 0.1 - 1e-12);
     assert!((high.v_ap - low.v_ap - unsolved * 4000.0).abs() < 1e-6, "{} {}", low.v_ap, high.v_ap);
+    Ok(())
+}
+
+#[test]
+fn retries_solve_again_only_the_tasks_without_a_plan() -> Result {
+    // b10 cannot be reached at all, so every round fails it; the other tasks found a plan in the
+    // first round and keep its cost, whatever the rounds after would have drawn.
+    let cramped = NAMO.replace("(std/near-pose ?o 1.5 floor)", "(std/near-pose ?o 0 floor)");
+    let model = model(&cramped, WALL)?;
+    let once = retried(&model, Labelling { candidates: 1, retries: 0, penalty: 1000.0 }, 3)?;
+    let thrice = retried(&model, Labelling { candidates: 1, retries: 2, penalty: 1000.0 }, 3)?;
+    assert_eq!(thrice.tasks[9].cost, None);
+    for (a, b) in once.tasks.iter().zip(&thrice.tasks) {
+        match a.cost {
+            Some(cost) => assert_eq!(b.cost, Some(cost), "{}", a.task),
+            None => assert!(b.cost.is_none() || a.task != "(reach b10)", "{}", a.task),
+        }
+    }
+    assert!(thrice.v_ap <= once.v_ap + 1e-9, "{} {}", once.v_ap, thrice.v_ap);
     Ok(())
 }
 

@@ -14,6 +14,8 @@ use atamp_geometry::{pose2, Mobility, Planar, Probe, Shape2};
 use atamp_search::SearchTask;
 use atamp_stdlib::{Region, Value};
 use atamp_tamp::decide::best_of;
+use atamp_tamp::facts::Atom;
+use atamp_tamp::featurise::{featurise, find, signature};
 use atamp_tamp::generate::generate;
 use atamp_tamp::interpret::{Bound, Interpreter};
 use atamp_tamp::load::compile_text;
@@ -494,5 +496,78 @@ fn validation_rejects_an_item_set_down_inside_another() -> Result {
     let model = Model::new(&program, GIVEN)?;
     let message = validation(&model, &plan)?.err().ok_or("a bowl set down inside the mug passed")?;
     assert_eq!(message, "step 3 `place bowl1 cabinet`: `mug1` overlaps `bowl1` after it");
+    Ok(())
+}
+
+/// The cabinet's edge feature `(std/count-between ?x ?y item :ignore same-class …)` between two
+/// objects of the fixed scene, Fetch standing before the cabinet.
+fn count_between(from: &str, to: &str) -> Result<f32> {
+    counted(from, to, &[])
+}
+
+/// The same, with some items first moved to the poses given.
+fn counted(from: &str, to: &str, moved: &[(&str, [f64; 6])]) -> Result<f32> {
+    let (_, scene) = repository("domains/cabinet/front-and-back.atamp")?;
+    let (domain_path, domain) = repository("domains/cabinet/cabinet.atamp")?;
+    let program =
+        compile_text(&[(&domain_path, &domain), (&domain_path.replace("cabinet.atamp", "s.atamp"), &scene)])?;
+    let model = Model::new(&program, GIVEN)?;
+    let featurisation = find(&program, program.scenes[GIVEN].domain, None)?;
+    let mut situation = Situation::new(
+        &model,
+        ContinuousState::from_scene(&model.scene, &model.domain),
+        &Options::default().settings,
+    )?;
+    let fetch = model.object("fetch").ok_or("no fetch")?;
+    situation.assign(&model, model.pose, &[fetch], vec![0.56, 0.0, 0.0, 0.0, 0.0, 0.0])?;
+    for (name, pose) in moved {
+        let item = model.object(name).ok_or("no item")?;
+        situation.assign(&model, model.pose, &[item], pose.to_vec())?;
+    }
+    let graph = featurise(&model, featurisation, &situation)?;
+    let row = |name: &str| graph.nodes.iter().position(|o| model.name(*o) == name).ok_or("no node");
+    let edge = graph.edge(row(from)?, row(to)?).ok_or("no edge")?;
+    let names = signature(&model.domain, featurisation).edge_features;
+    let before = names.iter().position(|c| c.name.starts_with("(std/count-between")).ok_or("no count")?;
+    let column: usize = names[..before].iter().map(|c| c.width).sum();
+    Ok(graph.edge_row(edge)[column])
+}
+
+#[test]
+fn count_between_sees_the_item_in_front_of_another_and_nothing_from_furniture() -> Result {
+    // From Fetch's column, level with the mug on the lower shelf: the bowl stands in between.
+    assert_eq!(count_between("fetch", "mug1")?, 1.0);
+    assert_eq!(count_between("mug1", "fetch")?, 1.0);
+    assert_eq!(count_between("fetch", "bowl1")?, 0.0, "nothing stands before the bowl");
+    assert_eq!(count_between("fetch", "bottle1")?, 0.0, "the upper shelf is clear");
+    // A fixed end has no one point that items lie between: the paper's zero.
+    assert_eq!(count_between("cabinet", "mug1")?, 0.0);
+    assert_eq!(count_between("table", "bowl1")?, 0.0);
+    // Even with an item on the segment from the cabinet's floor point to the bottle above it.
+    let on_the_way = [("mug2", [1.216, 0.11, 0.471, 0.0, 0.0, 0.0])];
+    assert_eq!(counted("cabinet", "bottle1", &on_the_way)?, 0.0);
+    Ok(())
+}
+
+#[test]
+fn an_observed_or_tested_atom_holds_as_its_definition_finds() -> Result {
+    let (model, mut situation) = front_and_back()?;
+    let fetch = model.object("fetch").ok_or("no fetch")?;
+    situation.assign(&model, model.pose, &[fetch], vec![0.56, 0.0, 0.0, 0.0, 0.0, 0.0])?;
+    let object = |name: &str| model.object(name).ok_or(format!("no {name}"));
+    let atom = |name: &str, arguments: &[&str]| -> Result<Atom> {
+        let arguments = arguments.iter().map(|a| object(a)).collect::<std::result::Result<_, _>>()?;
+        Ok(Atom::new(&model, name, arguments)?)
+    };
+    assert!(atom("obstructs", &["bowl1", "mug1"])?.holds(&model, &situation, 0)?);
+    assert!(!atom("obstructs", &["mug1", "bowl1"])?.holds(&model, &situation, 0)?);
+    assert!(atom("in", &["mug1", "cabinet"])?.holds(&model, &situation, 0)?);
+    assert!(atom("in", &["mug2", "table"])?.holds(&model, &situation, 0)?);
+    assert!(!atom("in", &["mug2", "cabinet"])?.holds(&model, &situation, 0)?);
+    // Facts that only actions change are not decided from where bodies are.
+    let error = atom("holding", &["mug1"]).err().ok_or("`holding` was decided")?.to_string();
+    assert!(error.contains("neither observed nor tested"), "{error}");
+    let error = atom("in", &["mug1"]).err().ok_or("one argument was taken")?.to_string();
+    assert!(error.contains("takes 2 arguments, not 1"), "{error}");
     Ok(())
 }

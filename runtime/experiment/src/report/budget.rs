@@ -81,6 +81,7 @@ mod tests {
             datagen: DatagenStage {
                 states: 1000,
                 candidates: 10,
+                retries: 0,
                 seed: 0,
                 check: Some(LabelCheckStage { states: 50, candidates: 100 }),
             },
