@@ -243,14 +243,11 @@ impl Decision {
                 crate::plan::MovedPart::Base => format!("drives {:.2} m", m.length),
                 crate::plan::MovedPart::Arm => format!("arm {} configurations", m.path.len()),
             });
-            out += &format!(
-                "{:>4}. {:<20} {:>9.2}  {} {}\n",
-                index + 1,
-                step.action,
-                step.cost,
-                driven,
-                values.join(" ")
-            );
+            let said: Vec<String> = std::iter::once(driven).chain(values).filter(|s| !s.is_empty()).collect();
+            let line =
+                format!("{:>4}. {:<20} {:>9.2}  {}", index + 1, step.action, step.cost, said.join(" "));
+            out += line.trim_end();
+            out.push('\n');
         }
         out
     }
