@@ -39,17 +39,18 @@ impl Atom {
         let find = |defs: &[atamp_compiler::ir::TestDef]| {
             defs.iter().position(|d| d.predicate.0 as usize == predicate)
         };
-        let definition =
-            match (find(&model.domain.observations), find(&model.domain.tests)) {
-                (Some(i), _) => Definition::Observed(i),
-                (None, Some(i)) => Definition::Tested(i),
-                (None, None) => return Err(TampError::model(
+        let definition = match (find(&model.domain.observations), find(&model.domain.tests)) {
+            (Some(i), _) => Definition::Observed(i),
+            (None, Some(i)) => Definition::Tested(i),
+            (None, None) => {
+                return Err(TampError::model(
                     format!(
                         "`{name}` is neither observed nor tested: nothing decides it from where bodies are"
                     ),
                     "name a predicate the domain defines with `(:observe …)` or `(:test …)`",
-                )),
-            };
+                ))
+            }
+        };
         let wanted = model.domain.predicates[predicate].parameters.len();
         if arguments.len() != wanted {
             return Err(TampError::model(
