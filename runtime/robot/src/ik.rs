@@ -31,10 +31,7 @@ impl IkTarget {
 pub struct IkOptions {
     /// Damping λ: larger is steadier near singularities, slower elsewhere.
     pub damping: f64,
-    /// Iterations per start. A start that has not converged in 50 damped steps seldom does:
-    /// on 200 reachable Fetch targets (the `ik_iterations` example), starts capped at 50 solved
-    /// 198 within 32 starts in two thirds of the time starts capped at 150 took, and a target
-    /// out of reach, which exhausts every start, costs a third as much.
+    /// Iterations per start.
     pub max_iterations: usize,
     /// Random restarts after the first start.
     pub restarts: usize,
@@ -50,7 +47,7 @@ impl Default for IkOptions {
     fn default() -> Self {
         IkOptions {
             damping: 0.05,
-            max_iterations: 50,
+            max_iterations: 150,
             restarts: 30,
             position_tolerance: 1e-4,
             orientation_tolerance: 1e-3,

@@ -263,11 +263,7 @@ fn write_settings(key: &mut KeyBytes, settings: &Settings) {
     let IkOptions { damping, max_iterations, restarts, position_tolerance, orientation_tolerance, max_step } =
         ik;
     key.write_f64(*damping);
-    // IK's iteration cap is keyed where a memoised builtin reads it (`std/blocks-grasp`'s
-    // approach, by its question); here stands the cap every key was made with before it fell
-    // from 150 to 50, so that NAMO's memoised drives, which no IK touches, keep their seeds.
-    let _ = max_iterations;
-    key.write_usize(KEYED_IK_ITERATIONS);
+    key.write_usize(*max_iterations);
     key.write_usize(*restarts);
     // Where two retired settings of the gripper-cast obstruction test stood (its standoff, 0.3 m,
     // and its approach directions, 8): their values are kept, so that every key, and the seed of
@@ -279,8 +275,6 @@ fn write_settings(key: &mut KeyBytes, settings: &Settings) {
     key.write_usize(*attempts);
 }
 
-/// The IK iteration cap settings keys were written with (see [`write_settings`]).
-const KEYED_IK_ITERATIONS: usize = 150;
 /// The value the retired `standoff` setting always had (m), still written into keys.
 const RETIRED_STANDOFF: f64 = 0.3;
 /// The value the retired `approach_directions` setting always had, still written into keys.

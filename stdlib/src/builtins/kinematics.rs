@@ -258,7 +258,6 @@ pub fn blocks_grasp(
         Value::Pose3(reach.target),
         Value::Real(scene.settings.approach),
         Value::Real(scene.settings.arm_resolution),
-        Value::Real(scene.settings.ik.max_iterations as f64),
     ];
     let found = memoized(context, "std/blocks-grasp/approach", &question, |context, seed| {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
