@@ -16,12 +16,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let limits = chain.limits(&robot);
     let carry = vec![0.1, 0.0, -1.2, 0.0, -1.49, 0.0, -0.85, 0.0];
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let targets: Vec<IkTarget> = (0..200)
-        .map(|_| {
-            let q = random_configuration(&limits, &mut rng);
-            IkTarget::pose(&chain.frames(&robot, &q).unwrap().tip)
-        })
-        .collect();
+    let mut targets = Vec::with_capacity(200);
+    for _ in 0..200 {
+        let q = random_configuration(&limits, &mut rng);
+        targets.push(IkTarget::pose(&chain.frames(&robot, &q)?.tip));
+    }
     for iterations in [20, 30, 50, 80, 150] {
         let options = IkOptions { max_iterations: iterations, restarts: 0, ..IkOptions::default() };
         let began = Instant::now();
