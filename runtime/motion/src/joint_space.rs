@@ -1,10 +1,11 @@
 //! Joint space: a kinematic chain's coordinates within their limits (continuous joints wrap),
 //! valid where the chain's link shapes, placed by forward kinematics, touch no obstacle and the
-//! robot does not touch itself.
+//! robot does not touch itself; a held item moves with the gripper and is checked as one of its
+//! shapes.
 
 use std::cell::Cell;
 
-use atamp_geometry::{BodyId, Pose3, World3};
+use atamp_geometry::{BodyId, Pose3, Shape3, World3};
 use atamp_robot::{Chain, LinkShapes, RobotModel, SelfCollision};
 use rand_chacha::ChaCha8Rng;
 
@@ -23,6 +24,8 @@ pub struct JointSpace<'a> {
     limits: Vec<Option<(f64, f64)>>,
     resolution: f64,
     obstacles: Obstacles,
+    /// The held item's name, shape and pose in the tip link's frame.
+    held: Option<(String, Shape3, Pose3)>,
     checks: Cell<u64>,
 }
 
@@ -51,8 +54,22 @@ impl<'a> JointSpace<'a> {
             limits,
             resolution,
             obstacles,
+            held: None,
             checks: Cell::new(0),
         })
+    }
+
+    /// The same space with the gripper holding `item`, of `shape`, at `grip` in the tip link's
+    /// frame: the item moves with the tip, touches no obstacle and no link of the robot but the
+    /// gripper's, and edges are stepped finely enough for its points too. The item's own body
+    /// in the world is the caller's to leave out of the obstacles.
+    pub fn holding(mut self, item: &str, shape: &Shape3, grip: Pose3) -> Result<Self, MotionError> {
+        self.shapes = self.shapes.holding(self.model, self.chain, shape, grip)?;
+        if let Some(self_collision) = self.self_collision.take() {
+            self.self_collision = Some(self_collision.holding(self.model, self.chain, shape, grip)?);
+        }
+        self.held = Some((item.to_string(), shape.clone(), grip));
+        Ok(self)
     }
 
     /// Each coordinate's limits; `None` for a continuous joint.
@@ -69,17 +86,27 @@ impl<'a> JointSpace<'a> {
     /// it (links joined by a joint excepted). Planning for a robot wants it; a benchmark against
     /// a peer that checks no self-collision does not.
     pub fn with_self_collision(mut self) -> Result<Self, MotionError> {
-        self.self_collision = Some(SelfCollision::new(self.model, self.chain)?);
+        let mut self_collision = SelfCollision::new(self.model, self.chain)?;
+        if let Some((_, shape, grip)) = &self.held {
+            self_collision = self_collision.holding(self.model, self.chain, shape, *grip)?;
+        }
+        self.self_collision = Some(self_collision);
         Ok(self)
     }
 
     /// What the robot touches at `q`, in words for a report: the first body of the world it
-    /// touches, else the first pair of its own links; none when it is free.
+    /// (or the item it holds) touches, else the first pair of its own links, else the link its
+    /// held item touches; none when it is free.
     pub fn contact(&self, q: &[f64]) -> Result<Option<String>, MotionError> {
         if let Some(hit) = self.first_hit(q, |_| true)? {
             return Ok(Some(format!("`{}`", self.world.body(hit)?.name)));
         }
-        Ok(self.self_contact(q)?.map(|(a, b)| format!("the robot itself (`{a}` and `{b}`)")))
+        if let Some((a, b)) = self.self_contact(q)? {
+            return Ok(Some(format!("the robot itself (`{a}` and `{b}`)")));
+        }
+        Ok(self
+            .held_contact(q)?
+            .map(|(item, link)| format!("the robot itself (the held `{item}` and `{link}`)")))
     }
 
     /// The first pair of the robot's links that touch each other at `q`, by name; none when
@@ -89,6 +116,16 @@ impl<'a> JointSpace<'a> {
         let names =
             |(a, b): (usize, usize)| (self.model.links[a].name.clone(), self.model.links[b].name.clone());
         Ok(self_collision.first_contact(self.model, self.chain, q)?.map(names))
+    }
+
+    /// The held item and the robot's link it touches at `q`, by name; none when nothing is
+    /// held, it touches no link, or self-collision is not checked.
+    pub fn held_contact(&self, q: &[f64]) -> Result<Option<(String, String)>, MotionError> {
+        let (Some(self_collision), Some((item, ..))) = (&self.self_collision, &self.held) else {
+            return Ok(None);
+        };
+        let link = self_collision.held_contact(self.model, self.chain, q)?;
+        Ok(link.map(|link| (item.clone(), self.model.links[link].name.clone())))
     }
 
     fn difference(&self, i: usize, a: f64, b: f64) -> f64 {
@@ -140,7 +177,9 @@ impl ConfigurationSpace for JointSpace<'_> {
         if q.len() != self.dimension() {
             return Err(MotionError::WrongDimension { expected: self.dimension(), got: q.len() });
         }
-        Ok(self.first_hit(q, |_| true)?.is_none() && self.self_contact(q)?.is_none())
+        Ok(self.first_hit(q, |_| true)?.is_none()
+            && self.self_contact(q)?.is_none()
+            && self.held_contact(q)?.is_none())
     }
 
     /// Turning joint k by Δq_k moves no point farther than reach_k·|Δq_k| (reach_k bounds the

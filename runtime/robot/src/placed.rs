@@ -1,7 +1,7 @@
 //! A robot's collision shapes placed by forward kinematics: compiled once, then posed for each
 //! configuration a planner checks.
 
-use atamp_geometry::{Pose3, Probe, Spatial};
+use atamp_geometry::{Pose3, Probe, Shape3, Spatial};
 
 use crate::chain::Chain;
 use crate::error::RobotError;
@@ -32,6 +32,20 @@ impl LinkShapes {
         }
         let reach = reach_bounds(model, chain, &shapes)?;
         Ok(LinkShapes { shapes, reach })
+    }
+
+    /// The same shapes and a held item's: `shape`, at `grip` in the tip link's frame, moves with
+    /// the tip as one of its shapes, and the reach bounds grow to cover it.
+    pub fn holding(
+        mut self,
+        model: &RobotModel,
+        chain: &Chain,
+        shape: &Shape3,
+        grip: Pose3,
+    ) -> Result<LinkShapes, RobotError> {
+        self.shapes.push((chain.tip, grip, Probe::new(shape)?));
+        self.reach = reach_bounds(model, chain, &self.shapes)?;
+        Ok(self)
     }
 
     /// Each shape's pose in the chain's base frame at configuration `q`, composed with `base`.

@@ -4,9 +4,10 @@
 //! apart (a link and its grandparent: the fitted primitives of a shoulder overlap the torso's
 //! whenever it turns, Fetch's shoulder-lift link lies inside the torso's box at most pans);
 //! links no joint of the chain moves apart; and pairs that touch at the chain's zero
-//! configuration, the URDF's own pose.
+//! configuration, the URDF's own pose. A held item moves with the gripper and is checked
+//! against every link the gripper moves relative to.
 
-use atamp_geometry::{Dimension, Pose3, Probe, Spatial};
+use atamp_geometry::{Dimension, Pose3, Probe, Shape3, Spatial};
 
 use crate::chain::Chain;
 use crate::error::RobotError;
@@ -19,6 +20,17 @@ pub struct SelfCollision {
     shapes: Vec<(usize, Pose3, Probe<Spatial>)>,
     /// Pairs of indices into `shapes` that are checked.
     pairs: Vec<(usize, usize)>,
+    /// A held item: its shape, its pose in the tip link's frame, and the indices into `shapes`
+    /// it is checked against.
+    held: Option<Held>,
+}
+
+/// An item the gripper holds, as self-collision sees it.
+#[derive(Clone, Debug)]
+struct Held {
+    probe: Probe<Spatial>,
+    grip: Pose3,
+    against: Vec<usize>,
 }
 
 impl SelfCollision {
@@ -51,7 +63,50 @@ impl SelfCollision {
                 }
             }
         }
-        Ok(SelfCollision { shapes, pairs })
+        Ok(SelfCollision { shapes, pairs, held: None })
+    }
+
+    /// The same robot holding `shape` at `grip` in the frame of `chain`'s tip: the item is
+    /// checked against every link shape that moves relative to the tip (the base, the torso, the
+    /// arm's upper links), never against the gripper and its fingers, which hold it. No pair is
+    /// excused for touching at the zero configuration: a held item touches no link by design.
+    pub fn holding(
+        mut self,
+        model: &RobotModel,
+        chain: &Chain,
+        shape: &Shape3,
+        grip: Pose3,
+    ) -> Result<SelfCollision, RobotError> {
+        let moved_by = moving_joints(model, chain);
+        let against =
+            (0..self.shapes.len()).filter(|&s| moved_by[self.shapes[s].0] != moved_by[chain.tip]).collect();
+        self.held = Some(Held { probe: Probe::new(shape)?, grip, against });
+        Ok(self)
+    }
+
+    /// The link a held item touches at chain configuration `q` (other joints at 0); none when it
+    /// touches none, or nothing is held.
+    pub fn held_contact(
+        &self,
+        model: &RobotModel,
+        chain: &Chain,
+        q: &[f64],
+    ) -> Result<Option<usize>, RobotError> {
+        let Some(held) = &self.held else { return Ok(None) };
+        let links = link_poses(model, chain, q)?;
+        let item = links[chain.tip] * held.grip;
+        let bounds = held.probe.bounds(&item);
+        for &s in &held.against {
+            let (link, origin, probe) = &self.shapes[s];
+            let pose = links[*link] * origin;
+            if !Spatial::bounds_intersect(&bounds, &probe.bounds(&pose)) {
+                continue;
+            }
+            if touch(&held.probe, &item, probe, &pose)? {
+                return Ok(Some(*link));
+            }
+        }
+        Ok(None)
     }
 
     /// The first pair of links that touch at chain configuration `q` (other joints at 0), by
@@ -109,6 +164,12 @@ fn place(
     shapes: &[(usize, Pose3, Probe<Spatial>)],
     q: &[f64],
 ) -> Result<Vec<Pose3>, RobotError> {
+    let links = link_poses(model, chain, q)?;
+    Ok(shapes.iter().map(|(link, origin, _)| links[*link] * origin).collect())
+}
+
+/// Every link's pose in the root frame at chain configuration `q`, other joints at 0.
+fn link_poses(model: &RobotModel, chain: &Chain, q: &[f64]) -> Result<Vec<Pose3>, RobotError> {
     if q.len() != chain.dof() {
         return Err(RobotError::WrongDimension { expected: chain.dof(), got: q.len() });
     }
@@ -116,8 +177,7 @@ fn place(
     for (&joint, value) in chain.movable.iter().zip(q) {
         positions[joint] = *value;
     }
-    let links = model.link_poses(&positions)?;
-    Ok(shapes.iter().map(|(link, origin, _)| links[*link] * origin).collect())
+    model.link_poses(&positions)
 }
 
 fn touch(a: &Probe<Spatial>, pose_a: &Pose3, b: &Probe<Spatial>, pose_b: &Pose3) -> Result<bool, RobotError> {
