@@ -19,4 +19,4 @@ pub use error::BuiltinError;
 pub use memo::{Answer, CallKey, Memo};
 pub use registry::{call, find, registry, Builtin};
 pub use scene::{Scene, SceneRobot, Settings};
-pub use value::{Motion, MotionKind, PendingArmPath, Region, Value};
+pub use value::{Carried, Handling, Motion, MotionKind, PendingArmPath, Region, Value};

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 use std::sync::Arc;
 
 use atamp_geometry::{
-    pose3, yaw_of, BodyId, Dimension, Pose2, Pose3, Probe, Region2, Shape3, Spatial, World2, World3,
+    pose3, yaw_of, BodyId, Dimension, Pose2, Pose3, Probe, Region2, Shape2, Shape3, Spatial, World2, World3,
 };
 use atamp_motion::PlannerOptions;
 use atamp_robot::{Chain, IkOptions, RobotModel};
@@ -37,6 +37,30 @@ pub struct SceneRobot {
     pub name: String,
     /// Its arm, if it has one.
     pub arm: Option<Arm>,
+    /// The item its gripper holds and the item's pose in the gripper's frame: set by the arm
+    /// motion that picks it up, cleared by the one that sets it down. Base motions carry it with
+    /// the arm in its carry configuration.
+    pub holding: Option<(String, Pose3)>,
+}
+
+impl SceneRobot {
+    /// After an arm motion of this robot: holding what a pick took hold of, empty-handed after
+    /// a place; a motion that handles no item changes nothing.
+    pub fn after_arm_motion(&mut self, motion: &crate::value::Motion) {
+        use crate::value::Handling;
+        if let Some(pending) = &motion.pending {
+            match &pending.handling {
+                Handling::Picks { item, grip } if pending.round_trip => {
+                    self.holding = Some((item.clone(), *grip))
+                }
+                Handling::Places { .. } => self.holding = None,
+                _ => {}
+            }
+        } else if let Some(carried) = &motion.carried {
+            self.holding =
+                (carried.to + 1 == motion.path.len()).then(|| (carried.item.clone(), carried.grip));
+        }
+    }
 }
 
 /// How finely and how long the builtins' queries work.
@@ -58,6 +82,8 @@ pub struct Settings {
     /// How far before a grasp an arm's straight approach starts (m): the pre-grasp stands
     /// this far back along the gripper's approach axis.
     pub approach: f64,
+    /// How high a pick lifts an item off what it stands on before drawing it back (m).
+    pub lift: f64,
     /// How many candidate poses or IK solutions a builtin draws before giving up.
     pub attempts: usize,
     /// Whether arm motions check their waypoints only (IK at the pre-grasp and the grasp, the
@@ -81,6 +107,7 @@ impl Default for Settings {
             planner: PlannerOptions::default(),
             ik: IkOptions::default(),
             approach: 0.1,
+            lift: 0.02,
             attempts: 32,
             defer_arm_paths: false,
             arm_iterations: 20000,
@@ -172,6 +199,27 @@ impl Scene {
     pub fn base_pose(&self, robot: &str) -> Result<Pose2, BuiltinError> {
         let id = self.planar.find(robot).ok_or_else(|| BuiltinError::UnknownObject(robot.to_string()))?;
         Ok(self.planar.body(id)?.pose)
+    }
+
+    /// The floor a robot's base covers as it drives: its footprint, which holds the arm in its
+    /// carry configuration, and the disk about the item it holds there, seen from above.
+    /// Furniture covers its own footprint on the floor, so a drive this shape passes touches
+    /// nothing in space either.
+    pub fn base_shape(&self, robot: &str) -> Result<Shape2, BuiltinError> {
+        let id = self.planar.find(robot).ok_or_else(|| BuiltinError::UnknownObject(robot.to_string()))?;
+        let shape = self.planar.body(id)?.shape.clone();
+        let scene_robot = self.robot(robot)?;
+        let (Some(arm), Some((item, grip))) = (&scene_robot.arm, &scene_robot.holding) else {
+            return Ok(shape);
+        };
+        let solid = match self.spatial.find(item) {
+            Some(id) => &self.spatial.body(id)?.shape,
+            None => self.solids.get(item).ok_or_else(|| BuiltinError::UnknownObject(item.clone()))?,
+        };
+        let held = arm.mount * arm.chain.tip_pose(&arm.model, &arm.conf)? * grip;
+        let (centre, radius) = Spatial::bounding_sphere(Probe::<Spatial>::new(solid)?.collider(), &held);
+        let disk = (atamp_geometry::pose2(centre.x, centre.y, 0.0), Shape2::Disk { radius });
+        Ok(Shape2::Compound { parts: vec![(atamp_geometry::pose2(0.0, 0.0, 0.0), shape), disk] })
     }
 
     /// A robot's base pose in space: its planar pose on the floor (z = 0).

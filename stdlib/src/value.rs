@@ -31,12 +31,41 @@ pub struct Motion {
     pub length: f64,
     /// Set where only its waypoints are checked and the path between them is still to be
     /// planned ([`crate::Settings::defer_arm_paths`]): `path` then holds the waypoints alone.
-    pub pending: Option<PendingArmPath>,
+    pub pending: Option<Box<PendingArmPath>>,
+    /// The item an arm motion carries, and over which of its waypoints.
+    pub carried: Option<Box<Carried>>,
+}
+
+/// An item an arm motion carries in its gripper over part of its path: a pick holds it from the
+/// grasp on, a place until it lets go.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Carried {
+    /// The item.
+    pub item: String,
+    /// The item's pose in the frame of the gripper (the arm chain's tip).
+    pub grip: Pose3,
+    /// The first waypoint at which it is held.
+    pub from: usize,
+    /// The last: it is held at every waypoint from `from` to here, and on the edges between.
+    pub to: usize,
+}
+
+/// What a pending arm motion does with an item: nothing, take hold of the one it reaches (a
+/// pick), or set down the one it holds (a place).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Handling {
+    /// It reaches, and comes back empty-handed.
+    Nothing,
+    /// It grasps `item` at the end of its approach and comes back holding it at `grip`.
+    Picks { item: String, grip: Pose3 },
+    /// It holds `item` at `grip` until the end of its approach, and comes back without it.
+    Places { item: String, grip: Pose3 },
 }
 
 /// What planning a deferred arm motion still needs: `path` holds the current configuration,
 /// the pre-grasp and the grasp, all checked, and the straight approach from the pre-grasp to the
-/// grasp is checked too; the path from the current configuration to the pre-grasp is not
+/// grasp is checked too (for a pick, then the lift and the retreat with the item, checked too);
+/// the path from the current configuration to the pre-grasp and back is not
 /// ([`crate::builtins::kinematics::plan_pending`] plans it).
 #[derive(Clone, Debug, PartialEq)]
 pub struct PendingArmPath {
@@ -48,6 +77,8 @@ pub struct PendingArmPath {
     pub round_trip: bool,
     /// The gripper's target pose in the world, for solving the waypoints afresh.
     pub target: Pose3,
+    /// The item it takes hold of or sets down, if any.
+    pub handling: Handling,
 }
 
 /// A value of a builtin's parameter or result.

@@ -32,7 +32,7 @@ fn room() -> Result<Scene> {
         "west-room".to_string(),
         Region::Planar(Region2::Rect { min: Point2::new(0.0, 0.0), max: Point2::new(5.0, 6.0) }),
     );
-    scene.robots.push(SceneRobot { name: "robot".to_string(), arm: None });
+    scene.robots.push(SceneRobot { name: "robot".to_string(), arm: None, holding: None });
     scene.classes = ["block", "target", "robot", "wall"].map(String::from).to_vec();
     scene.supertypes.insert("block".to_string(), vec!["movable".to_string()]);
     scene.settings = Settings {
@@ -420,6 +420,7 @@ fn kitchen() -> Result<Scene> {
     scene.robots.push(SceneRobot {
         name: "fetch".to_string(),
         arm: Some(Arm { model, chain, mount: Pose3::identity(), conf, gripper }),
+        holding: None,
     });
     Ok(scene)
 }

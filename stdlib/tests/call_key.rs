@@ -41,6 +41,7 @@ fn scene() -> Result<Scene> {
     scene.robots.push(SceneRobot {
         name: "fetch".to_string(),
         arm: Some(Arm { model, chain, mount: Pose3::identity(), conf, gripper }),
+        holding: None,
     });
     Ok(scene)
 }

@@ -31,7 +31,7 @@ fn room_with_plug(plug: Pose2) -> Result<Scene> {
     w.add("aside", "block", Shape2::rectangle(0.6, 0.6), pose2(3.0, 3.0, 0.0), Mobility::Movable)?;
     w.add("goal", "target", Shape2::Disk { radius: 0.2 }, pose2(8.0, 1.0, 0.0), Mobility::Movable)?;
     w.add("robot", "robot", Shape2::Disk { radius: 0.3 }, pose2(1.0, 3.0, 0.0), Mobility::Movable)?;
-    scene.robots.push(SceneRobot { name: "robot".to_string(), arm: None });
+    scene.robots.push(SceneRobot { name: "robot".to_string(), arm: None, holding: None });
     scene.classes = ["block", "target", "robot", "wall"].map(String::from).to_vec();
     scene.supertypes.insert("block".to_string(), vec!["movable".to_string()]);
     scene.settings = Settings {

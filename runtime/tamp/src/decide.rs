@@ -241,7 +241,17 @@ impl Decision {
                 .collect();
             let driven = step.motion.as_ref().map_or(String::new(), |m| match m.kind {
                 crate::plan::MovedPart::Base => format!("drives {:.2} m", m.length),
-                crate::plan::MovedPart::Arm => format!("arm {} configurations", m.path.len()),
+                crate::plan::MovedPart::Arm => match &m.carried {
+                    // Counted from 1, as validation counts them.
+                    Some(c) => format!(
+                        "arm {} configurations, holding {} at {}–{}",
+                        m.path.len(),
+                        c.item,
+                        c.from + 1,
+                        c.to + 1
+                    ),
+                    None => format!("arm {} configurations", m.path.len()),
+                },
             });
             let said: Vec<String> = std::iter::once(driven).chain(values).filter(|s| !s.is_empty()).collect();
             let line =

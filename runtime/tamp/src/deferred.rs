@@ -55,6 +55,7 @@ pub fn complete(planner: &Planner<'_>, plan: &mut TampPlan, seed: u64) -> Result
                 "this is a bug in atamp",
             ));
         };
+        record.carried = motion.carried.as_deref().map(crate::plan::CarriedRecord::of);
         record.path = motion.path;
         record.length = motion.length;
     }

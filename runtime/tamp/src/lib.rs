@@ -36,7 +36,7 @@ pub mod validate;
 
 pub use error::TampError;
 pub use model::Model;
-pub use plan::{MotionRecord, NoPlan, NoPlanReason, Solve, Step, TampPlan};
+pub use plan::{CarriedRecord, MotionRecord, NoPlan, NoPlanReason, Solve, Step, TampPlan};
 pub use refine::{Options, Planner};
 pub use state::{ContinuousState, NamedValue, Situation};
 pub use task::TaskInstance;

@@ -19,6 +19,42 @@ pub struct MotionRecord {
     pub path: Vec<Vec<f64>>,
     /// The distance its base drives (m), or the arm's path length in joint space.
     pub length: f64,
+    /// The item an arm motion carries in its gripper, and over which configurations.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub carried: Option<CarriedRecord>,
+}
+
+/// An item an arm motion holds over part of its path.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CarriedRecord {
+    /// The item.
+    pub item: String,
+    /// Its pose in the gripper's frame, as `(pose3 …)` is written: x, y, z, roll, pitch, yaw.
+    pub grip: Vec<f64>,
+    /// The first configuration (counted from 0) at which the gripper holds it.
+    pub from: usize,
+    /// The last: it is held at every configuration from `from` to here.
+    pub to: usize,
+}
+
+impl CarriedRecord {
+    /// The record of what a builtin's motion carries.
+    pub fn of(carried: &atamp_stdlib::Carried) -> CarriedRecord {
+        let (roll, pitch, yaw) = carried.grip.rotation.euler_angles();
+        let t = carried.grip.translation.vector;
+        CarriedRecord {
+            item: carried.item.clone(),
+            grip: vec![t.x, t.y, t.z, roll, pitch, yaw],
+            from: carried.from,
+            to: carried.to,
+        }
+    }
+
+    /// The item's pose in the gripper's frame.
+    pub fn grip(&self) -> atamp_geometry::Pose3 {
+        let c = |i: usize| self.grip.get(i).copied().unwrap_or(0.0);
+        atamp_geometry::pose3(c(0), c(1), c(2), c(3), c(4), c(5))
+    }
 }
 
 /// The part of a robot a recorded motion moves.

@@ -23,7 +23,8 @@ use crate::interpret::{coordinates, Bound, Interpreter};
 use crate::model::Model;
 use crate::observe::observed_initial_state;
 use crate::plan::{
-    MotionRecord, MovedPart, NoPlan, NoPlanReason, SkeletonAttempt, Solve, Step, StepFailure, TampPlan,
+    CarriedRecord, MotionRecord, MovedPart, NoPlan, NoPlanReason, SkeletonAttempt, Solve, Step, StepFailure,
+    TampPlan,
 };
 use crate::state::Situation;
 use crate::task::{ground_instance, TaskInstance};
@@ -390,6 +391,10 @@ impl<'m> Planner<'m> {
                             if let (Some(last), Some(robot)) = (ends, model.object(&body)) {
                                 next.assign(model, model.pose, &[robot], model.pose_on_floor(last))?;
                             }
+                            // An arm motion that picks an item up leaves it in the gripper.
+                            if motion.kind == MotionKind::Arm {
+                                next.after_arm_motion(&body, &motion);
+                            }
                             Some((motion, body))
                         }
                         _ => {
@@ -451,6 +456,7 @@ impl<'m> Planner<'m> {
                     MotionKind::Base => MovedPart::Base,
                     MotionKind::Arm => MovedPart::Arm,
                 },
+                carried: m.carried.as_deref().map(CarriedRecord::of),
                 path: m.path,
                 length: m.length,
             });

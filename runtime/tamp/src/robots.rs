@@ -39,7 +39,7 @@ pub fn build_robot(name: &str, def: &RobotDef) -> Result<BuiltRobot, TampError> 
     };
     let model = load_urdf(Path::new(path), &PackageMap::default()).map_err(urdf_error)?;
     let root = &model.links[model.root];
-    let footprint = (!root.collisions.is_empty())
+    let base_footprint = (!root.collisions.is_empty())
         .then(|| footprint(&Shape3::Compound { parts: root.collisions.clone() }));
     let arm = match &def.arm {
         Some((from, to)) => Some(arm(model, from, to, def.carry.as_deref()).map_err(|error| match error {
@@ -62,7 +62,32 @@ pub fn build_robot(name: &str, def: &RobotDef) -> Result<BuiltRobot, TampError> 
         }
         None => None,
     };
+    let footprint = match &arm {
+        Some(arm) => Some(carrying_footprint(arm).map_err(urdf_error)?),
+        None => base_footprint,
+    };
     Ok(BuiltRobot { arm, footprint })
+}
+
+/// The floor a robot with an arm covers as it drives, the arm in its carry configuration: every
+/// link's collision shapes seen from above (the other joints at 0). Furniture covers its whole
+/// footprint on the floor, so a drive this footprint clears touches nothing in space.
+fn carrying_footprint(arm: &Arm) -> Result<Shape2, RobotError> {
+    let model = &arm.model;
+    let mut positions = vec![0.0; model.joints.len()];
+    for (&joint, value) in arm.chain.movable.iter().zip(&arm.conf) {
+        positions[joint] = *value;
+    }
+    let links = model.link_poses(&positions)?;
+    let parts = model
+        .links
+        .iter()
+        .zip(&links)
+        .flat_map(|(link, pose)| {
+            link.collisions.iter().map(move |(origin, shape)| (pose * origin, shape.clone()))
+        })
+        .collect();
+    Ok(footprint(&Shape3::Compound { parts }))
 }
 
 /// Why an arm cannot be built: the URDF lacks a link, the arm starts past a moving joint, or

@@ -147,7 +147,7 @@ impl Situation {
             .robots
             .iter()
             .zip(&model.arms)
-            .map(|(r, arm)| SceneRobot { name: model.name(*r).to_string(), arm: arm.clone() })
+            .map(|(r, arm)| SceneRobot { name: model.name(*r).to_string(), arm: arm.clone(), holding: None })
             .collect();
         // One-hot columns are the domain's types but the root `object`, as the compiler counts
         // `:width classes`; a domain with no declared types has the root's one column.
@@ -249,6 +249,13 @@ impl Situation {
             }
         }
         Ok(pairs)
+    }
+
+    /// Records what the arm motion `motion` of `robot` leaves in its gripper.
+    pub fn after_arm_motion(&mut self, robot: &str, motion: &atamp_stdlib::Motion) {
+        if let Some(robot) = self.scene.robots.iter_mut().find(|r| r.name == robot) {
+            robot.after_arm_motion(motion);
+        }
     }
 
     /// The body of an object in space, if it has one.

@@ -3,7 +3,8 @@
 //! every motion re-checked for collisions at a fine resolution from where the robot really is
 //! (but for the bodies the step moves, which travel with it),
 //! every sampled value re-certified, every body's pose free of every other body after each
-//! step, every cost recomputed, and the final state compared.
+//! step, every cost recomputed, and the final state compared. An item an arm carries is checked
+//! in the gripper where it is held, and taken where it stands and set down where it ends up.
 
 use atamp_compiler::ground::GroundTask;
 use atamp_compiler::ir::{Expression, ObjectId, ValueType, VariableType};
@@ -19,7 +20,7 @@ use crate::error::TampError;
 use crate::interpret::{pose_value, Bound, Interpreter};
 use crate::model::Model;
 use crate::observe::observed_initial_state;
-use crate::plan::{MovedPart, TampPlan};
+use crate::plan::{CarriedRecord, MotionRecord, MovedPart, TampPlan};
 use crate::refine::{fact_text, Planner};
 use crate::state::Situation;
 use crate::task::parse;
@@ -28,6 +29,9 @@ use crate::task::parse;
 pub const FINE_RESOLUTION: f64 = 0.01;
 /// How far recomputed numbers may drift from the plan's.
 const TOLERANCE: f64 = 1e-6;
+/// How far a carried item may stand from where the gripper holds it when it is taken or set down
+/// (m, and rad): inverse kinematics reaches its targets within a tenth of a millimetre.
+const GRIP_TOLERANCE: f64 = 1e-3;
 
 /// Checks `plan` on `ground` (its task's ground task) from its start state; the first problem
 /// found, in words, if any.
@@ -132,6 +136,7 @@ fn check(
                             path: record.path.clone(),
                             length,
                             pending: None,
+                            carried: None,
                         };
                         let carried =
                             carried_bodies(&interpreter, action, &binding, &situation, &value, body)?;
@@ -141,9 +146,26 @@ fn check(
                     }
                     MovedPart::Arm => {
                         let touched = motion_objects(&interpreter, expression, &binding, &situation, body)?;
-                        let length = check_arm_motion(&situation, &record.body, &record.path, &touched)
+                        let length = check_arm_motion(&situation, record, &touched)
                             .map_err(|m| Check::Invalid(at(m)))?;
-                        Motion { kind: MotionKind::Arm, path: record.path.clone(), length, pending: None }
+                        let carried = record.carried.as_ref().map(|c| {
+                            Box::new(atamp_stdlib::Carried {
+                                item: c.item.clone(),
+                                grip: c.grip(),
+                                from: c.from,
+                                to: c.to,
+                            })
+                        });
+                        let motion = Motion {
+                            kind: MotionKind::Arm,
+                            path: record.path.clone(),
+                            length,
+                            pending: None,
+                            carried,
+                        };
+                        // What it picked up, the base carries on.
+                        situation.after_arm_motion(&record.body, &motion);
+                        motion
                     }
                 };
                 if (value.length - record.length).abs() > TOLERANCE {
@@ -165,6 +187,9 @@ fn check(
             return invalid(at("a sampled value does not satisfy its sampler's `:certifies`".into()));
         }
         apply_continuous_effects(&interpreter, action, &binding, &mut situation, &mut rng, motion.as_ref())?;
+        if let Some(record) = &step.motion {
+            check_set_down(&situation, record).map_err(|m| Check::Invalid(at(m)))?;
+        }
         check_no_overlaps(&situation).map_err(|m| Check::Invalid(at(m)))?;
         let cost = match &action.cost {
             Some(cost) => interpreter.number(cost, &binding, &before, &mut rng, motion.as_ref())?,
@@ -225,7 +250,12 @@ fn check_motion(
     carried: &[atamp_geometry::BodyId],
 ) -> Result<(), String> {
     let Some(id) = situation.body(body) else { return Err(format!("`{}` is not a body", model.name(body))) };
-    let shape = situation.scene.planar.body(id).map_err(|e| e.to_string())?.shape.clone();
+    // A robot's base drives with its arm folded and what it holds: its footprint covers both.
+    let shape = if situation.scene.robot(model.name(body)).is_ok() {
+        situation.scene.base_shape(model.name(body)).map_err(|e| e.to_string())?
+    } else {
+        situation.scene.planar.body(id).map_err(|e| e.to_string())?.shape.clone()
+    };
     let Some(here) = situation.state.get(model.pose, &[body]).map(|pose| model.floor_of(pose)) else {
         return Err(format!("`{}` has no pose", model.name(body)));
     };
@@ -284,14 +314,15 @@ fn motion_objects(
 }
 
 /// The arm motion starts at the arm's configuration and touches neither the world (but the
-/// `touched` bodies) nor the robot itself, checked at the fine resolution; its length in joint
-/// space.
+/// `touched` bodies) nor the robot itself, checked at the fine resolution; where it carries an
+/// item, the item too, from where the gripper takes hold of it (where it stands) to where it
+/// lets go. Its length in joint space.
 fn check_arm_motion(
     situation: &Situation,
-    robot: &str,
-    path: &[Vec<f64>],
+    record: &MotionRecord,
     touched: &[atamp_geometry::BodyId],
 ) -> Result<f64, String> {
+    let (robot, path) = (record.body.as_str(), record.path.as_slice());
     let scene = &situation.scene;
     let arm = scene.robot(robot).map_err(|e| e.to_string())?.arm.as_ref();
     let Some(arm) = arm else { return Err(format!("`{robot}` has no arm to move")) };
@@ -305,13 +336,50 @@ fn check_arm_motion(
         ));
     }
     let base = scene.base_pose3(robot).map_err(|e| e.to_string())? * arm.mount;
-    let obstacles = touched.iter().fold(Obstacles::all(), |o, body| o.ignoring(*body));
+    let mut obstacles = touched.iter().fold(Obstacles::all(), |o, body| o.ignoring(*body));
+    let mut holding = None;
+    if let Some(carried) = &record.carried {
+        if carried.from > carried.to || carried.to >= path.len() {
+            return Err(format!(
+                "it carries `{}` from configuration {} to {}, of {}",
+                carried.item,
+                carried.from + 1,
+                carried.to + 1,
+                path.len()
+            ));
+        }
+        let item = scene
+            .spatial
+            .find(&carried.item)
+            .ok_or_else(|| format!("it carries `{}`, which is no solid", carried.item))?;
+        // Taken where it stands: a motion that picks an item up closes the gripper on it.
+        if carried.from > 0 {
+            let stands = scene.spatial.body(item).map_err(|e| e.to_string())?.pose;
+            let held = held_pose(arm, &base, &path[carried.from], carried)?;
+            apart(&held, &stands)
+                .map_err(|gap| format!("it takes hold of `{}` {gap} from where it stands", carried.item))?;
+        }
+        // The item the gripper handles is the motion's to touch: it holds it, or reaches it.
+        obstacles = obstacles.ignoring(item);
+        let shape =
+            scene.solids.get(&carried.item).ok_or_else(|| format!("`{}` has no shape", carried.item))?;
+        let space =
+            JointSpace::new(&arm.model, &arm.chain, base, &scene.spatial, FINE_RESOLUTION, obstacles.clone())
+                .and_then(JointSpace::with_self_collision)
+                .and_then(|space| space.holding(&carried.item, shape, carried.grip()))
+                .map_err(|e| e.to_string())?;
+        holding = Some((space, carried.from, carried.to));
+    }
     let space = JointSpace::new(&arm.model, &arm.chain, base, &scene.spatial, FINE_RESOLUTION, obstacles)
         .and_then(JointSpace::with_self_collision)
         .map_err(|e| e.to_string())?;
     let mut length = 0.0;
     for (k, pair) in path.windows(2).enumerate() {
-        if !stepped_edge_is_valid(&space, &pair[0], &pair[1]).map_err(|e| e.to_string())? {
+        let space = match &holding {
+            Some((holding, from, to)) if *from <= k && k < *to => holding,
+            _ => &space,
+        };
+        if !stepped_edge_is_valid(space, &pair[0], &pair[1]).map_err(|e| e.to_string())? {
             let steps = space.edge_steps(&pair[0], &pair[1]).max(1);
             let what = (1..=steps)
                 .map(|i| space.interpolate(&pair[0], &pair[1], i as f64 / steps as f64))
@@ -326,6 +394,49 @@ fn check_arm_motion(
         length += space.distance(&pair[0], &pair[1]);
     }
     Ok(length)
+}
+
+/// Where the gripper holds a carried item at arm configuration `q`, its chain's base at `base`.
+fn held_pose(
+    arm: &atamp_stdlib::scene::Arm,
+    base: &atamp_geometry::Pose3,
+    q: &[f64],
+    carried: &CarriedRecord,
+) -> Result<atamp_geometry::Pose3, String> {
+    let tip = arm.chain.tip_pose(&arm.model, q).map_err(|e| e.to_string())?;
+    Ok(base * tip * carried.grip())
+}
+
+/// Whether two poses agree to [`GRIP_TOLERANCE`]; how far apart they are, in words, if not.
+fn apart(a: &atamp_geometry::Pose3, b: &atamp_geometry::Pose3) -> Result<(), String> {
+    let distance = (a.translation.vector - b.translation.vector).norm();
+    let angle = a.rotation.angle_to(&b.rotation);
+    if distance > GRIP_TOLERANCE || angle > GRIP_TOLERANCE {
+        return Err(format!("{distance:.4} m and {angle:.4} rad"));
+    }
+    Ok(())
+}
+
+/// Set down where it ends up: an arm motion that lets go of its item before its last
+/// configuration leaves it where the step's effects put it.
+fn check_set_down(situation: &Situation, record: &MotionRecord) -> Result<(), String> {
+    let Some(carried) = record.carried.as_ref().filter(|c| c.from == 0 && c.to + 1 < record.path.len())
+    else {
+        return Ok(());
+    };
+    let scene = &situation.scene;
+    let Some(arm) = scene.robot(&record.body).ok().and_then(|r| r.arm.as_ref()) else {
+        return Err(format!("`{}` has no arm to carry `{}`", record.body, carried.item));
+    };
+    let base = scene.base_pose3(&record.body).map_err(|e| e.to_string())? * arm.mount;
+    let item = scene
+        .spatial
+        .find(&carried.item)
+        .ok_or_else(|| format!("it carries `{}`, which is no solid", carried.item))?;
+    let stands = scene.spatial.body(item).map_err(|e| e.to_string())?.pose;
+    let held = held_pose(arm, &base, &record.path[carried.to], carried)?;
+    apart(&held, &stands)
+        .map_err(|gap| format!("it lets go of `{}` {gap} from where the step sets it down", carried.item))
 }
 
 /// No body that moves (the robot, movable bodies) overlaps another body, walls included, on the

@@ -10,7 +10,9 @@ mod support;
 use std::path::Path;
 
 use atamp_compiler::ir::{Argument, Expression};
-use atamp_geometry::{pose2, Mobility, Planar, Probe, Shape2};
+use atamp_geometry::{pose2, pose3, Dimension, Mobility, Planar, Probe, Shape2};
+use atamp_motion::space::ConfigurationSpace;
+use atamp_motion::{JointSpace, Obstacles};
 use atamp_search::SearchTask;
 use atamp_stdlib::{Region, Value};
 use atamp_tamp::decide::best_of;
@@ -253,11 +255,15 @@ fn candidates_leave_arm_paths_to_the_kept_plan_which_has_them_planned() -> Resul
         return Err("no candidate plan".into());
     };
     // The pick and the place checked their grasps and left their paths: each motion holds its
-    // waypoints alone (the carry configuration, the pre-grasp and the grasp).
+    // waypoints alone: the carry configuration, then a pick's pre-grasp, grasp, lift and
+    // retreat, a place's approach from behind and above the spot, the spot's height and the
+    // spot itself.
     assert_eq!(candidate.deferred.len(), 2, "{:?}", candidate.steps);
     for deferred in &candidate.deferred {
-        let motion = candidate.steps[deferred.step].motion.as_ref().ok_or("no motion")?;
-        assert_eq!((motion.kind, motion.path.len()), (MovedPart::Arm, 3));
+        let step = &candidate.steps[deferred.step];
+        let motion = step.motion.as_ref().ok_or("no motion")?;
+        let waypoints = if step.action.starts_with("pick") { 5 } else { 4 };
+        assert_eq!((motion.kind, motion.path.len()), (MovedPart::Arm, waypoints), "{}", step.action);
     }
     let refused = validate(&model, &ground, &candidate, &settings).err().ok_or("an unplanned plan passed")?;
     assert!(refused.contains("not planned yet"), "{refused}");
@@ -267,14 +273,98 @@ fn candidates_leave_arm_paths_to_the_kept_plan_which_has_them_planned() -> Resul
     let best = decision.best.ok_or("no plan kept")?;
     assert!(best.deferred.is_empty());
     validate(&model, &ground, &best, &settings)?;
+    // The pick comes back holding the bottle, from its grasp on; the place holds it until it
+    // lets go, at its grasp.
     for step in best.steps.iter().filter(|s| s.motion.as_ref().is_some_and(|m| m.kind == MovedPart::Arm)) {
-        let path = &step.motion.as_ref().ok_or("no motion")?.path;
+        let motion = step.motion.as_ref().ok_or("no motion")?;
+        let path = &motion.path;
         assert!(path.len() > 3 && path.first() == path.last(), "{}: {path:?}", step.action);
+        let carried = motion.carried.as_ref().ok_or("an arm motion carries nothing")?;
+        assert_eq!(carried.item, "bottle1");
+        if step.action.starts_with("pick") {
+            assert!(carried.from > 0 && carried.to == path.len() - 1, "{carried:?}");
+        } else {
+            assert!(carried.from == 0 && carried.to > 0 && carried.to < path.len() - 1, "{carried:?}");
+        }
     }
+    // The carried bottle is checked where the gripper holds it: taken where it stands, set down
+    // where the place puts it, and kept off the table on the way.
+    let refusal = |at: &str, change: &dyn Fn(&mut Vec<f64>)| -> Result<String> {
+        let mut tampered = best.clone();
+        let step = tampered.steps.iter_mut().find(|s| s.action.starts_with(at)).ok_or("no such step")?;
+        let carried = step.motion.as_mut().and_then(|m| m.carried.as_mut()).ok_or("it carries nothing")?;
+        change(&mut carried.grip);
+        Ok(validate(&model, &ground, &tampered, &settings).err().ok_or("a tampered grip passed")?)
+    };
+    let message = refusal("pick", &|grip| grip[2] += 0.01)?;
+    assert!(message.contains("`pick bottle1 cabinet`: it takes hold of `bottle1` 0.0"), "{message}");
+    assert!(message.ends_with("from where it stands"), "{message}");
+    let message = refusal("place", &|grip| grip[1] += 0.005)?;
+    assert!(message.contains("`place bottle1 table`: it lets go of `bottle1` 0.00"), "{message}");
+    let message = refusal("place", &|grip| grip[2] -= 0.05)?;
+    assert!(message.contains("`place bottle1 table`: its arm motion touches"), "{message}");
     // A plain solve plans them too.
     let Solve::Plan(solved) = planner.solve(&situation, &task, 3)? else { return Err("no plan".into()) };
     assert!(solved.deferred.is_empty());
     validate(&model, &ground, &solved, &settings)?;
+    Ok(())
+}
+
+#[test]
+fn a_held_item_moves_with_the_gripper_and_keeps_off_the_robot() -> Result {
+    let (_, situation) = front_and_back()?;
+    let scene = &situation.scene;
+    let arm = scene.robot("fetch")?.arm.as_ref().ok_or("no arm")?;
+    let base = scene.base_pose3("fetch")? * arm.mount;
+    let bottle = scene.solids.get("bottle1").ok_or("no bottle")?;
+    let own = scene.spatial.find("bottle1").ok_or("no bottle body")?;
+    let holding = |grip| -> Result<JointSpace<'_>> {
+        let space = JointSpace::new(
+            &arm.model,
+            &arm.chain,
+            base,
+            &scene.spatial,
+            0.01,
+            Obstacles::all().ignoring(own),
+        )?;
+        Ok(space.with_self_collision()?.holding("bottle1", bottle, grip)?)
+    };
+    // Held as the cabinet's grasp holds it, 2 cm below its top, the bottle fits the carry
+    // configuration; the reach bounds grow, so edges take more steps.
+    let hanging = holding(pose3(0.0, 0.0, -0.09, 0.0, 0.0, 0.0))?;
+    assert!(hanging.is_valid(&arm.conf)?, "{:?}", hanging.contact(&arm.conf)?);
+    let empty = JointSpace::new(&arm.model, &arm.chain, base, &scene.spatial, 0.01, Obstacles::all())?;
+    let turned: Vec<f64> =
+        arm.conf.iter().enumerate().map(|(i, q)| if i == 1 { q + 0.5 } else { *q }).collect();
+    assert!(hanging.edge_steps(&arm.conf, &turned) > empty.edge_steps(&arm.conf, &turned));
+    // Held where the base stands, it is in the robot.
+    let tip = arm.chain.tip_pose(&arm.model, &arm.conf)?;
+    let inside = holding(tip.inverse() * pose3(0.0, 0.0, 0.2, 0.0, 0.0, 0.0))?;
+    assert!(!inside.is_valid(&arm.conf)?);
+    let contact = inside.contact(&arm.conf)?.ok_or("no contact")?;
+    assert_eq!(contact, "the robot itself (the held `bottle1` and `base_link`)");
+    // Held where the cabinet's lower shelf is, it touches the cabinet.
+    let shelf = base.inverse() * pose3(1.2, 0.0, 0.41, 0.0, 0.0, 0.0);
+    let in_shelf = holding(tip.inverse() * shelf)?;
+    assert_eq!(in_shelf.contact(&arm.conf)?.as_deref(), Some("`cabinet`"));
+    // The base drives with the arm folded over it, the gripper behind its 0.28 m cylinder: its
+    // footprint covers the gripper, and, once it holds the bottle, the bottle.
+    let covers = |scene: &atamp_stdlib::Scene, x: f64, y: f64| -> Result<bool> {
+        let shape = Probe::<Planar>::new(&scene.base_shape("fetch")?)?;
+        let point = Probe::<Planar>::new(&Shape2::Disk { radius: 1e-3 })?;
+        Ok(Planar::intersects(shape.collider(), &pose2(0.0, 0.0, 0.0), point.collider(), &pose2(x, y, 0.0))?)
+    };
+    let gripper = tip.translation.vector;
+    assert!(gripper.x < -0.28 && covers(scene, gripper.x, gripper.y)?, "{gripper:?}");
+    let grip = pose3(0.0, 0.0, -0.09, 0.0, 0.0, 0.0);
+    let held = (tip * grip).translation.vector;
+    let mut carrying = situation.clone();
+    carrying.scene.robots[0].holding = Some(("bottle1".to_string(), grip));
+    // A point 0.1 m out from the bottle's axis, away from the robot: within the disk about the
+    // bottle (its bounding ball's radius, 0.115 m), beyond the folded arm.
+    let beyond = held.xy() + held.xy().normalize() * 0.1;
+    assert!(covers(&carrying.scene, beyond.x, beyond.y)?, "{held:?} {beyond:?}");
+    assert!(!covers(scene, beyond.x, beyond.y)?, "{held:?} {beyond:?}");
     Ok(())
 }
 
@@ -313,7 +403,7 @@ fn picking_plan(model: &Model, start: &ContinuousState, path: Vec<Vec<f64>>) -> 
         .map(|p| p[0].iter().zip(&p[1]).map(|(a, b)| (b - a).powi(2)).sum::<f64>().sqrt())
         .sum();
     let stand = staying(MovedPart::Base, &here);
-    let reach = MotionRecord { body: "fetch".into(), kind: MovedPart::Arm, path, length };
+    let reach = MotionRecord { body: "fetch".into(), kind: MovedPart::Arm, path, length, carried: None };
     Ok(TampPlan {
         task: "(load (bottle))".into(),
         steps: vec![
@@ -343,7 +433,13 @@ fn step(action: &str, values: Vec<(String, Vec<f64>)>, motion: MotionRecord, cos
 
 /// A motion of Fetch's `kind` that stays at `conf`.
 fn staying(kind: MovedPart, conf: &[f64]) -> MotionRecord {
-    MotionRecord { body: "fetch".into(), kind, path: vec![conf.to_vec(), conf.to_vec()], length: 0.0 }
+    MotionRecord {
+        body: "fetch".into(),
+        kind,
+        path: vec![conf.to_vec(), conf.to_vec()],
+        length: 0.0,
+        carried: None,
+    }
 }
 
 /// What validation says of `plan`.

@@ -60,14 +60,10 @@ pub(crate) fn base_space<'s>(
     let id = body_id(scene, robot)?;
     let body = scene.planar.body(id)?;
     let (min, max) = area_bounds(&scene.settings.area);
-    let space = Se2Space::new(
-        &scene.planar,
-        &body.shape,
-        min,
-        max,
-        scene.settings.resolution,
-        obstacles.ignoring(id),
-    )?;
+    // The base's footprint with what it carries: the arm folded, and any item it holds.
+    let shape = scene.base_shape(robot)?;
+    let space =
+        Se2Space::new(&scene.planar, &shape, min, max, scene.settings.resolution, obstacles.ignoring(id))?;
     Ok((space, body.pose))
 }
 
@@ -85,7 +81,7 @@ pub(crate) fn conf_of(pose: &Pose2) -> Conf {
 /// A base motion along `path`.
 pub(crate) fn base_motion(path: Vec<Conf>) -> Value {
     let length = travel(&path);
-    Value::Motion(Motion { kind: MotionKind::Base, path, length, pending: None })
+    Value::Motion(Motion { kind: MotionKind::Base, path, length, pending: None, carried: None })
 }
 
 /// The scene's planner settings with their seed set to `seed`.

@@ -40,10 +40,16 @@ pub fn collision_free(
     let free = match (&arguments[1], scene.placement(name)?) {
         // Bodies nearer than a motion check's contact distance count as touching: a robot set
         // down that close to a block could not drive away from it.
-        (Value::Pose2(pose), Placement::Planar(id)) => scene
-            .planar
-            .within(&scene.planar.body(id)?.probe, pose, atamp_motion::se2::CONTACT, |other, _| other != id)?
-            .is_empty(),
+        (Value::Pose2(pose), Placement::Planar(id)) => {
+            // A robot holding an item covers the item's footprint too, as it drives.
+            let carrying = scene.robots.iter().any(|r| r.name == name && r.holding.is_some());
+            let owned = if carrying { Some(Probe::new(&scene.base_shape(name)?)?) } else { None };
+            let probe = match &owned {
+                Some(probe) => probe,
+                None => &scene.planar.body(id)?.probe,
+            };
+            scene.planar.within(probe, pose, atamp_motion::se2::CONTACT, |other, _| other != id)?.is_empty()
+        }
         (Value::Pose3(pose), _) => {
             let id = scene.spatial.find(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))?;
             scene.spatial.is_free(&scene.spatial.body(id)?.probe, pose, |other, _| other != id)?

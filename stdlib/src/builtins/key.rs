@@ -231,6 +231,13 @@ fn write_world(key: &mut KeyBytes, scene: &Scene, unposed: Option<&str>) {
         if let Some(arm) = &robot.arm {
             key.write_f64s(&arm.conf);
             write_pose3(key, &arm.mount);
+            // What the gripper holds changes the base's footprint (a robot without an arm holds
+            // nothing, and its keys stay as they were).
+            key.write_bool(robot.holding.is_some());
+            if let Some((item, grip)) = &robot.holding {
+                key.write_str(item);
+                write_pose3(key, grip);
+            }
         }
     }
 }
@@ -239,7 +246,7 @@ fn write_world(key: &mut KeyBytes, scene: &Scene, unposed: Option<&str>) {
 /// it. The time limit is in: it only ends a solve, but a solve it ends answers differently.
 fn write_settings(key: &mut KeyBytes, settings: &Settings) {
     // Destructured in full, so that a new setting fails to compile here until it is keyed. The
-    // arm's resolution, its approach and the deferral of arm paths are read by no memoized
+    // arm's resolution, its approach, its lift and the deferral of arm paths are read by no memoized
     // builtin (arm motions and IK are not memoized).
     let Settings {
         area,
@@ -249,6 +256,7 @@ fn write_settings(key: &mut KeyBytes, settings: &Settings) {
         planner,
         ik,
         approach: _,
+        lift: _,
         attempts,
         defer_arm_paths: _,
         arm_iterations: _,

@@ -1,7 +1,7 @@
 //! `std/kinematics`: inverse kinematics for a robot's gripper, arm motions to its solutions, and
 //! grasp obstruction decided by the arm's approach.
 
-use atamp_geometry::Pose3;
+use atamp_geometry::{Pose3, Shape3};
 use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
 use atamp_motion::{plan, JointSpace, Obstacles, Outcome, PlannerOptions};
 use atamp_robot::ik::random_configuration;
@@ -16,7 +16,7 @@ use super::{arity, object, wrong};
 use crate::context::Context;
 use crate::error::BuiltinError;
 use crate::scene::{Arm, Scene, SceneRobot};
-use crate::value::{Motion, MotionKind, PendingArmPath, Value};
+use crate::value::{Carried, Handling, Motion, MotionKind, PendingArmPath, Value};
 
 /// How a `pose3` target is taken: as given, or as a position the gripper approaches level.
 #[derive(Clone, Copy, PartialEq)]
@@ -78,6 +78,27 @@ fn arm_space<'s>(
         .with_self_collision()?)
 }
 
+/// The same space with the gripper holding `item` at `grip` (its pose in the gripper's frame).
+fn holding_space<'s>(
+    arm: &'s Arm,
+    base: Pose3,
+    scene: &'s Scene,
+    obstacles: Obstacles,
+    item: &str,
+    grip: Pose3,
+) -> Result<JointSpace<'s>, BuiltinError> {
+    let shape = held_shape(scene, item)?;
+    Ok(arm_space(arm, base, scene, obstacles)?.holding(item, shape, grip)?)
+}
+
+/// The solid of the item called `name`: its body's in space, else the one it has unplaced.
+fn held_shape<'s>(scene: &'s Scene, name: &str) -> Result<&'s Shape3, BuiltinError> {
+    if let Some(id) = scene.spatial.find(name) {
+        return Ok(&scene.spatial.body(id)?.shape);
+    }
+    scene.solids.get(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))
+}
+
 /// What an arm query reaches with and for.
 struct Reach<'s> {
     /// The robot's name.
@@ -88,8 +109,10 @@ struct Reach<'s> {
     base: Pose3,
     /// The gripper's target pose in the world.
     target: Pose3,
-    /// The body the arm may touch: the item it reaches for.
+    /// The body the arm may touch: the item it reaches for, or the one it holds.
     ignoring: Option<String>,
+    /// The item it takes hold of or sets down.
+    handling: Handling,
 }
 
 /// The obstacles of an arm query: every body but the one it may touch.
@@ -133,25 +156,34 @@ fn setup<'s>(
         let yaw = offset.y.atan2(offset.x);
         Pose3::from_parts(Translation3::from(position), UnitQuaternion::from_euler_angles(0.0, 0.0, yaw))
     };
-    let (target, ignoring) = match &arguments[1] {
-        Value::Pose3(pose) if poses == PoseTarget::AsGiven => (*pose, None),
-        Value::Pose3(pose) => {
-            let raised = match &grasp.holding {
-                Some(item) => grasp.height(scene, item)?,
-                None => 0.0,
-            };
-            (level(pose.translation.vector + nalgebra::Vector3::z() * raised), None)
-        }
+    let (target, ignoring, handling) = match &arguments[1] {
+        Value::Pose3(pose) if poses == PoseTarget::AsGiven => (*pose, None, Handling::Nothing),
+        Value::Pose3(pose) => match &grasp.holding {
+            // The held item goes where the gripper sets it down: it stands at `pose` when the
+            // gripper reaches the target.
+            Some(item) => {
+                let raised = grasp.height(scene, item)?;
+                let target = level(pose.translation.vector + nalgebra::Vector3::z() * raised);
+                let handling = Handling::Places { item: item.clone(), grip: target.inverse() * pose };
+                (target, Some(item.clone()), handling)
+            }
+            None => (level(pose.translation.vector), None, Handling::Nothing),
+        },
         Value::Object(name) => {
             let id = solid(scene, name)?;
-            let at = scene.spatial.body(id)?.pose.translation.vector
-                + nalgebra::Vector3::z() * grasp.height(scene, name)?;
-            // The gripper reaches the item, so the item is not an obstacle of the reach.
-            (level(at), Some(name.clone()))
+            let at = scene.spatial.body(id)?.pose;
+            let target = level(at.translation.vector + nalgebra::Vector3::z() * grasp.height(scene, name)?);
+            // The gripper reaches the item, so the item is not an obstacle of the reach; a visit
+            // comes back holding it where it closed.
+            let handling = match poses {
+                PoseTarget::Level => Handling::Picks { item: name.clone(), grip: target.inverse() * at },
+                PoseTarget::AsGiven => Handling::Nothing,
+            };
+            (target, Some(name.clone()), handling)
         }
         other => return Err(wrong(builtin, 1, "an object or a `pose3`", other)),
     };
-    Ok(Reach { robot: &robot.name, arm, base, target, ignoring })
+    Ok(Reach { robot: &robot.name, arm, base, target, ignoring, handling })
 }
 
 /// A collision-free IK solution for the target, from the arm's current configuration first and
@@ -263,12 +295,14 @@ pub fn blocks_grasp(
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let mut own = Context { scene: context.scene, rng: &mut rng, motion: None };
         let space = arm_space(reach.arm, reach.base, context.scene, fixed)?;
-        Ok(match approach(&mut own, reach.arm, &space, &reach.base, &reach.target)? {
-            Some((pregrasp, goal)) => Value::Motion(Motion {
+        let back = reach.target * Translation3::new(-context.scene.settings.approach, 0.0, 0.0);
+        Ok(match approach(&mut own, reach.arm, &reach.base, &[(back, &space), (reach.target, &space)])? {
+            Some(path) => Value::Motion(Motion {
                 kind: MotionKind::Arm,
-                path: vec![pregrasp, goal],
+                path,
                 length: 0.0,
                 pending: None,
+                carried: None,
             }),
             None => Value::Nothing,
         })
@@ -280,20 +314,16 @@ pub fn blocks_grasp(
     Ok(Value::Bool(!clear))
 }
 
-/// The same motion there and back: the path extended by itself reversed, the length doubled.
-fn round_trip(mut motion: Motion) -> Motion {
-    let back: Vec<Vec<f64>> = motion.path.iter().rev().skip(1).cloned().collect();
-    motion.path.extend(back);
-    motion.length *= 2.0;
-    motion
-}
-
 /// A collision-free arm motion from the current configuration to an IK solution for the target
-/// (and back, for a `round_trip`): to a pre-grasp [`Settings::approach`](crate::Settings)
-/// metres back along the gripper's approach axis, then straight on to the grasp. The pre-grasp
-/// and the grasp are solved and the straight approach between them checked first (what decides
-/// whether the grasp is feasible); the path to the pre-grasp is planned then, or, under
-/// [`Settings::defer_arm_paths`](crate::Settings), left pending for [`plan_pending`].
+/// and, for a `round_trip`, back. An empty gripper stops at a pre-grasp
+/// [`Settings::approach`](crate::Settings) metres back along its approach axis, then goes
+/// straight on to the grasp; a pick then lifts the item [`Settings::lift`](crate::Settings)
+/// metres, draws it straight back as far as it came, and returns holding it. A place carries its
+/// item to that height over its spot and as far back, straight in, sets it down, and returns
+/// empty-handed. The waypoints are solved and the straight moves between them checked first
+/// (what decides whether the grasp is feasible); the paths between the current configuration
+/// and the waypoints are planned then, or, under [`Settings::defer_arm_paths`](crate::Settings),
+/// left pending for [`plan_pending`].
 fn reach(
     name: &'static str,
     context: &mut Context<'_>,
@@ -304,8 +334,9 @@ fn reach(
 ) -> Result<Value, BuiltinError> {
     let scene = context.scene;
     let reach = setup(name, scene, arguments, poses, grasp)?;
-    let space = arm_space(reach.arm, reach.base, scene, obstacles(scene, reach.ignoring.as_deref())?)?;
-    let Some((pregrasp, goal)) = approach(context, reach.arm, &space, &reach.base, &reach.target)? else {
+    let spaces = Spaces::new(scene, reach.arm, reach.base, reach.ignoring.as_deref(), &reach.handling)?;
+    let legs = spaces.legs(&scene.settings, &reach.target);
+    let Some(waypoints) = approach(context, reach.arm, &reach.base, &legs)? else {
         return Ok(Value::Nothing);
     };
     let pending = PendingArmPath {
@@ -313,21 +344,93 @@ fn reach(
         ignoring: reach.ignoring,
         round_trip,
         target: reach.target,
+        handling: reach.handling,
     };
-    let waypoints = vec![reach.arm.conf.clone(), pregrasp, goal];
-    let length = space.distance(&waypoints[0], &waypoints[1]) + space.distance(&waypoints[1], &waypoints[2]);
-    let motion = Motion { kind: MotionKind::Arm, path: waypoints, length, pending: Some(pending) };
+    let mut path = vec![reach.arm.conf.clone()];
+    path.extend(waypoints);
+    let length = path_length(&spaces.empty, &path);
+    let motion =
+        Motion { kind: MotionKind::Arm, path, length, pending: Some(Box::new(pending)), carried: None };
     if scene.settings.defer_arm_paths {
         return Ok(Value::Motion(motion));
     }
     plan_pending(scene, &motion, false, context.rng)
 }
 
+/// The arm's spaces for one reach: without the item (the item reached for, or the one set down,
+/// left out of the obstacles), and, where the reach handles an item, holding it.
+struct Spaces<'s> {
+    empty: JointSpace<'s>,
+    holding: Option<JointSpace<'s>>,
+    handling: Handling,
+}
+
+impl<'s> Spaces<'s> {
+    fn new(
+        scene: &'s Scene,
+        arm: &'s Arm,
+        base: Pose3,
+        ignoring: Option<&str>,
+        handling: &Handling,
+    ) -> Result<Spaces<'s>, BuiltinError> {
+        let empty = arm_space(arm, base, scene, obstacles(scene, ignoring)?)?;
+        let holding = match handling {
+            Handling::Nothing => None,
+            Handling::Picks { item, grip } | Handling::Places { item, grip } => {
+                Some(holding_space(arm, base, scene, obstacles(scene, Some(item))?, item, *grip)?)
+            }
+        };
+        Ok(Spaces { empty, holding, handling: handling.clone() })
+    }
+
+    /// The gripper poses a reach passes through straight, each with the space the move to it is
+    /// checked in: the first is where the planned path from the current configuration ends.
+    fn legs(&self, settings: &crate::Settings, target: &Pose3) -> Vec<(Pose3, &JointSpace<'s>)> {
+        let back = |pose: Pose3| pose * Translation3::new(-settings.approach, 0.0, 0.0);
+        let lifted = Translation3::new(0.0, 0.0, settings.lift) * *target;
+        match (&self.handling, &self.holding) {
+            (Handling::Picks { .. }, Some(holding)) => vec![
+                (back(*target), &self.empty),
+                (*target, &self.empty),
+                (lifted, holding),
+                (back(lifted), holding),
+            ],
+            (Handling::Places { .. }, Some(holding)) => {
+                vec![(back(lifted), holding), (lifted, holding), (*target, holding)]
+            }
+            _ => vec![(back(*target), &self.empty), (*target, &self.empty)],
+        }
+    }
+
+    /// The space the path from the current configuration to the first leg is planned in.
+    fn outward(&self) -> &JointSpace<'s> {
+        match (&self.handling, &self.holding) {
+            (Handling::Places { .. }, Some(holding)) => holding,
+            _ => &self.empty,
+        }
+    }
+
+    /// Which waypoint (counted from the first leg) is the grasp, where the gripper closes or
+    /// opens.
+    fn grasp_leg(&self) -> usize {
+        match self.handling {
+            Handling::Places { .. } => 2,
+            _ => 1,
+        }
+    }
+}
+
+/// The sum of the path's steps in the space's metric.
+fn path_length(space: &JointSpace<'_>, path: &[Vec<f64>]) -> f64 {
+    path.windows(2).map(|w| space.distance(&w[0], &w[1])).sum()
+}
+
 /// Plans a pending arm motion's path in `scene` (the one its waypoints were checked in): from
-/// the current configuration to the pre-grasp by RRT-Connect, then the checked approach, and
-/// back for a round trip; nothing when the planner finds no path. With `afresh`, the pre-grasp
-/// and the grasp are solved and checked again first, from random starts (a retry, where the
-/// first pre-grasp proved hard to reach). A motion with nothing pending comes back as it is.
+/// the current configuration to the first waypoint by RRT-Connect, then the checked straight
+/// moves; back, for a round trip, along the same path, but for a pick, which plans its way back
+/// from its retreat holding the item. Nothing when the planner finds no path. With `afresh`, the
+/// waypoints are solved and checked again first, from random starts (a retry, where the first
+/// waypoint proved hard to reach). A motion with nothing pending comes back as it is.
 pub fn plan_pending(
     scene: &Scene,
     motion: &Motion,
@@ -335,79 +438,136 @@ pub fn plan_pending(
     rng: &mut ChaCha8Rng,
 ) -> Result<Value, BuiltinError> {
     let Some(pending) = &motion.pending else { return Ok(Value::Motion(motion.clone())) };
-    let [start, pregrasp, goal] = motion.path.as_slice() else {
-        return Err(BuiltinError::BadArguments {
-            builtin: "std/arm-visit",
-            problem: format!("a pending arm motion has {} waypoints, not 3", motion.path.len()),
-        });
-    };
     let robot = scene.robot(&pending.robot)?;
     let arm = arm_of(robot)?;
     let base = scene.base_pose3(&robot.name)? * arm.mount;
-    let space = arm_space(arm, base, scene, obstacles(scene, pending.ignoring.as_deref())?)?;
-    let (pregrasp, goal) = if afresh {
+    let spaces = Spaces::new(scene, arm, base, pending.ignoring.as_deref(), &pending.handling)?;
+    let legs = spaces.legs(&scene.settings, &pending.target);
+    if motion.path.len() != legs.len() + 1 {
+        return Err(BuiltinError::BadArguments {
+            builtin: "std/arm-visit",
+            problem: format!(
+                "a pending arm motion has {} waypoints, not {}",
+                motion.path.len(),
+                legs.len() + 1
+            ),
+        });
+    }
+    let start = &motion.path[0];
+    let waypoints = if afresh {
         let mut context = Context { scene, rng: &mut *rng, motion: None };
-        match approach(&mut context, arm, &space, &base, &pending.target)? {
+        match approach(&mut context, arm, &base, &legs)? {
             Some(found) => found,
             None => return Ok(Value::Nothing),
         }
     } else {
-        (pregrasp.clone(), goal.clone())
+        motion.path[1..].to_vec()
     };
+    let Some(mut path) = arm_path(scene, spaces.outward(), start, &waypoints[0], rng)? else {
+        return Ok(Value::Nothing);
+    };
+    // There: the planned path to the first waypoint, then straight on to the grasp.
+    let grasp_leg = spaces.grasp_leg();
+    path.extend(waypoints[1..=grasp_leg].iter().cloned());
+    let grasp_at = path.len() - 1;
+    if !pending.round_trip {
+        let length = path_length(&spaces.empty, &path);
+        let carried = carried(&pending.handling, grasp_at, grasp_at);
+        return Ok(Value::Motion(Motion { kind: MotionKind::Arm, path, length, pending: None, carried }));
+    }
+    match (&pending.handling, &spaces.holding) {
+        (Handling::Picks { .. }, Some(holding)) => {
+            // Back holding the item: lifted, drawn back, then a path of its own home.
+            let away = &waypoints[waypoints.len() - 1];
+            let Some(home) = arm_path(scene, holding, away, start, rng)? else {
+                return Ok(Value::Nothing);
+            };
+            path.extend(waypoints[grasp_leg + 1..].iter().cloned());
+            path.extend(home.into_iter().skip(1));
+        }
+        _ => {
+            // Back the way it came: for a place, without the item, which only frees the arm.
+            let back: Vec<Vec<f64>> = path.iter().rev().skip(1).cloned().collect();
+            path.extend(back);
+        }
+    }
+    let last = path.len() - 1;
+    let length = path_length(&spaces.empty, &path);
+    let carried = carried(&pending.handling, grasp_at, last);
+    Ok(Value::Motion(Motion { kind: MotionKind::Arm, path, length, pending: None, carried }))
+}
+
+/// Which waypoints of a planned reach carry its item: a pick's from the grasp to the end (`last`),
+/// a place's from the start to the grasp.
+fn carried(handling: &Handling, grasp_at: usize, last: usize) -> Option<Box<Carried>> {
+    let (item, grip, from, to) = match handling {
+        Handling::Nothing => return None,
+        Handling::Picks { item, grip } => (item, grip, grasp_at, last),
+        Handling::Places { item, grip } => (item, grip, 0, grasp_at),
+    };
+    Some(Box::new(Carried { item: item.clone(), grip: *grip, from, to }))
+}
+
+/// An RRT-Connect path from `from` to `to` in `space`, searching as long as arm paths may.
+fn arm_path(
+    scene: &Scene,
+    space: &JointSpace<'_>,
+    from: &[f64],
+    to: &[f64],
+    rng: &mut ChaCha8Rng,
+) -> Result<Option<Vec<Vec<f64>>>, BuiltinError> {
     let options = PlannerOptions {
         seed: rng.random(),
         max_iterations: scene.settings.arm_iterations,
         ..scene.settings.planner.clone()
     };
-    Ok(match plan(&space, start, &pregrasp, &options)? {
-        Outcome::Solved(solved) => {
-            let length = solved.length + space.distance(&pregrasp, &goal);
-            let mut path = solved.path;
-            path.push(goal);
-            let planned = Motion { kind: MotionKind::Arm, path, length, pending: None };
-            Value::Motion(if pending.round_trip { round_trip(planned) } else { planned })
-        }
-        Outcome::Failed(..) => Value::Nothing,
+    Ok(match plan(space, from, to, &options)? {
+        Outcome::Solved(solved) => Some(solved.path),
+        Outcome::Failed(..) => None,
     })
 }
 
-/// A pre-grasp configuration and the grasp configuration it approaches straight.
-type Approach = (Vec<f64>, Vec<f64>);
-
-/// A pre-grasp and a grasp configuration for `target`, both collision-free, with the straight
-/// joint-space approach from one to the other free too (the gripper and forearm swept at the
-/// arm's resolution); none when no attempt finds all three.
+/// Arm configurations putting the gripper at each leg's pose in turn, the first free in its
+/// space and each straight joint-space move from one to the next free in the next's (the robot,
+/// and the item it holds, swept at the arm's resolution); none when no attempt finds them all.
+/// The first is solved from the current configuration and then from random ones; each next from
+/// the one before, so that the moves stay on one branch of the arm's solutions.
 fn approach(
     context: &mut Context<'_>,
     arm: &Arm,
-    space: &JointSpace<'_>,
     base: &Pose3,
-    target: &Pose3,
-) -> Result<Option<Approach>, BuiltinError> {
-    let back = *target * Translation3::new(-context.scene.settings.approach, 0.0, 0.0);
+    legs: &[(Pose3, &JointSpace<'_>)],
+) -> Result<Option<Vec<Vec<f64>>>, BuiltinError> {
+    let Some((first, first_space)) = legs.first() else { return Ok(Some(Vec::new())) };
     let settings = &context.scene.settings;
     let options = atamp_robot::IkOptions { restarts: 0, ..settings.ik.clone() };
     let goal_of = |pose: &Pose3| IkTarget::pose(&(base.inverse() * pose));
-    for attempt in 0..settings.attempts {
-        // The pre-grasp first, from the current configuration and then from random ones; the
-        // grasp from the pre-grasp, so the approach stays on one branch of the arm's solutions.
-        let initial =
-            if attempt == 0 { arm.conf.clone() } else { random_configuration(space.limits(), context.rng) };
-        let Some(before) =
-            solve_ik(&arm.model, &arm.chain, &goal_of(&back), &initial, &options, context.rng)?
+    'attempts: for attempt in 0..settings.attempts {
+        let initial = if attempt == 0 {
+            arm.conf.clone()
+        } else {
+            random_configuration(first_space.limits(), context.rng)
+        };
+        let Some(q) = solve_ik(&arm.model, &arm.chain, &goal_of(first), &initial, &options, context.rng)?
         else {
             continue;
         };
-        if !space.is_valid(&before)? {
+        if !first_space.is_valid(&q)? {
             continue;
         }
-        let Some(grasp) = solve_ik(&arm.model, &arm.chain, &goal_of(target), &before, &options, context.rng)?
-        else {
-            continue;
-        };
-        if edge_is_valid(space, &before, &grasp)? {
-            return Ok(Some((before, grasp)));
+        let mut found = vec![q];
+        for (pose, space) in &legs[1..] {
+            let from = &found[found.len() - 1];
+            let Some(q) = solve_ik(&arm.model, &arm.chain, &goal_of(pose), from, &options, context.rng)?
+            else {
+                continue 'attempts;
+            };
+            if !edge_is_valid(*space, from, &q)? {
+                continue 'attempts;
+            }
+            found.push(q);
         }
+        return Ok(Some(found));
     }
     Ok(None)
 }
