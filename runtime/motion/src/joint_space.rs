@@ -177,9 +177,15 @@ impl ConfigurationSpace for JointSpace<'_> {
         if q.len() != self.dimension() {
             return Err(MotionError::WrongDimension { expected: self.dimension(), got: q.len() });
         }
-        Ok(self.first_hit(q, |_| true)?.is_none()
-            && self.self_contact(q)?.is_none()
-            && self.held_contact(q)?.is_none())
+        if self.first_hit(q, |_| true)?.is_some() {
+            return Ok(false);
+        }
+        // The robot against itself and its held item against the robot, from one forward
+        // kinematics.
+        Ok(match &self.self_collision {
+            Some(self_collision) => self_collision.contact(self.model, self.chain, q)?.is_none(),
+            None => true,
+        })
     }
 
     /// Turning joint k by Δq_k moves no point farther than reach_k·|Δq_k| (reach_k bounds the

@@ -17,5 +17,5 @@ pub use ik::{solve_ik, IkOptions, IkTarget};
 pub use load::{load_urdf, parse_urdf, PackageMap};
 pub use model::{Joint, JointKind, Link, RobotModel};
 pub use placed::LinkShapes;
-pub use self_collision::SelfCollision;
+pub use self_collision::{Contact, SelfCollision};
 pub use spheres::{covering_spheres, Sphere};

@@ -25,6 +25,15 @@ pub struct SelfCollision {
     held: Option<Held>,
 }
 
+/// What touches what on a robot: two of its links, or its held item and a link (by index).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Contact {
+    /// Two links.
+    Links(usize, usize),
+    /// The held item and a link.
+    Held(usize),
+}
+
 /// An item the gripper holds, as self-collision sees it.
 #[derive(Clone, Debug)]
 struct Held {
@@ -84,31 +93,6 @@ impl SelfCollision {
         Ok(self)
     }
 
-    /// The link a held item touches at chain configuration `q` (other joints at 0); none when it
-    /// touches none, or nothing is held.
-    pub fn held_contact(
-        &self,
-        model: &RobotModel,
-        chain: &Chain,
-        q: &[f64],
-    ) -> Result<Option<usize>, RobotError> {
-        let Some(held) = &self.held else { return Ok(None) };
-        let links = link_poses(model, chain, q)?;
-        let item = links[chain.tip] * held.grip;
-        let bounds = held.probe.bounds(&item);
-        for &s in &held.against {
-            let (link, origin, probe) = &self.shapes[s];
-            let pose = links[*link] * origin;
-            if !Spatial::bounds_intersect(&bounds, &probe.bounds(&pose)) {
-                continue;
-            }
-            if touch(&held.probe, &item, probe, &pose)? {
-                return Ok(Some(*link));
-            }
-        }
-        Ok(None)
-    }
-
     /// The first pair of links that touch at chain configuration `q` (other joints at 0), by
     /// link index.
     pub fn first_contact(
@@ -117,7 +101,28 @@ impl SelfCollision {
         chain: &Chain,
         q: &[f64],
     ) -> Result<Option<(usize, usize)>, RobotError> {
-        let placed = place(model, chain, &self.shapes, q)?;
+        let links = link_poses(model, chain, q)?;
+        self.links_contact(&links)
+    }
+
+    /// What touches at chain configuration `q` (other joints at 0): the first pair of links, else
+    /// the link a held item touches; one forward kinematics for both.
+    pub fn contact(
+        &self,
+        model: &RobotModel,
+        chain: &Chain,
+        q: &[f64],
+    ) -> Result<Option<Contact>, RobotError> {
+        let links = link_poses(model, chain, q)?;
+        if let Some((a, b)) = self.links_contact(&links)? {
+            return Ok(Some(Contact::Links(a, b)));
+        }
+        Ok(self.held_against(chain, &links)?.map(Contact::Held))
+    }
+
+    /// The first pair of links that touch, their poses given.
+    fn links_contact(&self, links: &[Pose3]) -> Result<Option<(usize, usize)>, RobotError> {
+        let placed: Vec<Pose3> = self.shapes.iter().map(|(link, origin, _)| links[*link] * origin).collect();
         // Bounding boxes first: most pairs are far apart, and a box test is cheaper than the
         // shapes'.
         let bounds: Vec<_> =
@@ -128,6 +133,38 @@ impl SelfCollision {
             }
             if touch(&self.shapes[*a].2, &placed[*a], &self.shapes[*b].2, &placed[*b])? {
                 return Ok(Some((self.shapes[*a].0, self.shapes[*b].0)));
+            }
+        }
+        Ok(None)
+    }
+
+    /// The link a held item touches at chain configuration `q` (other joints at 0); none when it
+    /// touches none, or nothing is held.
+    pub fn held_contact(
+        &self,
+        model: &RobotModel,
+        chain: &Chain,
+        q: &[f64],
+    ) -> Result<Option<usize>, RobotError> {
+        if self.held.is_none() {
+            return Ok(None);
+        }
+        self.held_against(chain, &link_poses(model, chain, q)?)
+    }
+
+    /// The link a held item touches, the links' poses given.
+    fn held_against(&self, chain: &Chain, links: &[Pose3]) -> Result<Option<usize>, RobotError> {
+        let Some(held) = &self.held else { return Ok(None) };
+        let item = links[chain.tip] * held.grip;
+        let bounds = held.probe.bounds(&item);
+        for &s in &held.against {
+            let (link, origin, probe) = &self.shapes[s];
+            let pose = links[*link] * origin;
+            if !Spatial::bounds_intersect(&bounds, &probe.bounds(&pose)) {
+                continue;
+            }
+            if touch(&held.probe, &item, probe, &pose)? {
+                return Ok(Some(*link));
             }
         }
         Ok(None)
