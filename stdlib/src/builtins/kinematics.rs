@@ -2,7 +2,7 @@
 //! grasp obstruction decided by the arm's approach.
 
 use atamp_geometry::{Pose3, Shape3};
-use atamp_motion::space::{edge_is_valid, ConfigurationSpace};
+use atamp_motion::space::{edge_is_valid, stepped_edge_is_valid, ConfigurationSpace};
 use atamp_motion::{plan, JointSpace, Obstacles, Outcome, PlannerOptions};
 use atamp_robot::ik::random_configuration;
 use atamp_robot::{solve_ik, IkTarget};
@@ -255,13 +255,14 @@ pub fn arm_visit(
     reach(NAME, context, arguments, PoseTarget::Level, &grasp, true)
 }
 
-/// `(std/blocks-grasp ?robot ?item ?obstacle)`: the approach `std/arm-visit` makes to the item
-/// (pre-grasp and grasp solved among the fixed bodies alone, then the straight sweep between
-/// them, gripper and forearm, at the arm's resolution) passes through `?obstacle`. The approach
-/// is solved once per item and state (memoised, from a stream its question seeds), so every
-/// obstacle asked about in one state is tested against the same approach; an item no approach
-/// reaches is obstructed by nothing, and no item is in the way of its own grasp. `:below-top D`
-/// grasps D m below the item's top, as `std/arm-visit` does.
+/// `(std/blocks-grasp ?robot ?item ?obstacle)`: the pick `std/arm-visit` makes of the item
+/// (its pre-grasp, grasp, lift and retreat solved among the fixed bodies alone) passes through
+/// `?obstacle`: the gripper and forearm on their straight approach, or the item itself as it is
+/// lifted and drawn back, swept at the arm's resolution. The pick is solved once per item and
+/// state (memoised, from a stream its question seeds), so every obstacle asked about in one
+/// state is tested against the same one; an item no pick reaches is obstructed by nothing, and
+/// no item is in the way of its own grasp. `:below-top D` grasps D m below the item's top, as
+/// `std/arm-visit` does.
 pub fn blocks_grasp(
     context: &mut Context<'_>,
     arguments: &[Value],
@@ -290,13 +291,14 @@ pub fn blocks_grasp(
         Value::Pose3(reach.target),
         Value::Real(scene.settings.approach),
         Value::Real(scene.settings.arm_resolution),
+        Value::Real(scene.settings.lift),
     ];
     let found = memoized(context, "std/blocks-grasp/approach", &question, |context, seed| {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let mut own = Context { scene: context.scene, rng: &mut rng, motion: None };
-        let space = arm_space(reach.arm, reach.base, context.scene, fixed)?;
-        let back = reach.target * Translation3::new(-context.scene.settings.approach, 0.0, 0.0);
-        Ok(match approach(&mut own, reach.arm, &reach.base, &[(back, &space), (reach.target, &space)])? {
+        let spaces = Spaces::among(context.scene, reach.arm, reach.base, fixed, &reach.handling)?;
+        let legs = spaces.legs(&context.scene.settings, &reach.target);
+        Ok(match approach(&mut own, reach.arm, &reach.base, &legs)? {
             Some(path) => Value::Motion(Motion {
                 kind: MotionKind::Arm,
                 path,
@@ -308,10 +310,22 @@ pub fn blocks_grasp(
         })
     })?;
     let Value::Motion(Motion { path, .. }) = found else { return Ok(Value::Bool(false)) };
-    let [pregrasp, goal] = path.as_slice() else { return Ok(Value::Bool(false)) };
-    let space = arm_space(reach.arm, reach.base, scene, with_obstacle)?;
-    let clear = space.is_valid(pregrasp)? && edge_is_valid(&space, pregrasp, goal)?;
-    Ok(Value::Bool(!clear))
+    // The approach and the withdrawal, now with the obstacle among the bodies: the first
+    // waypoint free, then every straight move in the space its leg is checked in.
+    let spaces = Spaces::among(scene, reach.arm, reach.base, with_obstacle, &reach.handling)?;
+    let legs = spaces.legs(&scene.settings, &reach.target);
+    if path.len() != legs.len() {
+        return Ok(Value::Bool(false));
+    }
+    if !legs[0].1.is_valid(&path[0])? {
+        return Ok(Value::Bool(true));
+    }
+    for (pair, (_, space)) in path.windows(2).zip(&legs[1..]) {
+        if !edge_is_valid(*space, &pair[0], &pair[1])? {
+            return Ok(Value::Bool(true));
+        }
+    }
+    Ok(Value::Bool(false))
 }
 
 /// A collision-free arm motion from the current configuration to an IK solution for the target
@@ -373,13 +387,24 @@ impl<'s> Spaces<'s> {
         ignoring: Option<&str>,
         handling: &Handling,
     ) -> Result<Spaces<'s>, BuiltinError> {
-        let empty = arm_space(arm, base, scene, obstacles(scene, ignoring)?)?;
+        Spaces::among(scene, arm, base, obstacles(scene, ignoring)?, handling)
+    }
+
+    /// The spaces among `obstacles` (which leave out the item handled).
+    fn among(
+        scene: &'s Scene,
+        arm: &'s Arm,
+        base: Pose3,
+        obstacles: Obstacles,
+        handling: &Handling,
+    ) -> Result<Spaces<'s>, BuiltinError> {
         let holding = match handling {
             Handling::Nothing => None,
             Handling::Picks { item, grip } | Handling::Places { item, grip } => {
-                Some(holding_space(arm, base, scene, obstacles(scene, Some(item))?, item, *grip)?)
+                Some(holding_space(arm, base, scene, obstacles.clone(), item, *grip)?)
             }
         };
+        let empty = arm_space(arm, base, scene, obstacles)?;
         Ok(Spaces { empty, holding, handling: handling.clone() })
     }
 
@@ -485,8 +510,20 @@ pub fn plan_pending(
             path.extend(waypoints[grasp_leg + 1..].iter().cloned());
             path.extend(home.into_iter().skip(1));
         }
+        (Handling::Places { .. }, Some(_)) => {
+            // Back the way it came without the item. The way there was checked holding it, at
+            // the steps the item's reach sets; the way back is checked again empty-handed, at its
+            // own steps, as validation will check it.
+            let back: Vec<Vec<f64>> = path.iter().rev().cloned().collect();
+            for pair in back.windows(2) {
+                if !stepped_edge_is_valid(&spaces.empty, &pair[0], &pair[1])? {
+                    return Ok(Value::Nothing);
+                }
+            }
+            path.extend(back.into_iter().skip(1));
+        }
         _ => {
-            // Back the way it came: for a place, without the item, which only frees the arm.
+            // Back the way it came, in the space it came in.
             let back: Vec<Vec<f64>> = path.iter().rev().skip(1).cloned().collect();
             path.extend(back);
         }
@@ -527,11 +564,19 @@ fn arm_path(
     })
 }
 
+/// The URDF's own pose of a chain, every joint at 0 (brought within its limits): for an arm
+/// like Fetch's, stretched out ahead, near the solutions for targets before the robot that a
+/// folded carry configuration is far from.
+fn reference_configuration(limits: &[Option<(f64, f64)>]) -> Vec<f64> {
+    limits.iter().map(|limits| limits.map_or(0.0, |(low, high)| 0.0f64.clamp(low, high))).collect()
+}
+
 /// Arm configurations putting the gripper at each leg's pose in turn, the first free in its
 /// space and each straight joint-space move from one to the next free in the next's (the robot,
 /// and the item it holds, swept at the arm's resolution); none when no attempt finds them all.
-/// The first is solved from the current configuration and then from random ones; each next from
-/// the one before, so that the moves stay on one branch of the arm's solutions.
+/// The first is solved from the current configuration, then from the chain's reference
+/// configuration, then from random ones; each next from the one before, so that the moves stay
+/// on one branch of the arm's solutions.
 fn approach(
     context: &mut Context<'_>,
     arm: &Arm,
@@ -543,10 +588,10 @@ fn approach(
     let options = atamp_robot::IkOptions { restarts: 0, ..settings.ik.clone() };
     let goal_of = |pose: &Pose3| IkTarget::pose(&(base.inverse() * pose));
     'attempts: for attempt in 0..settings.attempts {
-        let initial = if attempt == 0 {
-            arm.conf.clone()
-        } else {
-            random_configuration(first_space.limits(), context.rng)
+        let initial = match attempt {
+            0 => arm.conf.clone(),
+            1 => reference_configuration(first_space.limits()),
+            _ => random_configuration(first_space.limits(), context.rng),
         };
         let Some(q) = solve_ik(&arm.model, &arm.chain, &goal_of(first), &initial, &options, context.rng)?
         else {
