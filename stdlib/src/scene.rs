@@ -180,6 +180,15 @@ impl Scene {
             .ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))
     }
 
+    /// The solid of the spatial body called `name`: its body's, else the one it has unplaced
+    /// (in `solids`).
+    pub fn solid(&self, name: &str) -> Result<&Shape3, BuiltinError> {
+        if let Some(id) = self.spatial.find(name) {
+            return Ok(&self.spatial.body(id)?.shape);
+        }
+        self.solids.get(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))
+    }
+
     /// The corners of a spatial body's bounding box about its own origin, upright: placed or not
     /// (a body not placed yet has its shape in `solids`).
     pub fn upright_bounds(&self, name: &str) -> Result<(Point3<f64>, Point3<f64>), BuiltinError> {
@@ -212,10 +221,7 @@ impl Scene {
         let (Some(arm), Some((item, grip))) = (&scene_robot.arm, &scene_robot.holding) else {
             return Ok(shape);
         };
-        let solid = match self.spatial.find(item) {
-            Some(id) => &self.spatial.body(id)?.shape,
-            None => self.solids.get(item).ok_or_else(|| BuiltinError::UnknownObject(item.clone()))?,
-        };
+        let solid = self.solid(item)?;
         let held = arm.mount * arm.chain.tip_pose(&arm.model, &arm.conf)? * grip;
         let (centre, radius) = Spatial::bounding_sphere(Probe::<Spatial>::new(solid)?.collider(), &held);
         let disk = (atamp_geometry::pose2(centre.x, centre.y, 0.0), Shape2::Disk { radius });

@@ -6,7 +6,7 @@
 use std::cell::Cell;
 
 use atamp_geometry::{BodyId, Pose3, Shape3, World3};
-use atamp_robot::{Chain, LinkShapes, RobotModel, SelfCollision};
+use atamp_robot::{Chain, Contact, LinkShapes, RobotModel, SelfCollision};
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::MotionError;
@@ -101,12 +101,16 @@ impl<'a> JointSpace<'a> {
         if let Some(hit) = self.first_hit(q, |_| true)? {
             return Ok(Some(format!("`{}`", self.world.body(hit)?.name)));
         }
-        if let Some((a, b)) = self.self_contact(q)? {
-            return Ok(Some(format!("the robot itself (`{a}` and `{b}`)")));
-        }
-        Ok(self
-            .held_contact(q)?
-            .map(|(item, link)| format!("the robot itself (the held `{item}` and `{link}`)")))
+        let Some(self_collision) = &self.self_collision else { return Ok(None) };
+        let name = |link: usize| &self.model.links[link].name;
+        Ok(match self_collision.contact(self.model, self.chain, q)? {
+            Some(Contact::Links(a, b)) => Some(format!("the robot itself (`{}` and `{}`)", name(a), name(b))),
+            Some(Contact::Held(link)) => {
+                let item = self.held.as_ref().map_or("item", |(item, ..)| item.as_str());
+                Some(format!("the robot itself (the held `{item}` and `{}`)", name(link)))
+            }
+            None => None,
+        })
     }
 
     /// The first pair of the robot's links that touch each other at `q`, by name; none when
@@ -116,16 +120,6 @@ impl<'a> JointSpace<'a> {
         let names =
             |(a, b): (usize, usize)| (self.model.links[a].name.clone(), self.model.links[b].name.clone());
         Ok(self_collision.first_contact(self.model, self.chain, q)?.map(names))
-    }
-
-    /// The held item and the robot's link it touches at `q`, by name; none when nothing is
-    /// held, it touches no link, or self-collision is not checked.
-    pub fn held_contact(&self, q: &[f64]) -> Result<Option<(String, String)>, MotionError> {
-        let (Some(self_collision), Some((item, ..))) = (&self.self_collision, &self.held) else {
-            return Ok(None);
-        };
-        let link = self_collision.held_contact(self.model, self.chain, q)?;
-        Ok(link.map(|link| (item.clone(), self.model.links[link].name.clone())))
     }
 
     fn difference(&self, i: usize, a: f64, b: f64) -> f64 {

@@ -138,20 +138,6 @@ impl SelfCollision {
         Ok(None)
     }
 
-    /// The link a held item touches at chain configuration `q` (other joints at 0); none when it
-    /// touches none, or nothing is held.
-    pub fn held_contact(
-        &self,
-        model: &RobotModel,
-        chain: &Chain,
-        q: &[f64],
-    ) -> Result<Option<usize>, RobotError> {
-        if self.held.is_none() {
-            return Ok(None);
-        }
-        self.held_against(chain, &link_poses(model, chain, q)?)
-    }
-
     /// The link a held item touches, the links' poses given.
     fn held_against(&self, chain: &Chain, links: &[Pose3]) -> Result<Option<usize>, RobotError> {
         let Some(held) = &self.held else { return Ok(None) };

@@ -50,6 +50,11 @@ impl CarriedRecord {
         }
     }
 
+    /// What a builtin's motion carries, as this records it.
+    pub fn carried(&self) -> atamp_stdlib::Carried {
+        atamp_stdlib::Carried { item: self.item.clone(), grip: self.grip(), from: self.from, to: self.to }
+    }
+
     /// The item's pose in the gripper's frame.
     pub fn grip(&self) -> atamp_geometry::Pose3 {
         let c = |i: usize| self.grip.get(i).copied().unwrap_or(0.0);

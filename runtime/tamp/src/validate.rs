@@ -148,14 +148,7 @@ fn check(
                         let touched = motion_objects(&interpreter, expression, &binding, &situation, body)?;
                         let length = check_arm_motion(&situation, record, &touched)
                             .map_err(|m| Check::Invalid(at(m)))?;
-                        let carried = record.carried.as_ref().map(|c| {
-                            Box::new(atamp_stdlib::Carried {
-                                item: c.item.clone(),
-                                grip: c.grip(),
-                                from: c.from,
-                                to: c.to,
-                            })
-                        });
+                        let carried = record.carried.as_ref().map(|c| Box::new(c.carried()));
                         let motion = Motion {
                             kind: MotionKind::Arm,
                             path: record.path.clone(),
@@ -361,8 +354,7 @@ fn check_arm_motion(
         }
         // The item the gripper handles is the motion's to touch: it holds it, or reaches it.
         obstacles = obstacles.ignoring(item);
-        let shape =
-            scene.solids.get(&carried.item).ok_or_else(|| format!("`{}` has no shape", carried.item))?;
+        let shape = scene.solid(&carried.item).map_err(|_| format!("`{}` has no shape", carried.item))?;
         let space =
             JointSpace::new(&arm.model, &arm.chain, base, &scene.spatial, FINE_RESOLUTION, obstacles.clone())
                 .and_then(JointSpace::with_self_collision)

@@ -1,7 +1,7 @@
 //! `std/kinematics`: inverse kinematics for a robot's gripper, arm motions to its solutions, and
 //! grasp obstruction decided by the arm's approach.
 
-use atamp_geometry::{Pose3, Shape3};
+use atamp_geometry::Pose3;
 use atamp_motion::space::{edge_is_valid, stepped_edge_is_valid, ConfigurationSpace};
 use atamp_motion::{plan, JointSpace, Obstacles, Outcome, PlannerOptions};
 use atamp_robot::ik::random_configuration;
@@ -87,16 +87,8 @@ fn holding_space<'s>(
     item: &str,
     grip: Pose3,
 ) -> Result<JointSpace<'s>, BuiltinError> {
-    let shape = held_shape(scene, item)?;
+    let shape = scene.solid(item)?;
     Ok(arm_space(arm, base, scene, obstacles)?.holding(item, shape, grip)?)
-}
-
-/// The solid of the item called `name`: its body's in space, else the one it has unplaced.
-fn held_shape<'s>(scene: &'s Scene, name: &str) -> Result<&'s Shape3, BuiltinError> {
-    if let Some(id) = scene.spatial.find(name) {
-        return Ok(&scene.spatial.body(id)?.shape);
-    }
-    scene.solids.get(name).ok_or_else(|| BuiltinError::UnknownObject(name.to_string()))
 }
 
 /// What an arm query reaches with and for.
