@@ -44,6 +44,10 @@ pub struct Options {
     pub max_skeletons: usize,
     /// Attempts per step: each draws every sampler afresh and plans the motion again.
     pub samples_per_step: usize,
+    /// Times refinement steps back to before one step that drew samples (a base pose, a spot),
+    /// to draw it again, when a later step fails and no test says why; 0: it refines again from
+    /// the start at once.
+    pub step_backs: usize,
     /// Draws a sampler makes per attempt before it counts as exhausted.
     pub draws_per_sample: usize,
     /// Wall-clock limit of one solve. Results do not depend on it unless it runs out.
@@ -72,6 +76,7 @@ impl Default for Options {
             search: "lazy_gbfs(ff(), preferred=ff())".to_string(),
             max_skeletons: 12,
             samples_per_step: 4,
+            step_backs: 4,
             draws_per_sample: 100,
             time_limit: Duration::from_secs(10),
             route_variants: 8,
@@ -223,6 +228,11 @@ impl<'m> Planner<'m> {
         // The symbolic state and the facts pending and retracted before the first refined step:
         // where a failure that no new fact explains starts again.
         let mut restart: Option<(State, Vec<String>, Vec<String>)> = None;
+        // Where refinement steps back to when a step fails unexplained: before each refined step
+        // that drew samples, and the facts learned since then (kept across the step back).
+        let mut checkpoints: Vec<Checkpoint> = Vec::new();
+        let mut learned_log: Vec<FactId> = Vec::new();
+        let mut backtracks: HashMap<usize, usize> = HashMap::new();
         let no_plan = |reason, skeletons, asserted| {
             Ok(Solve::NoPlan(NoPlan { task: task_name.clone(), reason, skeletons, asserted }))
         };
@@ -268,8 +278,17 @@ impl<'m> Planner<'m> {
             }
             for (index, operator) in operators.iter().enumerate() {
                 let operator = &ground.operators[*operator as usize];
+                let draws = !self.model.domain.actions[operator.action as usize].samples.is_empty();
+                let before = (draws && self.options.step_backs > 0).then(|| Checkpoint {
+                    steps: steps.len(),
+                    deferred: deferred.len(),
+                    learned: learned_log.len(),
+                    symbolic: symbolic.clone(),
+                    situation: situation.clone(),
+                });
                 match self.refine_step(&ground, operator, index, &situation, &mut rng)? {
                     StepOutcome::Refined(mut step, next, arm) => {
+                        checkpoints.extend(before);
                         if let Some(motion) = arm {
                             let before = situation.clone();
                             deferred.push(DeferredMotion { step: steps.len(), motion: *motion, before });
@@ -287,6 +306,7 @@ impl<'m> Planner<'m> {
                         let explained = !learned.is_empty();
                         for fact in learned {
                             symbolic.set(fact, true);
+                            learned_log.push(fact);
                             let text = fact_text(self.model, &ground, fact);
                             pending.push(text.clone());
                             asserted.push(text);
@@ -296,16 +316,43 @@ impl<'m> Planner<'m> {
                             last.failure = Some(failure);
                         }
                         if !explained {
-                            // No new test explains the failure, but the steps before it sampled
-                            // where blocks went, and this one may fail because of where (a block
-                            // set down in the way of the next one's carry): refine again from
-                            // the start, with fresh samples, knowing what was known there.
+                            // No new test explains the failure, but a step before it drew where
+                            // the robot stands or a body goes, and this one may fail because of
+                            // where (an item out of reach from the base pose drawn, a block set
+                            // down in the way of the next one's carry): step back to before the
+                            // latest such step and draw it again, keeping what was learned since,
+                            // a few times at each depth; then refine again from the start.
+                            if let Some(checkpoint) =
+                                step_back(&mut checkpoints, &mut backtracks, self.options.step_backs)
+                            {
+                                let mut facts = Vec::new();
+                                let mut gone = Vec::new();
+                                for undone in steps.drain(checkpoint.steps..) {
+                                    facts.extend(undone.asserted);
+                                    gone.extend(undone.retracted);
+                                }
+                                facts.append(&mut pending);
+                                gone.append(&mut retracted);
+                                (pending, retracted) = (facts, gone);
+                                deferred.truncate(checkpoint.deferred);
+                                symbolic = checkpoint.symbolic;
+                                for fact in &learned_log[checkpoint.learned..] {
+                                    symbolic.set(*fact, true);
+                                }
+                                search_task.derive(&mut symbolic);
+                                situation = checkpoint.situation;
+                                failed = true;
+                                break;
+                            }
                             let Some((state, facts, gone)) = restart.clone().filter(|_| !steps.is_empty())
                             else {
                                 return no_plan(NoPlanReason::Unexplained, skeletons, asserted);
                             };
                             steps.clear();
                             deferred.clear();
+                            checkpoints.clear();
+                            learned_log.clear();
+                            backtracks.clear();
                             (symbolic, pending, retracted) = (state, facts, gone);
                             situation = from_start();
                         }
@@ -604,6 +651,37 @@ impl<'m> Planner<'m> {
         }
         Ok(Decided { learned, true_tests, false_tests })
     }
+}
+
+/// The refinement before a step that drew samples: what stepping back to it restores.
+struct Checkpoint {
+    /// Steps refined before it.
+    steps: usize,
+    /// Arm motions deferred before it.
+    deferred: usize,
+    /// Facts learned before it (a prefix of the solve's log).
+    learned: usize,
+    /// The symbolic state before it.
+    symbolic: State,
+    /// The situation before it.
+    situation: Situation,
+}
+
+/// The checkpoint to step back to after an unexplained failure: the latest, until it has been
+/// stepped back to `tries` times, then the one before it; none once every one is spent.
+fn step_back(
+    checkpoints: &mut Vec<Checkpoint>,
+    backtracks: &mut HashMap<usize, usize>,
+    tries: usize,
+) -> Option<Checkpoint> {
+    while let Some(checkpoint) = checkpoints.pop() {
+        let count = backtracks.entry(checkpoint.steps).or_insert(0);
+        if *count < tries {
+            *count += 1;
+            return Some(checkpoint);
+        }
+    }
+    None
 }
 
 /// Whether an expression reads any of the variable slots `slots`.

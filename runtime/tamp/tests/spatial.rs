@@ -2,8 +2,9 @@
 //! are solids in space (fixed furniture also covers its footprint on the floor), Fetch is built
 //! from its URDF with the arm from its base to the gripper, the domain's `(:test …)` of grasp
 //! obstruction is decided by the arm's approach, candidates leave their arm paths to be planned
-//! for the plan a decision keeps, preparation sets items down where the generator could have,
-//! and planar domains keep their planar model.
+//! for the plan a decision keeps, a pick out of reach of the drawn stand steps back to draw
+//! another, preparation sets items down where the generator could have, and planar domains keep
+//! their planar model.
 
 mod support;
 
@@ -26,7 +27,7 @@ use atamp_tamp::plan::{MotionRecord, MovedPart, Step, TampPlan};
 use atamp_tamp::prepare::{prepare, AnnealOptions};
 use atamp_tamp::task::{ground_instance, parse};
 use atamp_tamp::validate::validate;
-use atamp_tamp::{ContinuousState, Model, Options, Planner, Situation, Solve};
+use atamp_tamp::{ContinuousState, Model, NoPlanReason, Options, Planner, Situation, Solve};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use support::Result;
@@ -142,6 +143,74 @@ fn the_item_behind_another_is_obstructed_by_it_alone() -> Result {
     let bowl = model.object("bowl1").ok_or("no bowl")?;
     moved.assign(&model, model.pose, &[bowl], vec![-1.2, -0.3, 0.786, 0.0, 0.0, 0.0])?;
     assert!(!obstructs(&model, &moved, "bowl1", "mug1")?);
+    Ok(())
+}
+
+/// The upper shelf after a load: bottle1 stands in front of bottle3, and bottle2 and bottle3
+/// stand near the side walls, where Fetch reaches them from some of the poses before the
+/// cabinet that `stand-at` draws and not from others.
+const OUT_OF_REACH: &str = "(define (scene cabinet-out-of-reach)
+  (:domain cabinet)
+  (:objects mug1 mug2 mug3 - mug bottle1 bottle2 bottle3 - bottle bowl1 bowl2 bowl3 - bowl)
+  (:init
+    (= (pose fetch) (pose3 0 0 0 0 0 0))
+    (= (pose cabinet) (pose3 1.235 0 0 0 0 0))
+    (= (pose table) (pose3 -1.1 0 0 0 0 0))
+    (= (pose mug1) (pose3 1.332 0.252 0.791 0 0 0))
+    (= (pose mug2) (pose3 -0.98 0.224 0.791 0 0 0))
+    (= (pose mug3) (pose3 -1.002 -0.105 0.791 0 0 0))
+    (= (pose bottle1) (pose3 1.059 -0.276 0.851 0 0 0))
+    (= (pose bottle2) (pose3 1.164 0.266 0.851 0 0 0))
+    (= (pose bottle3) (pose3 1.137 -0.327 0.851 0 0 0))
+    (= (pose bowl1) (pose3 1.194 -0.091 0.786 0 0 0))
+    (= (pose bowl2) (pose3 1.172 0.052 0.786 0 0 0))
+    (= (pose bowl3) (pose3 1.266 0.157 0.786 0 0 0))
+    (hand-empty)))";
+
+#[test]
+fn a_pick_out_of_reach_of_the_drawn_stand_steps_back_and_draws_another() -> Result {
+    let model = cabinet_model(OUT_OF_REACH, GIVEN)?;
+    let state = ContinuousState::from_scene(&model.scene, &model.domain);
+    let situation = Situation::new(&model, state, &Options::default().settings)?;
+    let task = parse(&model, "(unload (bottle))")?;
+    // A pick that fails from where the robot stands, no test saying why, used to refine the
+    // skeleton again from the start: that forgot the obstruction found on the way, so the next
+    // skeleton tried bottle3 first again, and most solves ran out of skeletons. Stepping back to
+    // before the drive draws another stand and keeps what was found (3 and 13 of these 20
+    // candidates found a plan when this test was written).
+    let solved = |options: Options| -> Result<Vec<u64>> {
+        let mut planner = Planner::new(&model, options)?;
+        let mut solved = Vec::new();
+        for seed in 0..20 {
+            match planner.candidate(&situation, &task, seed)? {
+                Solve::Plan(_) => solved.push(seed),
+                Solve::NoPlan(report) => {
+                    assert_eq!(report.reason, NoPlanReason::SkeletonLimit(12), "seed {seed}")
+                }
+            }
+        }
+        Ok(solved)
+    };
+    let from_the_start = solved(Options { step_backs: 0, ..Options::default() })?;
+    let stepping_back = solved(Options::default())?;
+    assert!(from_the_start.len() <= 5, "{from_the_start:?}");
+    assert!(stepping_back.len() >= 10, "{stepping_back:?}");
+    // The plans, their arm paths planned, are valid and move the bottle in front first.
+    let mut planner = Planner::new(&model, Options::default())?;
+    let ground = planner.ground(&task)?;
+    for &seed in &stepping_back[..2] {
+        let Solve::Plan(plan) = planner.solve(&situation, &task, seed)? else {
+            return Err(format!("seed {seed}: no plan").into());
+        };
+        validate(&model, &ground, &plan, &Options::default().settings)?;
+        let found: Vec<&String> = plan.steps.iter().flat_map(|s| &s.asserted).collect();
+        assert!(found.iter().any(|f| *f == "(obstructs bottle1 bottle3)"), "seed {seed}: {found:?}");
+        let picked: Vec<&str> =
+            plan.steps.iter().filter(|s| s.action.starts_with("pick")).map(|s| s.action.as_str()).collect();
+        let at = |item: &str| picked.iter().position(|a| a.starts_with(&format!("pick {item} ")));
+        assert_eq!(picked.len(), 3, "seed {seed}: {picked:?}");
+        assert!(at("bottle1") < at("bottle3"), "seed {seed}: {picked:?}");
+    }
     Ok(())
 }
 
