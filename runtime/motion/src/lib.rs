@@ -16,6 +16,7 @@ pub mod scenes;
 pub mod se2;
 pub mod shortcut;
 pub mod space;
+pub mod timing;
 
 pub use error::MotionError;
 pub use joint_space::JointSpace;
@@ -24,3 +25,4 @@ pub use path::{discretise, path_length, Path};
 pub use rrt_connect::{plan, plan_ignoring_movable, Failure, Outcome, PlannerOptions, Solution, Statistics};
 pub use se2::Se2Space;
 pub use space::ConfigurationSpace;
+pub use timing::{time_path, Limits, TimedPoint, TimingError};

@@ -39,6 +39,8 @@ pub struct Joint {
     pub axis: Unit<Vector3<f64>>,
     /// Lower and upper position limits, for revolute and prismatic joints.
     pub limits: Option<(f64, f64)>,
+    /// The URDF's velocity limit (rad/s or m/s) where it gives a positive one.
+    pub velocity: Option<f64>,
 }
 
 impl Joint {
@@ -166,6 +168,8 @@ impl RobotModel {
                 origin: urdf_pose(&joint.origin),
                 axis: Unit::try_new(axis, 1e-12).unwrap_or_else(Vector3::x_axis),
                 limits,
+                velocity: (joint.limit.velocity.is_finite() && joint.limit.velocity > 0.0)
+                    .then_some(joint.limit.velocity),
             });
         }
         let mut parent_joint = vec![None; links.len()];

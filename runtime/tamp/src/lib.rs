@@ -32,6 +32,7 @@ pub mod shapes;
 pub mod state;
 pub mod strip;
 pub mod task;
+pub mod trajectory;
 pub mod validate;
 
 pub use error::TampError;
