@@ -220,6 +220,14 @@ fn render_takes_only_svg() {
 }
 
 #[test]
+fn trajectories_take_only_json() {
+    for path in ["plan.txt", "plan"] {
+        let output = atamp(&["run", &namo(), "--task", "(reach b1)", "--trajectory", path]);
+        assert_usage_error(&output, "--trajectory", "give a path ending in `.json`");
+    }
+}
+
+#[test]
 fn a_problem_of_another_domain_is_refused_at_its_domain_name() {
     let dir = scratch("other_domain");
     let domain = write(&dir, "domain.pddl", DOMAIN);

@@ -102,21 +102,19 @@ fn a_cabinet_sequence_plans_in_3_d_and_its_plan_file_validates() {
     );
 }
 
+/// `atamp run` of `task` on the cabinet's fixed front-and-back scene, seed 1, with `more`.
+fn run_front_and_back(task: &str, candidates: &str, more: &[&str]) -> std::process::Output {
+    let domain = cabinet();
+    let scene = Path::new(&domain).join("front-and-back.atamp").display().to_string();
+    let mut arguments =
+        vec!["run", &domain, "--scene", &scene, "--task", task, "--seed", "1", "--candidates", candidates];
+    arguments.extend_from_slice(more);
+    atamp(&arguments)
+}
+
 #[test]
 fn the_cabinet_moves_the_item_in_front_before_picking_the_one_behind() {
-    let scene = Path::new(&cabinet()).join("front-and-back.atamp").display().to_string();
-    let output = atamp(&[
-        "run",
-        &cabinet(),
-        "--scene",
-        &scene,
-        "--task",
-        "(unload (mug))",
-        "--seed",
-        "1",
-        "--candidates",
-        "4",
-    ]);
+    let output = run_front_and_back("(unload (mug))", "4", &[]);
     assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
     let out = text(&output.stdout);
     let step = |action: &str| out.find(action).unwrap_or_else(|| panic!("no `{action}` in:\n{out}"));
@@ -133,6 +131,87 @@ fn the_cabinet_moves_the_item_in_front_before_picking_the_one_behind() {
 }
 
 #[test]
+fn a_trajectory_file_times_every_motion_within_the_urdf_limits_in_ros_shapes() {
+    let dir = scratch("trajectory");
+    let json = dir.join("plan.json");
+    let output = run_front_and_back("(unload (bottle))", "2", &["--trajectory", json.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    assert!(text(&output.stdout).contains("\nexecution "), "{}", text(&output.stdout));
+    let file: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let keys = |value: &serde_json::Value| -> Vec<String> {
+        value.as_object().unwrap().keys().cloned().collect::<Vec<_>>()
+    };
+    assert_eq!(file["planner"], "Myopic");
+    let task = &file["tasks"][0];
+    assert_eq!(task["task"], "(unload (bottle))");
+    let actions = task["actions"].as_array().unwrap();
+    let names: Vec<&str> = actions.iter().map(|a| a["action"].as_str().unwrap()).collect();
+    assert_eq!(
+        names,
+        ["(move-to cabinet)", "(pick bottle1 cabinet)", "(move-to table)", "(place bottle1 table)"]
+    );
+    // Fetch's URDF velocity limits, by joint name.
+    let urdf = std::fs::read_to_string(Path::new(&cabinet()).join("../fetch/fetch.urdf")).unwrap();
+    let velocity_limit = |joint: &str| -> f64 {
+        let at = urdf.find(&format!("<joint name=\"{joint}\"")).unwrap();
+        let limit = &urdf[at..][urdf[at..].find("velocity=\"").unwrap() + 10..];
+        limit[..limit.find('"').unwrap()].parse().unwrap()
+    };
+    let seconds = |stamp: &serde_json::Value| {
+        stamp["sec"].as_f64().unwrap() + stamp["nanosec"].as_f64().unwrap() * 1e-9
+    };
+    let mut previous_start = -1.0;
+    for action in actions {
+        let mut sorted = keys(action);
+        sorted.sort();
+        assert_eq!(sorted, ["action", "arm", "base", "start"]);
+        let start = action["start"].as_f64().unwrap();
+        assert!(start > previous_start, "{names:?}");
+        previous_start = start;
+        if let Some(base) = action["base"].as_object() {
+            assert_eq!(base["header"]["frame_id"], "map");
+            let poses = base["poses"].as_array().unwrap();
+            assert!(poses.len() >= 2);
+            for pose in poses {
+                let q = &pose["pose"]["orientation"];
+                let norm = ["x", "y", "z", "w"].iter().map(|k| q[k].as_f64().unwrap().powi(2)).sum::<f64>();
+                assert!((norm - 1.0).abs() < 1e-9 && pose["pose"]["position"]["z"] == 0.0);
+            }
+            assert!(action["arm"].is_null());
+            continue;
+        }
+        let arm = &action["arm"];
+        assert_eq!(arm["header"]["frame_id"], "base_link");
+        let joints: Vec<&str> =
+            arm["joint_names"].as_array().unwrap().iter().map(|n| n.as_str().unwrap()).collect();
+        // The torso and the seven arm joints, then the fingers: a pick and a place both handle the bottle.
+        assert_eq!(joints[0], "torso_lift_joint");
+        assert_eq!(joints.len(), 10, "{joints:?}");
+        assert!(joints[8..].iter().all(|j| j.contains("finger")), "{joints:?}");
+        let points = arm["points"].as_array().unwrap();
+        let mut last = -1.0;
+        for point in points {
+            let time = seconds(&point["time_from_start"]);
+            assert!(time > last || (last < 0.0 && time == 0.0), "times must increase: {last} then {time}");
+            last = time;
+            for (joint, v) in joints.iter().zip(point["velocities"].as_array().unwrap()) {
+                assert!(v.as_f64().unwrap().abs() <= velocity_limit(joint) + 1e-9, "{joint} at {v}");
+            }
+        }
+        // The fingers open and close once: at the grasp.
+        let fingers: Vec<f64> = points.iter().map(|p| p["positions"][8].as_f64().unwrap()).collect();
+        let changes = fingers.windows(2).filter(|w| w[0] != w[1]).count();
+        assert_eq!(changes, 1, "{fingers:?}");
+        let opens = fingers.first() < fingers.last();
+        assert_eq!(opens, action["action"].as_str().unwrap().starts_with("(place"), "{fingers:?}");
+        // Rest at both ends.
+        for end in [&points[0], &points[points.len() - 1]] {
+            assert!(end["velocities"].as_array().unwrap().iter().all(|v| v == 0.0));
+        }
+    }
+}
+
+#[test]
 fn a_sequence_prints_each_task_and_the_average() {
     let output =
         atamp(&["run", &namo(), "--sequence", "4", "--scene-seed", "2", "--seed", "1", "--candidates", "3"]);
@@ -141,6 +220,42 @@ fn a_sequence_prints_each_task_and_the_average() {
     let tasks = out.lines().filter(|l| l.trim_start().starts_with(|c: char| c.is_ascii_digit())).count();
     assert_eq!(tasks, 4, "{out}");
     assert!(out.contains("average cost per task: "), "{out}");
+}
+
+#[test]
+fn given_tasks_are_solved_in_order_each_from_where_the_last_ended() {
+    let dir = scratch("given_tasks");
+    let plan = dir.join("plan.ron");
+    let run = |tasks: &[&str], plan: &Path| {
+        let mut arguments = vec!["run".to_string(), namo(), "--scene".to_string(), namo_wall()];
+        for task in tasks {
+            arguments.extend(["--task".to_string(), task.to_string()]);
+        }
+        arguments.extend(
+            ["--seed", "5", "--candidates", "3", "--plan-file", plan.to_str().unwrap()].map(String::from),
+        );
+        atamp(&arguments.iter().map(String::as_str).collect::<Vec<_>>())
+    };
+    let output = run(&["(reach b10)", "(reach b3)"], &plan);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    let out = text(&output.stdout);
+    let (first, second) = (out.find("(reach b10): cost ").unwrap(), out.find("(reach b3): cost ").unwrap());
+    assert!(first < second && out.contains("total cost over 2 tasks: "), "{out}");
+    // The second task starts where the first one's plan left the scene.
+    let file = atamp_tamp::plan_file::PlanFile::from_ron(&std::fs::read_to_string(&plan).unwrap()).unwrap();
+    assert_eq!(file.tasks.len(), 2);
+    assert_eq!(file.tasks[1].start, file.tasks[0].end);
+    assert_ne!(file.tasks[0].start, file.tasks[0].end, "the first task moves blocks out of the wall");
+    // The first task alone plans as a lone `--task` does, with the same seed.
+    let alone = dir.join("alone.ron");
+    assert_eq!(run(&["(reach b10)"], &alone).status.code(), Some(0));
+    let alone = atamp_tamp::plan_file::PlanFile::from_ron(&std::fs::read_to_string(&alone).unwrap()).unwrap();
+    assert_eq!(alone.tasks[0], file.tasks[0]);
+    // Every task is read before any is solved: a bad second one fails before the first plans.
+    let output = run(&["(reach b10)", "(reach b11)"], &dir.join("bad.ron"));
+    assert_eq!(output.status.code(), Some(30));
+    assert!(text(&output.stdout).is_empty(), "{}", text(&output.stdout));
+    assert!(text(&output.stderr).contains("no object `b11`"), "{}", text(&output.stderr));
 }
 
 #[test]

@@ -1,6 +1,7 @@
-//! `atamp run DOMAIN (--task T | --sequence N)`: refinement TAMP on a domain's scene. One task
-//! prints its plan and cost breakdown; a sequence runs tasks drawn from the domain's
-//! distribution in a persistent scene and prints each one's cost. Every plan is re-validated
+//! `atamp run DOMAIN (--task T… | --sequence N)`: refinement TAMP on a domain's scene. Given
+//! tasks are solved in order, each from where the last one left the scene, and each prints its
+//! plan and cost breakdown; a sequence runs tasks drawn from the domain's distribution in a
+//! persistent scene and prints each one's cost. Every plan is re-validated
 //! (symbolic replay, motions re-checked at 1 cm) before it is printed or written.
 
 use std::path::PathBuf;
@@ -8,7 +9,8 @@ use std::path::PathBuf;
 use atamp_tamp::decide::{decide, myopic, run_sequence, Decision, Estimator};
 use atamp_tamp::generate::start;
 use atamp_tamp::plan_file::{PlanFile, PlannedTask, PLAN_FILE_VERSION};
-use atamp_tamp::task::parse;
+use atamp_tamp::task::{instances, parse};
+use atamp_tamp::trajectory::{execution_seconds, trajectories, TrajectorySettings};
 use atamp_tamp::validate::validate_solved;
 use atamp_tamp::{Model, NoPlan, NoPlanReason, Options, Planner, Situation, TampError, TampPlan};
 
@@ -27,9 +29,10 @@ use super::values::{self, TimeLimit};
 pub struct RunArguments {
     /// The domain: a folder holding `FOLDER-NAME.atamp` (as `domains/namo`), or an `.atamp` file.
     pub domain: PathBuf,
-    /// Solve this one task, written as `(reach b3)`.
+    /// Solve this task, written as `(reach b3)`. Given more than once, the tasks are solved in
+    /// order, each from where the last one left the scene.
     #[arg(long)]
-    pub task: Option<String>,
+    pub task: Vec<String>,
     /// Run this many tasks drawn from the domain's task distribution, each from where the last
     /// one left the scene.
     #[arg(long, value_parser = values::count)]
@@ -43,6 +46,11 @@ pub struct RunArguments {
     /// Write the plans here, as versioned RON.
     #[arg(long)]
     pub plan_file: Option<PathBuf>,
+    /// Write every action's motion, timed, as JSON here: arm motions as ROS
+    /// `trajectory_msgs/JointTrajectory`, base motions as `nav_msgs/Path` (a path ending in
+    /// `.json`).
+    #[arg(long, value_name = "FILE.json", value_parser = values::json_path)]
+    pub trajectory: Option<PathBuf>,
     /// Draw the scene before and after, and the robot's path, as SVG here (a path ending in `.svg`).
     #[arg(long, value_name = "FILE.svg", value_parser = values::svg_path)]
     pub render: Option<PathBuf>,
@@ -57,6 +65,11 @@ pub struct RunArguments {
     /// Refinement attempts per step (at least 1).
     #[arg(long, default_value_t = Options::default().samples_per_step, value_parser = values::count)]
     pub samples_per_step: usize,
+    /// Times refinement steps back to redraw one earlier step's samples (where the robot stood,
+    /// where an item went) when a step fails and no test says why, before it refines the whole
+    /// skeleton again from the start; 0 never steps back.
+    #[arg(long, default_value_t = Options::default().step_backs)]
+    pub step_backs: usize,
     /// Seconds one solve may take: a positive number, or `inf` (as any limit above 1e9 s) for none.
     #[arg(
         long,
@@ -99,6 +112,7 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
     let options = Options {
         max_skeletons: arguments.skeletons,
         samples_per_step: arguments.samples_per_step,
+        step_backs: arguments.step_backs,
         route_variants: arguments.route_variants,
         time_limit: arguments.time_limit.duration(),
         ..defaults
@@ -132,10 +146,10 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
         Some(anticipation) => anticipation.estimate(&model, plans),
         None => myopic(plans),
     };
-    let plans = match (&arguments.task, arguments.sequence) {
-        (Some(task), _) => run_task(&mut planner, &start, task, arguments, &mut estimate)?,
-        (None, Some(length)) => run_tasks(&mut planner, &start, length, arguments, &mut estimate)?,
-        (None, None) => return Ok(exit::BAD_INPUT),
+    let plans = match (arguments.task.as_slice(), arguments.sequence) {
+        ([], Some(length)) => run_tasks(&mut planner, &start, length, arguments, &mut estimate)?,
+        ([], None) => return Ok(exit::BAD_INPUT),
+        (tasks, _) => run_given(&mut planner, &start, tasks, arguments, &mut estimate)?,
     };
     let file = PlanFile {
         version: PLAN_FILE_VERSION,
@@ -152,6 +166,19 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
     if let Some(path) = &arguments.plan_file {
         let text = file.to_ron().map_err(|error| write_error(path, error))?;
         atamp_experiment::store::write_atomically(path, &text).map_err(|message| write_failed(&message))?;
+    }
+    if let Some(path) = &arguments.trajectory {
+        let planner = if arguments.anticipatory.is_some() { "AntTAMP" } else { "Myopic" };
+        let file =
+            trajectories(&model, planner, &plans, &TrajectorySettings::default()).map_err(model_error)?;
+        let seconds = execution_seconds(&file);
+        let text = file.to_json().map_err(|error| write_error(path, error))?;
+        atamp_experiment::store::write_atomically(path, &text).map_err(|message| write_failed(&message))?;
+        let total: f64 = seconds.iter().sum();
+        println!(
+            "execution {total:.1} s ({})",
+            seconds.iter().map(|s| format!("{s:.1}")).collect::<Vec<_>>().join(" + ")
+        );
     }
     if let Some(path) = &arguments.render {
         atamp_experiment::store::write_atomically(path, &atamp_tamp::render::render(&model, &plans))
@@ -186,19 +213,58 @@ fn checked(planner: &mut Planner<'_>, decision: &Decision) -> Result<(), Command
     })
 }
 
+/// Solves the given tasks in order, each from the state the last one's plan ended in. Every
+/// task is read before any is solved, so a misspelt second task fails at once. The first task's
+/// candidates are seeded by `--seed` as a lone task's are; task i's (from 0) by the seed derived
+/// from it and i.
+fn run_given(
+    planner: &mut Planner<'_>,
+    start: &Situation,
+    tasks: &[String],
+    arguments: &RunArguments,
+    estimate: &mut Estimator<'_>,
+) -> Result<Vec<TampPlan>, CommandError> {
+    let instances = tasks
+        .iter()
+        .map(|task| {
+            parse(planner.model(), task).map_err(|error| {
+                fail("atamp::run::task", &error, error.help().unwrap_or("write the task as `(NAME ARG…)`"))
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut situation = start.clone();
+    let mut plans = Vec::new();
+    for (index, (task, instance)) in tasks.iter().zip(&instances).enumerate() {
+        let seed = match index {
+            0 => arguments.sampling.seed,
+            i => atamp_keys::derive_seed(arguments.sampling.seed, i as u64),
+        };
+        let plan = run_task(planner, &situation, task, instance, seed, arguments, estimate)?;
+        if index + 1 < tasks.len() {
+            situation = Situation::new(planner.model(), plan.end.clone(), &planner.options().settings)
+                .map_err(model_error)?;
+        }
+        plans.push(plan);
+    }
+    if plans.len() > 1 {
+        let total: f64 = plans.iter().map(|p| p.cost).sum();
+        println!("total cost over {} tasks: {total:.2}", plans.len());
+    }
+    Ok(plans)
+}
+
+/// Decides one task from `start` and prints its plan.
 fn run_task(
     planner: &mut Planner<'_>,
     start: &Situation,
     task: &str,
+    instance: &atamp_tamp::task::TaskInstance,
+    seed: u64,
     arguments: &RunArguments,
     estimate: &mut Estimator<'_>,
-) -> Result<Vec<TampPlan>, CommandError> {
-    let instance = parse(planner.model(), task).map_err(|error| {
-        fail("atamp::run::task", &error, error.help().unwrap_or("write the task as `(NAME ARG…)`"))
-    })?;
-    let decision =
-        decide(planner, start, &instance, arguments.sampling.seed, arguments.sampling.candidates, estimate)
-            .map_err(model_error)?;
+) -> Result<TampPlan, CommandError> {
+    let decision = decide(planner, start, instance, seed, arguments.sampling.candidates, estimate)
+        .map_err(model_error)?;
     checked(planner, &decision)?;
     let Some(plan) = decision.best.clone() else {
         let report = decision.failure.unwrap_or_else(|| NoPlan {
@@ -210,7 +276,7 @@ fn run_task(
         return Err(no_plan(&report));
     };
     print!("{}", decision.describe(&plan));
-    Ok(vec![plan])
+    Ok(plan)
 }
 
 fn run_tasks(
@@ -221,7 +287,14 @@ fn run_tasks(
     estimate: &mut Estimator<'_>,
 ) -> Result<Vec<TampPlan>, CommandError> {
     let model = planner.model();
-    println!("{:>4}  {:<16} {:>10}  {:>5}", "task", "", "cost", "moved");
+    // The task column is as wide as the longest task the distribution can draw.
+    let width = instances(model)
+        .map_err(model_error)?
+        .iter()
+        .map(|(t, _)| t.describe(model).len())
+        .max()
+        .unwrap_or(0);
+    println!("{:>4}  {:<width$} {:>10}  {:>5}", "task", "", "cost", "moved");
     let (tasks, _) = run_sequence(
         planner,
         start,
@@ -231,9 +304,28 @@ fn run_tasks(
         estimate,
         |index, done: &atamp_tamp::decide::SequenceTask| match &done.decision.best {
             Some(plan) => {
-                println!("{:>4}  {:<16} {:>10.2}  {:>5}", index + 1, plan.task, plan.cost, plan.moved(model))
+                println!(
+                    "{:>4}  {:<width$} {:>10.2}  {:>5}",
+                    index + 1,
+                    plan.task,
+                    plan.cost,
+                    plan.moved(model)
+                )
             }
-            None => println!("{:>4}  {:<16} {:>10}", index + 1, done.task.describe(model), "no plan"),
+            // Why, in the solve's own words: the whole report is the single-task run's.
+            None => {
+                println!(
+                    "{:>4}  {:<width$} {:>10}  ({})",
+                    index + 1,
+                    done.task.describe(model),
+                    "no plan",
+                    done.decision
+                        .failure
+                        .as_ref()
+                        .and_then(|f| f.explain().into_iter().next())
+                        .unwrap_or_default()
+                )
+            }
         },
     )
     .map_err(model_error)?;
@@ -246,7 +338,8 @@ fn run_tasks(
     let failed = tasks.len() - plans.len();
     println!(
         "average cost per task: {:.2} over {} tasks{}",
-        total / plans.len().max(1) as f64,
+        // An empty sum of floats is -0.0: no plans average 0.
+        total / plans.len().max(1) as f64 + 0.0,
         plans.len(),
         if failed > 0 { format!(" ({failed} without a plan)") } else { String::new() }
     );

@@ -73,6 +73,16 @@ pub fn time_limit(text: &str) -> Result<TimeLimit, String> {
     Ok(TimeLimit::seconds(seconds))
 }
 
+/// `--trajectory FILE.json`: a path ending in `.json`.
+pub fn json_path(text: &str) -> Result<PathBuf, String> {
+    let path = PathBuf::from(text);
+    match path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).as_deref() {
+        Some("json") => Ok(path),
+        _ => Err("trajectories are written as JSON: give a path ending in `.json`, such as `plan.json`"
+            .to_string()),
+    }
+}
+
 /// `--render FILE.svg`: a path ending in `.svg`, the one format atamp draws.
 pub fn svg_path(text: &str) -> Result<PathBuf, String> {
     let path = PathBuf::from(text);
