@@ -45,8 +45,11 @@ pub struct Options {
     /// Attempts per step: each draws every sampler afresh and plans the motion again.
     pub samples_per_step: usize,
     /// Times refinement steps back to before one step that drew samples (a base pose, a spot),
-    /// to draw it again, when a later step fails and no test says why; 0: it refines again from
-    /// the start at once.
+    /// to draw it again, when a later step fails and no test says why; 0 (the default): it
+    /// refines again from the start at once. Off by default: on NAMO's evaluation, 4 made
+    /// labelling 1.9 times as slow and left more tasks without a plan (facts learned after the
+    /// step stepped back over can be stale where it is drawn again, and each step back spends a
+    /// skeleton), for the same costs.
     pub step_backs: usize,
     /// Draws a sampler makes per attempt before it counts as exhausted.
     pub draws_per_sample: usize,
@@ -76,7 +79,7 @@ impl Default for Options {
             search: "lazy_gbfs(ff(), preferred=ff())".to_string(),
             max_skeletons: 12,
             samples_per_step: 4,
-            step_backs: 4,
+            step_backs: 0,
             draws_per_sample: 100,
             time_limit: Duration::from_secs(10),
             route_variants: 8,

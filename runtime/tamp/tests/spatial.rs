@@ -173,11 +173,11 @@ fn a_pick_out_of_reach_of_the_drawn_stand_steps_back_and_draws_another() -> Resu
     let state = ContinuousState::from_scene(&model.scene, &model.domain);
     let situation = Situation::new(&model, state, &Options::default().settings)?;
     let task = parse(&model, "(unload (bottle))")?;
-    // A pick that fails from where the robot stands, no test saying why, used to refine the
-    // skeleton again from the start: that forgot the obstruction found on the way, so the next
-    // skeleton tried bottle3 first again, and most solves ran out of skeletons. Stepping back to
-    // before the drive draws another stand and keeps what was found (3 and 13 of these 20
-    // candidates found a plan when this test was written).
+    // A pick that fails from where the robot stands, no test saying why, refines the skeleton
+    // again from the start by default: that forgets the obstruction found on the way, so the
+    // next skeleton tries bottle3 first again, and most solves run out of skeletons. Stepping
+    // back to before the drive draws another stand and keeps what was found (3 and 13 of these
+    // 20 candidates found a plan when this test was written).
     let solved = |options: Options| -> Result<Vec<u64>> {
         let mut planner = Planner::new(&model, options)?;
         let mut solved = Vec::new();
@@ -191,12 +191,13 @@ fn a_pick_out_of_reach_of_the_drawn_stand_steps_back_and_draws_another() -> Resu
         }
         Ok(solved)
     };
-    let from_the_start = solved(Options { step_backs: 0, ..Options::default() })?;
-    let stepping_back = solved(Options::default())?;
+    let from_the_start = solved(Options::default())?;
+    assert_eq!(Options::default().step_backs, 0, "stepping back is off by default");
+    let stepping_back = solved(Options { step_backs: 4, ..Options::default() })?;
     assert!(from_the_start.len() <= 5, "{from_the_start:?}");
     assert!(stepping_back.len() >= 10, "{stepping_back:?}");
     // The plans, their arm paths planned, are valid and move the bottle in front first.
-    let mut planner = Planner::new(&model, Options::default())?;
+    let mut planner = Planner::new(&model, Options { step_backs: 4, ..Options::default() })?;
     let ground = planner.ground(&task)?;
     for &seed in &stepping_back[..2] {
         let Solve::Plan(plan) = planner.solve(&situation, &task, seed)? else {
