@@ -10,7 +10,7 @@ use atamp_tamp::decide::{decide, myopic, run_sequence, Decision, Estimator};
 use atamp_tamp::generate::start;
 use atamp_tamp::plan_file::{PlanFile, PlannedTask, PLAN_FILE_VERSION};
 use atamp_tamp::task::{instances, parse};
-use atamp_tamp::trajectory::{execution_seconds, trajectories, TrajectorySettings};
+use atamp_tamp::trajectory::{trajectories, TrajectorySettings};
 use atamp_tamp::validate::validate_solved;
 use atamp_tamp::{Model, NoPlan, NoPlanReason, Options, Planner, Situation, TampError, TampPlan};
 
@@ -169,9 +169,8 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
     }
     if let Some(path) = &arguments.trajectory {
         let planner = if arguments.anticipatory.is_some() { "AntTAMP" } else { "Myopic" };
-        let file =
+        let (file, seconds) =
             trajectories(&model, planner, &plans, &TrajectorySettings::default()).map_err(model_error)?;
-        let seconds = execution_seconds(&file);
         let text = file.to_json().map_err(|error| write_error(path, error))?;
         atamp_experiment::store::write_atomically(path, &text).map_err(|message| write_failed(&message))?;
         let total: f64 = seconds.iter().sum();

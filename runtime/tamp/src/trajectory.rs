@@ -187,14 +187,16 @@ impl TrajectoryFile {
     }
 }
 
-/// Every plan timed: `planner` names the planner that chose them.
+/// Every plan timed: `planner` names the planner that chose them. Beside the file, each plan's
+/// execution time in seconds, the sum of its actions' durations.
 pub fn trajectories(
     model: &Model,
     planner: &str,
     plans: &[TampPlan],
     settings: &TrajectorySettings,
-) -> Result<TrajectoryFile, TampError> {
+) -> Result<(TrajectoryFile, Vec<f64>), TampError> {
     let mut tasks = Vec::new();
+    let mut seconds = Vec::new();
     for plan in plans {
         let situation = Situation::new(model, plan.start.clone(), &atamp_stdlib::Settings::default())?;
         let mut start = 0.0;
@@ -215,26 +217,9 @@ pub fn trajectories(
             start += duration;
         }
         tasks.push(TimedTask { task: plan.task.clone(), actions });
+        seconds.push(start);
     }
-    Ok(TrajectoryFile { planner: planner.to_string(), tasks })
-}
-
-/// How long every plan takes to execute, in order: the sum of its actions' durations.
-pub fn execution_seconds(file: &TrajectoryFile) -> Vec<f64> {
-    file.tasks
-        .iter()
-        .map(|task| {
-            task.actions.last().map_or(0.0, |last| {
-                let arm = last.arm.as_ref().and_then(|a| a.points.last()).map(|p| seconds(p.time_from_start));
-                let base = last.base.as_ref().and_then(|b| b.poses.last()).map(|p| seconds(p.header.stamp));
-                last.start + arm.or(base).unwrap_or(0.0)
-            })
-        })
-        .collect()
-}
-
-fn seconds(stamp: Stamp) -> f64 {
-    f64::from(stamp.sec) + f64::from(stamp.nanosec) * 1e-9
+    Ok((TrajectoryFile { planner: planner.to_string(), tasks }, seconds))
 }
 
 fn timing_error(error: atamp_motion::TimingError) -> TampError {
