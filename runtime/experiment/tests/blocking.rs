@@ -40,13 +40,15 @@ fn measure(after: &str, among: &str, test: &str) -> Blocking {
 #[test]
 fn the_item_in_front_of_another_class_is_the_one_counted() -> Result {
     let (model, situation) = front_and_back()?;
-    let cabinet = BlockingMeasure::resolve(&model, &measure("load", "(in ?x cabinet)", "(obstructs ?x ?y)"))?;
+    let cabinet =
+        BlockingMeasure::resolve(&model, &measure("load", "(in ?x cabinet)", "(obstructs ?x ?y cabinet)"))?;
     assert!(cabinet.follows(&parse(&model, "(load (mug bowl))")?));
     assert!(!cabinet.follows(&parse(&model, "(unload (mug))")?));
     // In the cabinet: bowl1 and mug1 on the lower shelf, bottle1 on the upper one.
     assert_eq!(cabinet.measure(&model, &situation, 0)?, Blocked { counted: 3, blocking: 1 });
     // On the table the mug stands alone.
-    let table = BlockingMeasure::resolve(&model, &measure("unload", "(in ?x table)", "(obstructs ?x ?y)"))?;
+    let table =
+        BlockingMeasure::resolve(&model, &measure("unload", "(in ?x table)", "(obstructs ?x ?y table)"))?;
     assert_eq!(table.measure(&model, &situation, 0)?, Blocked { counted: 1, blocking: 0 });
     Ok(())
 }
@@ -55,10 +57,10 @@ fn the_item_in_front_of_another_class_is_the_one_counted() -> Result {
 fn a_measure_the_domain_cannot_read_is_refused_with_its_reason() -> Result {
     let (model, _) = front_and_back()?;
     for (blocking, reason) in [
-        (measure("tidy", "(in ?x cabinet)", "(obstructs ?x ?y)"), "not a task of the distribution"),
-        (measure("load", "(in ?x cupboard)", "(obstructs ?x ?y)"), "no object of the scene"),
-        (measure("load", "(holding ?x)", "(obstructs ?x ?y)"), "neither observed nor tested"),
-        (measure("load", "(in mug1 cabinet)", "(obstructs ?x ?y)"), "has no `?x`"),
+        (measure("tidy", "(in ?x cabinet)", "(obstructs ?x ?y cabinet)"), "not a task of the distribution"),
+        (measure("load", "(in ?x cupboard)", "(obstructs ?x ?y cabinet)"), "no object of the scene"),
+        (measure("load", "(holding ?x)", "(obstructs ?x ?y cabinet)"), "neither observed nor tested"),
+        (measure("load", "(in mug1 cabinet)", "(obstructs ?x ?y cabinet)"), "has no `?x`"),
         (measure("load", "(in ?x cabinet)", "obstructs"), "is not an atom"),
     ] {
         let error = BlockingMeasure::resolve(&model, &blocking).err().ok_or(reason)?.to_string();

@@ -117,12 +117,24 @@ fn fetch_is_built_from_its_urdf_with_the_torso_in_the_arm() -> Result {
     Ok(())
 }
 
-/// Whether the domain's `(obstructs OBSTACLE ITEM)` holds in `situation`.
+/// Whether the domain's `(obstructs OBSTACLE ITEM cabinet)` holds in `situation`.
 fn obstructs(model: &Model, situation: &Situation, obstacle: &str, item: &str) -> Result<bool> {
+    obstructs_in(model, situation, obstacle, item, "cabinet")
+}
+
+/// Whether the domain's `(obstructs OBSTACLE ITEM CONTAINER)` holds in `situation`.
+fn obstructs_in(
+    model: &Model,
+    situation: &Situation,
+    obstacle: &str,
+    item: &str,
+    container: &str,
+) -> Result<bool> {
     let test = model.domain.tests.first().ok_or("the cabinet declares no test")?;
     let binding = [
         Bound::Object(model.object(obstacle).ok_or("no obstacle")?),
         Bound::Object(model.object(item).ok_or("no item")?),
+        Bound::Object(model.object(container).ok_or("no container")?),
     ];
     let mut rng = ChaCha8Rng::seed_from_u64(0);
     Ok(Interpreter::new(model).truth(&test.body, &binding, situation, &mut rng)?)
@@ -131,17 +143,33 @@ fn obstructs(model: &Model, situation: &Situation, obstacle: &str, item: &str) -
 #[test]
 fn the_item_behind_another_is_obstructed_by_it_alone() -> Result {
     let (model, mut situation) = front_and_back()?;
-    // Obstruction is the arm's approach from where Fetch stands: before the cabinet, as a pick
-    // there asks it.
+    // Before the cabinet, as a pick there asks it.
     let fetch = model.object("fetch").ok_or("no fetch")?;
     situation.assign(&model, model.pose, &[fetch], vec![0.56, 0.0, 0.0, 0.0, 0.0, 0.0])?;
     assert!(obstructs(&model, &situation, "bowl1", "mug1")?, "the bowl stands in front of the mug");
     assert!(!obstructs(&model, &situation, "mug1", "bowl1")?, "nothing stands in front of the bowl");
     assert!(!obstructs(&model, &situation, "bottle1", "mug1")?, "the bottle is on another shelf");
+    // Through the opening, what stands in front of an item blocks it wherever Fetch is: at its
+    // start, out of reach of the shelves, and before the table.
+    for (x, yaw) in [(0.0, 0.0), (-0.46, std::f64::consts::PI)] {
+        let mut away = situation.clone();
+        away.assign(&model, model.pose, &[fetch], vec![x, 0.0, 0.0, 0.0, 0.0, yaw])?;
+        assert!(obstructs(&model, &away, "bowl1", "mug1")?, "Fetch at x = {x}");
+        assert!(!obstructs(&model, &away, "mug1", "bowl1")?, "Fetch at x = {x}");
+    }
+    // An item is reached through the opening of what holds it: the mug on the table is in the
+    // way of nothing in the cabinet, nor is anything in the cabinet reached through the table.
+    assert!(!obstructs_in(&model, &situation, "mug2", "mug1", "cabinet")?);
+    assert!(!obstructs_in(&model, &situation, "bowl1", "mug1", "table")?);
+    // Beside the corridor, the bowl is in the mug's way no more.
+    let mut beside = situation.clone();
+    let bowl = model.object("bowl1").ok_or("no bowl")?;
+    beside.assign(&model, model.pose, &[bowl], vec![1.15, 0.2, 0.466, 0.0, 0.0, 0.0])?;
+    assert!(!obstructs(&model, &beside, "bowl1", "mug1")?, "the bowl stands beside the mug's corridor");
     // Once the bowl is on the table, nothing is in the mug's way.
     let mut moved = situation.clone();
     let bowl = model.object("bowl1").ok_or("no bowl")?;
-    moved.assign(&model, model.pose, &[bowl], vec![-1.2, -0.3, 0.786, 0.0, 0.0, 0.0])?;
+    moved.assign(&model, model.pose, &[bowl], vec![-1.1, -0.3, 0.786, 0.0, 0.0, 0.0])?;
     assert!(!obstructs(&model, &moved, "bowl1", "mug1")?);
     Ok(())
 }
@@ -155,16 +183,16 @@ const OUT_OF_REACH: &str = "(define (scene cabinet-out-of-reach)
   (:init
     (= (pose fetch) (pose3 0 0 0 0 0 0))
     (= (pose cabinet) (pose3 1.235 0 0 0 0 0))
-    (= (pose table) (pose3 -1.1 0 0 0 0 0))
-    (= (pose mug1) (pose3 1.332 0.252 0.791 0 0 0))
+    (= (pose table) (pose3 -1.1 0 0 0 0 3.141592653589793))
+    (= (pose mug1) (pose3 1.332 0.18 0.791 0 0 0))
     (= (pose mug2) (pose3 -0.98 0.224 0.791 0 0 0))
     (= (pose mug3) (pose3 -1.002 -0.105 0.791 0 0 0))
-    (= (pose bottle1) (pose3 1.059 -0.276 0.851 0 0 0))
-    (= (pose bottle2) (pose3 1.164 0.266 0.851 0 0 0))
-    (= (pose bottle3) (pose3 1.137 -0.327 0.851 0 0 0))
-    (= (pose bowl1) (pose3 1.194 -0.091 0.786 0 0 0))
-    (= (pose bowl2) (pose3 1.172 0.052 0.786 0 0 0))
-    (= (pose bowl3) (pose3 1.266 0.157 0.786 0 0 0))
+    (= (pose bottle1) (pose3 1.059 -0.17 0.851 0 0 0))
+    (= (pose bottle2) (pose3 1.164 0.2 0.851 0 0 0))
+    (= (pose bottle3) (pose3 1.137 -0.2 0.851 0 0 0))
+    (= (pose bowl1) (pose3 1.194 -0.06 0.786 0 0 0))
+    (= (pose bowl2) (pose3 1.22 0.08 0.786 0 0 0))
+    (= (pose bowl3) (pose3 1.36 -0.08 0.786 0 0 0))
     (hand-empty)))";
 
 #[test]
@@ -175,8 +203,8 @@ fn a_pick_out_of_reach_of_the_drawn_stand_steps_back_and_draws_another() -> Resu
     let task = parse(&model, "(unload (bottle))")?;
     // A pick that fails from where the robot stands, no test saying why, refines the skeleton
     // again from the start by default: that forgets the obstruction found on the way, so the
-    // next skeleton tries bottle3 first again, and most solves run out of skeletons. Stepping
-    // back to before the drive draws another stand and keeps what was found (3 and 13 of these
+    // next skeleton tries bottle3 first again, and many solves run out of skeletons. Stepping
+    // back to before the drive draws another stand and keeps what was found (12 and 19 of these
     // 20 candidates found a plan when this test was written).
     let solved = |options: Options| -> Result<Vec<u64>> {
         let mut planner = Planner::new(&model, options)?;
@@ -194,8 +222,11 @@ fn a_pick_out_of_reach_of_the_drawn_stand_steps_back_and_draws_another() -> Resu
     let from_the_start = solved(Options::default())?;
     assert_eq!(Options::default().step_backs, 0, "stepping back is off by default");
     let stepping_back = solved(Options { step_backs: 4, ..Options::default() })?;
-    assert!(from_the_start.len() <= 5, "{from_the_start:?}");
-    assert!(stepping_back.len() >= 10, "{stepping_back:?}");
+    assert!(from_the_start.len() <= 14, "{from_the_start:?}");
+    assert!(
+        stepping_back.len() >= 17 && stepping_back.len() >= from_the_start.len() + 4,
+        "{stepping_back:?}"
+    );
     // The plans, their arm paths planned, are valid and move the bottle in front first.
     let mut planner = Planner::new(&model, Options { step_backs: 4, ..Options::default() })?;
     let ground = planner.ground(&task)?;
@@ -205,7 +236,7 @@ fn a_pick_out_of_reach_of_the_drawn_stand_steps_back_and_draws_another() -> Resu
         };
         validate(&model, &ground, &plan, &Options::default().settings)?;
         let found: Vec<&String> = plan.steps.iter().flat_map(|s| &s.asserted).collect();
-        assert!(found.iter().any(|f| *f == "(obstructs bottle1 bottle3)"), "seed {seed}: {found:?}");
+        assert!(found.iter().any(|f| *f == "(obstructs bottle1 bottle3 cabinet)"), "seed {seed}: {found:?}");
         let picked: Vec<&str> =
             plan.steps.iter().filter(|s| s.action.starts_with("pick")).map(|s| s.action.as_str()).collect();
         let at = |item: &str| picked.iter().position(|a| a.starts_with(&format!("pick {item} ")));
@@ -594,7 +625,7 @@ fn where_items_are_is_observed_at_the_start_of_a_task() -> Result {
     // Where the bowl has been moved to the table, the next task starts with it there.
     let mut moved = situation.clone();
     let bowl = model.object("bowl1").ok_or("no bowl")?;
-    moved.assign(&model, model.pose, &[bowl], vec![-1.2, -0.3, 0.786, 0.0, 0.0, 0.0])?;
+    moved.assign(&model, model.pose, &[bowl], vec![-1.1, -0.3, 0.786, 0.0, 0.0, 0.0])?;
     let facts = observed_in_facts(&model, &moved, "(unload (bowl))")?;
     assert!(
         facts.contains(&"(in bowl1 table)".to_string()) && !facts.contains(&"(in bowl1 cabinet)".to_string())
@@ -602,7 +633,7 @@ fn where_items_are_is_observed_at_the_start_of_a_task() -> Result {
     // A generated scene's items are each in the container they were set down in.
     let scene = "(define (scene stocked) (:domain cabinet) (:objects m1 m2 m3 - mug b1 b2 - bottle w1 - bowl)
         (:init (= (pose fetch) (pose3 0 0 0 0 0 0)) (= (pose cabinet) (pose3 1.235 0 0 0 0 0))
-               (= (pose table) (pose3 -1.1 0 0 0 0 0)) (hand-empty))
+               (= (pose table) (pose3 -1.1 0 0 0 0 3.141592653589793)) (hand-empty))
         (:place (?i - item) :state (pose ?i) :draw (std/resting-pose ?i storage)
           :certifies (std/collision-free ?i (pose ?i))))";
     let model = cabinet_model(scene, GIVEN)?;
@@ -725,8 +756,8 @@ fn an_observed_or_tested_atom_holds_as_its_definition_finds() -> Result {
         let arguments = arguments.iter().map(|a| object(a)).collect::<std::result::Result<_, _>>()?;
         Ok(Atom::new(&model, name, arguments)?)
     };
-    assert!(atom("obstructs", &["bowl1", "mug1"])?.holds(&model, &situation, 0)?);
-    assert!(!atom("obstructs", &["mug1", "bowl1"])?.holds(&model, &situation, 0)?);
+    assert!(atom("obstructs", &["bowl1", "mug1", "cabinet"])?.holds(&model, &situation, 0)?);
+    assert!(!atom("obstructs", &["mug1", "bowl1", "cabinet"])?.holds(&model, &situation, 0)?);
     assert!(atom("in", &["mug1", "cabinet"])?.holds(&model, &situation, 0)?);
     assert!(atom("in", &["mug2", "table"])?.holds(&model, &situation, 0)?);
     assert!(!atom("in", &["mug2", "cabinet"])?.holds(&model, &situation, 0)?);

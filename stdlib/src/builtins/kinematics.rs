@@ -1,7 +1,7 @@
 //! `std/kinematics`: inverse kinematics for a robot's gripper, arm motions to its solutions, and
 //! grasp obstruction decided by the arm's approach.
 
-use atamp_geometry::Pose3;
+use atamp_geometry::{Pose3, Probe, Spatial};
 use atamp_motion::space::{edge_is_valid, stepped_edge_is_valid, ConfigurationSpace};
 use atamp_motion::{plan, JointSpace, Obstacles, Outcome, PlannerOptions};
 use atamp_robot::ik::random_configuration;
@@ -28,11 +28,14 @@ enum PoseTarget {
 /// Where on an item the gripper closes: `:below-top D` puts the grasp D m below the item's top
 /// (a short item grasped at its centre would bring the wrist down onto its shelf); for a pose
 /// target, `:holding ?i` names the item held, so the gripper stands where that grasp of it puts
-/// the item at the pose. Without them the grasp is at the item's origin.
+/// the item at the pose. Without them the grasp is at the item's origin. `:through ?c` turns the
+/// gripper to come through container `?c`'s opening ([`Opening`]) instead of heading away from
+/// the arm's base.
 #[derive(Clone, Debug, Default)]
 struct Grasp {
     below_top: Option<f64>,
     holding: Option<String>,
+    through: Option<String>,
 }
 
 impl Grasp {
@@ -42,10 +45,11 @@ impl Grasp {
             match (key.as_str(), value) {
                 ("below-top", Value::Real(d)) if d.is_finite() && *d >= 0.0 => grasp.below_top = Some(*d),
                 ("holding", Value::Object(name)) => grasp.holding = Some(name.clone()),
+                ("through", Value::Object(name)) => grasp.through = Some(name.clone()),
                 (key, value) => {
                     return Err(BuiltinError::BadArguments {
                         builtin,
-                        problem: format!("`:{key}` takes a distance of at least 0 (`:below-top`) or an object (`:holding`), not {}", value.kind_word()),
+                        problem: format!("`:{key}` takes a distance of at least 0 (`:below-top`) or an object (`:holding`, `:through`), not {}", value.kind_word()),
                     })
                 }
             }
@@ -63,6 +67,45 @@ impl Grasp {
 /// How far an upright spatial body's top lies above its origin.
 pub(crate) fn top_above_origin(scene: &Scene, name: &str) -> Result<f64, BuiltinError> {
     Ok(scene.upright_bounds(name)?.1.z)
+}
+
+/// A container's opening, which a `:through` grasp comes through: the gripper heads along the
+/// container's own x axis (levelled), which enters it by the face of its shape with the least
+/// x. A container written with its opening on its shape's −x side, like a cabinet's open front,
+/// is reached through that opening from wherever the robot stands, and what stands between the
+/// opening and an item is in the item's way.
+struct Opening {
+    /// The container's pose in the world.
+    pose: Pose3,
+    /// Its shape's bounds in its own frame.
+    low: nalgebra::Point3<f64>,
+    high: nalgebra::Point3<f64>,
+}
+
+impl Opening {
+    fn of(scene: &Scene, container: &str) -> Result<Opening, BuiltinError> {
+        let pose = scene.spatial.body(solid(scene, container)?)?.pose;
+        let (low, high) = scene.upright_bounds(container)?;
+        Ok(Opening { pose, low, high })
+    }
+
+    /// The gripper's heading: the container's x axis seen from above.
+    fn yaw(&self) -> f64 {
+        let axis = self.pose.rotation * nalgebra::Vector3::x();
+        axis.y.atan2(axis.x)
+    }
+
+    /// How far `position` lies in from the face the opening is on (m).
+    fn depth(&self, position: &nalgebra::Vector3<f64>) -> f64 {
+        (self.pose.inverse() * nalgebra::Point3::from(*position)).x - self.low.x
+    }
+
+    /// Whether `position` lies over the container's footprint, seen from above: in a cabinet, or
+    /// on a table, whose shape ends below what stands on it.
+    fn holds(&self, position: &nalgebra::Vector3<f64>) -> bool {
+        let local = self.pose.inverse() * nalgebra::Point3::from(*position);
+        (0..2).all(|i| local[i] >= self.low[i] && local[i] <= self.high[i])
+    }
 }
 
 /// The arm's joint space at `base`, among the scene's solids but `obstacles` leaves out and
@@ -141,11 +184,13 @@ fn setup<'s>(
     let robot = scene.robot(object(builtin, arguments, 0)?)?;
     let arm = arm_of(robot)?;
     let base = scene.base_pose3(&robot.name)? * arm.mount;
+    let heading =
+        grasp.through.as_deref().map(|container| Opening::of(scene, container)).transpose()?.map(|o| o.yaw());
     // A position approached level: the gripper's x axis horizontal, pointing away from the
-    // chain base.
+    // chain base, or through the opening.
     let level = |position: nalgebra::Vector3<f64>| {
         let offset = position - base.translation.vector;
-        let yaw = offset.y.atan2(offset.x);
+        let yaw = heading.unwrap_or_else(|| offset.y.atan2(offset.x));
         Pose3::from_parts(Translation3::from(position), UnitQuaternion::from_euler_angles(0.0, 0.0, yaw))
     };
     let (target, ignoring, handling) = match &arguments[1] {
@@ -255,6 +300,15 @@ pub fn arm_visit(
 /// state is tested against the same one; an item no pick reaches is obstructed by nothing, and
 /// no item is in the way of its own grasp. `:below-top D` grasps D m below the item's top, as
 /// `std/arm-visit` does.
+///
+/// With `:through ?c` the pick heads as `std/arm-visit … :through ?c` does, and `?obstacle` is
+/// also in its way where it stands in the corridor from container `?c`'s opening to the grasp,
+/// which the gripper sweeps going in (its shape cast from [`Settings::approach`](crate::Settings)
+/// metres outside the opening's face to the grasp) and the item sweeps coming out (cast from
+/// where the pick lifts it back out as far). That part depends on what stands where, not on
+/// where the robot is or on IK: an item behind another, seen from the opening, is blocked by it
+/// wherever the robot stands. An item not over `?c`'s footprint is reached through it by no
+/// pick, so nothing obstructs it there.
 pub fn blocks_grasp(
     context: &mut Context<'_>,
     arguments: &[Value],
@@ -270,6 +324,16 @@ pub fn blocks_grasp(
     }
     let obstacle = solid(scene, obstacle_name)?;
     let reach = setup(NAME, scene, &arguments[..2], PoseTarget::Level, &grasp)?;
+    if let Some(container) = &grasp.through {
+        let opening = Opening::of(scene, container)?;
+        let item = scene.spatial.body(solid(scene, object(NAME, arguments, 1)?)?)?;
+        if !opening.holds(&item.pose.translation.vector) {
+            return Ok(Value::Bool(false));
+        }
+        if corridor_blocked(scene, &opening, &reach, obstacle)? {
+            return Ok(Value::Bool(true));
+        }
+    }
     let mut fixed = Obstacles::fixed_only();
     if let Some(item) = &reach.ignoring {
         fixed = fixed.ignoring(solid(scene, item)?);
@@ -318,6 +382,29 @@ pub fn blocks_grasp(
         }
     }
     Ok(Value::Bool(false))
+}
+
+/// Whether `obstacle` stands in the corridor from the opening to the reach's grasp: in the way
+/// of the gripper cast in along the heading from outside the opening, or of the item cast back
+/// out from where the pick lifts it.
+fn corridor_blocked(
+    scene: &Scene,
+    opening: &Opening,
+    reach: &Reach<'_>,
+    obstacle: atamp_geometry::BodyId,
+) -> Result<bool, BuiltinError> {
+    let Handling::Picks { item, grip } = &reach.handling else { return Ok(false) };
+    let length = opening.depth(&reach.target.translation.vector) + scene.settings.approach;
+    let inward = reach.target.rotation * nalgebra::Vector3::x();
+    let only = |id: atamp_geometry::BodyId, _: &atamp_geometry::Body<Spatial>| id == obstacle;
+    let gripper = Probe::<Spatial>::new(&reach.arm.gripper)?;
+    let outside = Translation3::from(-inward * length) * reach.target;
+    if scene.spatial.cast(&gripper, &outside, &inward, length, only)?.is_some() {
+        return Ok(true);
+    }
+    let held = Probe::<Spatial>::new(scene.solid(item)?)?;
+    let lifted = Translation3::new(0.0, 0.0, scene.settings.lift) * reach.target * grip;
+    Ok(scene.spatial.cast(&held, &lifted, &-inward, length, only)?.is_some())
 }
 
 /// A collision-free arm motion from the current configuration to an IK solution for the target
