@@ -5,7 +5,7 @@ mod support;
 
 use std::path::Path;
 
-use support::cli::{atamp, cabinet, namo, namo_wall, text};
+use support::cli::{atamp, cabinet, fetch, namo, namo_wall, text};
 
 fn scratch(test: &str) -> std::path::PathBuf {
     support::cli::scratch("run", test)
@@ -129,6 +129,51 @@ fn the_cabinet_moves_the_item_in_front_before_picking_the_one_behind() {
     assert!(out.contains("of 4 candidates found a plan") && !out.contains(" 0 of 4"), "{out}");
     // The whole plan, values and all: any change to what the cabinet plans shows here.
     insta::assert_snapshot!("cabinet_front_and_back_plan", out);
+}
+
+/// The spot a `place ITEM CONTAINER` step of `out` set the item down at, as printed.
+fn placed_at(out: &str, item: &str, container: &str) -> Vec<f64> {
+    let line = out.lines().find(|line| line.contains(&format!("place {item} {container}"))).unwrap();
+    let values = &line[line.find("?p = (").unwrap() + 6..];
+    values[..values.find(')').unwrap()].split(", ").map(|v| v.parse().unwrap()).collect()
+}
+
+#[test]
+fn the_fetch_demonstration_loads_onto_the_shelf_where_the_back_red_stands() {
+    // The demo's two tasks in turn, each plan validated: the upper shelf is full at its front,
+    // so both cylinders loaded go onto the lower shelf (floor 0.42 m: a 15 cm cylinder's origin
+    // 0.496 m up), where red2 stands at the back; then both reds go to the table.
+    let dir = scratch("fetch_demo");
+    let plan = dir.join("demo.ron");
+    let scene = Path::new(&fetch()).join("demo.atamp").display().to_string();
+    let output = atamp(&[
+        "run",
+        &fetch(),
+        "--scene",
+        &scene,
+        "--task",
+        "(load (red blue))",
+        "--task",
+        "(unload (red))",
+        "--seed",
+        "1",
+        "--candidates",
+        "2",
+        "--plan-file",
+        plan.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    let out = text(&output.stdout);
+    assert!(out.contains("total cost over 2 tasks"), "{out}");
+    for item in ["red1", "blue1"] {
+        let spot = placed_at(&out, item, "cabinet");
+        assert!((spot[2] - 0.496).abs() < 1e-3, "{item} at {spot:?}:\n{out}");
+    }
+    for item in ["red1", "red2"] {
+        assert!(placed_at(&out, item, "table")[0] < -0.9, "{out}");
+    }
+    let check = atamp(&["validate", &fetch(), plan.to_str().unwrap()]);
+    assert_eq!(check.status.code(), Some(0), "{}", text(&check.stderr));
 }
 
 #[test]

@@ -34,6 +34,11 @@ pub fn cabinet() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/cabinet").display().to_string()
 }
 
+/// The shipped Fetch demonstration's domain folder.
+pub fn fetch() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/fetch").display().to_string()
+}
+
 /// NAMO's fixed walled scene, `namo-wall`.
 pub fn namo_wall() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/namo/wall.atamp").display().to_string()
