@@ -14,7 +14,8 @@ ATAMP := target/release/atamp
 ## refinement TAMP on NAMO: one blocked task (drawn as namo-wall.svg) and a 20-task sequence in
 ## a random room, each task the best of 100 candidate plans (the paper's Myopic planner); then
 ## the paper's evaluation in small (datagen, train, the four planners), afresh: domains/namo/quick/;
-## then three cabinet tasks in 3-D with Fetch, drawn from above as cabinet.svg.
+## then three cabinet tasks in 3-D with Fetch, drawn from above as cabinet.svg; then the Fetch
+## demonstration's two tasks (Myopic), timed as ROS trajectories in fetch-demo.json.
 demo: build
 	$(ATAMP) check domains stdlib tests/fixtures
 	$(ATAMP) plan tests/fixtures/pddl/delivery/domain.pddl tests/fixtures/pddl/delivery/p01.pddl
@@ -24,6 +25,8 @@ demo: build
 	rm -rf domains/namo/quick
 	$(ATAMP) eval domains/namo/experiment.ron --quick
 	$(ATAMP) run domains/cabinet --sequence 3 --scene-seed 3 --seed 1 --candidates 5 --render cabinet.svg
+	$(ATAMP) run domains/fetch --scene domains/fetch/demo.atamp --task "(load (red blue))" \
+	  --task "(unload (red))" --seed 7 --candidates 20 --trajectory fetch-demo.json
 
 ## Build `atamp` and `atamp-train` (its own package, the one that links libtorch), which
 ## `atamp train` and `atamp eval` run from beside `atamp`.
