@@ -1,5 +1,6 @@
 //! `std/kinematics`: inverse kinematics for a robot's gripper, arm motions to its solutions, and
-//! grasp obstruction decided by the arm's approach.
+//! grasp obstruction, decided by the arm's approach and, through a container's opening, by the
+//! corridor the gripper and the item sweep.
 
 use atamp_geometry::{Pose3, Probe, Spatial};
 use atamp_motion::space::{edge_is_valid, stepped_edge_is_valid, ConfigurationSpace};
