@@ -68,7 +68,7 @@ impl Moves {
 /// Where plans leave bodies in one another's way: after every task named `after`, of the
 /// objects `?x` for which `among` holds, the share for which `test` holds with some `?y` of
 /// another type. The cabinet's: after `load`, the items `(in ?x cabinet)` that
-/// `(obstructs ?x ?y)` an item of another class, the paper's qualitative claim measured.
+/// `(obstructs ?x ?y cabinet)` an item of another class, the paper's qualitative claim measured.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Blocking {
