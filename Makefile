@@ -7,15 +7,16 @@ TOOLS := $(CURDIR)/.tools
 MDBOOK := $(TOOLS)/bin/mdbook
 ATAMP := target/release/atamp
 
-.PHONY: demo test build torch fixtures book bench fuzz fuzz-ci namo-validation estimator-peer editors-test \
-  vscode-test vscode-package slurm-test
+.PHONY: demo test build torch fixtures book bench fuzz fuzz-ci namo-validation estimator-peer fetch-model \
+  editors-test vscode-test vscode-package slurm-test
 
 ## Build atamp, check every shipped domain, plan a classical sample with lama-first, then run
 ## refinement TAMP on NAMO: one blocked task (drawn as namo-wall.svg) and a 20-task sequence in
 ## a random room, each task the best of 100 candidate plans (the paper's Myopic planner); then
 ## the paper's evaluation in small (datagen, train, the four planners), afresh: domains/namo/quick/;
 ## then three cabinet tasks in 3-D with Fetch, drawn from above as cabinet.svg; then the Fetch
-## demonstration's two tasks (Myopic), timed as ROS trajectories in fetch-demo.json.
+## demonstration's two tasks, Myopic and with the committed estimator (AntTAMP), timed as ROS
+## trajectories in fetch-demo.json and fetch-demo-antamp.json.
 demo: build
 	$(ATAMP) check domains stdlib tests/fixtures
 	$(ATAMP) plan tests/fixtures/pddl/delivery/domain.pddl tests/fixtures/pddl/delivery/p01.pddl
@@ -27,6 +28,9 @@ demo: build
 	$(ATAMP) run domains/cabinet --sequence 3 --scene-seed 3 --seed 1 --candidates 5 --render cabinet.svg
 	$(ATAMP) run domains/fetch --scene domains/fetch/demo.atamp --task "(load (red blue))" \
 	  --task "(unload (red))" --seed 7 --candidates 20 --trajectory fetch-demo.json
+	$(ATAMP) run domains/fetch --scene domains/fetch/demo.atamp --task "(load (red blue))" \
+	  --task "(unload (red))" --seed 7 --candidates 20 --trajectory fetch-demo-antamp.json \
+	  --anticipatory domains/fetch/results/model.safetensors
 
 ## Build `atamp` and `atamp-train` (its own package, the one that links libtorch), which
 ## `atamp train` and `atamp eval` run from beside `atamp`.
@@ -108,6 +112,16 @@ bench:
 ## `atamp eval` includes in RESULTS.md. About 8 minutes on 2 cores.
 namo-validation: build
 	python3 bench/estimator/namo_validation.py
+
+## The Fetch demonstration's estimator: 600 random scenes of the demo's composition (six
+## cylinders, two of each colour), each labelled with all 14 tasks at 4 candidates, then 40 epochs
+## of training into domains/fetch/results/model.safetensors, which `atamp run … --anticipatory`
+## reads. The labels stay in domains/fetch/results/data (not committed); a killed run resumes.
+fetch-model: build
+	$(ATAMP) datagen domains/fetch --states 600 --candidates 4 --retries 2 --seed 0 \
+	  --out domains/fetch/results/data
+	$(ATAMP) train domains/fetch/results/data --domain domains/fetch --epochs 40 --seed 0 \
+	  --out domains/fetch/results/model.safetensors
 
 ## Fuzz every target under fuzz/fuzz_targets/ for FUZZ_SECONDS each (default half an hour),
 ## from corpora fuzz/seed.sh seeds; installs cargo-fuzz 0.13.2 if missing (nightly flags via

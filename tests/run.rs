@@ -176,6 +176,40 @@ fn the_fetch_demonstration_loads_onto_the_shelf_where_the_back_red_stands() {
     assert_eq!(check.status.code(), Some(0), "{}", text(&check.stderr));
 }
 
+/// The demo's two tasks, seed 7, 20 candidates each, with `more`: the actions over both tasks
+/// (every plan's steps) and the total cost.
+fn fetch_demo(more: &[&str]) -> (usize, f64) {
+    let (domain, scene) = (fetch(), Path::new(&fetch()).join("demo.atamp").display().to_string());
+    let tasks = ["--task", "(load (red blue))", "--task", "(unload (red))"];
+    let mut arguments = vec!["run", &domain, "--scene", &scene, "--seed", "7", "--candidates", "20"];
+    arguments.extend_from_slice(&tasks);
+    arguments.extend_from_slice(more);
+    let output = atamp(&arguments);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    let out = text(&output.stdout);
+    let actions = out
+        .lines()
+        .filter_map(|line| {
+            line.split(", ").nth(1)?.strip_suffix(" steps").map(|n| n.parse::<usize>().unwrap())
+        })
+        .sum();
+    let total = out.lines().find_map(|line| line.strip_prefix("total cost over 2 tasks: ")).unwrap();
+    (actions, total.parse().unwrap())
+}
+
+#[test]
+fn on_the_fetch_demonstration_anticipation_takes_fewer_actions_and_less_cost() {
+    // With seed 7, Myopic's cheapest load sets blue1 down in front of red2, and unloading the
+    // reds moves it first; with the committed estimator (`make fetch-model`), AntTAMP's load
+    // leaves red2 clear.
+    let model = Path::new(&fetch()).join("results/model.safetensors").display().to_string();
+    let (myopic_actions, myopic_cost) = fetch_demo(&[]);
+    let (anticipatory_actions, anticipatory_cost) = fetch_demo(&["--anticipatory", &model]);
+    assert_eq!(myopic_actions, 18);
+    assert!(anticipatory_actions < myopic_actions, "{anticipatory_actions} of {myopic_actions}");
+    assert!(anticipatory_cost < myopic_cost - 30.0, "{anticipatory_cost} against {myopic_cost}");
+}
+
 #[test]
 fn a_trajectory_file_times_every_motion_within_the_urdf_limits_in_ros_shapes() {
     let dir = scratch("trajectory");
