@@ -145,23 +145,7 @@ fn the_fetch_demonstration_loads_onto_the_shelf_where_the_back_red_stands() {
     // 0.496 m up), where red2 stands at the back; then both reds go to the table.
     let dir = scratch("fetch_demo");
     let plan = dir.join("demo.ron");
-    let scene = Path::new(&fetch()).join("demo.atamp").display().to_string();
-    let output = atamp(&[
-        "run",
-        &fetch(),
-        "--scene",
-        &scene,
-        "--task",
-        "(load (red blue))",
-        "--task",
-        "(unload (red))",
-        "--seed",
-        "1",
-        "--candidates",
-        "2",
-        "--plan-file",
-        plan.to_str().unwrap(),
-    ]);
+    let output = run_fetch_demo("1", "2", &["--plan-file", plan.to_str().unwrap()]);
     assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
     let out = text(&output.stdout);
     assert!(out.contains("total cost over 2 tasks"), "{out}");
@@ -176,15 +160,21 @@ fn the_fetch_demonstration_loads_onto_the_shelf_where_the_back_red_stands() {
     assert_eq!(check.status.code(), Some(0), "{}", text(&check.stderr));
 }
 
+/// `atamp run` of the Fetch demonstration's two tasks on its scene, with `seed`, `candidates` and
+/// `more`.
+fn run_fetch_demo(seed: &str, candidates: &str, more: &[&str]) -> std::process::Output {
+    let (domain, scene) = (fetch(), Path::new(&fetch()).join("demo.atamp").display().to_string());
+    let tasks = ["--task", "(load (red blue))", "--task", "(unload (red))"];
+    let mut arguments = vec!["run", &domain, "--scene", &scene, "--seed", seed, "--candidates", candidates];
+    arguments.extend_from_slice(&tasks);
+    arguments.extend_from_slice(more);
+    atamp(&arguments)
+}
+
 /// The demo's two tasks, seed 7, 20 candidates each, with `more`: the actions over both tasks
 /// (every plan's steps) and the total cost.
 fn fetch_demo(more: &[&str]) -> (usize, f64) {
-    let (domain, scene) = (fetch(), Path::new(&fetch()).join("demo.atamp").display().to_string());
-    let tasks = ["--task", "(load (red blue))", "--task", "(unload (red))"];
-    let mut arguments = vec!["run", &domain, "--scene", &scene, "--seed", "7", "--candidates", "20"];
-    arguments.extend_from_slice(&tasks);
-    arguments.extend_from_slice(more);
-    let output = atamp(&arguments);
+    let output = run_fetch_demo("7", "20", more);
     assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
     let out = text(&output.stdout);
     let actions = out
