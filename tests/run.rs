@@ -102,14 +102,26 @@ fn a_cabinet_sequence_plans_in_3_d_and_its_plan_file_validates() {
     );
 }
 
-/// `atamp run` of `task` on the cabinet's fixed front-and-back scene, seed 1, with `more`.
-fn run_front_and_back(task: &str, candidates: &str, more: &[&str]) -> std::process::Output {
-    let domain = cabinet();
-    let scene = Path::new(&domain).join("front-and-back.atamp").display().to_string();
-    let mut arguments =
-        vec!["run", &domain, "--scene", &scene, "--task", task, "--seed", "1", "--candidates", candidates];
+/// `atamp run` of `tasks` in turn on the fixed scene in `domain`'s file `scene`, with `seed`,
+/// `candidates` and `more`.
+fn run_on_scene(
+    domain: &str,
+    scene: &str,
+    tasks: &[&str],
+    seed: &str,
+    candidates: &str,
+    more: &[&str],
+) -> std::process::Output {
+    let scene = Path::new(domain).join(scene).display().to_string();
+    let mut arguments = vec!["run", domain, "--scene", &scene, "--seed", seed, "--candidates", candidates];
+    tasks.iter().for_each(|task| arguments.extend_from_slice(&["--task", task]));
     arguments.extend_from_slice(more);
     atamp(&arguments)
+}
+
+/// `atamp run` of `task` on the cabinet's fixed front-and-back scene, seed 1, with `more`.
+fn run_front_and_back(task: &str, candidates: &str, more: &[&str]) -> std::process::Output {
+    run_on_scene(&cabinet(), "front-and-back.atamp", &[task], "1", candidates, more)
 }
 
 #[test]
@@ -163,12 +175,7 @@ fn the_fetch_demonstration_loads_onto_the_shelf_where_the_back_red_stands() {
 /// `atamp run` of the Fetch demonstration's two tasks on its scene, with `seed`, `candidates` and
 /// `more`.
 fn run_fetch_demo(seed: &str, candidates: &str, more: &[&str]) -> std::process::Output {
-    let (domain, scene) = (fetch(), Path::new(&fetch()).join("demo.atamp").display().to_string());
-    let tasks = ["--task", "(load (red blue))", "--task", "(unload (red))"];
-    let mut arguments = vec!["run", &domain, "--scene", &scene, "--seed", seed, "--candidates", candidates];
-    arguments.extend_from_slice(&tasks);
-    arguments.extend_from_slice(more);
-    atamp(&arguments)
+    run_on_scene(&fetch(), "demo.atamp", &["(load (red blue))", "(unload (red))"], seed, candidates, more)
 }
 
 /// The demo's two tasks, seed 7, 20 candidates each, with `more`: the actions over both tasks

@@ -149,6 +149,8 @@ struct Reach<'s> {
     ignoring: Option<String>,
     /// The item it takes hold of or sets down.
     handling: Handling,
+    /// The opening it comes through, under `:through`.
+    opening: Option<Opening>,
 }
 
 /// The obstacles of an arm query: every body but the one it may touch.
@@ -185,8 +187,8 @@ fn setup<'s>(
     let robot = scene.robot(object(builtin, arguments, 0)?)?;
     let arm = arm_of(robot)?;
     let base = scene.base_pose3(&robot.name)? * arm.mount;
-    let heading =
-        grasp.through.as_deref().map(|container| Opening::of(scene, container)).transpose()?.map(|o| o.yaw());
+    let opening = grasp.through.as_deref().map(|container| Opening::of(scene, container)).transpose()?;
+    let heading = opening.as_ref().map(Opening::yaw);
     // A position approached level: the gripper's x axis horizontal, pointing away from the
     // chain base, or through the opening.
     let level = |position: nalgebra::Vector3<f64>| {
@@ -221,7 +223,7 @@ fn setup<'s>(
         }
         other => return Err(wrong(builtin, 1, "an object or a `pose3`", other)),
     };
-    Ok(Reach { robot: &robot.name, arm, base, target, ignoring, handling })
+    Ok(Reach { robot: &robot.name, arm, base, target, ignoring, handling, opening })
 }
 
 /// A collision-free IK solution for the target, from the arm's current configuration first and
@@ -325,13 +327,12 @@ pub fn blocks_grasp(
     }
     let obstacle = solid(scene, obstacle_name)?;
     let reach = setup(NAME, scene, &arguments[..2], PoseTarget::Level, &grasp)?;
-    if let Some(container) = &grasp.through {
-        let opening = Opening::of(scene, container)?;
+    if let Some(opening) = &reach.opening {
         let item = scene.spatial.body(solid(scene, object(NAME, arguments, 1)?)?)?;
         if !opening.holds(&item.pose.translation.vector) {
             return Ok(Value::Bool(false));
         }
-        if corridor_blocked(scene, &opening, &reach, obstacle)? {
+        if corridor_blocked(scene, opening, &reach, obstacle)? {
             return Ok(Value::Bool(true));
         }
     }
