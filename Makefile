@@ -6,6 +6,9 @@ MDBOOK_VERSION := 0.5.4
 TOOLS := $(CURDIR)/.tools
 MDBOOK := $(TOOLS)/bin/mdbook
 ATAMP := target/release/atamp
+# The Fetch demonstration's two tasks on its scene, seed 7, 20 candidates a task.
+FETCH_DEMO := $(ATAMP) run domains/fetch --scene domains/fetch/demo.atamp --task "(load (red blue))" \
+  --task "(unload (red))" --seed 7 --candidates 20
 
 .PHONY: demo test build torch fixtures book bench fuzz fuzz-ci namo-validation estimator-peer fetch-model \
   editors-test vscode-test vscode-package slurm-test
@@ -26,11 +29,8 @@ demo: build
 	rm -rf domains/namo/quick
 	$(ATAMP) eval domains/namo/experiment.ron --quick
 	$(ATAMP) run domains/cabinet --sequence 3 --scene-seed 3 --seed 1 --candidates 5 --render cabinet.svg
-	$(ATAMP) run domains/fetch --scene domains/fetch/demo.atamp --task "(load (red blue))" \
-	  --task "(unload (red))" --seed 7 --candidates 20 --trajectory fetch-demo.json
-	$(ATAMP) run domains/fetch --scene domains/fetch/demo.atamp --task "(load (red blue))" \
-	  --task "(unload (red))" --seed 7 --candidates 20 --trajectory fetch-demo-antamp.json \
-	  --anticipatory domains/fetch/results/model.safetensors
+	$(FETCH_DEMO) --trajectory fetch-demo.json
+	$(FETCH_DEMO) --trajectory fetch-demo-antamp.json --anticipatory domains/fetch/results/model.safetensors
 
 ## Build `atamp` and `atamp-train` (its own package, the one that links libtorch), which
 ## `atamp train` and `atamp eval` run from beside `atamp`.
