@@ -229,11 +229,15 @@ fn a_trajectory_file_times_every_motion_within_the_urdf_limits_in_ros_shapes() {
     );
     // Fetch's URDF velocity limits, by joint name.
     let urdf = std::fs::read_to_string(Path::new(&cabinet()).join("../fetch/fetch.urdf")).unwrap();
-    let velocity_limit = |joint: &str| -> f64 {
+    let limit_attribute = |joint: &str, attribute: &str| -> Option<f64> {
         let at = urdf.find(&format!("<joint name=\"{joint}\"")).unwrap();
-        let limit = &urdf[at..][urdf[at..].find("velocity=\"").unwrap() + 10..];
-        limit[..limit.find('"').unwrap()].parse().unwrap()
+        let element = &urdf[at..at + urdf[at..].find("</joint>").unwrap()];
+        let key = format!("{attribute}=\"");
+        let value = &element[element.find("<limit")?..];
+        let value = &value[value.find(&key)? + key.len()..];
+        Some(value[..value.find('"').unwrap()].parse().unwrap())
     };
+    let velocity_limit = |joint: &str| limit_attribute(joint, "velocity").unwrap();
     let seconds = |stamp: &serde_json::Value| {
         stamp["sec"].as_f64().unwrap() + stamp["nanosec"].as_f64().unwrap() * 1e-9
     };
@@ -273,6 +277,18 @@ fn a_trajectory_file_times_every_motion_within_the_urdf_limits_in_ros_shapes() {
             last = time;
             for (joint, v) in joints.iter().zip(point["velocities"].as_array().unwrap()) {
                 assert!(v.as_f64().unwrap().abs() <= velocity_limit(joint) + 1e-9, "{joint} at {v}");
+            }
+            // Within the URDF's position limits (continuous joints have none).
+            for (joint, q) in joints.iter().zip(point["positions"].as_array().unwrap()) {
+                let q = q.as_f64().unwrap();
+                if let (Some(lower), Some(upper)) =
+                    (limit_attribute(joint, "lower"), limit_attribute(joint, "upper"))
+                {
+                    assert!(
+                        q >= lower - 1e-9 && q <= upper + 1e-9,
+                        "{joint} at {q}, limits {lower}..{upper}"
+                    );
+                }
             }
         }
         // The fingers open and close once: at the grasp.
