@@ -24,9 +24,24 @@ const PALETTE: [&str; 6] = ["#3b6fd8", "#d8443b", "#3ba55c", "#c58a1b", "#8a4fc5
 /// A box in the world: its two corners.
 type Bounds = (Point3<f64>, Point3<f64>);
 
-/// The fill colour of `object`'s class: its type's place among the types of movable bodies.
+/// Types named after a colour, drawn in it (the Fetch demonstration's `red`, `blue`, `green`).
+const NAMED: [(&str, &str); 6] = [
+    ("red", "#d8443b"),
+    ("blue", "#3b6fd8"),
+    ("green", "#3ba55c"),
+    ("yellow", "#e0c020"),
+    ("orange", "#c58a1b"),
+    ("purple", "#8a4fc5"),
+];
+
+/// The fill colour of `object`'s class: the colour its type is named after, else its type's
+/// place among the types of movable bodies.
 pub fn class_colour(model: &Model, object: ObjectId) -> &'static str {
     let type_of = |o: usize| model.scene.objects[o].type_;
+    let name = model.type_name(type_of(object.0 as usize));
+    if let Some((_, colour)) = NAMED.iter().find(|(n, _)| *n == name) {
+        return colour;
+    }
     let mut movable_types: Vec<_> =
         (0..model.scene.objects.len()).filter(|o| model.movable[*o]).map(type_of).collect();
     movable_types.sort();

@@ -18,25 +18,68 @@ const SCALE: f64 = 100.0;
 /// Pixels around the room.
 const MARGIN: f64 = 30.0;
 
-/// The SVG of `plans`, carried out one after the other from the first one's start.
+/// The SVG of `plans`, carried out one after the other from the first one's start: one task
+/// drawn as its change of state; several as a strip, one panel a task, each the scene after it
+/// (moved bodies marked with where the task found them) and the path the robot drove in it.
 pub fn render(model: &Model, plans: &[TampPlan]) -> String {
-    let (Some(first), Some(last)) = (plans.first(), plans.last()) else {
+    let Some(first) = plans.first() else {
         let nothing = ContinuousState::default();
         return render_states(model, &nothing, &nothing, &[], "no plans");
     };
-    let paths: Vec<&[Vec<f64>]> = plans
+    if plans.len() == 1 {
+        return render_states(
+            model,
+            &first.start,
+            &first.end,
+            &base_paths(first),
+            &format!("{}: cost {:.2}", first.task, first.cost),
+        );
+    }
+    let panels: Vec<String> = plans
         .iter()
-        .flat_map(|p| &p.steps)
-        .filter_map(|s| s.motion.as_ref().filter(|m| m.kind.is_base()).map(|m| m.path.as_slice()))
+        .enumerate()
+        .map(|(i, p)| {
+            let caption = format!("after task {}, {}: cost {:.2}", i + 1, p.task, p.cost);
+            render_states(model, &p.start, &p.end, &base_paths(p), &caption)
+        })
         .collect();
-    let cost: f64 = plans.iter().map(|p| p.cost).sum();
-    let tasks: Vec<&str> = plans.iter().map(|p| p.task.as_str()).collect();
-    let caption = if plans.len() == 1 {
-        format!("{}: cost {:.2}", tasks.join(" "), cost)
-    } else {
-        format!("{} tasks: total cost {:.2}", plans.len(), cost)
+    strip(&panels)
+}
+
+/// The paths a plan's base motions drive.
+fn base_paths(plan: &TampPlan) -> Vec<&[Vec<f64>]> {
+    plan.steps
+        .iter()
+        .filter_map(|s| s.motion.as_ref().filter(|m| m.kind.is_base()).map(|m| m.path.as_slice()))
+        .collect()
+}
+
+/// SVG documents side by side in one, each kept whole as a nested `<svg>`.
+fn strip(panels: &[String]) -> String {
+    const GAP: f64 = 12.0;
+    let size = |panel: &str, attribute: &str| -> f64 {
+        let key = format!(" {attribute}=\"");
+        panel
+            .find(&key)
+            .and_then(|at| panel[at + key.len()..].split('"').next())
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(0.0)
     };
-    render_states(model, &first.start, &last.end, &paths, &caption)
+    let width: f64 = panels.iter().map(|p| size(p, "width")).sum::<f64>() + GAP * (panels.len() as f64 - 1.0);
+    let height = panels.iter().map(|p| size(p, "height")).fold(0.0, f64::max);
+    let mut svg = String::new();
+    let _ = writeln!(
+        svg,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}">"#
+    );
+    let mut x = 0.0;
+    for panel in panels {
+        // Each panel's own root element, moved along: `<svg x=… ` nests a document as it is.
+        let _ = write!(svg, "{}", panel.replacen("<svg ", &format!("<svg x=\"{x:.0}\" "), 1));
+        x += size(panel, "width") + GAP;
+    }
+    svg.push_str("</svg>\n");
+    svg
 }
 
 /// The SVG of a change of state: bodies where they ended, the moved ones marked with where they
