@@ -1,6 +1,7 @@
 # The two commands of the README: `make demo` runs the main job, `make test` runs the tests.
-# Everything the tests need is installed here: mdbook under .tools/ from crates.io, and the
-# PyTorch that tch links (runtime/learn) in .venv/ from PyPI, by scripts/setup-torch.sh.
+# Everything the tests need is installed here: mdbook under .tools/ from crates.io, the
+# PyTorch that tch links (runtime/learn) in .venv/ from PyPI, by scripts/setup-torch.sh, and the
+# 3-D viewer's npm packages under viewer/ (Chromium, for its test, by scripts/install-viewer.sh).
 
 MDBOOK_VERSION := 0.5.4
 TOOLS := $(CURDIR)/.tools
@@ -10,7 +11,7 @@ ATAMP := target/release/atamp
 FETCH_DEMO := $(ATAMP) run domains/fetch --scene domains/fetch/demo.atamp --task "(load (red blue))" \
   --task "(unload (red))" --seed 7 --candidates 20
 
-.PHONY: demo test build torch fixtures book bench fuzz fuzz-ci namo-validation estimator-peer fetch-model \
+.PHONY: demo test build torch viewer chromium viewer-screenshot fetch-results fixtures book bench fuzz fuzz-ci namo-validation estimator-peer fetch-model \
   editors-test vscode-test vscode-package slurm-test
 
 ## Build atamp, check every shipped domain, plan a classical sample with lama-first, then run
@@ -19,7 +20,8 @@ FETCH_DEMO := $(ATAMP) run domains/fetch --scene domains/fetch/demo.atamp --task
 ## the paper's evaluation in small (datagen, train, the four planners), afresh: domains/namo/quick/;
 ## then three cabinet tasks in 3-D with Fetch, drawn from above as cabinet.svg; then the Fetch
 ## demonstration's two tasks, Myopic and with the committed estimator (AntTAMP), timed as ROS
-## trajectories in fetch-demo.json and fetch-demo-antamp.json.
+## trajectories in fetch-demo.json and fetch-demo-antamp.json and played in 3-D by the pages
+## fetch-demo.html and fetch-demo-antamp.html.
 demo: build
 	$(ATAMP) check domains stdlib tests/fixtures
 	$(ATAMP) plan tests/fixtures/pddl/delivery/domain.pddl tests/fixtures/pddl/delivery/p01.pddl
@@ -29,13 +31,28 @@ demo: build
 	rm -rf domains/namo/quick
 	$(ATAMP) eval domains/namo/experiment.ron --quick
 	$(ATAMP) run domains/cabinet --sequence 3 --scene-seed 3 --seed 1 --candidates 5 --render cabinet.svg
-	$(FETCH_DEMO) --trajectory fetch-demo.json
-	$(FETCH_DEMO) --trajectory fetch-demo-antamp.json --anticipatory domains/fetch/results/model.safetensors
+	$(FETCH_DEMO) --trajectory fetch-demo.json --render fetch-demo.html
+	$(FETCH_DEMO) --trajectory fetch-demo-antamp.json --render fetch-demo-antamp.html \
+	  --anticipatory domains/fetch/results/model.safetensors
+	@echo "The Fetch demonstration plays in 3-D in $(CURDIR)/fetch-demo.html (Myopic) and"
+	@echo "$(CURDIR)/fetch-demo-antamp.html (AntTAMP): open them in a browser."
 
 ## Build `atamp` and `atamp-train` (its own package, the one that links libtorch), which
-## `atamp train` and `atamp eval` run from beside `atamp`.
-build: torch
+## `atamp train` and `atamp eval` run from beside `atamp`; `atamp` inlines the viewer's bundle.
+build: torch viewer
 	cargo build --release --locked -p atamp -p atamp-train
+
+## The 3-D viewer's bundle, viewer/dist/viewer.js: three.js and urdf-loader from npm (pinned by
+## viewer/package-lock.json) bundled by esbuild with the machine's Node. `atamp` inlines it into
+## the pages `atamp run --render FILE.html` writes; built, never committed.
+viewer:
+	cd viewer && npm ci --no-audit --no-fund && npm run build
+
+## Take the book's picture of the viewer (book/src/tutorial/fetch-viewer.png) with the viewer's
+## test, in headless Chromium.
+viewer-screenshot: build
+	ATAMP_VIEWER_SCREENSHOT=book/src/tutorial/fetch-viewer.png \
+	  cargo test --release --locked -p atamp --test viewer
 
 ## Install PyTorch 2.13.0 into .venv (once; later runs only check it) for tch to link.
 torch:
@@ -67,12 +84,16 @@ estimator-peer: build
 ## Build everything, run every test (the VS Code extension's too), lint, and build the book (a
 ## broken book fails); then check that the book's highlighter colours its atamp snippets with the
 ## highlight.js that mdBook ships.
-test: build $(MDBOOK) vscode-test
+test: build $(MDBOOK) vscode-test chromium
 	cargo test --workspace --locked
 	cargo clippy --workspace --locked --lib --bins -- -D warnings
 	$(ATAMP) fmt --check domains stdlib tests/fixtures/pddl
 	$(MDBOOK) build book
 	node --test book/highlight-atamp.test.js
+
+## Debian's Chromium, for the viewer's test (needs root and apt-get where it is missing).
+chromium:
+	bash scripts/install-viewer.sh
 
 book: $(MDBOOK)
 	$(MDBOOK) build book
@@ -122,6 +143,12 @@ fetch-model: build
 	  --out domains/fetch/results/data
 	$(ATAMP) train domains/fetch/results/data --domain domains/fetch --epochs 40 --seed 0 \
 	  --out domains/fetch/results/model.safetensors
+
+## The Fetch demonstration's results: both planners on the demo at 200 candidates a task, their
+## trajectories, viewer pages and top views in domains/fetch/results/, and
+## domains/fetch/RESULTS.md. About a minute.
+fetch-results: build
+	python3 bench/fetch/results.py
 
 ## Fuzz every target under fuzz/fuzz_targets/ for FUZZ_SECONDS each (default half an hour),
 ## from corpora fuzz/seed.sh seeds; installs cargo-fuzz 0.13.2 if missing (nightly flags via

@@ -10,6 +10,7 @@ pub mod fmt;
 pub mod inputs;
 pub mod lsp;
 pub mod output;
+pub mod page;
 pub mod plan;
 pub mod prepare;
 pub mod read;

@@ -204,16 +204,21 @@ fn time_limits_are_positive_seconds_and_inf_means_none() {
 }
 
 #[test]
-fn render_takes_only_svg() {
+fn render_takes_svg_or_html_and_prepare_only_svg() {
     let dir = scratch("render");
     let model = dir.join("model.safetensors").display().to_string();
     for (path, reason) in [
-        ("plan.png", "atamp draws only SVG, not `.png`"),
-        ("plan", "give a path ending in `.svg`"),
-        ("plan.html", "an HTML viewer is not written yet"),
+        ("plan.png", "atamp draws SVG (from above) or an HTML page (in 3-D), not `.png`"),
+        ("plan", "give a path ending in `.svg` or `.html`"),
     ] {
         let output = atamp(&["run", &namo(), "--task", "(reach b1)", "--render", path]);
         assert_usage_error(&output, "--render", reason);
+    }
+    for (path, reason) in [
+        ("plan.png", "atamp prepare draws only SVG, not `.png`"),
+        ("plan", "give a path ending in `.svg`"),
+        ("plan.html", "a preparation is drawn from above, not played"),
+    ] {
         let output = atamp(&["prepare", &namo(), "--model", &model, "--render", path]);
         assert_usage_error(&output, "--render", reason);
     }

@@ -3,105 +3,175 @@
      (joint tree, origins, axes, limits: shared/assets/fetch/joints.tsv) with primitive collision
      shapes fitted to the bounds of its links' collision volumes (collision-bounds.tsv): a
      cylinder for the base and wheels, cylinders along x for the arm links, boxes elsewhere.
-     No mesh, visual or inertial data: atamp plans with geometry only. -->
+     Each link's visual is its collision primitive, so that viewers that draw visuals (the 3-D
+     plan viewer's urdf-loader, RViz) show exactly what atamp checks. No mesh or inertial data:
+     atamp plans with geometry only. -->
 <robot name="fetch">
   <link name="base_link">
+    <visual>
+      <origin xyz="0 0 0.18" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.28" length="0.36"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0.18" rpy="0 0 0"/>
       <geometry><cylinder radius="0.28" length="0.36"/></geometry>
     </collision>
   </link>
   <link name="r_wheel_link">
+    <visual>
+      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.09"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0" rpy="1.570796 0 0"/>
       <geometry><cylinder radius="0.06" length="0.09"/></geometry>
     </collision>
   </link>
   <link name="l_wheel_link">
+    <visual>
+      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.09"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0" rpy="1.570796 0 0"/>
       <geometry><cylinder radius="0.06" length="0.09"/></geometry>
     </collision>
   </link>
   <link name="torso_lift_link">
+    <visual>
+      <origin xyz="-0.0065 0 0.3155" rpy="0 0 0"/>
+      <geometry><box size="0.357 0.342 0.575"/></geometry>
+    </visual>
     <collision>
       <origin xyz="-0.0065 0 0.3155" rpy="0 0 0"/>
       <geometry><box size="0.357 0.342 0.575"/></geometry>
     </collision>
   </link>
   <link name="head_pan_link">
+    <visual>
+      <origin xyz="0.036 0 0.055" rpy="0 0 0"/>
+      <geometry><box size="0.322 0.286 0.116"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0.036 0 0.055" rpy="0 0 0"/>
       <geometry><box size="0.322 0.286 0.116"/></geometry>
     </collision>
   </link>
   <link name="head_tilt_link">
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.11 0.21 0.11"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><box size="0.11 0.21 0.11"/></geometry>
     </collision>
   </link>
   <link name="shoulder_pan_link">
+    <visual>
+      <origin xyz="0.0625 -0.0115 0.036" rpy="0 0 0"/>
+      <geometry><box size="0.229 0.127 0.168"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0.0625 -0.0115 0.036" rpy="0 0 0"/>
       <geometry><box size="0.229 0.127 0.168"/></geometry>
     </collision>
   </link>
   <link name="shoulder_lift_link">
+    <visual>
+      <origin xyz="0.056 0 0" rpy="0 1.570796 0"/>
+      <geometry><cylinder radius="0.06" length="0.232"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0.056 0 0" rpy="0 1.570796 0"/>
       <geometry><cylinder radius="0.06" length="0.232"/></geometry>
     </collision>
   </link>
   <link name="upperarm_roll_link">
+    <visual>
+      <origin xyz="0.0685 0 0" rpy="0 1.570796 0"/>
+      <geometry><cylinder radius="0.055" length="0.233"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0.0685 0 0" rpy="0 1.570796 0"/>
       <geometry><cylinder radius="0.055" length="0.233"/></geometry>
     </collision>
   </link>
   <link name="elbow_flex_link">
+    <visual>
+      <origin xyz="0.057 0 0" rpy="0 1.570796 0"/>
+      <geometry><cylinder radius="0.055" length="0.218"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0.057 0 0" rpy="0 1.570796 0"/>
       <geometry><cylinder radius="0.055" length="0.218"/></geometry>
     </collision>
   </link>
   <link name="forearm_roll_link">
+    <visual>
+      <origin xyz="0.072 0 0" rpy="0 1.570796 0"/>
+      <geometry><cylinder radius="0.055" length="0.208"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0.072 0 0" rpy="0 1.570796 0"/>
       <geometry><cylinder radius="0.055" length="0.208"/></geometry>
     </collision>
   </link>
   <link name="wrist_flex_link">
+    <visual>
+      <origin xyz="0.032 0 0" rpy="0 1.570796 0"/>
+      <geometry><cylinder radius="0.055" length="0.168"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0.032 0 0" rpy="0 1.570796 0"/>
       <geometry><cylinder radius="0.055" length="0.168"/></geometry>
     </collision>
   </link>
   <link name="wrist_roll_link">
+    <visual>
+      <origin xyz="-0.0015 0 0" rpy="0 1.570796 0"/>
+      <geometry><cylinder radius="0.052" length="0.043"/></geometry>
+    </visual>
     <collision>
       <origin xyz="-0.0015 0 0" rpy="0 1.570796 0"/>
       <geometry><cylinder radius="0.052" length="0.043"/></geometry>
     </collision>
   </link>
   <link name="gripper_link">
+    <visual>
+      <origin xyz="-0.093 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.122 0.126 0.079"/></geometry>
+    </visual>
     <collision>
       <origin xyz="-0.093 0 0" rpy="0 0 0"/>
       <geometry><box size="0.122 0.126 0.079"/></geometry>
     </collision>
   </link>
   <link name="r_gripper_finger_link">
+    <visual>
+      <origin xyz="0.001 -0.008575 0" rpy="0 0 0"/>
+      <geometry><box size="0.06 0.014 0.026"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0.001 -0.008575 0" rpy="0 0 0"/>
       <geometry><box size="0.06 0.014 0.026"/></geometry>
     </collision>
   </link>
   <link name="l_gripper_finger_link">
+    <visual>
+      <origin xyz="0.001 0.008575 0" rpy="0 0 0"/>
+      <geometry><box size="0.06 0.014 0.026"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0.001 0.008575 0" rpy="0 0 0"/>
       <geometry><box size="0.06 0.014 0.026"/></geometry>
     </collision>
   </link>
   <link name="bellows_link">
+    <visual>
+      <origin xyz="0.005 0 -0.1345" rpy="0 0 0"/>
+      <geometry><box size="0.076 0.299 0.327"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0.005 0 -0.1345" rpy="0 0 0"/>
       <geometry><box size="0.076 0.299 0.327"/></geometry>
@@ -109,18 +179,30 @@
   </link>
   <link name="bellows_link2"/>
   <link name="estop_link">
+    <visual>
+      <origin xyz="0.002 -0.0035 0.0075" rpy="0 0 0"/>
+      <geometry><box size="0.039 0.041 0.043"/></geometry>
+    </visual>
     <collision>
       <origin xyz="0.002 -0.0035 0.0075" rpy="0 0 0"/>
       <geometry><box size="0.039 0.041 0.043"/></geometry>
     </collision>
   </link>
   <link name="laser_link">
+    <visual>
+      <origin xyz="-0.0095 0 0.0485" rpy="0 0 0"/>
+      <geometry><box size="0.075 0.038 0.027"/></geometry>
+    </visual>
     <collision>
       <origin xyz="-0.0095 0 0.0485" rpy="0 0 0"/>
       <geometry><box size="0.075 0.038 0.027"/></geometry>
     </collision>
   </link>
   <link name="torso_fixed_link">
+    <visual>
+      <origin xyz="-0.1 0 0.212" rpy="0 0 0"/>
+      <geometry><box size="0.136 0.311 0.462"/></geometry>
+    </visual>
     <collision>
       <origin xyz="-0.1 0 0.212" rpy="0 0 0"/>
       <geometry><box size="0.136 0.311 0.462"/></geometry>

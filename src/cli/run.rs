@@ -12,6 +12,7 @@ use atamp_tamp::plan_file::{PlanFile, PlannedTask, PLAN_FILE_VERSION};
 use atamp_tamp::task::{instances, parse};
 use atamp_tamp::trajectory::{trajectories, TrajectorySettings};
 use atamp_tamp::validate::validate_solved;
+use atamp_tamp::viewer::viewer_plan;
 use atamp_tamp::{Model, NoPlan, NoPlanReason, Options, Planner, Situation, TampError, TampPlan};
 
 use atamp_experiment::estimator::Anticipation;
@@ -51,9 +52,12 @@ pub struct RunArguments {
     /// `.json`).
     #[arg(long, value_name = "FILE.json", value_parser = values::json_path)]
     pub trajectory: Option<PathBuf>,
-    /// Draw the scene before and after, and the robot's path, as SVG here (a path ending in `.svg`).
-    #[arg(long, value_name = "FILE.svg", value_parser = values::svg_path)]
-    pub render: Option<PathBuf>,
+    /// Draw the plans: `FILE.svg`, the scene from above before and after with the robot's path;
+    /// `FILE.html`, one self-contained page that plays them in 3-D (spatial domains), the robot
+    /// drawn from its URDF, with play/pause, a time scrubber and the current action and its cost.
+    /// Given more than once, each file is written.
+    #[arg(long, value_name = "FILE.svg|FILE.html", value_parser = values::render_path)]
+    pub render: Vec<values::Render>,
     /// Skeletons the classical planner may propose per solve (at least 1).
     #[arg(long, default_value_t = Options::default().max_skeletons, value_parser = values::count)]
     pub skeletons: usize,
@@ -108,6 +112,17 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
     let codes = SceneCodes { no_scene: "atamp::run::no_scene", unknown_scene: "atamp::run::unknown_scene" };
     let (program, scene) = arguments.scene.compile(&arguments.domain, codes, arguments.input.limit())?;
     let model = Model::new(&program, scene).map_err(model_error)?;
+    let wants_viewer = arguments.render.iter().any(|r| matches!(r, values::Render::Viewer(_)));
+    if wants_viewer && !model.spatial {
+        return Err(fail(
+            "atamp::run::planar_viewer",
+            format!(
+                "the 3-D viewer plays domains whose bodies have `pose3` poses; `{}` is planar",
+                model.domain.name
+            ),
+            "draw it from above instead: `--render FILE.svg`",
+        ));
+    }
     let defaults = Options::default();
     let options = Options {
         max_skeletons: arguments.skeletons,
@@ -167,10 +182,14 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
         let text = file.to_ron().map_err(|error| write_error(path, error))?;
         atamp_experiment::store::write_atomically(path, &text).map_err(|message| write_failed(&message))?;
     }
-    if let Some(path) = &arguments.trajectory {
+    // The viewer plays the same timed motions the trajectory file holds.
+    let timed = if arguments.trajectory.is_some() || wants_viewer {
         let planner = if arguments.anticipatory.is_some() { "AntTAMP" } else { "Myopic" };
-        let (file, seconds) =
-            trajectories(&model, planner, &plans, &TrajectorySettings::default()).map_err(model_error)?;
+        Some(trajectories(&model, planner, &plans, &TrajectorySettings::default()).map_err(model_error)?)
+    } else {
+        None
+    };
+    if let (Some(path), Some((file, seconds))) = (&arguments.trajectory, &timed) {
         let text = file.to_json().map_err(|error| write_error(path, error))?;
         atamp_experiment::store::write_atomically(path, &text).map_err(|message| write_failed(&message))?;
         let total: f64 = seconds.iter().sum();
@@ -179,9 +198,22 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
             seconds.iter().map(|s| format!("{s:.1}")).collect::<Vec<_>>().join(" + ")
         );
     }
-    if let Some(path) = &arguments.render {
-        atamp_experiment::store::write_atomically(path, &atamp_tamp::render::render(&model, &plans))
-            .map_err(|message| write_failed(&message))?;
+    for render in &arguments.render {
+        let (path, text) = match (render, &timed) {
+            (values::Render::TopView(path), _) => (path, atamp_tamp::render::render(&model, &plans)),
+            (values::Render::Viewer(path), Some((file, _))) => {
+                let plan = viewer_plan(&model, &plans, file).map_err(model_error)?;
+                (path, super::page::page(&plan).map_err(|error| write_error(path, error))?)
+            }
+            (values::Render::Viewer(_), None) => continue,
+        };
+        atamp_experiment::store::write_atomically(path, &text).map_err(|message| write_failed(&message))?;
+        if matches!(render, values::Render::Viewer(_)) && !super::page::has_bundle() {
+            eprintln!(
+                "warning: {} says the viewer bundle is missing: build it with `make viewer`, then rebuild atamp",
+                path.display()
+            );
+        }
     }
     Ok(exit::SUCCESS)
 }

@@ -83,22 +83,47 @@ pub fn json_path(text: &str) -> Result<PathBuf, String> {
     }
 }
 
-/// `--render FILE.svg`: a path ending in `.svg`, the one format atamp draws.
+/// `--render FILE.svg` of `atamp prepare`: a path ending in `.svg`, the scene drawn from above
+/// before and after (a preparation has no motions for the 3-D viewer to play).
 pub fn svg_path(text: &str) -> Result<PathBuf, String> {
     let path = PathBuf::from(text);
-    let extension = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
-    match extension.as_deref() {
+    match extension(&path).as_deref() {
         Some("svg") => Ok(path),
-        Some("html") => {
-            Err("an HTML viewer is not written yet (`.html` is kept for it): give a path ending in `.svg`, \
-             such as `plan.svg`"
-                .to_string())
-        }
+        Some("html") => Err("a preparation is drawn from above, not played: give a path ending in `.svg`, \
+             such as `prepared.svg` (`atamp run --render FILE.html` plays plans in 3-D)"
+            .to_string()),
         Some(other) => Err(format!(
-            "atamp draws only SVG, not `.{other}`: give a path ending in `.svg`, such as `plan.svg`"
+            "atamp prepare draws only SVG, not `.{other}`: give a path ending in `.svg`, such as `prepared.svg`"
         )),
-        None => Err("give a path ending in `.svg`, such as `plan.svg`: atamp draws only SVG".to_string()),
+        None => Err("give a path ending in `.svg`, such as `prepared.svg`".to_string()),
     }
+}
+
+/// What `atamp run --render` writes: a top view, or the 3-D viewer's page.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Render {
+    /// `FILE.svg`: the scene from above before and after, and the robot's path.
+    TopView(PathBuf),
+    /// `FILE.html`: one self-contained page that plays the plans in 3-D.
+    Viewer(PathBuf),
+}
+
+/// `--render FILE.svg|FILE.html` of `atamp run`, told apart by the extension.
+pub fn render_path(text: &str) -> Result<Render, String> {
+    let path = PathBuf::from(text);
+    match extension(&path).as_deref() {
+        Some("svg") => Ok(Render::TopView(path)),
+        Some("html") => Ok(Render::Viewer(path)),
+        Some(other) => Err(format!(
+            "atamp draws SVG (from above) or an HTML page (in 3-D), not `.{other}`: give a path ending in \
+             `.svg` or `.html`, such as `plan.html`"
+        )),
+        None => Err("give a path ending in `.svg` or `.html`, such as `plan.html`".to_string()),
+    }
+}
+
+fn extension(path: &std::path::Path) -> Option<String> {
+    path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase())
 }
 
 #[cfg(test)]

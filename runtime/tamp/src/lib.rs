@@ -34,6 +34,7 @@ pub mod strip;
 pub mod task;
 pub mod trajectory;
 pub mod validate;
+pub mod viewer;
 
 pub use error::TampError;
 pub use model::Model;
