@@ -210,9 +210,19 @@ fn on_the_fetch_demonstration_anticipation_takes_fewer_actions_and_less_cost() {
 #[test]
 fn a_trajectory_file_times_every_motion_within_the_urdf_limits_in_ros_shapes() {
     let dir = scratch("trajectory");
-    let json = dir.join("plan.json");
-    let output = run_front_and_back("(unload (bottle))", "2", &["--trajectory", json.to_str().unwrap()]);
+    let (json, plan) = (dir.join("plan.json"), dir.join("plan.ron"));
+    let output = run_front_and_back(
+        "(unload (bottle))",
+        "2",
+        &["--trajectory", json.to_str().unwrap(), "--plan-file", plan.to_str().unwrap()],
+    );
     assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    // The plan's motions check collision-free at the validator's 1 cm, and the trajectories are
+    // those motions' configurations, in order: consecutive points are the validated edges.
+    let check = atamp(&["validate", &cabinet(), plan.to_str().unwrap()]);
+    assert_eq!(check.status.code(), Some(0), "{}", text(&check.stderr));
+    let planned =
+        atamp_tamp::plan_file::PlanFile::from_ron(&std::fs::read_to_string(&plan).unwrap()).unwrap();
     assert!(text(&output.stdout).contains("\nexecution "), "{}", text(&output.stdout));
     let file: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let keys = |value: &serde_json::Value| -> Vec<String> {
@@ -291,6 +301,42 @@ fn a_trajectory_file_times_every_motion_within_the_urdf_limits_in_ros_shapes() {
                 }
             }
         }
+        // Each point lies on the plan's edges, in order (continuous joints the short way round).
+        let step =
+            planned.tasks[0].steps.iter().find(|s| format!("({})", s.action) == action["action"]).unwrap();
+        let path = &step.motion.as_ref().unwrap().path;
+        let wraps: Vec<bool> =
+            joints[..path[0].len()].iter().map(|j| limit_attribute(j, "lower").is_none()).collect();
+        let delta = |a: &[f64], b: &[f64]| -> Vec<f64> {
+            let d = a.iter().zip(b).map(|(a, b)| b - a);
+            d.zip(&wraps).map(|(d, w)| if *w { d.sin().atan2(d.cos()) } else { d }).collect()
+        };
+        let dot = |u: &[f64], v: &[f64]| u.iter().zip(v).map(|(a, b)| a * b).sum::<f64>();
+        let mut edge = 0;
+        for point in points {
+            let q: Vec<f64> = point["positions"].as_array().unwrap()[..path[0].len()]
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
+            loop {
+                let (a, b) = (&path[edge], &path[(edge + 1).min(path.len() - 1)]);
+                let (along, whole) = (delta(a, &q), delta(a, b));
+                let t =
+                    if dot(&whole, &whole) > 0.0 { dot(&along, &whole) / dot(&whole, &whole) } else { 0.0 };
+                let off: f64 = along.iter().zip(&whole).map(|(d, e)| (d - t * e).powi(2)).sum::<f64>().sqrt();
+                if off < 1e-6 && (-1e-9..=1.0 + 1e-9).contains(&t) {
+                    break;
+                }
+                edge += 1;
+                assert!(edge < path.len(), "{}: a point off the plan's edges: {q:?}", action["action"]);
+            }
+        }
+        assert!(
+            edge + 2 >= path.len(),
+            "{}: the trajectory stops at edge {edge} of {}",
+            action["action"],
+            path.len() - 1
+        );
         // The fingers open and close once: at the grasp.
         let fingers: Vec<f64> = points.iter().map(|p| p["positions"][8].as_f64().unwrap()).collect();
         let changes = fingers.windows(2).filter(|w| w[0] != w[1]).count();

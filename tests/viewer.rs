@@ -12,7 +12,7 @@ use std::process::Command;
 use atamp_geometry::pose3;
 use atamp_robot::{load_urdf, Chain, PackageMap};
 use serde_json::Value;
-use support::cli::{atamp, fetch, scratch, text};
+use support::cli::{atamp, cabinet, fetch, scratch, text};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -66,35 +66,28 @@ fn configuration(file: &Value, first: bool) -> ([f64; 3], Vec<String>, Vec<f64>)
     ([p["x"].as_f64().unwrap(), p["y"].as_f64().unwrap(), yaw], names.collect(), positions)
 }
 
-#[test]
-fn the_viewer_plays_the_fetch_demonstration_where_atamps_kinematics_put_the_gripper() {
-    let dir = scratch("viewer", "fetch");
-    let (page, json) = (dir.join("demo.html"), dir.join("demo.json"));
-    let scene = Path::new(&fetch()).join("demo.atamp").display().to_string();
-    let output = atamp(&[
-        "run",
-        &fetch(),
-        "--scene",
-        &scene,
-        "--task",
-        "(load (red blue))",
-        "--task",
-        "(unload (red))",
-        "--seed",
-        "7",
-        "--candidates",
-        "4",
+/// Plans `tasks` on `scene` of `domain` (seed 7, 4 candidates a task), writes the page and the
+/// trajectories into `dir`, opens the page and checks it: loaded offline, fetching nothing, no
+/// page error; the gripper at the start and end where atamp's kinematics put it; the first and
+/// last actions shown; two different pictures. Returns what the probe saw.
+fn play_and_check(dir: &Path, domain: &str, scene: &str, tasks: &[&str]) -> Value {
+    let (page, json) = (dir.join("plan.html"), dir.join("plan.json"));
+    let scene = Path::new(domain).join(scene).display().to_string();
+    let mut arguments = vec!["run", domain, "--scene", &scene, "--seed", "7", "--candidates", "4"];
+    tasks.iter().for_each(|task| arguments.extend_from_slice(&["--task", task]));
+    arguments.extend_from_slice(&[
         "--render",
         page.to_str().unwrap(),
         "--trajectory",
         json.to_str().unwrap(),
     ]);
+    let output = atamp(&arguments);
     assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
     let html = std::fs::read_to_string(&page).unwrap();
     assert!(!html.contains("The viewer bundle is missing"), "atamp was built before `make viewer`");
-    assert!(html.contains("<robot name=\"fetch\">") || html.contains("<robot name=\\\"fetch\\\">"));
+    assert!(html.contains(r#"<robot name=\"fetch\">"#), "the page holds no URDF");
 
-    let seen = probe(&page, &dir);
+    let seen = probe(&page, dir);
     assert_eq!(seen["errors"], Value::Array(vec![]), "{seen}");
     assert_eq!(seen["requests"], Value::Array(vec![]), "the page fetched files: {seen}");
     let file: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
@@ -110,21 +103,36 @@ fn the_viewer_plays_the_fetch_demonstration_where_atamps_kinematics_put_the_grip
             "{which}: the page's gripper at {shown:?}, atamp's at {expected:?} ({error} m)"
         );
     }
-    assert_eq!(seen["start"]["action"], "(move-to table)", "{seen}");
-    let last = file["tasks"][1]["actions"].as_array().unwrap().last().unwrap()["action"].clone();
-    assert_eq!(seen["end"]["action"], last, "{seen}");
-    assert!(seen["end"]["label"].as_str().unwrap().contains("(unload (red))"), "{seen}");
-    let duration = seen["duration"].as_f64().unwrap();
-    assert!(duration > 60.0, "{seen}");
+    let actions: Vec<&Value> =
+        file["tasks"].as_array().unwrap().iter().flat_map(|t| t["actions"].as_array().unwrap()).collect();
+    assert_eq!(seen["start"]["action"], actions[0]["action"], "{seen}");
+    assert_eq!(seen["end"]["action"], actions[actions.len() - 1]["action"], "{seen}");
+    let last_task = tasks[tasks.len() - 1];
+    assert!(seen["end"]["label"].as_str().unwrap().contains(last_task), "{seen}");
 
     let start = std::fs::read(dir.join("start.png")).unwrap();
     let end = std::fs::read(dir.join("end.png")).unwrap();
     assert!(start.starts_with(b"\x89PNG") && end.starts_with(b"\x89PNG"));
     assert_ne!(start, end, "the picture is the same at the start and the end");
+    seen
+}
+
+#[test]
+fn the_viewer_plays_the_fetch_demonstration_where_atamps_kinematics_put_the_gripper() {
+    let dir = scratch("viewer", "fetch");
+    let seen = play_and_check(&dir, &fetch(), "demo.atamp", &["(load (red blue))", "(unload (red))"]);
+    assert_eq!(seen["start"]["action"], "(move-to table)", "{seen}");
+    assert!(seen["duration"].as_f64().unwrap() > 60.0, "{seen}");
     // `make viewer-screenshot` keeps the book's picture of the viewer the one this test takes.
     if let Some(path) = std::env::var_os("ATAMP_VIEWER_SCREENSHOT") {
         std::fs::copy(dir.join("end.png"), root().join(path)).unwrap();
     }
+}
+
+#[test]
+fn the_viewer_is_generic_cabinet_plans_play_in_it_too() {
+    let dir = scratch("viewer", "cabinet");
+    play_and_check(&dir, &cabinet(), "front-and-back.atamp", &["(unload (bottle))", "(load (mug))"]);
 }
 
 #[test]
