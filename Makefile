@@ -7,11 +7,11 @@ MDBOOK_VERSION := 0.5.4
 TOOLS := $(CURDIR)/.tools
 MDBOOK := $(TOOLS)/bin/mdbook
 ATAMP := target/release/atamp
-# The Fetch demonstration's two tasks on its scene, seed 7, 20 candidates a task.
+# The Fetch demonstration's two tasks on its scene, seed 7, 200 candidates a task (the paper's).
 FETCH_DEMO := $(ATAMP) run domains/fetch --scene domains/fetch/demo.atamp --task "(load (red blue))" \
-  --task "(unload (red))" --seed 7 --candidates 20
+  --task "(unload (red))" --seed 7 --candidates 200
 
-.PHONY: demo test build torch viewer chromium viewer-screenshot fetch-results fixtures book bench fuzz fuzz-ci namo-validation estimator-peer fetch-model \
+.PHONY: demo fetch-demo-myopic fetch-demo-antamp test build torch viewer chromium viewer-screenshot fetch-results fixtures book bench fuzz fuzz-ci namo-validation estimator-peer fetch-model \
   editors-test vscode-test vscode-package slurm-test
 
 ## Build atamp, check every shipped domain, plan a classical sample with lama-first, then run
@@ -19,9 +19,9 @@ FETCH_DEMO := $(ATAMP) run domains/fetch --scene domains/fetch/demo.atamp --task
 ## a random room, each task the best of 100 candidate plans (the paper's Myopic planner); then
 ## the paper's evaluation in small (datagen, train, the four planners), afresh: domains/namo/quick/;
 ## then three cabinet tasks in 3-D with Fetch, drawn from above as cabinet.svg; then the Fetch
-## demonstration's two tasks, Myopic and with the committed estimator (AntTAMP), timed as ROS
-## trajectories in fetch-demo.json and fetch-demo-antamp.json and played in 3-D by the pages
-## fetch-demo.html and fetch-demo-antamp.html.
+## demonstration's two tasks at 200 candidates a task, Myopic and with the committed estimator
+## (AntTAMP) side by side, timed as ROS trajectories in fetch-demo.json and fetch-demo-antamp.json
+## and played in 3-D by the pages fetch-demo.html and fetch-demo-antamp.html.
 demo: build
 	$(ATAMP) check domains stdlib tests/fixtures
 	$(ATAMP) plan tests/fixtures/pddl/delivery/domain.pddl tests/fixtures/pddl/delivery/p01.pddl
@@ -31,11 +31,18 @@ demo: build
 	rm -rf domains/namo/quick
 	$(ATAMP) eval domains/namo/experiment.ron --quick
 	$(ATAMP) run domains/cabinet --sequence 3 --scene-seed 3 --seed 1 --candidates 5 --render cabinet.svg
-	$(FETCH_DEMO) --trajectory fetch-demo.json --render fetch-demo.html
-	$(FETCH_DEMO) --trajectory fetch-demo-antamp.json --render fetch-demo-antamp.html \
-	  --anticipatory domains/fetch/results/model.safetensors
+	$(MAKE) --no-print-directory -j2 --output-sync=target fetch-demo-myopic fetch-demo-antamp
 	@echo "The Fetch demonstration plays in 3-D in $(CURDIR)/fetch-demo.html (Myopic) and"
 	@echo "$(CURDIR)/fetch-demo-antamp.html (AntTAMP): open them in a browser."
+
+# The Fetch demonstration's two planners, run side by side by `make demo` (each run is one
+# thread), each printing its plans whole.
+fetch-demo-myopic:
+	$(FETCH_DEMO) --trajectory fetch-demo.json --render fetch-demo.html
+
+fetch-demo-antamp:
+	$(FETCH_DEMO) --trajectory fetch-demo-antamp.json --render fetch-demo-antamp.html \
+	  --anticipatory domains/fetch/results/model.safetensors
 
 ## Build `atamp` and `atamp-train` (its own package, the one that links libtorch), which
 ## `atamp train` and `atamp eval` run from beside `atamp`; `atamp` inlines the viewer's bundle.

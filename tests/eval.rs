@@ -263,14 +263,25 @@ fn a_bad_experiment_file_exits_30_with_its_position() {
 }
 
 #[test]
-fn the_committed_namo_report_is_what_its_trials_give() {
-    // From the repository root, as the report's commands are written.
-    let output = Command::new(env!("CARGO_BIN_EXE_atamp"))
-        .current_dir(root())
-        .args(["eval", "domains/namo/experiment.ron", "--report-only", "--check"])
-        .output()
-        .unwrap();
-    assert_eq!(output.status.code(), Some(0), "{}\n{}", text(&output.stdout), text(&output.stderr));
+fn the_committed_reports_are_what_their_trials_give() {
+    // From the repository root, as the reports' commands are written: NAMO's and the cabinet's
+    // reproductions, and the Fetch demonstration's domain.
+    for experiment in
+        ["domains/namo/experiment.ron", "domains/cabinet/experiment.ron", "domains/fetch/experiment.ron"]
+    {
+        let output = Command::new(env!("CARGO_BIN_EXE_atamp"))
+            .current_dir(root())
+            .args(["eval", experiment, "--report-only", "--check"])
+            .output()
+            .unwrap();
+        assert_eq!(
+            output.status.code(),
+            Some(0),
+            "{experiment}: {}\n{}",
+            text(&output.stdout),
+            text(&output.stderr)
+        );
+    }
     // A report edited by hand is found stale, and rewritten.
     let dir = scratch("stale");
     std::fs::create_dir_all(dir.join("results")).unwrap();

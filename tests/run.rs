@@ -208,6 +208,57 @@ fn on_the_fetch_demonstration_anticipation_takes_fewer_actions_and_less_cost() {
 }
 
 #[test]
+fn the_committed_fetch_results_hold_the_rows_the_issue_names_and_agree_with_their_trajectories() {
+    // `make fetch-results` writes them; this reads what it committed.
+    let domain = Path::new(&fetch()).to_path_buf();
+    let report = std::fs::read_to_string(domain.join("RESULTS.md")).unwrap();
+    let table =
+        report.split("\n\n").find(|b| b.starts_with("| planner | actions | cost | execution s |\n")).unwrap();
+    let rows: Vec<Vec<&str>> =
+        table.lines().skip(2).map(|row| row.trim_matches('|').split('|').map(str::trim).collect()).collect();
+    assert_eq!(rows.iter().map(|r| r[0]).collect::<Vec<_>>(), ["Myopic", "AntTAMP"], "{table}");
+    for (row, slug) in rows.iter().zip(["myopic", "antamp"]) {
+        let (cost, seconds) = (row[2], row[3]);
+        assert!(cost.split('.').nth(1).is_some_and(|d| d.len() == 2), "{table}");
+        assert!(seconds.split('.').nth(1).is_some_and(|d| d.len() == 1), "{table}");
+        // The row's execution time is the trajectories' own: every task's last action's end.
+        let file: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(domain.join(format!("results/{slug}.json"))).unwrap(),
+        )
+        .unwrap();
+        assert_eq!(file["planner"], row[0]);
+        let stamp =
+            |s: &serde_json::Value| s["sec"].as_f64().unwrap() + s["nanosec"].as_f64().unwrap() * 1e-9;
+        let mut total = 0.0;
+        let mut actions = 0;
+        for task in file["tasks"].as_array().unwrap() {
+            let list = task["actions"].as_array().unwrap();
+            actions += list.len();
+            let last = &list[list.len() - 1];
+            let arm =
+                last["arm"]["points"].as_array().and_then(|p| p.last()).map(|p| stamp(&p["time_from_start"]));
+            let base =
+                last["base"]["poses"].as_array().and_then(|p| p.last()).map(|p| stamp(&p["header"]["stamp"]));
+            total += last["start"].as_f64().unwrap() + arm.or(base).unwrap_or(0.0);
+        }
+        assert_eq!(format!("{total:.1}"), seconds, "{slug}");
+        assert_eq!(actions.to_string(), row[1], "{slug}");
+        let page = std::fs::read_to_string(domain.join(format!("results/{slug}.html"))).unwrap();
+        assert!(
+            page.contains("id=\"atamp-plan\"") && !page.contains("The viewer bundle is missing"),
+            "{slug}"
+        );
+    }
+    let number = |r: usize, c: usize| rows[r][c].parse::<f64>().unwrap();
+    for column in 1..=3 {
+        assert!(
+            number(1, column) < number(0, column),
+            "AntTAMP not below Myopic in column {column}: {table}"
+        );
+    }
+}
+
+#[test]
 fn a_trajectory_file_times_every_motion_within_the_urdf_limits_in_ros_shapes() {
     let dir = scratch("trajectory");
     let (json, plan) = (dir.join("plan.json"), dir.join("plan.ron"));

@@ -29,6 +29,7 @@ PLANNERS = [("Myopic", "myopic", []), ("AntTAMP", "antamp", ["--anticipatory", "
 
 TASK_LINE = re.compile(r"^(\(.*\)): cost ([0-9.]+), (\d+) steps")
 EXECUTION_LINE = re.compile(r"^execution ([0-9.]+) s \((.*)\)$")
+TOTAL_LINE = re.compile(r"^total cost over \d+ tasks: ([0-9.]+)$")
 
 
 def run(atamp, slug, extra, candidates, seed):
@@ -48,25 +49,28 @@ def run(atamp, slug, extra, candidates, seed):
         sys.exit(f"fetch-results: {' '.join(command)} failed:\n{done.stdout}{done.stderr}")
     tasks = []
     execution = None
+    total = {}
     for line in done.stdout.splitlines():
         if m := TASK_LINE.match(line):
             tasks.append({"task": m.group(1), "cost": float(m.group(2)), "actions": int(m.group(3))})
         elif m := EXECUTION_LINE.match(line):
+            total["execution"] = m.group(1)
             execution = [float(s) for s in m.group(2).split(" + ")]
-    if [t["task"] for t in tasks] != TASKS or execution is None or len(execution) != len(TASKS):
+        elif m := TOTAL_LINE.match(line):
+            total["cost"] = m.group(1)
+    if [t["task"] for t in tasks] != TASKS or execution is None or len(execution) != len(TASKS) or len(total) != 2:
         sys.exit(f"fetch-results: cannot read the outcome of {' '.join(command)}:\n{done.stdout}")
     trajectory = json.loads((RESULTS / f"{slug}.json").read_text())
     for task, seconds, timed in zip(tasks, execution, trajectory["tasks"]):
         task["execution"] = seconds
         task["steps"] = [a["action"] for a in timed["actions"]]
-    return tasks
+    return tasks, total
 
 
-def row(name, tasks):
+def row(name, tasks, total):
+    """The totals over both tasks, as atamp printed them (not sums of the rounded per-task figures)."""
     actions = sum(t["actions"] for t in tasks)
-    cost = sum(t["cost"] for t in tasks)
-    seconds = sum(t["execution"] for t in tasks)
-    return f"| {name} | {actions} | {cost:.2f} | {seconds:.1f} |"
+    return f"| {name} | {actions} | {total['cost']} | {total['execution']} |"
 
 
 def main():
@@ -76,7 +80,7 @@ def main():
     parser.add_argument("--seed", type=int, default=7)
     arguments = parser.parse_args()
     RESULTS.mkdir(parents=True, exist_ok=True)
-    outcomes = [(name, slug, run(arguments.atamp, slug, extra, arguments.candidates, arguments.seed))
+    outcomes = [(name, slug, *run(arguments.atamp, slug, extra, arguments.candidates, arguments.seed))
                 for name, slug, extra in PLANNERS]
 
     command = "make fetch-results"
@@ -95,18 +99,18 @@ def main():
         "",
     ]
     summary = ["| planner | actions | cost | execution s |", "|---|---|---|---|"]
-    summary += [row(name, tasks) for name, _, tasks in outcomes]
+    summary += [row(name, tasks, total) for name, _, tasks, total in outcomes]
     lines += summary
     for i, task in enumerate(TASKS):
         lines += ["", f"## Task {i + 1}: `{task}`", "", "| planner | actions | cost | execution s | plan |", "|---|---|---|---|---|"]
-        for name, _, tasks in outcomes:
+        for name, _, tasks, _ in outcomes:
             t = tasks[i]
             plan = " ".join(f"`{s}`" for s in t["steps"])
             lines.append(f"| {name} | {t['actions']} | {t['cost']:.2f} | {t['execution']:.1f} | {plan} |")
     lines += ["", "## The scene after each task", ""]
     lines += ["From above, each task's panel the scene after it, the items it moved outlined where they "
               "stood before it, the furniture seen from the room below.", ""]
-    for name, slug, _ in outcomes:
+    for name, slug, _, _ in outcomes:
         lines += [f"{name}:", "", f"![{name}: the scene after each task](results/{slug}.svg)", ""]
     lines += [
         "The plans play in 3-D in `results/myopic.html` and `results/antamp.html` (open them in a "
