@@ -14,10 +14,16 @@ pub fn has_bundle() -> bool {
 
 /// The page that plays `plan`.
 pub fn page(plan: &ViewerPlan) -> Result<String, serde_json::Error> {
+    page_with(plan, BUNDLE)
+}
+
+/// The page that plays `plan` with the viewer's `bundle`; an empty one gives the page that says
+/// it is missing.
+fn page_with(plan: &ViewerPlan, bundle: &str) -> Result<String, serde_json::Error> {
     // Inside a <script> element only `</` can end it early: JSON may write it `<\/`.
     let data = serde_json::to_string(plan)?.replace("</", "<\\/");
-    let script = if has_bundle() {
-        BUNDLE.to_string()
+    let script = if !bundle.is_empty() {
+        bundle.to_string()
     } else {
         "document.getElementById('atamp-action').textContent = 'The viewer bundle is missing: this atamp \
          was built without it. Run `make viewer` (Node 20 and npm), rebuild atamp, and write the page again.';"
@@ -58,4 +64,42 @@ pub fn page(plan: &ViewerPlan) -> Result<String, serde_json::Error> {
 
 fn html_escape(text: &str) -> String {
     text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+#[cfg(test)]
+mod tests {
+    use atamp_tamp::viewer::{Floor, View, ViewerPlan};
+
+    use super::page_with;
+
+    fn plan(title: &str) -> ViewerPlan {
+        ViewerPlan {
+            title: title.to_string(),
+            duration: 1.0,
+            floor: Floor { centre: [0.0, 0.0], size: 2.0 },
+            view: View { target: [0.0, 0.0, 0.5], distance: 2.5 },
+            robots: Vec::new(),
+            bodies: Vec::new(),
+            actions: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn a_binary_built_without_the_bundle_writes_a_page_that_says_so() {
+        let page = page_with(&plan("Myopic: (load (mug))"), "").unwrap();
+        assert!(page.contains("The viewer bundle is missing") && page.contains("make viewer"), "{page}");
+        let page = page_with(&plan("Myopic"), "window.drawn = true;").unwrap();
+        assert!(page.contains("<script>window.drawn = true;</script>"), "{page}");
+        assert!(!page.contains("The viewer bundle is missing"), "{page}");
+    }
+
+    #[test]
+    fn text_that_would_end_the_script_early_is_escaped() {
+        let page = page_with(&plan("</script><b>x</b>"), "").unwrap();
+        let data = page.split("id=\"atamp-plan\">").nth(1).unwrap().split("</script>").next().unwrap();
+        assert!(data.contains("<\\/script>"), "{data}");
+        let parsed: serde_json::Value = serde_json::from_str(data).unwrap();
+        assert_eq!(parsed["title"], "</script><b>x</b>");
+        assert!(page.contains("<title>&lt;/script&gt;&lt;b&gt;x&lt;/b&gt;</title>"), "{page}");
+    }
 }
