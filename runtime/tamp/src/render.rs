@@ -35,12 +35,12 @@ pub fn render(model: &Model, plans: &[TampPlan]) -> String {
             &format!("{}: cost {:.2}", first.task, first.cost),
         );
     }
-    let panels: Vec<String> = plans
+    let panels: Vec<Drawing> = plans
         .iter()
         .enumerate()
         .map(|(i, p)| {
             let caption = format!("after task {}, {}: cost {:.2}", i + 1, p.task, p.cost);
-            render_states(model, &p.start, &p.end, &base_paths(p), &caption)
+            top_view(model, &p.start, &p.end, &base_paths(p), &caption)
         })
         .collect();
     strip(&panels)
@@ -54,19 +54,11 @@ fn base_paths(plan: &TampPlan) -> Vec<&[Vec<f64>]> {
         .collect()
 }
 
-/// SVG documents side by side in one, each kept whole as a nested `<svg>`.
-fn strip(panels: &[String]) -> String {
+/// Drawings side by side in one SVG, each kept whole as a nested `<svg>`.
+fn strip(panels: &[Drawing]) -> String {
     const GAP: f64 = 12.0;
-    let size = |panel: &str, attribute: &str| -> f64 {
-        let key = format!(" {attribute}=\"");
-        panel
-            .find(&key)
-            .and_then(|at| panel[at + key.len()..].split('"').next())
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(0.0)
-    };
-    let width: f64 = panels.iter().map(|p| size(p, "width")).sum::<f64>() + GAP * (panels.len() as f64 - 1.0);
-    let height = panels.iter().map(|p| size(p, "height")).fold(0.0, f64::max);
+    let width: f64 = panels.iter().map(|p| p.width).sum::<f64>() + GAP * (panels.len() as f64 - 1.0);
+    let height = panels.iter().map(|p| p.height).fold(0.0, f64::max);
     let mut svg = String::new();
     let _ = writeln!(
         svg,
@@ -75,8 +67,8 @@ fn strip(panels: &[String]) -> String {
     let mut x = 0.0;
     for panel in panels {
         // Each panel's own root element, moved along: `<svg x=… ` nests a document as it is.
-        let _ = write!(svg, "{}", panel.replacen("<svg ", &format!("<svg x=\"{x:.0}\" "), 1));
-        x += size(panel, "width") + GAP;
+        let _ = write!(svg, "{}", panel.svg.replacen("<svg ", &format!("<svg x=\"{x:.0}\" "), 1));
+        x += panel.width + GAP;
     }
     svg.push_str("</svg>\n");
     svg
@@ -91,6 +83,24 @@ pub fn render_states(
     paths: &[&[Vec<f64>]],
     caption: &str,
 ) -> String {
+    top_view(model, before, after, paths, caption).svg
+}
+
+/// A drawing and the room it takes.
+struct Drawing {
+    svg: String,
+    width: f64,
+    height: f64,
+}
+
+/// [`render_states`]'s drawing, with its size.
+fn top_view(
+    model: &Model,
+    before: &ContinuousState,
+    after: &ContinuousState,
+    paths: &[&[Vec<f64>]],
+    caption: &str,
+) -> Drawing {
     let (min, max) = model.workspace;
     let (width, room_height) =
         ((max.x - min.x) * SCALE + 2.0 * MARGIN, (max.y - min.y) * SCALE + 2.0 * MARGIN + 24.0);
@@ -193,7 +203,7 @@ pub fn render_states(
     );
     svg.push_str(&front);
     svg.push_str("</svg>\n");
-    svg
+    Drawing { svg, width, height }
 }
 
 /// A planar shape at a pose, as an SVG element.
