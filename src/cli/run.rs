@@ -12,7 +12,7 @@ use atamp_tamp::plan_file::{PlanFile, PlannedTask, PLAN_FILE_VERSION};
 use atamp_tamp::task::{instances, parse};
 use atamp_tamp::trajectory::{trajectories, TrajectorySettings};
 use atamp_tamp::validate::validate_solved;
-use atamp_tamp::viewer::viewer_plan;
+use atamp_tamp::viewer::{playable, viewer_plan};
 use atamp_tamp::{Model, NoPlan, NoPlanReason, Options, Planner, Situation, TampError, TampPlan};
 
 use atamp_experiment::estimator::Anticipation;
@@ -113,15 +113,15 @@ pub fn run(arguments: &RunArguments) -> Result<i32, CommandError> {
     let (program, scene) = arguments.scene.compile(&arguments.domain, codes, arguments.input.limit())?;
     let model = Model::new(&program, scene).map_err(model_error)?;
     let wants_viewer = arguments.render.iter().any(|r| matches!(r, values::Render::Viewer(_)));
-    if wants_viewer && !model.spatial {
-        return Err(fail(
-            "atamp::run::planar_viewer",
-            format!(
-                "the 3-D viewer plays domains whose bodies have `pose3` poses; `{}` is planar",
-                model.domain.name
-            ),
-            "draw it from above instead: `--render FILE.svg`",
-        ));
+    if wants_viewer {
+        // Refused before planning, not after.
+        playable(&model).map_err(|error| {
+            fail(
+                "atamp::run::planar_viewer",
+                &error,
+                error.help().unwrap_or("draw it with `--render FILE.svg`"),
+            )
+        })?;
     }
     let defaults = Options::default();
     let options = Options {

@@ -60,6 +60,16 @@ impl CarriedRecord {
         let c = |i: usize| self.grip.get(i).copied().unwrap_or(0.0);
         atamp_geometry::pose3(c(0), c(1), c(2), c(3), c(4), c(5))
     }
+
+    /// Where the gripper holds the item at arm configuration `q`, the arm's chain base at `base`.
+    pub fn held_pose(
+        &self,
+        arm: &atamp_stdlib::scene::Arm,
+        base: &atamp_geometry::Pose3,
+        q: &[f64],
+    ) -> Result<atamp_geometry::Pose3, atamp_robot::RobotError> {
+        Ok(base * arm.chain.tip_pose(&arm.model, q)? * self.grip())
+    }
 }
 
 /// The part of a robot a recorded motion moves.

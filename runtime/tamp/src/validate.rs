@@ -20,7 +20,7 @@ use crate::error::TampError;
 use crate::interpret::{pose_value, Bound, Interpreter};
 use crate::model::Model;
 use crate::observe::observed_initial_state;
-use crate::plan::{CarriedRecord, MotionRecord, MovedPart, TampPlan};
+use crate::plan::{MotionRecord, MovedPart, TampPlan};
 use crate::refine::{fact_text, Planner};
 use crate::state::Situation;
 use crate::task::parse;
@@ -348,7 +348,7 @@ fn check_arm_motion(
         // Taken where it stands: a motion that picks an item up closes the gripper on it.
         if carried.from > 0 {
             let stands = scene.spatial.body(item).map_err(|e| e.to_string())?.pose;
-            let held = held_pose(arm, &base, &path[carried.from], carried)?;
+            let held = carried.held_pose(arm, &base, &path[carried.from]).map_err(|e| e.to_string())?;
             apart(&held, &stands)
                 .map_err(|gap| format!("it takes hold of `{}` {gap} from where it stands", carried.item))?;
         }
@@ -388,17 +388,6 @@ fn check_arm_motion(
     Ok(length)
 }
 
-/// Where the gripper holds a carried item at arm configuration `q`, its chain's base at `base`.
-fn held_pose(
-    arm: &atamp_stdlib::scene::Arm,
-    base: &atamp_geometry::Pose3,
-    q: &[f64],
-    carried: &CarriedRecord,
-) -> Result<atamp_geometry::Pose3, String> {
-    let tip = arm.chain.tip_pose(&arm.model, q).map_err(|e| e.to_string())?;
-    Ok(base * tip * carried.grip())
-}
-
 /// Whether two poses agree to [`GRIP_TOLERANCE`]; how far apart they are, in words, if not.
 fn apart(a: &atamp_geometry::Pose3, b: &atamp_geometry::Pose3) -> Result<(), String> {
     let distance = (a.translation.vector - b.translation.vector).norm();
@@ -426,7 +415,7 @@ fn check_set_down(situation: &Situation, record: &MotionRecord) -> Result<(), St
         .find(&carried.item)
         .ok_or_else(|| format!("it carries `{}`, which is no solid", carried.item))?;
     let stands = scene.spatial.body(item).map_err(|e| e.to_string())?.pose;
-    let held = held_pose(arm, &base, &record.path[carried.to], carried)?;
+    let held = carried.held_pose(arm, &base, &record.path[carried.to]).map_err(|e| e.to_string())?;
     apart(&held, &stands)
         .map_err(|gap| format!("it lets go of `{}` {gap} from where the step sets it down", carried.item))
 }

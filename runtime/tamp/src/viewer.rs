@@ -221,6 +221,21 @@ fn colour(model: &Model, name: &str, class: &str, movable: bool) -> String {
     }
 }
 
+/// Whether the viewer can play `model`'s plans: a spatial domain's, whose bodies have `pose3`
+/// poses; a planar one is drawn from above.
+pub fn playable(model: &Model) -> Result<(), TampError> {
+    if model.spatial {
+        return Ok(());
+    }
+    Err(TampError::model(
+        format!(
+            "the 3-D viewer plays domains whose bodies have `pose3` poses; `{}` is planar",
+            model.domain.name
+        ),
+        "draw it from above instead: `--render FILE.svg`",
+    ))
+}
+
 /// The viewer's plan of `plans`, carried out one after the other from the first one's start,
 /// timed as `timed` (the trajectories of the same plans).
 pub fn viewer_plan(
@@ -228,13 +243,8 @@ pub fn viewer_plan(
     plans: &[TampPlan],
     timed: &TrajectoryFile,
 ) -> Result<ViewerPlan, TampError> {
+    playable(model)?;
     let first = plans.first().ok_or_else(|| TampError::model("no plans to draw", "give a task"))?;
-    if !model.spatial {
-        return Err(TampError::model(
-            "the 3-D viewer draws domains whose bodies have `pose3` poses; this one is planar",
-            "draw it from above instead: `--render FILE.svg`",
-        ));
-    }
     let mut bodies = bodies_of(model, first)?;
     let (robots, arms) = robots_of(model, first)?;
     // Each robot's base as the actions leave it, to place what it lets go of.
@@ -262,7 +272,6 @@ pub fn viewer_plan(
                 if let (Some(carried), Some(arm_motion)) = (&motion.carried, &arm) {
                     let at = |index: usize| start + arm_motion.points.get(index).map_or(0.0, |p| p.t);
                     if let Some(body) = bodies.iter_mut().find(|b| b.name == carried.item) {
-                        let grip = carried.grip();
                         // As the trajectory times it: a pick closes on the item at its first
                         // configuration holding it, a place lets go after its last.
                         if carried.from > 0 {
@@ -270,12 +279,17 @@ pub fn viewer_plan(
                                 robot: robot.clone(),
                                 from: at(carried.from),
                                 to: f64::INFINITY,
-                                grip: pose_array(&grip),
+                                grip: pose_array(&carried.grip()),
                                 rest: body.pose,
                             });
                         } else if let Some(hold) = body.held.last_mut() {
+                            let [x, y, yaw] = bases[r];
+                            let chain_base = pose3(x, y, 0.0, 0.0, 0.0, yaw) * arms[r].mount;
                             let q = &motion.path[carried.to.min(motion.path.len() - 1)];
-                            hold.rest = pose_array(&(gripper(arms[r], bases[r], q)? * grip));
+                            let rest = carried
+                                .held_pose(arms[r], &chain_base, q)
+                                .map_err(|e| TampError::model(e.to_string(), "report this bug"))?;
+                            hold.rest = pose_array(&rest);
                             hold.to = at(carried.to);
                         }
                     }
@@ -354,13 +368,6 @@ fn robots_of<'m>(model: &'m Model, plan: &TampPlan) -> Result<(Vec<ViewerRobot>,
         arms.push(arm);
     }
     Ok((robots, arms))
-}
-
-/// The gripper frame's pose in the world: the base at `base` (x, y, yaw), the arm at `q`.
-fn gripper(arm: &Arm, base: [f64; 3], q: &[f64]) -> Result<Pose3, TampError> {
-    let tip =
-        arm.chain.tip_pose(&arm.model, q).map_err(|e| TampError::model(e.to_string(), "report this bug"))?;
-    Ok(pose3(base[0], base[1], 0.0, 0.0, 0.0, base[2]) * arm.mount * tip)
 }
 
 fn arm_motion(trajectory: &JointTrajectory) -> ArmMotion {
