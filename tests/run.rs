@@ -207,6 +207,11 @@ fn on_the_fetch_demonstration_anticipation_takes_fewer_actions_and_less_cost() {
     assert!(anticipatory_cost < myopic_cost - 30.0, "{anticipatory_cost} against {myopic_cost}");
 }
 
+/// The seconds of a ROS `Duration` or `Time` in a trajectory file: `{"sec", "nanosec"}`.
+fn stamp_seconds(stamp: &serde_json::Value) -> f64 {
+    stamp["sec"].as_f64().unwrap() + stamp["nanosec"].as_f64().unwrap() * 1e-9
+}
+
 #[test]
 fn the_committed_fetch_results_hold_the_rows_the_issue_names_and_agree_with_their_trajectories() {
     // `make fetch-results` writes them; this reads what it committed.
@@ -227,18 +232,20 @@ fn the_committed_fetch_results_hold_the_rows_the_issue_names_and_agree_with_thei
         )
         .unwrap();
         assert_eq!(file["planner"], row[0]);
-        let stamp =
-            |s: &serde_json::Value| s["sec"].as_f64().unwrap() + s["nanosec"].as_f64().unwrap() * 1e-9;
         let mut total = 0.0;
         let mut actions = 0;
         for task in file["tasks"].as_array().unwrap() {
             let list = task["actions"].as_array().unwrap();
             actions += list.len();
             let last = &list[list.len() - 1];
-            let arm =
-                last["arm"]["points"].as_array().and_then(|p| p.last()).map(|p| stamp(&p["time_from_start"]));
-            let base =
-                last["base"]["poses"].as_array().and_then(|p| p.last()).map(|p| stamp(&p["header"]["stamp"]));
+            let arm = last["arm"]["points"]
+                .as_array()
+                .and_then(|p| p.last())
+                .map(|p| stamp_seconds(&p["time_from_start"]));
+            let base = last["base"]["poses"]
+                .as_array()
+                .and_then(|p| p.last())
+                .map(|p| stamp_seconds(&p["header"]["stamp"]));
             total += last["start"].as_f64().unwrap() + arm.or(base).unwrap_or(0.0);
         }
         assert_eq!(format!("{total:.1}"), seconds, "{slug}");
@@ -299,9 +306,6 @@ fn a_trajectory_file_times_every_motion_within_the_urdf_limits_in_ros_shapes() {
         Some(value[..value.find('"').unwrap()].parse().unwrap())
     };
     let velocity_limit = |joint: &str| limit_attribute(joint, "velocity").unwrap();
-    let seconds = |stamp: &serde_json::Value| {
-        stamp["sec"].as_f64().unwrap() + stamp["nanosec"].as_f64().unwrap() * 1e-9
-    };
     let mut previous_start = -1.0;
     for action in actions {
         let mut sorted = keys(action);
@@ -333,7 +337,7 @@ fn a_trajectory_file_times_every_motion_within_the_urdf_limits_in_ros_shapes() {
         let points = arm["points"].as_array().unwrap();
         let mut last = -1.0;
         for point in points {
-            let time = seconds(&point["time_from_start"]);
+            let time = stamp_seconds(&point["time_from_start"]);
             assert!(time > last || (last < 0.0 && time == 0.0), "times must increase: {last} then {time}");
             last = time;
             for (joint, v) in joints.iter().zip(point["velocities"].as_array().unwrap()) {
