@@ -12,26 +12,43 @@ use crate::model::{JointKind, RobotModel};
 pub struct LinkShapes {
     /// Per shape: the link it belongs to, its pose in the link frame, the compiled shape.
     pub shapes: Vec<(usize, Pose3, Probe<Spatial>)>,
+    /// Per shape: the chain's link it rides on, and its pose in that link's frame (its link's
+    /// pose there, joints off the chain at 0, composed with its own pose in its link's frame).
+    mounts: Vec<(usize, Pose3)>,
     /// The largest distance from each movable joint's axis to any point of the shapes it moves,
     /// base first: bounds how far the robot's surface moves when that joint turns (m/rad).
     pub reach: Vec<f64>,
 }
 
 impl LinkShapes {
-    /// The shapes of the chain's links after its first movable joint. Links hanging off the chain
-    /// (fingers, sensors) are not included; neither are the base's, which the chain does not move.
+    /// The shapes of every link the chain moves: its links after its first movable joint, and
+    /// the links hanging off them (fingers, a head on a lifting torso, sensors), those with their
+    /// own joints at 0. The base's are not included: the chain does not move it.
     pub fn of_chain(model: &RobotModel, chain: &Chain) -> Result<LinkShapes, RobotError> {
         let first_movable = chain.joints.iter().position(|j| chain.movable.first() == Some(j)).unwrap_or(0);
-        let moved: Vec<usize> =
+        let on_chain: Vec<usize> =
             chain.joints[first_movable..].iter().map(|&j| model.joints[j].child).collect();
-        let mut shapes = Vec::new();
-        for &link in &moved {
-            for (origin, shape) in &model.links[link].collisions {
-                shapes.push((link, *origin, Probe::new(shape)?));
+        let (mut shapes, mut mounts) = (Vec::new(), Vec::new());
+        // Joints are ordered parents first, so each link's mount is known before its children's.
+        let mut mount_of: Vec<Option<(usize, Pose3)>> = vec![None; model.links.len()];
+        for &link in &on_chain {
+            mount_of[link] = Some((link, Pose3::identity()));
+        }
+        for joint in &model.joints {
+            if mount_of[joint.child].is_none() {
+                mount_of[joint.child] =
+                    mount_of[joint.parent].map(|(carrier, pose)| (carrier, pose * joint.transform(0.0)));
             }
         }
-        let reach = reach_bounds(model, chain, &shapes)?;
-        Ok(LinkShapes { shapes, reach })
+        for (link, mount) in mount_of.iter().enumerate() {
+            let Some((carrier, pose)) = mount else { continue };
+            for (origin, shape) in &model.links[link].collisions {
+                shapes.push((link, *origin, Probe::new(shape)?));
+                mounts.push((*carrier, pose * origin));
+            }
+        }
+        let reach = reach_bounds(model, chain, &shapes, &mounts)?;
+        Ok(LinkShapes { shapes, mounts, reach })
     }
 
     /// The same shapes and a held item's: `shape`, at `grip` in the tip link's frame, moves with
@@ -44,7 +61,8 @@ impl LinkShapes {
         grip: Pose3,
     ) -> Result<LinkShapes, RobotError> {
         self.shapes.push((chain.tip, grip, Probe::new(shape)?));
-        self.reach = reach_bounds(model, chain, &self.shapes)?;
+        self.mounts.push((chain.tip, grip));
+        self.reach = reach_bounds(model, chain, &self.shapes, &self.mounts)?;
         Ok(self)
     }
 
@@ -58,12 +76,12 @@ impl LinkShapes {
     ) -> Result<Vec<Pose3>, RobotError> {
         let poses = chain.link_poses(model, q)?;
         Ok(self
-            .shapes
+            .mounts
             .iter()
-            .map(|(link, origin, _)| {
+            .map(|(carrier, offset)| {
                 let link_pose =
-                    poses.iter().find(|(l, _)| l == link).map(|(_, p)| *p).unwrap_or_else(Pose3::identity);
-                base * link_pose * origin
+                    poses.iter().find(|(l, _)| l == carrier).map(|(_, p)| *p).unwrap_or_else(Pose3::identity);
+                base * link_pose * offset
             })
             .collect())
     }
@@ -80,6 +98,7 @@ fn reach_bounds(
     model: &RobotModel,
     chain: &Chain,
     shapes: &[(usize, Pose3, Probe<Spatial>)],
+    mounts: &[(usize, Pose3)],
 ) -> Result<Vec<f64>, RobotError> {
     use atamp_geometry::Dimension;
     let zero = vec![0.0; chain.dof()];
@@ -110,15 +129,15 @@ fn reach_bounds(
             continue;
         }
         let mut farthest: f64 = 0.0;
-        for (link, origin, probe) in shapes {
-            let Some(m) = last_movable.iter().find(|(l, _)| l == link).and_then(|(_, m)| *m) else {
+        for ((_, _, probe), (carrier, offset)) in shapes.iter().zip(mounts) {
+            let Some(m) = last_movable.iter().find(|(l, _)| l == carrier).and_then(|(_, m)| *m) else {
                 continue;
             };
             if m < k {
                 continue;
             }
-            let Some(link_pose) = poses.iter().find(|(l, _)| l == link).map(|(_, p)| *p) else { continue };
-            let (centre, radius) = Spatial::bounding_sphere(probe.collider(), &(link_pose * origin));
+            let Some(link_pose) = poses.iter().find(|(l, _)| l == carrier).map(|(_, p)| *p) else { continue };
+            let (centre, radius) = Spatial::bounding_sphere(probe.collider(), &(link_pose * offset));
             let along: f64 = (k..m).map(segment).sum();
             farthest = farthest.max(along + (centre - frames.axes[m].position).norm() + travel[m] + radius);
         }

@@ -124,13 +124,42 @@ fn link_shapes_follow_the_links() -> Result<(), Box<dyn std::error::Error>> {
     let robot = fetch()?;
     let chain = Chain::new(&robot, "base_link", "gripper_link")?;
     let shapes = atamp_robot::LinkShapes::of_chain(&robot, &chain)?;
-    // Torso, shoulder pan … wrist roll, gripper: one primitive each.
-    assert_eq!(shapes.shapes.len(), 9);
+    // Torso, shoulder pan … wrist roll, gripper: one primitive each; and what hangs off them,
+    // which the chain moves too: the head on the torso, the bellows, the fingers on the gripper.
+    let mut names: Vec<&str> = shapes.shapes.iter().map(|(l, ..)| robot.links[*l].name.as_str()).collect();
+    names.sort_unstable();
+    let expected = [
+        "bellows_link",
+        "elbow_flex_link",
+        "forearm_roll_link",
+        "gripper_link",
+        "head_pan_link",
+        "head_tilt_link",
+        "l_gripper_finger_link",
+        "r_gripper_finger_link",
+        "shoulder_lift_link",
+        "shoulder_pan_link",
+        "torso_lift_link",
+        "upperarm_roll_link",
+        "wrist_flex_link",
+        "wrist_roll_link",
+    ];
+    assert_eq!(names, expected);
     let placed = shapes.placed(&robot, &chain, &atamp_geometry::Pose3::identity(), &[0.0; 8])?;
-    let gripper = robot.link("gripper_link")?;
-    let index = shapes.shapes.iter().position(|(l, _, _)| *l == gripper).ok_or("gripper")?;
-    let centre = placed[index].translation.vector;
+    let at = |name: &str| -> Result<Vector3<f64>, Box<dyn std::error::Error>> {
+        let link = robot.link(name)?;
+        let index = shapes.shapes.iter().position(|(l, _, _)| *l == link).ok_or("no such shape")?;
+        Ok(placed[index].translation.vector)
+    };
+    let centre = at("gripper_link")?;
     assert!((centre - Vector3::new(1.1281 - 0.093, 0.0, 0.78601)).norm() < 1e-4, "{centre:?}");
+    // A finger rides on the gripper, closed (its joint at 0): 15.4 mm and its box's 8.6 mm to
+    // the side of the gripper frame.
+    let finger = at("l_gripper_finger_link")?;
+    assert!(
+        (finger - Vector3::new(1.1281 + 0.001, -0.015425 + 0.008575, 0.78601)).norm() < 1e-4,
+        "{finger:?}"
+    );
     // The torso is prismatic (weight 1); the shoulder pan reaches at least to the gripper frame.
     assert_eq!(shapes.reach[0], 1.0);
     assert!(shapes.reach[1] >= 1.09545, "{:?}", shapes.reach);

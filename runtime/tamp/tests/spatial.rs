@@ -558,14 +558,14 @@ fn validation_rejects_an_arm_through_a_shelf_or_through_the_robot_itself() -> Re
     let verdict = validation(&model, &picking_plan(&model, &situation.state, vec![carry.clone(), ahead])?)?;
     let message = verdict.err().ok_or("an arm through the cabinet's top passed")?;
     assert!(message.contains("step 2 `pick bottle1 cabinet`: its arm motion touches `cabinet`"), "{message}");
-    // Turned to face the empty side of the room, the arm lowered with the elbow bent back folds
-    // into the robot.
+    // Turned to face the empty side of the room, the torso raised (so that the fingers keep off
+    // the floor), the arm lowered with the elbow bent back folds into the robot.
     let mut turned = situation.state.clone();
     let fetch = model.object("fetch").ok_or("no fetch")?;
     turned
         .values
         .insert((model.pose, vec![fetch]), vec![0.0, 0.1, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2]);
-    let lowered = vec![0.0, 0.0, 1.5, 0.0, 2.2, 0.0, 0.0, 0.0];
+    let lowered = vec![0.38, 0.0, 1.5, 0.0, 2.2, 0.0, 0.0, 0.0];
     let verdict = validation(&model, &picking_plan(&model, &turned, vec![carry.clone(), lowered])?)?;
     let message = verdict.err().ok_or("an arm through the robot passed")?;
     assert!(message.contains("its arm motion touches the robot itself (`"), "{message}");
