@@ -2,6 +2,11 @@
 //! extending one step towards a random sample and then greedily connecting the other tree to the
 //! new node; a path exists once they meet. Goal bias makes a fraction of the samples the other
 //! tree's root. Every random draw comes from one ChaCha8 stream seeded by the options.
+//!
+//! Lazily (`PlannerOptions::lazy`), a tree's new edge is checked only at a few points, and the
+//! edges of a path are checked in full once the trees meet on it, as Lazy PRM defers them
+//! (Bohlin & Kavraki 2000): most edges of the trees never lie on the path, and an edge that fails
+//! is cut from its tree with everything grown past it, so the search goes on around it.
 
 use std::time::{Duration, Instant};
 
@@ -29,6 +34,9 @@ pub struct PlannerOptions {
     pub time_limit: Duration,
     /// Shortcut attempts on the first solution; 0 keeps it as found.
     pub shortcut_iterations: usize,
+    /// Check the trees' edges at a few points as they grow, and in full only where a path between
+    /// the trees runs along them.
+    pub lazy: bool,
 }
 
 impl Default for PlannerOptions {
@@ -40,6 +48,7 @@ impl Default for PlannerOptions {
             max_iterations: 100_000,
             time_limit: Duration::from_secs(10),
             shortcut_iterations: 100,
+            lazy: false,
         }
     }
 }
@@ -111,16 +120,24 @@ impl Outcome {
 struct Tree {
     nodes: Vec<Conf>,
     parents: Vec<usize>,
+    /// Whether each node is still in the tree: a lazy search cuts the nodes past an edge that
+    /// failed its check.
+    alive: Vec<bool>,
+    /// Whether the edge from each node's parent to it is known free.
+    checked: Vec<bool>,
 }
 
 impl Tree {
     fn rooted(root: Conf) -> Tree {
-        Tree { nodes: vec![root], parents: vec![0] }
+        Tree { nodes: vec![root], parents: vec![0], alive: vec![true], checked: vec![true] }
     }
 
     fn nearest<S: ConfigurationSpace + ?Sized>(&self, space: &S, q: &[f64]) -> usize {
         let mut best = (0, f64::INFINITY);
         for (i, node) in self.nodes.iter().enumerate() {
+            if !self.alive[i] {
+                continue;
+            }
             let d = space.distance(node, q);
             if d < best.1 {
                 best = (i, d);
@@ -129,10 +146,45 @@ impl Tree {
         best.0
     }
 
-    fn add(&mut self, q: Conf, parent: usize) -> usize {
+    fn add(&mut self, q: Conf, parent: usize, checked: bool) -> usize {
         self.nodes.push(q);
         self.parents.push(parent);
+        self.alive.push(true);
+        self.checked.push(checked);
         self.nodes.len() - 1
+    }
+
+    /// Removes node `i` and every node grown from it (a node's parent comes before it).
+    fn cut(&mut self, i: usize) {
+        self.alive[i] = false;
+        for j in i + 1..self.nodes.len() {
+            if !self.alive[self.parents[j]] {
+                self.alive[j] = false;
+            }
+        }
+    }
+
+    /// Checks the unchecked edges from the root to node `i`, root first; cuts the tree at the
+    /// first that fails and says so.
+    fn verify<S: ConfigurationSpace + ?Sized>(&mut self, space: &S, i: usize) -> Result<bool, MotionError> {
+        let mut chain = vec![i];
+        while let Some(&last) = chain.last() {
+            if last == 0 {
+                break;
+            }
+            chain.push(self.parents[last]);
+        }
+        for &node in chain.iter().rev() {
+            if self.checked[node] {
+                continue;
+            }
+            if !edge_is_valid(space, &self.nodes[self.parents[node]], &self.nodes[node])? {
+                self.cut(node);
+                return Ok(false);
+            }
+            self.checked[node] = true;
+        }
+        Ok(true)
     }
 
     /// The configurations from the root to node `i`.
@@ -153,21 +205,46 @@ enum Extension {
     Reached(usize),
 }
 
-/// One step from the tree's nearest node towards `q`.
+/// Where a lazy search checks a new edge, as fractions of the way along it: its new end, then a
+/// coarse bisection (the midpoint, the quarter points). An edge through an obstacle mostly fails
+/// at one of them, so few such edges reach a path to fail its full check there, while the checks
+/// at the space's resolution are left to the edges a path runs along. On the robot bench
+/// (book/src/bench/robot.md) checking the end alone made the trees grow through the shelves'
+/// boards, and eighths as well cost more checks than they saved.
+const LAZY_PROBES: [f64; 4] = [1.0, 0.5, 0.25, 0.75];
+
+/// Whether the edge from `a` to `b` is free at the lazy probes.
+fn probes_free<S: ConfigurationSpace + ?Sized>(space: &S, a: &[f64], b: &[f64]) -> Result<bool, MotionError> {
+    for t in LAZY_PROBES {
+        if !space.is_valid(&space.interpolate(a, b, t))? {
+            return Ok(false);
+        }
+    }
+    Ok(true)
+}
+
+/// One step from the tree's nearest node towards `q`: the edge checked in full, or lazily at the
+/// probes.
 fn extend<S: ConfigurationSpace + ?Sized>(
     space: &S,
     tree: &mut Tree,
     q: &[f64],
     step: f64,
+    lazy: bool,
 ) -> Result<Extension, MotionError> {
     let near = tree.nearest(space, q);
     let d = space.distance(&tree.nodes[near], q);
     let reaches = d <= step;
     let new = if reaches { q.to_vec() } else { space.interpolate(&tree.nodes[near], q, step / d) };
-    if !edge_is_valid(space, &tree.nodes[near], &new)? {
+    let free = if lazy {
+        probes_free(space, &tree.nodes[near], &new)?
+    } else {
+        edge_is_valid(space, &tree.nodes[near], &new)?
+    };
+    if !free {
         return Ok(Extension::Trapped);
     }
-    let index = tree.add(new, near);
+    let index = tree.add(new, near, !lazy);
     Ok(if reaches { Extension::Reached(index) } else { Extension::Advanced(index) })
 }
 
@@ -215,7 +292,7 @@ pub fn plan<S: ConfigurationSpace + ?Sized>(
         } else {
             space.sample(&mut rng)
         };
-        let new = match extend(space, &mut a, &target, options.step_size)? {
+        let new = match extend(space, &mut a, &target, options.step_size, options.lazy)? {
             Extension::Trapped => None,
             Extension::Advanced(i) | Extension::Reached(i) => Some(i),
         };
@@ -223,11 +300,17 @@ pub fn plan<S: ConfigurationSpace + ?Sized>(
             let q_new = a.nodes[new].clone();
             // Connect: keep stepping the other tree towards the new node while it advances.
             let met = loop {
-                match extend(space, &mut b, &q_new, options.step_size)? {
+                match extend(space, &mut b, &q_new, options.step_size, options.lazy)? {
                     Extension::Advanced(_) => continue,
                     Extension::Reached(i) => break Some(i),
                     Extension::Trapped => break None,
                 }
+            };
+            // Lazily, the path is a path once its edges pass: each tree checks its half, and a
+            // failed edge leaves the trees cut and the search going on.
+            let met = match met {
+                Some(met) if options.lazy => (a.verify(space, new)? && b.verify(space, met)?).then_some(met),
+                met => met,
             };
             if let Some(met) = met {
                 let mut from_a = a.path_to(new);

@@ -216,3 +216,32 @@ fn with_self_collision_the_arm_may_not_touch_the_robot() -> Result<(), Box<dyn s
     assert_eq!(guarded.self_contact(&clear)?, None);
     Ok(())
 }
+
+/// Lazily, the trees' edges are checked at a few points only; a returned path's edges are each
+/// checked in full first, so every one passes the stepped check, the same seed gives the same
+/// path, and on the shelf the search costs fewer checks than checking every edge as it grows.
+#[test]
+fn lazy_paths_pass_the_stepped_check_edge_by_edge_at_fewer_checks() -> Result<(), Box<dyn std::error::Error>>
+{
+    let (scene, problem) = shelf_reach(&fetch_arm(&fetch()?)?)?;
+    let space = problem.space(scene.resolution)?;
+    let (mut lazy_checks, mut eager_checks) = (0, 0);
+    for seed in 0..8 {
+        let options = PlannerOptions { seed, step_size: scene.step_size, ..PlannerOptions::default() };
+        let lazily = PlannerOptions { lazy: true, ..options.clone() };
+        let outcome = plan(&space, &scene.start, &scene.goal, &lazily)?;
+        let solution = outcome.solution().ok_or(format!("seed {seed}: {outcome:?}"))?;
+        for path in [&solution.first_path, &solution.path] {
+            for (k, edge) in path.windows(2).enumerate() {
+                assert!(stepped_edge_is_valid(&space, &edge[0], &edge[1])?, "seed {seed}: edge {k}");
+            }
+        }
+        let again = plan(&space, &scene.start, &scene.goal, &lazily)?;
+        assert_eq!(again.solution().map(|s| &s.path), Some(&solution.path));
+        lazy_checks += solution.statistics.first_solution_checks;
+        let eager = plan(&space, &scene.start, &scene.goal, &options)?;
+        eager_checks += eager.solution().ok_or("no eager path")?.statistics.first_solution_checks;
+    }
+    assert!(lazy_checks < eager_checks, "lazy {lazy_checks} against eager {eager_checks}");
+    Ok(())
+}

@@ -128,3 +128,43 @@ fn failures_say_why() -> Result<(), Box<dyn std::error::Error>> {
     assert!(plan(&all, &[1.0, 1.0], &[9.0, 1.0, 0.0], &options(0)).is_err());
     Ok(())
 }
+
+/// A lazy search's trees may grow across a wall thinner than the gap between the points it
+/// checks an edge at; the path it returns never does: each of its edges is checked in full
+/// first, and one that fails is cut from its tree, so the search goes round by the doorway.
+#[test]
+fn a_lazy_path_goes_round_a_wall_its_trees_stepped_over() -> Result<(), Box<dyn std::error::Error>> {
+    let mut world = World2::new();
+    // A 2 cm wall across the room at x = 5, open only near y = 9.
+    world.add("wall", "wall", Shape2::rectangle(0.02, 8.0), pose2(5.0, 4.0, 0.0), Mobility::Fixed)?;
+    let robot = Shape2::Disk { radius: 0.1 };
+    let space = Se2Space::new(
+        &world,
+        &robot,
+        Point2::new(0.0, 0.0),
+        Point2::new(10.0, 10.0),
+        0.05,
+        Obstacles::all(),
+    )?;
+    let (start, goal) = ([4.0, 1.0, 0.0], [6.0, 1.0, 0.0]);
+    let fine = Se2Space::new(
+        &world,
+        &robot,
+        Point2::new(0.0, 0.0),
+        Point2::new(10.0, 10.0),
+        0.005,
+        Obstacles::all(),
+    )?;
+    for seed in 0..5 {
+        let options = PlannerOptions { seed, step_size: 3.0, lazy: true, ..PlannerOptions::default() };
+        let outcome = plan(&space, &start, &goal, &options)?;
+        let solution = outcome.solution().ok_or(format!("seed {seed}: {outcome:?}"))?;
+        for path in [&solution.first_path, &solution.path] {
+            for q in discretise(&fine, path) {
+                assert!(fine.is_valid(&q)?, "seed {seed}: {q:?} is in the wall");
+            }
+            assert!(path.iter().any(|q| q[1] > 8.0), "seed {seed}: the path does not go by the doorway");
+        }
+    }
+    Ok(())
+}

@@ -261,8 +261,17 @@ fn write_settings(key: &mut KeyBytes, settings: &Settings) {
         defer_arm_paths: _,
         arm_iterations: _,
     } = settings;
-    let PlannerOptions { seed: _, goal_bias, step_size, max_iterations, time_limit, shortcut_iterations } =
-        planner;
+    // `lazy` is not keyed: the settings' planner never sets it (arm paths set it themselves,
+    // always), and keying it would move every key's seed, and with it every memoised drive.
+    let PlannerOptions {
+        seed: _,
+        goal_bias,
+        step_size,
+        max_iterations,
+        time_limit,
+        shortcut_iterations,
+        lazy: _,
+    } = planner;
     write_region2(key, area);
     [*resolution, *route_resolution, *goal_bias, *step_size].iter().for_each(|x| key.write_f64(*x));
     key.write_usize(*max_iterations);

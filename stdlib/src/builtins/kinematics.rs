@@ -626,7 +626,10 @@ fn carried(handling: &Handling, grasp_at: usize, last: usize) -> Option<Box<Carr
     Some(Box::new(Carried { item: item.clone(), grip: *grip, from, to }))
 }
 
-/// An RRT-Connect path from `from` to `to` in `space`, searching as long as arm paths may.
+/// An RRT-Connect path from `from` to `to` in `space`, searching as long as arm paths may, its
+/// trees' edges checked lazily: an arm's edge checks at a centimetre are what its planning
+/// costs, and most edges never lie on the path (a third to a seventh of the time on the robot
+/// bench's cabinet picks).
 fn arm_path(
     scene: &Scene,
     space: &JointSpace<'_>,
@@ -637,6 +640,7 @@ fn arm_path(
     let options = PlannerOptions {
         seed: rng.random(),
         max_iterations: scene.settings.arm_iterations,
+        lazy: true,
         ..scene.settings.planner.clone()
     };
     Ok(match plan(space, from, to, &options)? {
