@@ -11,7 +11,7 @@ ATAMP := target/release/atamp
 FETCH_DEMO := $(ATAMP) run domains/fetch --scene domains/fetch/demo.atamp --task "(load (red blue))" \
   --task "(unload (red))" --seed 7 --candidates 200
 
-.PHONY: demo fetch-demo-myopic fetch-demo-antamp test build torch viewer chromium viewer-screenshot fetch-results fixtures book bench fuzz fuzz-ci namo-validation estimator-peer fetch-model \
+.PHONY: demo fetch-demo-myopic fetch-demo-antamp test build torch viewer chromium robot-peers robot-bench viewer-screenshot fetch-results fixtures book bench fuzz fuzz-ci namo-validation estimator-peer fetch-model \
   editors-test vscode-test vscode-package slurm-test
 
 ## Build atamp, check every shipped domain, plan a classical sample with lama-first, then run
@@ -91,7 +91,7 @@ estimator-peer: build
 ## Build everything, run every test (the VS Code extension's too), lint, and build the book (a
 ## broken book fails); then check that the book's highlighter colours its atamp snippets with the
 ## highlight.js that mdBook ships.
-test: build $(MDBOOK) vscode-test chromium
+test: build $(MDBOOK) vscode-test chromium robot-peers
 	cargo test --workspace --locked
 	cargo clippy --workspace --locked --lib --bins -- -D warnings
 	$(ATAMP) fmt --check domains stdlib tests/fixtures/pddl
@@ -101,6 +101,16 @@ test: build $(MDBOOK) vscode-test chromium
 ## Debian's Chromium, for the viewer's test (needs root and apt-get where it is missing).
 chromium:
 	bash scripts/install-viewer.sh
+
+## Pinocchio, coal, TRAC-IK and PyBullet in .venv, for the robot bench's agreement test.
+robot-peers: torch
+	bash scripts/install-robot-peers.sh
+
+## The robot peer bench (book/src/bench/robot.md): atamp and the rrt crate, then the Python peers
+## on the same problems. About 10 minutes on the 2-core machine.
+robot-bench: robot-peers
+	cargo bench -p atamp-robot-bench --bench robot_peer
+	.venv/bin/python bench/robot/peer.py
 
 book: $(MDBOOK)
 	$(MDBOOK) build book

@@ -160,6 +160,23 @@ impl SelfCollision {
     pub fn pair_count(&self) -> usize {
         self.pairs.len()
     }
+
+    /// The pairs of links whose shapes are checked against each other, by link index, each once
+    /// (lower index first): the allowed-collision matrix's complement, for a peer that checks
+    /// the same pairs.
+    pub fn checked_link_pairs(&self) -> Vec<(usize, usize)> {
+        let mut pairs: Vec<(usize, usize)> = self
+            .pairs
+            .iter()
+            .map(|&(a, b)| {
+                let (la, lb) = (self.shapes[a].0, self.shapes[b].0);
+                (la.min(lb), la.max(lb))
+            })
+            .collect();
+        pairs.sort_unstable();
+        pairs.dedup();
+        pairs
+    }
 }
 
 /// For each link, the chain's movable joints between the root and it: links with the same set
