@@ -138,23 +138,10 @@ fn a_lazy_path_goes_round_a_wall_its_trees_stepped_over() -> Result<(), Box<dyn 
     // A 2 cm wall across the room at x = 5, open only near y = 9.
     world.add("wall", "wall", Shape2::rectangle(0.02, 8.0), pose2(5.0, 4.0, 0.0), Mobility::Fixed)?;
     let robot = Shape2::Disk { radius: 0.1 };
-    let space = Se2Space::new(
-        &world,
-        &robot,
-        Point2::new(0.0, 0.0),
-        Point2::new(10.0, 10.0),
-        0.05,
-        Obstacles::all(),
-    )?;
+    let (low, high) = (Point2::new(0.0, 0.0), Point2::new(10.0, 10.0));
+    let room = |resolution: f64| Se2Space::new(&world, &robot, low, high, resolution, Obstacles::all());
+    let (space, fine) = (room(0.05)?, room(0.005)?);
     let (start, goal) = ([4.0, 1.0, 0.0], [6.0, 1.0, 0.0]);
-    let fine = Se2Space::new(
-        &world,
-        &robot,
-        Point2::new(0.0, 0.0),
-        Point2::new(10.0, 10.0),
-        0.005,
-        Obstacles::all(),
-    )?;
     for seed in 0..5 {
         let options = PlannerOptions { seed, step_size: 3.0, lazy: true, ..PlannerOptions::default() };
         let outcome = plan(&space, &start, &goal, &options)?;
