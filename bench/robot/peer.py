@@ -236,7 +236,8 @@ def inverse_kinematics(arm, section, folder):
             for joint, value in zip(movable, start):
                 pybullet.resetJointState(body, joint, value)
             # Plain damped least squares: its null-space variant (joint limits, ranges and rest
-            # poses given) reached 5 of 100 targets in one try where this reached 22, and
+            # poses given) reached 5 of 100 targets in one try of 200 iterations where this
+            # reached 22, and
             # neither keeps within the limits, so an answer outside them is a restart.
             solution = pybullet.calculateInverseKinematics(
                 body, end, list(target.translation), quaternion, maxNumIterations=100, residualThreshold=1e-6)
