@@ -261,16 +261,10 @@ pub fn shelf_reach(setup: &ArmSetup<'_>) -> Result<(ArmScene, ArmProblem), Motio
     // Only the chain's own links are covered: what hangs off it (the fingers) has its shapes
     // taken away, so that the scene's checker, which the peer reproduces from the balls alone,
     // has nothing else to check.
-    let on_chain: Vec<usize> = chain.joints.iter().map(|&j| model.joints[j].child).collect();
-    let mut hanging: Vec<usize> = Vec::new();
-    for joint in &model.joints {
-        let carried = on_chain.contains(&joint.parent) || hanging.contains(&joint.parent);
-        if carried && !on_chain.contains(&joint.child) {
-            hanging.push(joint.child);
+    for (link, mount) in chain.moved_links(&model).into_iter().enumerate() {
+        if mount.is_some_and(|(carrier, _)| carrier != link) {
+            model.links[link].collisions.clear();
         }
-    }
-    for link in hanging {
-        model.links[link].collisions.clear();
     }
     let mut spheres = Vec::new();
     for (index, &j) in chain.joints.iter().enumerate() {

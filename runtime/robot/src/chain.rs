@@ -38,6 +38,28 @@ impl Chain {
         Ok(Chain { base: base_index, tip: tip_index, joints, movable })
     }
 
+    /// Every link the chain moves, by link index: `Some((carrier, pose))` with the chain link it
+    /// rides on and its pose in that link's frame. The chain's own links after its first movable
+    /// joint carry themselves; links hanging off them (fingers, a head on a lifting torso,
+    /// sensors) ride on their nearest chain link with their own joints at 0. Links the chain
+    /// does not move, the base's among them, are `None`.
+    pub fn moved_links(&self, model: &RobotModel) -> Vec<Option<(usize, Pose3)>> {
+        let first_movable = self.joints.iter().position(|j| self.movable.first() == Some(j)).unwrap_or(0);
+        let mut mount_of: Vec<Option<(usize, Pose3)>> = vec![None; model.links.len()];
+        for &joint in &self.joints[first_movable..] {
+            let link = model.joints[joint].child;
+            mount_of[link] = Some((link, Pose3::identity()));
+        }
+        // Joints are ordered parents first, so each link's mount is known before its children's.
+        for joint in &model.joints {
+            if mount_of[joint.child].is_none() {
+                mount_of[joint.child] =
+                    mount_of[joint.parent].map(|(carrier, pose)| (carrier, pose * joint.transform(0.0)));
+            }
+        }
+        mount_of
+    }
+
     /// The number of coordinates.
     pub fn dof(&self) -> usize {
         self.movable.len()

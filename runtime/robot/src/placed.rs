@@ -25,22 +25,8 @@ impl LinkShapes {
     /// the links hanging off them (fingers, a head on a lifting torso, sensors), those with their
     /// own joints at 0. The base's are not included: the chain does not move it.
     pub fn of_chain(model: &RobotModel, chain: &Chain) -> Result<LinkShapes, RobotError> {
-        let first_movable = chain.joints.iter().position(|j| chain.movable.first() == Some(j)).unwrap_or(0);
-        let on_chain: Vec<usize> =
-            chain.joints[first_movable..].iter().map(|&j| model.joints[j].child).collect();
         let (mut shapes, mut mounts) = (Vec::new(), Vec::new());
-        // Joints are ordered parents first, so each link's mount is known before its children's.
-        let mut mount_of: Vec<Option<(usize, Pose3)>> = vec![None; model.links.len()];
-        for &link in &on_chain {
-            mount_of[link] = Some((link, Pose3::identity()));
-        }
-        for joint in &model.joints {
-            if mount_of[joint.child].is_none() {
-                mount_of[joint.child] =
-                    mount_of[joint.parent].map(|(carrier, pose)| (carrier, pose * joint.transform(0.0)));
-            }
-        }
-        for (link, mount) in mount_of.iter().enumerate() {
+        for (link, mount) in chain.moved_links(model).iter().enumerate() {
             let Some((carrier, pose)) = mount else { continue };
             for (origin, shape) in &model.links[link].collisions {
                 shapes.push((link, *origin, Probe::new(shape)?));
