@@ -121,10 +121,16 @@ fn unknown_names_and_options_suggest_what_exists() {
             "its options are evals, preferred, boost, reopen_closed, cost_type",
         ),
         (
+            "eager_gbfs(goalcount(w=2))",
+            "atamp::search::option",
+            "`goalcount` has no option `w`",
+            "`goalcount` takes no options",
+        ),
+        (
             "eager_gbfs(hmax(w=2))",
             "atamp::search::option",
             "`hmax` has no option `w`",
-            "`hmax` takes no options",
+            "its options are negations",
         ),
         (
             "lazy_greedy([])",

@@ -76,7 +76,11 @@ impl Default for Options {
         settings.planner.shortcut_iterations = 30;
         settings.attempts = 16;
         Options {
-            search: "lazy_gbfs(ff(), preferred=ff())".to_string(),
+            // The relaxation without negations: the committed evaluations of the cabinet and
+            // the Fetch domain were planned with it, and the negations' relaxation enumerates
+            // other skeletons there (on cabinet sequences it changes which plans a decision
+            // finds), so moving to it waits for those evaluations to be rerun.
+            search: "lazy_gbfs(ff(negations=false), preferred=ff(negations=false))".to_string(),
             max_skeletons: 12,
             samples_per_step: 4,
             step_backs: 0,

@@ -15,6 +15,15 @@ pub const COST_TYPE: OptionSpec = OptionSpec {
     doc: "how operator costs count: as given, all 1, or each plus 1",
 };
 
+/// `negations`: whether the delete relaxation's heuristics (h_max, h_add, h_FF) treat a needed
+/// negative literal as a fact reached by the effects that delete its fact, or drop it.
+pub const NEGATIONS: OptionSpec = OptionSpec {
+    name: "negations",
+    kind: OptionType::Bool,
+    default: Some("true"),
+    doc: "a condition's negative literal is reached by deleting its fact (false: it is dropped)",
+};
+
 /// `preferred`: the heuristics whose preferred operators an engine uses.
 pub const PREFERRED: OptionSpec = OptionSpec {
     name: "preferred",

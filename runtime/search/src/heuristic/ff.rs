@@ -7,19 +7,20 @@ use atamp_compiler::ground::{FactId, GroundTask};
 
 use super::relaxed::{Aggregation, Exploration, RelaxedTask};
 use crate::config::descriptor::Component;
-use crate::config::options::COST_TYPE;
+use crate::config::options::{COST_TYPE, NEGATIONS};
 use crate::config::HeuristicOptions;
 use crate::evaluator::{CostType, Evaluator};
 use crate::state::State;
 
-/// `ff(cost_type)`.
+/// `ff(cost_type, negations)`.
 pub const FF: Component = Component::heuristic(
     "ff",
     "h_FF: the cost of a relaxed plan from h_add's best supporters; its operators are preferred",
-    &[COST_TYPE],
+    &[COST_TYPE, NEGATIONS],
     |arguments| {
         let cost_type = arguments.take(&COST_TYPE)?;
-        Ok(arguments.heuristic(FfOptions { cost_type }))
+        let negations = arguments.take(&NEGATIONS)?;
+        Ok(arguments.heuristic(FfOptions { cost_type, negations }))
     },
 );
 
@@ -28,11 +29,13 @@ pub const FF: Component = Component::heuristic(
 pub struct FfOptions {
     /// How the relaxed plan's operators count.
     pub cost_type: CostType,
+    /// Whether needed negative literals are reached by deletes (or dropped).
+    pub negations: bool,
 }
 
 impl HeuristicOptions for FfOptions {
     fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
-        Box::new(FfHeuristic::new(task, self.cost_type))
+        Box::new(FfHeuristic::with(task, self.cost_type, self.negations))
     }
 
     // A relaxed plan is any plan of the relaxation, not a cheapest one.
@@ -58,10 +61,17 @@ pub struct FfHeuristic {
 }
 
 impl FfHeuristic {
-    /// h_FF for `task`, counting operator costs as `cost_type` says.
+    /// h_FF for `task`, counting operator costs as `cost_type` says, with needed negative
+    /// literals reached by deletes.
     pub fn new(task: &GroundTask, cost_type: CostType) -> FfHeuristic {
+        FfHeuristic::with(task, cost_type, true)
+    }
+
+    /// h_FF for `task`, counting operator costs as `cost_type` says; `negations` says whether
+    /// needed negative literals are reached by deletes or dropped.
+    pub fn with(task: &GroundTask, cost_type: CostType, negations: bool) -> FfHeuristic {
         let adjusted = |c: f64| cost_type.adjust(c);
-        let relaxed = RelaxedTask::new(task, adjusted);
+        let relaxed = RelaxedTask::of(task, negations, adjusted);
         FfHeuristic {
             marked: vec![false; relaxed.goal as usize + 1],
             in_plan: vec![false; task.operators.len()],

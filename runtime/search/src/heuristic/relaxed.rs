@@ -1,12 +1,14 @@
 //! The delete relaxation of a ground task as unary actions with conjunctive positive
 //! preconditions: each (operator, add effect) pair, and each axiom, once per clause of its
-//! condition in disjunctive normal form (negative literals dropped). The goal becomes one more
+//! condition in disjunctive normal form. A negative literal is either dropped or, where the
+//! relaxation is built with negations, a fact of its own (Gazen & Knoblock's compilation): true
+//! where its fact is false, added by the effects that delete its fact. The goal becomes one more
 //! fact, reached by one action per goal clause.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use atamp_compiler::ground::{GroundCondition, GroundTask};
+use atamp_compiler::ground::{FactId, GroundCondition, GroundTask};
 
 use crate::state::State;
 
@@ -35,31 +37,43 @@ pub struct RelaxedTask {
     pub actions: Vec<RelaxedAction>,
     /// For each fact (and the goal fact), the actions whose precondition has it.
     pub precondition_of: Vec<Vec<u32>>,
-    /// The extra fact standing for the goal.
+    /// The extra fact standing for the goal, after every other: the relaxation has `goal + 1`
+    /// facts.
     pub goal: u32,
+    /// The negated facts: each task fact whose negation some condition needs, and the relaxed
+    /// fact standing for its negation (numbered after the task's facts).
+    pub negated: Vec<(FactId, u32)>,
     /// The number of preconditions of each action.
     pub precondition_counts: Vec<u32>,
     /// The actions without preconditions.
     pub unconditional: Vec<u32>,
 }
 
-/// The clauses of a condition's disjunctive normal form, over positive facts.
-fn clauses(condition: &GroundCondition) -> Vec<Vec<u32>> {
+/// What a relaxed condition makes of a negative literal: the relaxed fact standing for the
+/// negation of each task fact that has one (`None`: the literal is dropped).
+type Negations<'a> = &'a [Option<u32>];
+
+/// The clauses of a condition's disjunctive normal form, over positive (relaxed) facts.
+fn clauses(condition: &GroundCondition, negations: Negations<'_>) -> Vec<Vec<u32>> {
     match condition {
-        GroundCondition::True | GroundCondition::Literal(_, false) => vec![Vec::new()],
+        GroundCondition::True => vec![Vec::new()],
+        GroundCondition::Literal(fact, false) => match negations.get(fact.0 as usize).copied().flatten() {
+            Some(negation) => vec![vec![negation]],
+            None => vec![Vec::new()],
+        },
         GroundCondition::False => Vec::new(),
         GroundCondition::Literal(fact, true) => vec![vec![fact.0]],
         GroundCondition::Or(parts) => {
-            let mut out: Vec<Vec<u32>> = parts.iter().flat_map(clauses).collect();
+            let mut out: Vec<Vec<u32>> = parts.iter().flat_map(|part| clauses(part, negations)).collect();
             if out.len() > MAX_CLAUSES {
-                out = vec![required(condition)];
+                out = vec![required(condition, negations)];
             }
             out
         }
         GroundCondition::And(parts) => {
             let mut out = vec![Vec::new()];
             for part in parts {
-                let part_clauses = clauses(part);
+                let part_clauses = clauses(part, negations);
                 let mut next = Vec::with_capacity(out.len() * part_clauses.len());
                 for left in &out {
                     for right in &part_clauses {
@@ -69,7 +83,7 @@ fn clauses(condition: &GroundCondition) -> Vec<Vec<u32>> {
                     }
                 }
                 if next.len() > MAX_CLAUSES {
-                    return vec![required(condition)];
+                    return vec![required(condition, negations)];
                 }
                 out = next;
             }
@@ -78,24 +92,105 @@ fn clauses(condition: &GroundCondition) -> Vec<Vec<u32>> {
     }
 }
 
-/// The positive facts every model of a condition makes true.
-fn required(condition: &GroundCondition) -> Vec<u32> {
+/// The positive (relaxed) facts every model of a condition makes true.
+fn required(condition: &GroundCondition, negations: Negations<'_>) -> Vec<u32> {
     match condition {
         GroundCondition::Literal(fact, true) => vec![fact.0],
-        GroundCondition::And(parts) => parts.iter().flat_map(required).collect(),
+        GroundCondition::Literal(fact, false) => {
+            negations.get(fact.0 as usize).copied().flatten().into_iter().collect()
+        }
+        GroundCondition::And(parts) => parts.iter().flat_map(|part| required(part, negations)).collect(),
         _ => Vec::new(),
     }
 }
 
+/// Calls `visit` on the fact of every negative literal of `condition`.
+fn negative_literals(condition: &GroundCondition, visit: &mut impl FnMut(FactId)) {
+    match condition {
+        GroundCondition::Literal(fact, false) => visit(*fact),
+        GroundCondition::And(parts) | GroundCondition::Or(parts) => {
+            for part in parts {
+                negative_literals(part, visit);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Per task fact, the relaxed fact standing for its negation: every fact that some
+/// precondition, effect condition, axiom body or the goal needs false, except derived facts
+/// (no operator deletes those: they are false where their rules fail, which the relaxation
+/// cannot follow). Numbered from the task's fact count, in fact order.
+fn negation_facts(task: &GroundTask) -> Vec<Option<u32>> {
+    let mut needed = vec![false; task.facts.len()];
+    let mut mark = |fact: FactId| needed[fact.0 as usize] = true;
+    for operator in &task.operators {
+        negative_literals(&operator.precondition, &mut mark);
+        for effect in &operator.effects {
+            negative_literals(&effect.condition, &mut mark);
+        }
+    }
+    for axiom in &task.axioms {
+        negative_literals(&axiom.body, &mut mark);
+    }
+    negative_literals(&task.goal, &mut mark);
+    for axiom in &task.axioms {
+        needed[axiom.head.0 as usize] = false;
+    }
+    let mut next = task.facts.len() as u32;
+    needed
+        .into_iter()
+        .map(|needed| {
+            needed.then(|| {
+                next += 1;
+                next - 1
+            })
+        })
+        .collect()
+}
+
 impl RelaxedTask {
-    /// The relaxation of `task`; each operator costs `cost(operator)`.
+    /// The relaxation of `task`, negative literals dropped; each operator costs
+    /// `cost(operator)`.
     pub fn new(task: &GroundTask, cost: impl Fn(f64) -> f64) -> RelaxedTask {
-        let goal = task.facts.len() as u32;
+        RelaxedTask::build(task, cost, &[])
+    }
+
+    /// The relaxation of `task` in which a negative literal is a fact of its own, reached by
+    /// the effects deleting its fact: an operator that needs a fact false then needs, relaxed,
+    /// the operator that makes it false, as Fast Downward's relaxation over finite-domain
+    /// variables does. Each operator costs `cost(operator)`.
+    pub fn with_negations(task: &GroundTask, cost: impl Fn(f64) -> f64) -> RelaxedTask {
+        RelaxedTask::build(task, cost, &negation_facts(task))
+    }
+
+    /// [`RelaxedTask::with_negations`] when `negations`, else [`RelaxedTask::new`].
+    pub fn of(task: &GroundTask, negations: bool, cost: impl Fn(f64) -> f64) -> RelaxedTask {
+        if negations {
+            RelaxedTask::with_negations(task, cost)
+        } else {
+            RelaxedTask::new(task, cost)
+        }
+    }
+
+    fn build(task: &GroundTask, cost: impl Fn(f64) -> f64, negations: Negations<'_>) -> RelaxedTask {
+        let negated: Vec<(FactId, u32)> = negations
+            .iter()
+            .enumerate()
+            .filter_map(|(fact, negation)| negation.map(|negation| (FactId(fact as u32), negation)))
+            .collect();
+        let goal = (task.facts.len() + negated.len()) as u32;
         let mut actions = Vec::new();
         for (index, operator) in task.operators.iter().enumerate() {
-            let pre = clauses(&operator.precondition);
-            for effect in operator.effects.iter().filter(|e| e.value) {
-                let conditions = clauses(&effect.condition);
+            let pre = clauses(&operator.precondition, negations);
+            for effect in &operator.effects {
+                // An add reaches its fact; a delete reaches the fact's negation, if it has one.
+                let add = match (effect.value, negations.get(effect.fact.0 as usize).copied().flatten()) {
+                    (true, _) => effect.fact.0,
+                    (false, Some(negation)) => negation,
+                    (false, None) => continue,
+                };
+                let conditions = clauses(&effect.condition, negations);
                 for p in &pre {
                     for c in &conditions {
                         let mut precondition = p.clone();
@@ -106,7 +201,7 @@ impl RelaxedTask {
                             unconditional: effect.condition == GroundCondition::True,
                             operator: Some(index as u32),
                             precondition,
-                            add: effect.fact.0,
+                            add,
                             cost: cost(operator.cost),
                         });
                     }
@@ -114,7 +209,7 @@ impl RelaxedTask {
             }
         }
         for axiom in &task.axioms {
-            for precondition in clauses(&axiom.body) {
+            for precondition in clauses(&axiom.body, negations) {
                 actions.push(RelaxedAction {
                     operator: None,
                     precondition,
@@ -124,7 +219,7 @@ impl RelaxedTask {
                 });
             }
         }
-        for precondition in clauses(&task.goal) {
+        for precondition in clauses(&task.goal, negations) {
             actions.push(RelaxedAction {
                 operator: None,
                 precondition,
@@ -133,7 +228,7 @@ impl RelaxedTask {
                 unconditional: false,
             });
         }
-        let mut precondition_of = vec![Vec::new(); task.facts.len() + 1];
+        let mut precondition_of = vec![Vec::new(); goal as usize + 1];
         for (index, action) in actions.iter().enumerate() {
             for fact in &action.precondition {
                 precondition_of[*fact as usize].push(index as u32);
@@ -142,7 +237,7 @@ impl RelaxedTask {
         let precondition_counts = actions.iter().map(|a| a.precondition.len() as u32).collect();
         let unconditional =
             (0..actions.len() as u32).filter(|&a| actions[a as usize].precondition.is_empty()).collect();
-        RelaxedTask { actions, precondition_of, goal, precondition_counts, unconditional }
+        RelaxedTask { actions, precondition_of, goal, negated, precondition_counts, unconditional }
     }
 }
 
@@ -217,6 +312,12 @@ impl Exploration {
             if let Some(value) = self.cost.get_mut(fact.0 as usize) {
                 *value = 0.0;
                 self.queue.push(Entry(0.0, fact.0));
+            }
+        }
+        for &(fact, negation) in &task.negated {
+            if !state.holds(fact) {
+                self.cost[negation as usize] = 0.0;
+                self.queue.push(Entry(0.0, negation));
             }
         }
         for &index in &task.unconditional {

@@ -7,7 +7,7 @@ use atamp_compiler::ground::{FactId, GroundCondition, GroundTask};
 
 use super::relaxed::{Aggregation, Exploration, RelaxedTask};
 use crate::config::descriptor::Component;
-use crate::config::options::COST_TYPE;
+use crate::config::options::{COST_TYPE, NEGATIONS};
 use crate::config::HeuristicOptions;
 use crate::evaluator::{CostType, Evaluator};
 use crate::state::{holds, State};
@@ -30,22 +30,26 @@ pub const GOALCOUNT: Component =
     })
     .also(&["goal_count"]);
 
-/// `hmax()`.
+/// `hmax(negations)`.
 pub const HMAX: Component = Component::heuristic(
     "hmax",
     "h_max: the costliest precondition chain to the goal in the delete relaxation (admissible)",
-    &[],
-    |arguments| Ok(arguments.heuristic(HMaxOptions)),
+    &[NEGATIONS],
+    |arguments| {
+        let negations = arguments.take(&NEGATIONS)?;
+        Ok(arguments.heuristic(HMaxOptions { negations }))
+    },
 );
 
-/// `hadd(cost_type)`.
+/// `hadd(cost_type, negations)`.
 pub const HADD: Component = Component::heuristic(
     "hadd",
     "h_add: the summed precondition costs to the goal in the delete relaxation",
-    &[COST_TYPE],
+    &[COST_TYPE, NEGATIONS],
     |arguments| {
         let cost_type = arguments.take(&COST_TYPE)?;
-        Ok(arguments.heuristic(HAddOptions { cost_type }))
+        let negations = arguments.take(&NEGATIONS)?;
+        Ok(arguments.heuristic(HAddOptions { cost_type, negations }))
     },
 )
 .also(&["add"]);
@@ -93,13 +97,16 @@ impl HeuristicOptions for GoalCountOptions {
     }
 }
 
-/// The options of `hmax()`: none (it always counts the task's costs).
+/// The options of `hmax()` (it always counts the task's costs).
 #[derive(Debug, PartialEq)]
-pub struct HMaxOptions;
+pub struct HMaxOptions {
+    /// Whether needed negative literals are reached by deletes (or dropped).
+    pub negations: bool,
+}
 
 impl HeuristicOptions for HMaxOptions {
     fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
-        Box::new(RelaxedCost::hmax(task))
+        Box::new(RelaxedCost::new(task, Aggregation::Max, CostType::Normal, self.negations))
     }
 
     fn admissible(&self) -> bool {
@@ -117,11 +124,13 @@ impl HeuristicOptions for HMaxOptions {
 pub struct HAddOptions {
     /// How precondition costs count.
     pub cost_type: CostType,
+    /// Whether needed negative literals are reached by deletes (or dropped).
+    pub negations: bool,
 }
 
 impl HeuristicOptions for HAddOptions {
     fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
-        Box::new(RelaxedCost::hadd(task, self.cost_type))
+        Box::new(RelaxedCost::new(task, Aggregation::Sum, self.cost_type, self.negations))
     }
 
     // Summing counts shared subgoals more than once.
@@ -192,19 +201,28 @@ pub struct RelaxedCost {
 }
 
 impl RelaxedCost {
-    /// h_max for `task`, at the task's real costs: admissible.
+    /// h_max for `task`, at the task's real costs: admissible. Needed negative literals are
+    /// reached by deletes, as with every constructor here but [`RelaxedCost::new`]'s `false`.
     pub fn hmax(task: &GroundTask) -> RelaxedCost {
-        RelaxedCost::new(task, Aggregation::Max, CostType::Normal)
+        RelaxedCost::new(task, Aggregation::Max, CostType::Normal, true)
     }
 
     /// h_add for `task`, counting costs as `cost_type` says.
     pub fn hadd(task: &GroundTask, cost_type: CostType) -> RelaxedCost {
-        RelaxedCost::new(task, Aggregation::Sum, cost_type)
+        RelaxedCost::new(task, Aggregation::Sum, cost_type, true)
     }
 
-    fn new(task: &GroundTask, aggregation: Aggregation, cost_type: CostType) -> RelaxedCost {
+    /// The relaxed cost combining preconditions by `aggregation`, counting costs as
+    /// `cost_type` says; `negations` says whether needed negative literals are reached by
+    /// deletes or dropped.
+    pub fn new(
+        task: &GroundTask,
+        aggregation: Aggregation,
+        cost_type: CostType,
+        negations: bool,
+    ) -> RelaxedCost {
         RelaxedCost {
-            relaxed: RelaxedTask::new(task, |c| cost_type.adjust(c)),
+            relaxed: RelaxedTask::of(task, negations, |c| cost_type.adjust(c)),
             exploration: Exploration::default(),
             aggregation,
         }
