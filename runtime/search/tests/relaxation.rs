@@ -5,7 +5,7 @@
 use atamp_compiler::ground::{ground, GroundTask};
 use atamp_compiler::{compile, MemorySources};
 
-use atamp_search::heuristic::{FfHeuristic, RelaxedCost};
+use atamp_search::heuristic::{FfHeuristic, LmCut, RelaxedCost};
 use atamp_search::{CostType, Evaluator, SearchTask};
 
 /// A door that opens only when unlocked; `unlock` deletes `locked`, `lock` adds it back, and
@@ -77,4 +77,17 @@ fn a_negation_that_holds_costs_nothing_and_one_no_operator_reaches_is_a_dead_end
     let task = ground(&compiled.program.domains[0], &compiled.program.problems[0]);
     let initial = SearchTask::new(&task).initial_state();
     assert_eq!(FfHeuristic::new(&task, CostType::Normal).evaluate(&initial, 0, None), None);
+}
+
+#[test]
+fn lm_cut_charges_the_deleter_too_and_stays_admissible() {
+    let task = door("(locked)");
+    let initial = SearchTask::new(&task).initial_state();
+    // unlock, then push, each a landmark of its own: 2, the optimal cost, and h_max's value.
+    assert_eq!(LmCut::new(&task, CostType::Normal).evaluate(&initial, 0, None), Some(2.0));
+    assert_eq!(LmCut::with(&task, CostType::Normal, false).evaluate(&initial, 0, None), Some(1.0));
+    let limits = atamp_search::Limits::time(std::time::Duration::from_secs(60));
+    let plan = atamp_search::solve(&task, "astar(lmcut())", &limits).unwrap().0;
+    let atamp_search::Outcome::Solved(plan) = plan else { panic!("{plan:?}") };
+    assert_eq!(plan.cost, 2.0);
 }

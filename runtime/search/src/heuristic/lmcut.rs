@@ -15,21 +15,22 @@ use atamp_compiler::ground::{FactId, GroundTask};
 
 use super::relaxed::RelaxedTask;
 use crate::config::descriptor::Component;
-use crate::config::options::COST_TYPE;
+use crate::config::options::{COST_TYPE, NEGATIONS};
 use crate::config::HeuristicOptions;
 use crate::engine::priority;
 use crate::evaluator::{CostType, Evaluator};
 use crate::state::State;
 
-/// `lmcut(cost_type)`.
+/// `lmcut(cost_type, negations)`.
 pub const LMCUT: Component = Component::heuristic(
     "lmcut",
     "LM-cut: a cost partitioning over disjunctive action landmarks from h_max cuts (admissible \
      with cost_type=normal; conditional effects and axioms supported)",
-    &[COST_TYPE],
+    &[COST_TYPE, NEGATIONS],
     |arguments| {
         let cost_type = arguments.take(&COST_TYPE)?;
-        Ok(arguments.heuristic(LmCutOptions { cost_type }))
+        let negations = arguments.take(&NEGATIONS)?;
+        Ok(arguments.heuristic(LmCutOptions { cost_type, negations }))
     },
 );
 
@@ -38,11 +39,13 @@ pub const LMCUT: Component = Component::heuristic(
 pub struct LmCutOptions {
     /// How the landmarks' operators count.
     pub cost_type: CostType,
+    /// Whether needed negative literals are reached by deletes (or dropped).
+    pub negations: bool,
 }
 
 impl HeuristicOptions for LmCutOptions {
     fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
-        Box::new(LmCut::new(task, self.cost_type))
+        Box::new(LmCut::with(task, self.cost_type, self.negations))
     }
 
     // Admissible for the costs it counts; only the task's own costs make A*'s plans optimal.
@@ -103,6 +106,8 @@ struct Relaxation {
     precondition_counts: Vec<u32>,
     /// The nodes without preconditions.
     unconditional: Vec<u32>,
+    /// The task facts whose negation has a relaxed fact, with that fact.
+    negated: Vec<(FactId, u32)>,
     goal: u32,
 }
 
@@ -153,6 +158,7 @@ impl Relaxation {
                 .collect(),
             precondition_of,
             actions,
+            negated: relaxed.negated,
             goal: relaxed.goal,
         }
     }
@@ -192,9 +198,16 @@ pub struct LmCut {
 }
 
 impl LmCut {
-    /// LM-cut for `task`, at its costs counted as `cost_type` says.
+    /// LM-cut for `task`, at its costs counted as `cost_type` says, with needed negative
+    /// literals reached by deletes.
     pub fn new(task: &GroundTask, cost_type: CostType) -> LmCut {
-        let relaxed = Relaxation::new(RelaxedTask::new(task, |c| cost_type.adjust(c)));
+        LmCut::with(task, cost_type, true)
+    }
+
+    /// LM-cut for `task`, at its costs counted as `cost_type` says; `negations` says whether
+    /// needed negative literals are reached by deletes or dropped.
+    pub fn with(task: &GroundTask, cost_type: CostType, negations: bool) -> LmCut {
+        let relaxed = Relaxation::new(RelaxedTask::of(task, negations, |c| cost_type.adjust(c)));
         let mut achievers = vec![Vec::new(); relaxed.goal as usize + 1];
         for (index, action) in relaxed.actions.iter().enumerate() {
             for &add in &action.effects {
@@ -253,6 +266,12 @@ impl LmCut {
             if let Some(cost) = self.cost.get_mut(fact.0 as usize) {
                 *cost = 0.0;
                 queue.push(0, fact.0);
+            }
+        }
+        for &(fact, negation) in &self.relaxed.negated {
+            if !state.holds(fact) {
+                self.cost[negation as usize] = 0.0;
+                queue.push(0, negation);
             }
         }
         for index in 0..self.relaxed.unconditional.len() {
@@ -406,10 +425,12 @@ impl LmCut {
         self.reached.fill(false);
         let mut stack = std::mem::take(&mut self.stack);
         stack.clear();
-        for fact in state.facts() {
-            if (fact.0 as usize) < self.reached.len() && !self.in_goal_zone[fact.0 as usize] {
-                self.reached[fact.0 as usize] = true;
-                stack.push(fact.0);
+        let facts = self.reached.len();
+        let negations = self.relaxed.negated.iter().filter(|(fact, _)| !state.holds(*fact)).map(|&(_, n)| n);
+        for fact in state.facts().map(|fact| fact.0).filter(|&f| (f as usize) < facts).chain(negations) {
+            if !self.in_goal_zone[fact as usize] {
+                self.reached[fact as usize] = true;
+                stack.push(fact);
             }
         }
         for index in 0..self.relaxed.unconditional.len() {
