@@ -13,7 +13,7 @@ use std::collections::BinaryHeap;
 
 use atamp_compiler::ground::{FactId, GroundTask};
 
-use super::relaxed::RelaxedTask;
+use super::relaxed::{negations_holding, RelaxedTask};
 use crate::config::descriptor::Component;
 use crate::config::options::{COST_TYPE, NEGATIONS};
 use crate::config::HeuristicOptions;
@@ -268,11 +268,9 @@ impl LmCut {
                 queue.push(0, fact.0);
             }
         }
-        for &(fact, negation) in &self.relaxed.negated {
-            if !state.holds(fact) {
-                self.cost[negation as usize] = 0.0;
-                queue.push(0, negation);
-            }
+        for negation in negations_holding(&self.relaxed.negated, state) {
+            self.cost[negation as usize] = 0.0;
+            queue.push(0, negation);
         }
         for index in 0..self.relaxed.unconditional.len() {
             let action = self.relaxed.unconditional[index];
@@ -426,7 +424,7 @@ impl LmCut {
         let mut stack = std::mem::take(&mut self.stack);
         stack.clear();
         let facts = self.reached.len();
-        let negations = self.relaxed.negated.iter().filter(|(fact, _)| !state.holds(*fact)).map(|&(_, n)| n);
+        let negations = negations_holding(&self.relaxed.negated, state);
         for fact in state.facts().map(|fact| fact.0).filter(|&f| (f as usize) < facts).chain(negations) {
             if !self.in_goal_zone[fact as usize] {
                 self.reached[fact as usize] = true;

@@ -156,18 +156,14 @@ impl RelaxedTask {
         RelaxedTask::build(task, cost, &[])
     }
 
-    /// The relaxation of `task` in which a negative literal is a fact of its own, reached by
-    /// the effects deleting its fact: an operator that needs a fact false then needs, relaxed,
-    /// the operator that makes it false, as Fast Downward's relaxation over finite-domain
-    /// variables does. Each operator costs `cost(operator)`.
-    pub fn with_negations(task: &GroundTask, cost: impl Fn(f64) -> f64) -> RelaxedTask {
-        RelaxedTask::build(task, cost, &negation_facts(task))
-    }
-
-    /// [`RelaxedTask::with_negations`] when `negations`, else [`RelaxedTask::new`].
+    /// The relaxation of `task`; with `negations`, a negative literal is a fact of its own,
+    /// reached by the effects deleting its fact (an operator that needs a fact false then
+    /// needs, relaxed, the operator that makes it false, as Fast Downward's relaxation over
+    /// finite-domain variables does); without, it is dropped as in [`RelaxedTask::new`]. Each
+    /// operator costs `cost(operator)`.
     pub fn of(task: &GroundTask, negations: bool, cost: impl Fn(f64) -> f64) -> RelaxedTask {
         if negations {
-            RelaxedTask::with_negations(task, cost)
+            RelaxedTask::build(task, cost, &negation_facts(task))
         } else {
             RelaxedTask::new(task, cost)
         }
@@ -239,6 +235,16 @@ impl RelaxedTask {
             (0..actions.len() as u32).filter(|&a| actions[a as usize].precondition.is_empty()).collect();
         RelaxedTask { actions, precondition_of, goal, negated, precondition_counts, unconditional }
     }
+}
+
+/// The relaxed facts of `negated` (as [`RelaxedTask::negated`] lists them) that hold in
+/// `state`: those whose task fact is false there. Every exploration starts from them beside
+/// the state's own facts.
+pub fn negations_holding<'a>(
+    negated: &'a [(FactId, u32)],
+    state: &'a State,
+) -> impl Iterator<Item = u32> + 'a {
+    negated.iter().filter(|(fact, _)| !state.holds(*fact)).map(|&(_, negation)| negation)
 }
 
 /// How an action's precondition costs combine: their sum (h_add, under h_FF) or their maximum
@@ -314,11 +320,9 @@ impl Exploration {
                 self.queue.push(Entry(0.0, fact.0));
             }
         }
-        for &(fact, negation) in &task.negated {
-            if !state.holds(fact) {
-                self.cost[negation as usize] = 0.0;
-                self.queue.push(Entry(0.0, negation));
-            }
+        for negation in negations_holding(&task.negated, state) {
+            self.cost[negation as usize] = 0.0;
+            self.queue.push(Entry(0.0, negation));
         }
         for &index in &task.unconditional {
             let action = &task.actions[index as usize];
