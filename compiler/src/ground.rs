@@ -259,6 +259,7 @@ impl<'a> Grounder<'a> {
             finite_domain: crate::fdr::FiniteDomain::default(),
         };
         task.finite_domain = crate::fdr::finite_domain(domain, &task);
+        task.finite_domain.ranks = crate::fdr::fact_ranks(domain, problem, &task, &task.finite_domain);
         task
     }
 

@@ -84,6 +84,68 @@ fn gripper_has_fast_downwards_seven_variables() {
 }
 
 #[test]
+fn gripper_ranks_variables_and_values_in_fast_downwards_order() {
+    // Fast Downward's translator writes this problem's variables as: the robot's room; the left
+    // gripper (what it carries, or free); the right one; then each ball's room, with "none of
+    // those" while it is carried. Its first numbering sorts the variables by their atoms (the
+    // balls first); the causal graph puts the robot and the grippers, which the balls depend
+    // on, before them.
+    let (program, task) = compile(&[GRIPPER, GRIPPER_P01]);
+    let ranks = &task.finite_domain.ranks;
+    assert_eq!(ranks.len(), task.facts.len());
+    let mut ranked: Vec<(u32, String)> = (0..task.facts.len())
+        .filter(|&f| ranks[f] != u32::MAX)
+        .map(|f| (ranks[f], describe(&program, &task, FactId(f as u32))))
+        .collect();
+    ranked.sort();
+    let expected = [
+        (0, "at-robby rooma"),
+        (1, "at-robby roomb"),
+        (2, "carry ball1 left"),
+        (3, "carry ball2 left"),
+        (4, "carry ball3 left"),
+        (5, "carry ball4 left"),
+        (6, "free left"),
+        (7, "carry ball1 right"),
+        (8, "carry ball2 right"),
+        (9, "carry ball3 right"),
+        (10, "carry ball4 right"),
+        (11, "free right"),
+        // Each ball's variable has a third value, "none of those", after its two rooms.
+        (12, "at ball1 rooma"),
+        (13, "at ball1 roomb"),
+        (15, "at ball2 rooma"),
+        (16, "at ball2 roomb"),
+        (18, "at ball3 rooma"),
+        (19, "at ball3 roomb"),
+        (21, "at ball4 rooma"),
+        (22, "at ball4 roomb"),
+    ];
+    let expected: Vec<(u32, String)> = expected.iter().map(|(r, n)| (*r, n.to_string())).collect();
+    assert_eq!(ranked, expected);
+}
+
+#[test]
+fn a_variable_the_goal_does_not_need_has_no_rank() {
+    // The robot's paint never matters to the goal: the translator drops its variable.
+    let domain = GRIPPER
+        .replace(
+            "(:action move",
+            "(:action paint :parameters (?r) :precondition (room ?r) :effect (painted ?r))\n  (:action move",
+        )
+        .replace("(carry ?o ?g))", "(carry ?o ?g) (painted ?r))");
+    let (program, task) = compile(&[&domain, GRIPPER_P01]);
+    let painted: Vec<usize> = (0..task.facts.len())
+        .filter(|&f| describe(&program, &task, FactId(f as u32)).starts_with("painted"))
+        .collect();
+    assert_eq!(painted.len(), 2);
+    for fact in painted {
+        assert_eq!(task.finite_domain.ranks[fact], u32::MAX);
+    }
+    assert!(task.finite_domain.ranks.iter().filter(|r| **r != u32::MAX).count() == 20);
+}
+
+#[test]
 fn an_action_that_adds_two_atoms_of_one_instance_refutes_it() {
     // `teleport` puts the robot in two rooms at once: at-robby is no longer an invariant, and
     // its facts become variables of their own.

@@ -41,6 +41,11 @@ pub struct FiniteDomain {
     pub value_of: Vec<(u32, u32)>,
     /// For each variable, whether the goal depends on it ([`super::relevance`]).
     pub relevant: Vec<bool>,
+    /// For each fact, the rank of its value in Fast Downward's order of variables and values
+    /// ([`super::order`]), `u32::MAX` where the translator would drop its variable; empty
+    /// until the grounder fills it in, as it needs the objects' names.
+    #[serde(default)]
+    pub ranks: Vec<u32>,
 }
 
 impl FiniteDomain {
@@ -68,6 +73,7 @@ pub fn finite_domain(domain: &ir::Domain, task: &GroundTask) -> FiniteDomain {
         groups: groups.into_iter().map(|g| g.facts).collect(),
         value_of,
         relevant,
+        ranks: Vec::new(),
     }
 }
 

@@ -32,7 +32,23 @@ pub fn relevant_variables(task: &GroundTask, value_of: &[(u32, u32)], variables:
         list.sort_unstable();
         list.dedup();
     }
-    // A variable whose facts no effect changes from their initial values is a constant.
+    let changes = changed_variables(task, value_of, variables);
+    let mut relevant = vec![false; variables];
+    let mut goal = Vec::new();
+    facts_of(&task.goal, &mut goal);
+    let mut pending: Vec<usize> = goal.into_iter().map(variable).collect();
+    while let Some(next) = pending.pop() {
+        if changes[next] && !std::mem::replace(&mut relevant[next], true) {
+            pending.extend(parents[next].iter().copied().filter(|p| !relevant[*p]));
+        }
+    }
+    relevant
+}
+
+/// For each variable, whether some effect changes it: a variable whose facts no effect changes
+/// from their initial values is a constant, which Fast Downward's translator drops.
+pub(super) fn changed_variables(task: &GroundTask, value_of: &[(u32, u32)], variables: usize) -> Vec<bool> {
+    let variable = |fact: FactId| value_of[fact.0 as usize].0 as usize;
     let mut initially = vec![false; task.facts.len()];
     for fact in &task.initial {
         initially[fact.0 as usize] = true;
@@ -53,20 +69,11 @@ pub fn relevant_variables(task: &GroundTask, value_of: &[(u32, u32)], variables:
     for axiom in &task.axioms {
         changes[variable(axiom.head)] = true;
     }
-    let mut relevant = vec![false; variables];
-    let mut goal = Vec::new();
-    facts_of(&task.goal, &mut goal);
-    let mut pending: Vec<usize> = goal.into_iter().map(variable).collect();
-    while let Some(next) = pending.pop() {
-        if changes[next] && !std::mem::replace(&mut relevant[next], true) {
-            pending.extend(parents[next].iter().copied().filter(|p| !relevant[*p]));
-        }
-    }
-    relevant
+    changes
 }
 
 /// Every fact a condition mentions, positively or negatively.
-fn facts_of(condition: &GroundCondition, out: &mut Vec<FactId>) {
+pub(super) fn facts_of(condition: &GroundCondition, out: &mut Vec<FactId>) {
     match condition {
         GroundCondition::True | GroundCondition::False => {}
         GroundCondition::Literal(fact, _) => out.push(*fact),
