@@ -130,7 +130,7 @@ fn unknown_names_and_options_suggest_what_exists() {
             "eager_gbfs(hmax(w=2))",
             "atamp::search::option",
             "`hmax` has no option `w`",
-            "its options are negations",
+            "its options are negations, fd_ties",
         ),
         (
             "lazy_greedy([])",

@@ -91,3 +91,42 @@ fn lm_cut_charges_the_deleter_too_and_stays_admissible() {
     let atamp_search::Outcome::Solved(plan) = plan else { panic!("{plan:?}") };
     assert_eq!(plan.cost, 2.0);
 }
+
+#[test]
+fn equally_cheap_supporters_fall_as_in_fast_downwards_bucket_queue() {
+    // Two equally cheap ways to the goal, from `at-b` or from `at-a`. Fast Downward's order
+    // puts `at-b` first (both are sources of the causal graph, and the search that finds its
+    // components reaches `at-a`'s first and lists it last), its exploration queues the start
+    // in that order, and takes the last queued first: `at-a` goes first, and `via-a` supports
+    // the goal. atamp's fact numbers run the other way here, so the tie falls by the order,
+    // not by the numbers.
+    let mut sources = MemorySources::new();
+    let roots = [
+        sources.add(
+            "domain.pddl",
+            "(define (domain fork)
+               (:predicates (at-b) (at-a) (done))
+               (:action via-a :precondition (at-a) :effect (and (done) (not (at-a))))
+               (:action via-b :precondition (at-b) :effect (and (done) (not (at-b)))))",
+        ),
+        sources
+            .add("problem.pddl", "(define (problem p) (:domain fork) (:init (at-b) (at-a)) (:goal (done)))"),
+    ];
+    let compiled = compile(&roots, &mut sources);
+    assert!(!compiled.has_errors(), "{:#?}", compiled.diagnostics);
+    let program = &compiled.program;
+    let task = ground(&program.domains[0], &program.problems[0]);
+    let fact = |name: &str| {
+        (0..task.facts.len())
+            .find(|&f| program.domains[0].predicates[task.facts[f].predicate.0 as usize].name == name)
+            .expect("a fact of that predicate")
+    };
+    assert!(fact("at-b") < fact("at-a"), "the fact numbers would break the tie the other way");
+    let ranks = &task.finite_domain.ranks;
+    assert!(ranks[fact("at-b")] < ranks[fact("at-a")], "{ranks:?}");
+    let initial = SearchTask::new(&task).initial_state();
+    let mut preferred = Vec::new();
+    let mut ff = FfHeuristic::new(&task, CostType::Normal);
+    assert_eq!(ff.evaluate(&initial, 0, Some(&mut preferred)), Some(1.0));
+    assert_eq!(operator_names(&task, &preferred), ["via-a"]);
+}

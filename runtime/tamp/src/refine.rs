@@ -79,8 +79,11 @@ impl Default for Options {
             // The relaxation without negations: the committed evaluations of the cabinet and
             // the Fetch domain were planned with it, and the negations' relaxation enumerates
             // other skeletons there (on cabinet sequences it changes which plans a decision
-            // finds), so moving to it waits for those evaluations to be rerun.
-            search: "lazy_gbfs(ff(negations=false), preferred=ff(negations=false))".to_string(),
+            // finds), so moving to it waits for those evaluations to be rerun. So does moving to
+            // Fast Downward's ties in the relaxation (`fd_ties`), for the same reason.
+            search:
+                "lazy_gbfs(ff(negations=false, fd_ties=false), preferred=ff(negations=false, fd_ties=false))"
+                    .to_string(),
             max_skeletons: 12,
             samples_per_step: 4,
             step_backs: 0,

@@ -38,12 +38,12 @@ pub struct Alias {
 pub const ALIASES: &[Alias] = &[
     Alias {
         name: "lama-first",
-        expansion: "lazy_gbfs([ff(cost_type=one), lmcount(cost_type=one, pref=true)], \
-                    preferred=[ff(cost_type=one), lmcount(cost_type=one, pref=true)], boost=1000, \
+        expansion: "lazy_gbfs([ff(cost_type=one), lmcount(cost_type=one, pref=false)], \
+                    preferred=[ff(cost_type=one), lmcount(cost_type=one, pref=false)], boost=1000, \
                     cost_type=one)",
-        doc: "LAMA's first iteration: lazy greedy search on h_FF and the landmark count at unit \
-              costs, with the preferred operators of both, boosted (the default; Fast Downward's \
-              offers h_FF's alone, which expands more states here)",
+        doc: "LAMA's first iteration, as Fast Downward's: lazy greedy search on h_FF and the \
+              landmark count at unit costs, with h_FF's preferred operators, boosted (the \
+              default)",
     },
     Alias { name: "seq-opt-lmcut", expansion: "astar(lmcut())", doc: "optimal: A* with LM-cut" },
     Alias {

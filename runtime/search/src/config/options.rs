@@ -24,6 +24,16 @@ pub const NEGATIONS: OptionSpec = OptionSpec {
     doc: "a condition's negative literal is reached by deleting its fact (false: it is dropped)",
 };
 
+/// `fd_ties`: whether the relaxation's exploration (h_max, h_add, h_FF) breaks ties between
+/// equally cheap facts as Fast Downward's does, or by fact number.
+pub const FD_TIES: OptionSpec = OptionSpec {
+    name: "fd_ties",
+    kind: OptionType::Bool,
+    default: Some("true"),
+    doc: "equally cheap facts come out last queued first, a state's facts queued in Fast Downward's \
+          order of variables and values (false: lowest-numbered fact first)",
+};
+
 /// `preferred`: the heuristics whose preferred operators an engine uses.
 pub const PREFERRED: OptionSpec = OptionSpec {
     name: "preferred",

@@ -5,22 +5,23 @@
 
 use atamp_compiler::ground::{FactId, GroundTask};
 
-use super::relaxed::{Aggregation, Exploration, RelaxedTask};
+use super::relaxed::{Aggregation, Exploration, RelaxedTask, Ties};
 use crate::config::descriptor::Component;
-use crate::config::options::{COST_TYPE, NEGATIONS};
+use crate::config::options::{COST_TYPE, FD_TIES, NEGATIONS};
 use crate::config::HeuristicOptions;
 use crate::evaluator::{CostType, Evaluator};
 use crate::state::State;
 
-/// `ff(cost_type, negations)`.
+/// `ff(cost_type, negations, fd_ties)`.
 pub const FF: Component = Component::heuristic(
     "ff",
     "h_FF: the cost of a relaxed plan from h_add's best supporters; its operators are preferred",
-    &[COST_TYPE, NEGATIONS],
+    &[COST_TYPE, NEGATIONS, FD_TIES],
     |arguments| {
         let cost_type = arguments.take(&COST_TYPE)?;
         let negations = arguments.take(&NEGATIONS)?;
-        Ok(arguments.heuristic(FfOptions { cost_type, negations }))
+        let ties = Ties::of(arguments.take(&FD_TIES)?);
+        Ok(arguments.heuristic(FfOptions { cost_type, negations, ties }))
     },
 );
 
@@ -31,11 +32,13 @@ pub struct FfOptions {
     pub cost_type: CostType,
     /// Whether needed negative literals are reached by deletes (or dropped).
     pub negations: bool,
+    /// How the exploration breaks ties.
+    pub ties: Ties,
 }
 
 impl HeuristicOptions for FfOptions {
     fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
-        Box::new(FfHeuristic::with(task, self.cost_type, self.negations))
+        Box::new(FfHeuristic::with(task, self.cost_type, self.negations).breaking_ties(self.ties))
     }
 
     // A relaxed plan is any plan of the relaxation, not a cheapest one.
@@ -81,6 +84,12 @@ impl FfHeuristic {
             plan: Vec::new(),
             pending: Vec::new(),
         }
+    }
+
+    /// The same heuristic, its exploration breaking ties as `ties` says.
+    pub fn breaking_ties(mut self, ties: Ties) -> FfHeuristic {
+        self.exploration = Exploration::new(ties);
+        self
     }
 
     /// The heuristic value of `state`, or `None` for a dead end; the operators of the relaxed

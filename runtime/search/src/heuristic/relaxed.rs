@@ -47,6 +47,9 @@ pub struct RelaxedTask {
     pub precondition_counts: Vec<u32>,
     /// The actions without preconditions.
     pub unconditional: Vec<u32>,
+    /// Every relaxed fact but the goal, in the order an exploration queues those that hold at
+    /// its start ([`start_order`]).
+    pub start_order: Vec<u32>,
 }
 
 /// What a relaxed condition makes of a negative literal: the relaxed fact standing for the
@@ -233,8 +236,49 @@ impl RelaxedTask {
         let precondition_counts = actions.iter().map(|a| a.precondition.len() as u32).collect();
         let unconditional =
             (0..actions.len() as u32).filter(|&a| actions[a as usize].precondition.is_empty()).collect();
-        RelaxedTask { actions, precondition_of, goal, negated, precondition_counts, unconditional }
+        let start_order = start_order(task, &negated);
+        RelaxedTask {
+            actions,
+            precondition_of,
+            goal,
+            negated,
+            precondition_counts,
+            unconditional,
+            start_order,
+        }
     }
+}
+
+/// The relaxed facts (the task's, then the negations of `negated`) in Fast Downward's order of
+/// variables and values (`FiniteDomain::ranks`): the negation of a fact whose variable has no
+/// other fact is that variable's second value, as the translator's `NegatedAtom`; facts of
+/// variables the translator drops come after, in fact order, and negations it has no value for
+/// after those. The exploration queues the facts of its start in this order and takes the last
+/// queued first among equally cheap ones, as Fast Downward's bucket queue does, so that its
+/// ties, and with them h_FF's relaxed plans, fall as Fast Downward's do: on sokoban p05 this
+/// takes `lama-first` from 9,394 expansions to 161 (FD 160).
+fn start_order(task: &GroundTask, negated: &[(FactId, u32)]) -> Vec<u32> {
+    let fdr = &task.finite_domain;
+    let facts = task.facts.len();
+    let rank = |fact: usize| fdr.ranks.get(fact).copied().unwrap_or(u32::MAX);
+    // (which group, rank within it, relaxed fact)
+    let mut keyed: Vec<(u8, u64, u32)> = (0..facts)
+        .map(|fact| match rank(fact) {
+            u32::MAX => (1, fact as u64, fact as u32),
+            r => (0, u64::from(r) * 2, fact as u32),
+        })
+        .collect();
+    for &(fact, negation) in negated {
+        let alone = fdr.value_of.get(fact.0 as usize).and_then(|(v, _)| fdr.variables.get(*v as usize));
+        let key = match (rank(fact.0 as usize), alone.map(|v| v.facts.len())) {
+            // One past its fact's rank, which is that variable's only fact.
+            (r, Some(1)) if r != u32::MAX => (0, u64::from(r) * 2 + 1, negation),
+            _ => (2, u64::from(negation), negation),
+        };
+        keyed.push(key);
+    }
+    keyed.sort_unstable();
+    keyed.into_iter().map(|(_, _, fact)| fact).collect()
 }
 
 /// The relaxed facts of `negated` (as [`RelaxedTask::negated`] lists them) that hold in
@@ -257,6 +301,30 @@ pub enum Aggregation {
     Max,
 }
 
+/// How an exploration breaks ties between equally cheap facts, which decides the best supporter
+/// of a fact that two actions reach equally cheaply (the first to reach it keeps it).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Ties {
+    /// As Fast Downward's bucket queue: the last queued first, a state's facts queued in
+    /// Fast Downward's order of variables and values ([`RelaxedTask::start_order`]).
+    #[default]
+    FastDownward,
+    /// The lowest-numbered fact first. The TAMP planner keeps it: its committed evaluations
+    /// were planned with it.
+    FactNumber,
+}
+
+impl Ties {
+    /// The ties `fd_ties` asks for.
+    pub fn of(fd_ties: bool) -> Ties {
+        if fd_ties {
+            Ties::FastDownward
+        } else {
+            Ties::FactNumber
+        }
+    }
+}
+
 /// The costs of reaching every fact from a state in the relaxation, and the action that
 /// reached each one most cheaply; its buffers are reused from one state to the next.
 #[derive(Default)]
@@ -269,6 +337,9 @@ pub struct Exploration {
     counters: Vec<Counter>,
     run: u32,
     queue: BinaryHeap<Entry>,
+    /// How many facts the current run has queued.
+    queued: u32,
+    ties: Ties,
 }
 
 /// What a run keeps per action. `stamp` is the run in which the counters were last reset:
@@ -281,15 +352,16 @@ struct Counter {
     accumulated: f64,
 }
 
-/// A queue entry: a fact and its cost, ordered cheapest first, then by fact for determinism.
+/// A queue entry: a fact's cost, its place among equally cheap ones (the greater first), and the
+/// fact; ordered cheapest first.
 #[derive(PartialEq)]
-pub(crate) struct Entry(f64, u32);
+struct Entry(f64, u32, u32);
 
 impl Eq for Entry {}
 
 impl Ord for Entry {
     fn cmp(&self, other: &Entry) -> Ordering {
-        other.0.total_cmp(&self.0).then_with(|| other.1.cmp(&self.1))
+        other.0.total_cmp(&self.0).then_with(|| self.1.cmp(&other.1))
     }
 }
 
@@ -300,6 +372,11 @@ impl PartialOrd for Entry {
 }
 
 impl Exploration {
+    /// An exploration that breaks ties as `ties` says.
+    pub fn new(ties: Ties) -> Exploration {
+        Exploration { ties, ..Exploration::default() }
+    }
+
     /// Explores `task` from `state` with generalised Dijkstra, until the goal fact is settled or
     /// nothing more is reachable.
     pub fn run(&mut self, task: &RelaxedTask, state: &State, aggregation: Aggregation) {
@@ -314,25 +391,27 @@ impl Exploration {
         }
         self.run += 1;
         self.queue.clear();
-        for fact in state.facts() {
-            if let Some(value) = self.cost.get_mut(fact.0 as usize) {
-                *value = 0.0;
-                self.queue.push(Entry(0.0, fact.0));
+        self.queued = 0;
+        let task_facts = task.goal as usize - task.negated.len();
+        for &fact in &task.start_order {
+            let holds = match (fact as usize).checked_sub(task_facts) {
+                None => state.holds(FactId(fact)),
+                Some(negation) => !state.holds(task.negated[negation].0),
+            };
+            if holds {
+                self.cost[fact as usize] = 0.0;
+                self.push(0.0, fact);
             }
-        }
-        for negation in negations_holding(&task.negated, state) {
-            self.cost[negation as usize] = 0.0;
-            self.queue.push(Entry(0.0, negation));
         }
         for &index in &task.unconditional {
             let action = &task.actions[index as usize];
             if action.cost < self.cost[action.add as usize] {
                 self.cost[action.add as usize] = action.cost;
                 self.supporter[action.add as usize] = Some(index);
-                self.queue.push(Entry(action.cost, action.add));
+                self.push(action.cost, action.add);
             }
         }
-        while let Some(Entry(c, fact)) = self.queue.pop() {
+        while let Some(Entry(c, _, fact)) = self.queue.pop() {
             if c > self.cost[fact as usize] {
                 continue;
             }
@@ -358,11 +437,20 @@ impl Exploration {
                     if reached < self.cost[action.add as usize] {
                         self.cost[action.add as usize] = reached;
                         self.supporter[action.add as usize] = Some(a as u32);
-                        self.queue.push(Entry(reached, action.add));
+                        self.push(reached, action.add);
                     }
                 }
             }
         }
+    }
+
+    fn push(&mut self, cost: f64, fact: u32) {
+        let place = match self.ties {
+            Ties::FastDownward => self.queued,
+            Ties::FactNumber => u32::MAX - fact,
+        };
+        self.queue.push(Entry(cost, place, fact));
+        self.queued += 1;
     }
 
     /// The cost of the goal found by the last run.

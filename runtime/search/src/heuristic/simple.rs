@@ -5,9 +5,9 @@
 
 use atamp_compiler::ground::{FactId, GroundCondition, GroundTask};
 
-use super::relaxed::{Aggregation, Exploration, RelaxedTask};
+use super::relaxed::{Aggregation, Exploration, RelaxedTask, Ties};
 use crate::config::descriptor::Component;
-use crate::config::options::{COST_TYPE, NEGATIONS};
+use crate::config::options::{COST_TYPE, FD_TIES, NEGATIONS};
 use crate::config::HeuristicOptions;
 use crate::evaluator::{CostType, Evaluator};
 use crate::state::{holds, State};
@@ -30,26 +30,28 @@ pub const GOALCOUNT: Component =
     })
     .also(&["goal_count"]);
 
-/// `hmax(negations)`.
+/// `hmax(negations, fd_ties)`.
 pub const HMAX: Component = Component::heuristic(
     "hmax",
     "h_max: the costliest precondition chain to the goal in the delete relaxation (admissible)",
-    &[NEGATIONS],
+    &[NEGATIONS, FD_TIES],
     |arguments| {
         let negations = arguments.take(&NEGATIONS)?;
-        Ok(arguments.heuristic(HMaxOptions { negations }))
+        let ties = Ties::of(arguments.take(&FD_TIES)?);
+        Ok(arguments.heuristic(HMaxOptions { negations, ties }))
     },
 );
 
-/// `hadd(cost_type, negations)`.
+/// `hadd(cost_type, negations, fd_ties)`.
 pub const HADD: Component = Component::heuristic(
     "hadd",
     "h_add: the summed precondition costs to the goal in the delete relaxation",
-    &[COST_TYPE, NEGATIONS],
+    &[COST_TYPE, NEGATIONS, FD_TIES],
     |arguments| {
         let cost_type = arguments.take(&COST_TYPE)?;
         let negations = arguments.take(&NEGATIONS)?;
-        Ok(arguments.heuristic(HAddOptions { cost_type, negations }))
+        let ties = Ties::of(arguments.take(&FD_TIES)?);
+        Ok(arguments.heuristic(HAddOptions { cost_type, negations, ties }))
     },
 )
 .also(&["add"]);
@@ -102,11 +104,16 @@ impl HeuristicOptions for GoalCountOptions {
 pub struct HMaxOptions {
     /// Whether needed negative literals are reached by deletes (or dropped).
     pub negations: bool,
+    /// How the exploration breaks ties.
+    pub ties: Ties,
 }
 
 impl HeuristicOptions for HMaxOptions {
     fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
-        Box::new(RelaxedCost::new(task, Aggregation::Max, CostType::Normal, self.negations))
+        Box::new(
+            RelaxedCost::new(task, Aggregation::Max, CostType::Normal, self.negations)
+                .breaking_ties(self.ties),
+        )
     }
 
     fn admissible(&self) -> bool {
@@ -126,11 +133,15 @@ pub struct HAddOptions {
     pub cost_type: CostType,
     /// Whether needed negative literals are reached by deletes (or dropped).
     pub negations: bool,
+    /// How the exploration breaks ties.
+    pub ties: Ties,
 }
 
 impl HeuristicOptions for HAddOptions {
     fn build(&self, task: &GroundTask, _initial: &[FactId]) -> Box<dyn Evaluator> {
-        Box::new(RelaxedCost::new(task, Aggregation::Sum, self.cost_type, self.negations))
+        Box::new(
+            RelaxedCost::new(task, Aggregation::Sum, self.cost_type, self.negations).breaking_ties(self.ties),
+        )
     }
 
     // Summing counts shared subgoals more than once.
@@ -226,6 +237,14 @@ impl RelaxedCost {
             exploration: Exploration::default(),
             aggregation,
         }
+    }
+}
+
+impl RelaxedCost {
+    /// The same heuristic, its exploration breaking ties as `ties` says.
+    pub fn breaking_ties(mut self, ties: Ties) -> RelaxedCost {
+        self.exploration = Exploration::new(ties);
+        self
     }
 }
 
